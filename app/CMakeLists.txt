@@ -1,0 +1,15 @@
+# The ppfxt command line (CLI11): one source file per subcommand (cmd_<name>.cpp), compiled into
+# ppfxt_app (so tests can call them) and linked with main.cpp into build/bin/ppfxt.
+file(GLOB PPFXT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM PPFXT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(ppfxt_app STATIC ${PPFXT_APP_SOURCES})
+add_library(ppfxt::app ALIAS ppfxt_app)
+ppfxt_set_warnings(ppfxt_app)
+target_link_libraries(ppfxt_app PUBLIC ppfxt::numeric CLI11::CLI11 fmt::fmt)
+if(TARGET ppfxt::symbolic)
+  target_link_libraries(ppfxt_app PUBLIC ppfxt::symbolic)
+  target_compile_definitions(ppfxt_app PUBLIC PPFXT_HAVE_SYMBOLIC=1)
+endif()
+add_executable(ppfxt main.cpp)
+ppfxt_set_warnings(ppfxt)
+target_link_libraries(ppfxt PRIVATE ppfxt::app)

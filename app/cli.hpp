@@ -1,0 +1,57 @@
+// Shared pieces of the ppfxt command line (DESIGN.md section 4): exit codes, the exact-number
+// parser, and JSON output with 17 significant digits.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "lemmas/rational.hpp"
+
+namespace ppfxt::app {
+
+enum ExitCode : int { kDone = 0, kStrictFailure = 1, kBadInput = 2, kInternalError = 3 };
+
+/// Bad input: the message names the parameter and the paper's constraint. Exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A number given on the command line. Fractions and decimals are exact: "3/5", "0.6" and
+/// "6e-1" all give the rational 3/5 (`exact`), and `value` is its nearest double.
+struct Number {
+  std::string text;
+  double value = 0;
+  /// The exact rational when it has a numerator and denominator that fit in 63 bits (sign kept
+  /// in `negative`); empty when the text has more digits than that.
+  std::optional<lemmas::Ratio> exact;
+  bool negative = false;
+};
+
+/// Parses `text` for the parameter `name`; throws UsageError ("--p: '0.6x' is not a number").
+Number parse_number(const std::string& name, const std::string& text);
+
+/// A subcommand: registered on the CLI11 app, run after parsing if it was selected.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Prints one JSON object on stdout with 17 significant digits for every double.
+void print_json(const nlohmann::json& j);
+/// Serialises with 17 significant digits (used for files too).
+std::string dump_json(const nlohmann::json& j, int indent = 2);
+
+/// True when stderr is a terminal (progress is drawn only then).
+bool stderr_is_terminal();
+
+// One factory per subcommand (app/cmd_<name>.cpp).
+Command add_verify_command(CLI::App& root);
+Command add_settle_command(CLI::App& root);
+
+}  // namespace ppfxt::app

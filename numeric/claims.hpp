@@ -1,0 +1,18 @@
+// Where every claim of the registry comes from. Each function adds the claims of one part of the
+// paper; build_registry() (numeric/claims.cpp) calls them in the paper's order. symbolic/ adds its
+// identity claims through ppfxt::symbolic::register_symbolic_claims (symbolic/claims.hpp), which
+// the app calls when it links symbolic.
+#pragma once
+
+#include "numeric/claim.hpp"
+
+namespace ppfxt::numeric {
+
+/// Lemma 1, Remarks 1-2, Lemmas 2-4 (numeric/claims_settling.cpp).
+void register_settling_claims(Registry& r);
+/// Lemmas 5-8 (numeric/claims_inequalities.cpp).
+void register_inequality_claims(Registry& r);
+/// Interval (Arb) certificates, verdict `certified` (numeric/certify.cpp).
+void register_certified_claims(Registry& r);
+
+}  // namespace ppfxt::numeric

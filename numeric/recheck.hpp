@@ -1,0 +1,102 @@
+// Margins, near misses and the 50-digit recheck shared by every sampled claim.
+//
+// A sampled claim evaluates, per point, a margin in double: >= 0 (or > 0 for a strict claim)
+// when the claim holds there, together with a scale (the size of the terms the margin is the
+// difference of). A point whose relative margin margin/scale is below `near_miss_rel` is a near
+// miss: its margin is re-evaluated in mp50 by the same template formula before anything is
+// concluded. A counterexample is only ever a point whose mp50 margin violates the claim.
+//
+// MarginTally keeps the worst (smallest relative margin) point, the first confirmed
+// counterexample, and the counts; tallies of threads or shards merge.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "lemmas/scalar.hpp"
+
+namespace ppfxt::numeric {
+
+/// Relative margin below which a double evaluation is not trusted and the point is rechecked at
+/// 50 digits: 2^-20 (about 1e-6) leaves ten decimal digits of head-room above the rounding error
+/// of the sampled formulas (a few hundred ulps at most, measured by the formula tests).
+inline constexpr double kNearMissRel = 0x1.0p-20;
+
+enum class Strictness { non_strict, strict };  ///< claim is margin >= 0, or margin > 0
+
+/// Converts an mp50 value to double for reporting.
+inline double to_double(const mp50& x) { return static_cast<double>(x); }
+
+class MarginTally {
+ public:
+  explicit MarginTally(Strictness strict = Strictness::non_strict,
+                       double near_miss_rel = kNearMissRel)
+      : strict_(strict), near_miss_rel_(near_miss_rel) {}
+
+  /// Records one point. `margin` and `scale` (> 0) are the double evaluation; `recheck()` returns
+  /// the mp50 margin and is called only for near misses; `point()` returns a JSON description of
+  /// the sample and is called only when the point becomes the worst or a counterexample.
+  template <class Recheck, class Point>
+  void add(double margin, double scale, Recheck&& recheck, Point&& point) {
+    ++samples_;
+    double rel = scale > 0 ? margin / scale : margin;
+    bool violated = false;
+    std::optional<double> mp_margin;
+    if (!(rel >= near_miss_rel_)) {  // also catches NaN
+      ++rechecks_;
+      const mp50 m = recheck();
+      mp_margin = to_double(m);
+      rel = scale > 0 ? static_cast<double>(m / mp50(scale)) : static_cast<double>(m);
+      violated = strict_ == Strictness::strict ? !(m > 0) : !(m >= 0);
+    }
+    if (!worst_ || rel < worst_rel_) {
+      worst_rel_ = rel;
+      worst_ = nlohmann::json{
+          {"relative_margin", rel}, {"margin", margin}, {"scale", scale}, {"point", point()}};
+      if (mp_margin) (*worst_)["margin_mp50"] = *mp_margin;
+    }
+    if (violated) {
+      ++violations_;
+      if (!witness_) {
+        witness_ = nlohmann::json{{"margin_mp50", *mp_margin},
+                                  {"margin_double", margin},
+                                  {"scale", scale},
+                                  {"point", point()}};
+      }
+    }
+  }
+
+  /// Merges another tally (threads, shards). The earlier witness is kept.
+  void merge(const MarginTally& o) {
+    samples_ += o.samples_;
+    rechecks_ += o.rechecks_;
+    violations_ += o.violations_;
+    if (o.worst_ && (!worst_ || o.worst_rel_ < worst_rel_)) {
+      worst_ = o.worst_;
+      worst_rel_ = o.worst_rel_;
+    }
+    if (!witness_ && o.witness_) witness_ = o.witness_;
+  }
+
+  std::uint64_t samples() const { return samples_; }
+  std::uint64_t rechecks() const { return rechecks_; }
+  std::uint64_t violations() const { return violations_; }
+  double worst_relative_margin() const { return worst_rel_; }
+  nlohmann::json worst() const { return worst_ ? *worst_ : nlohmann::json::object(); }
+  nlohmann::json witness() const { return witness_ ? *witness_ : nlohmann::json(nullptr); }
+
+ private:
+  Strictness strict_;
+  double near_miss_rel_;
+  std::uint64_t samples_ = 0, rechecks_ = 0, violations_ = 0;
+  double worst_rel_ = std::numeric_limits<double>::infinity();
+  std::optional<nlohmann::json> worst_;
+  std::optional<nlohmann::json> witness_;
+};
+
+}  // namespace ppfxt::numeric
