@@ -96,6 +96,27 @@ struct ClaimRecord {
   double seconds = 0;
 };
 
+/// The JSON of one claim in verification.json (DESIGN.md section 3), plus the recheck count,
+/// the evidence line and the name of the test that checks the checker.
+inline nlohmann::json to_json(const ClaimRecord& r) {
+  return nlohmann::json{{"id", r.spec->id},
+                        {"source", r.spec->source},
+                        {"statement", r.spec->statement},
+                        {"verdict", std::string(verdict_name(r.result.verdict))},
+                        {"samples", r.result.samples},
+                        {"rechecks", r.result.rechecks},
+                        {"worst", r.result.worst},
+                        {"witness", r.result.witness},
+                        {"tight", r.result.tight},
+                        {"evidence", r.result.evidence},
+                        {"test", r.spec->test},
+                        {"seconds", r.seconds}};
+}
+
+inline nlohmann::json to_json(const Finding& f) {
+  return nlohmann::json{{"source", f.source}, {"what", f.what}, {"evidence", f.evidence}};
+}
+
 /// Glob with '*' and '?' (for --only).
 inline bool glob_match(std::string_view pattern, std::string_view text) {
   std::size_t p = 0, t = 0, star = std::string_view::npos, mark = 0;
