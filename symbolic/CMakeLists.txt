@@ -1,2 +1,32 @@
 # ppfxt::symbolic (GiNaC expressions, derivations, identity proofs, code generator) and the
-# ppfxt-codegen executable run at build time. Filled in by the symbolic work (issue 3).
+# ppfxt-codegen executable, run at build time to write the kernels numeric/ includes
+# (ppfxt::generated: ${PPFXT_GENERATED_DIR}/ppfxt/generated/eta_kernels.hpp and ppfxt_eta.h).
+file(GLOB PPFXT_SYMBOLIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM PPFXT_SYMBOLIC_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ppfxt_codegen_main.cpp)
+add_library(ppfxt_symbolic STATIC ${PPFXT_SYMBOLIC_SOURCES})
+add_library(ppfxt::symbolic ALIAS ppfxt_symbolic)
+ppfxt_set_warnings(ppfxt_symbolic)
+target_link_libraries(ppfxt_symbolic PUBLIC ppfxt::lemmas PkgConfig::GINAC nlohmann_json::nlohmann_json)
+
+add_executable(ppfxt-codegen ppfxt_codegen_main.cpp)
+ppfxt_set_warnings(ppfxt-codegen)
+target_link_libraries(ppfxt-codegen PRIVATE ppfxt::symbolic)
+
+set(PPFXT_GENERATED_CPP ${PPFXT_GENERATED_DIR}/ppfxt/generated/eta_kernels.hpp)
+set(PPFXT_GENERATED_C ${PPFXT_GENERATED_DIR}/ppfxt_eta.h)
+set(PPFXT_GENERATED_NAIVE ${PPFXT_GENERATED_DIR}/ppfxt/generated/naive_eta_kernels.hpp)
+set(PPFXT_GENERATED_C ${PPFXT_GENERATED_C} PARENT_SCOPE)
+add_custom_command(
+  OUTPUT ${PPFXT_GENERATED_CPP} ${PPFXT_GENERATED_C} ${PPFXT_GENERATED_NAIVE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PPFXT_GENERATED_DIR}/ppfxt/generated
+  COMMAND ppfxt-codegen ${PPFXT_GENERATED_CPP} ${PPFXT_GENERATED_C} ${PPFXT_GENERATED_NAIVE}
+  DEPENDS ppfxt-codegen
+  COMMENT "ppfxt-codegen: generating eta kernels of (31)"
+  VERBATIM)
+add_custom_target(ppfxt_generated_files
+                  DEPENDS ${PPFXT_GENERATED_CPP} ${PPFXT_GENERATED_C} ${PPFXT_GENERATED_NAIVE})
+add_library(ppfxt_generated INTERFACE)
+add_library(ppfxt::generated ALIAS ppfxt_generated)
+target_include_directories(ppfxt_generated INTERFACE ${PPFXT_GENERATED_DIR})
+target_link_libraries(ppfxt_generated INTERFACE ppfxt::lemmas)
+add_dependencies(ppfxt_generated ppfxt_generated_files)

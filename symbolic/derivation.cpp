@@ -1,0 +1,173 @@
+#include "symbolic/derivation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ppfxt::symbolic {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+using lemmas::PfSide;
+using lemmas::PfVariant;
+using lemmas::UbfVariant;
+
+static ex expm1_evalf(const ex& x) {
+  if (GiNaC::is_a<numeric>(x)) return GiNaC::exp(GiNaC::ex_to<numeric>(x)) - 1;
+  return expm1_fn(x).hold();
+}
+static ex expm1_eval(const ex& x) {
+  if (x.is_zero()) return 0;
+  return expm1_fn(x).hold();
+}
+static ex expm1_deriv(const ex& x, unsigned /*diff_param*/) { return GiNaC::exp(x); }
+
+REGISTER_FUNCTION(expm1_fn, eval_func(expm1_eval)
+                                .evalf_func(expm1_evalf)
+                                .derivative_func(expm1_deriv)
+                                .set_name("expm1_fn", "expm1"))
+
+lemmas::PfParams<ex> Symbols::pf_params() const {
+  return {e0, delta_l, delta_u, einf_l, einf_u, Ts, a_l, b_l, a_u, b_u};
+}
+lemmas::UbfParams<ex> Symbols::ubf_params() const { return {c1, c2, m, n}; }
+
+const Symbols& syms() {
+  static const Symbols s;
+  return s;
+}
+
+const std::vector<PfVariant>& all_pf_variants() {
+  static const std::vector<PfVariant> v{PfVariant::exp, PfVariant::sech, PfVariant::csch,
+                                        PfVariant::coth};
+  return v;
+}
+const std::vector<UbfVariant>& all_ubf_variants() {
+  static const std::vector<UbfVariant> v{UbfVariant::ubf29, UbfVariant::ubf30, UbfVariant::ppc};
+  return v;
+}
+
+ex pf_template(PfVariant v, PfSide side, bool as_printed) {
+  const auto& s = syms();
+  return lemmas::pf_pre<ex>(v, side, s.t, s.pf_params(), as_printed);
+}
+
+namespace {
+struct SideParams {
+  ex A, Kinf, a, b_shape, b_const;
+};
+
+SideParams side_params(PfVariant v, PfSide side, bool as_printed) {
+  const auto& s = syms();
+  if (side == PfSide::lower) return {s.e0 - s.delta_l + s.einf_l, -s.einf_l, s.a_l, s.b_l, s.b_l};
+  const bool misprint = as_printed && v == PfVariant::coth;
+  return {s.e0 + s.delta_u - s.einf_u, s.einf_u, misprint ? s.a_l : s.a_u, misprint ? s.b_l : s.b_u,
+          s.b_u};
+}
+
+// The normalised shape g (g(0) = 1 except in the as-printed (28)) with x = a t / tau >= 0 and
+// b > 0: only exp of non-positive arguments and expm1 of negative ones appear.
+ex stable_shape(PfVariant v, const ex& x, const ex& b_shape, const ex& b_const) {
+  const auto& s = syms();
+  switch (v) {
+    case PfVariant::exp:
+      return s.tau / s.Ts * GiNaC::exp(1 - s.Ts / s.tau);
+    case PfVariant::sech:  // sech(x+b)/sech(b) = e^-x (1 + e^-2b) / (1 + e^-2(x+b))
+      return GiNaC::exp(-x - b_shape + b_const) * (1 + GiNaC::exp(-2 * b_const)) /
+             (1 + GiNaC::exp(-2 * x - 2 * b_shape));
+    case PfVariant::csch:  // csch(x+b)/csch(b) = e^-x expm1(-2b) / expm1(-2(x+b))
+      return GiNaC::exp(-x - b_shape + b_const) * expm1_fn(-2 * b_const) /
+             expm1_fn(-2 * x - 2 * b_shape);
+    case PfVariant::coth:  // (coth(x+b)-1)/(coth(b)-1) = e^-2x expm1(-2b) / expm1(-2(x+b))
+      return GiNaC::exp(-2 * x - 2 * b_shape + 2 * b_const) * expm1_fn(-2 * b_const) /
+             expm1_fn(-2 * x - 2 * b_shape);
+  }
+  throw std::invalid_argument("unknown PF variant");
+}
+}  // namespace
+
+ex pf_stable(PfVariant v, PfSide side, bool as_printed) {
+  const auto& s = syms();
+  const SideParams p = side_params(v, side, as_printed);
+  const ex x = p.a * s.t / s.tau;
+  return p.A * stable_shape(v, x, p.b_shape, p.b_const) + p.Kinf;
+}
+
+ex pf_stable_dt(PfVariant v, PfSide side, bool as_printed) {
+  const auto& s = syms();
+  const ex k = pf_stable(v, side, as_printed);
+  return k.diff(s.t) - k.diff(s.tau);
+}
+
+namespace {
+// Writes exp(sum_i c_i X_i) (integer c_i over the atoms X_i) as prod E_i^c_i; fails otherwise.
+using namespace GiNaC;
+struct ExpToMonomial : GiNaC::map_function {
+  std::vector<ex> atoms, bases;
+  ex operator()(const ex& e) override {
+    if (is_ex_the_function(e, exp)) {
+      const ex arg = e.op(0).expand();
+      ex rest = arg, mono = 1;
+      for (std::size_t i = 0; i < atoms.size(); ++i) {
+        const ex c = arg.coeff(atoms[i], 1);
+        if (!GiNaC::is_a<numeric>(c) || !GiNaC::ex_to<numeric>(c).is_integer()) return e;
+        rest -= c * atoms[i];
+        mono *= GiNaC::pow(bases[i], c);
+      }
+      rest = rest.expand();
+      return mono * GiNaC::exp(rest);
+    }
+    if (is_ex_the_function(e, cosh))
+      return ((*this)(GiNaC::exp(e.op(0))) + (*this)(GiNaC::exp(-e.op(0)))) / 2;
+    if (is_ex_the_function(e, sinh))
+      return ((*this)(GiNaC::exp(e.op(0))) - (*this)(GiNaC::exp(-e.op(0)))) / 2;
+    if (is_ex_the_function(e, expm1_fn)) return (*this)(GiNaC::exp(e.op(0))) - 1;
+    return e.map(*this);
+  }
+};
+}  // namespace
+
+ex pf_stable_residual(PfVariant v, PfSide side, bool as_printed) {
+  const auto& s = syms();
+  const SideParams p = side_params(v, side, as_printed);
+  ex diff = pf_stable(v, side, as_printed) - pf_template(v, side, as_printed);
+  diff = diff.subs(s.tau == s.Ts - s.t);
+  if (v == PfVariant::exp) return GiNaC::normal(diff);
+  // Replace a by X (Ts - t)/t, so that a t/(Ts - t) = X exactly; then exponentials become
+  // monomials in exp(X), exp(b_shape), exp(b_const).
+  GiNaC::realsymbol X("X"), EX("EX"), EB("EB"), EC("EC");
+  diff = diff.subs(p.a == X * (s.Ts - s.t) / s.t);
+  ExpToMonomial f;
+  f.atoms = {X, p.b_shape};
+  f.bases = {EX, EB};
+  if (!p.b_const.is_equal(p.b_shape)) {
+    f.atoms.push_back(p.b_const);
+    f.bases.push_back(EC);
+  }
+  return GiNaC::normal(f(diff));
+}
+
+UbfLayer ubf_layer(UbfVariant v) {
+  const auto& s = syms();
+  const ex z1 = lemmas::ubf_z1<ex>(v, s.e1, s.sl, s.su, s.ubf_params());
+  const ex dsl = z1.diff(s.sl), dsu = z1.diff(s.su);
+  return {z1, z1.diff(s.e1) + dsl - dsu, -dsl * s.dKl + dsu * s.dKu};
+}
+
+FullEta full_eta(UbfVariant u, PfVariant v, bool as_printed) {
+  const auto& s = syms();
+  const ex Kl = pf_template(v, PfSide::lower, as_printed);
+  const ex Ku = pf_template(v, PfSide::upper, as_printed);
+  const ex z1 = lemmas::ubf_z1<ex>(u, s.e1, s.e1 - Kl, Ku - s.e1, s.ubf_params());
+  return {z1, z1.diff(s.e1), z1.diff(s.t), Kl, Ku, Kl.diff(s.t), Ku.diff(s.t)};
+}
+
+numeric exact(double x) {
+  if (!std::isfinite(x)) throw std::invalid_argument("exact: non-finite double");
+  if (x == 0) return 0;
+  int e = 0;
+  const double f = std::frexp(x, &e);  // x = f 2^e, 0.5 <= |f| < 1
+  const long mant = static_cast<long>(std::ldexp(f, 53));
+  return numeric(mant) * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(2), e - 53));
+}
+
+}  // namespace ppfxt::symbolic

@@ -1,0 +1,71 @@
+// C/C++ printer of GiNaC expressions with common-subexpression elimination, used by the code
+// generator (ppfxt-codegen) for the kernels of (31).
+//
+// Expressions are hash-consed into one DAG per generated function (z1, eta1, eta2 share their
+// subexpressions; so do K and dK/dt). Each node has a canonical structural key (its kind and the
+// keys of its children, commutative children sorted by key), so the output depends only on the
+// expressions, never on GiNaC's run-dependent term order: regenerating gives identical bytes.
+// Printing rules: integer powers as multiplication chains (k <= kMaxChain), negative powers as
+// one division, x^(1/2) as sqrt, x^(k + r) with symbolic r as pow(x, r) times x^k (so pow(s, -m)
+// is shared by z1, eta1, eta2), constants with 17 significant digits.
+// Preconditions: real rational constants; functions among exp, log, cosh, sinh, tanh, expm1;
+// throws std::invalid_argument otherwise (naming the offending expression).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ppfxt::symbolic {
+
+/// Largest integer power printed as a multiplication chain (beyond: pow(x, k)).
+inline constexpr int kMaxChain = 8;
+
+/// Formats a double with 17 significant digits as a C floating literal ("2.0", "-0.5",
+/// "1.0000000000000001e-20").
+std::string c_double_literal(double x);
+
+class CsePrinter {
+ public:
+  /// `symbol_text` maps each GiNaC symbol name to its C expression ("pf->Ts", "e1");
+  /// `math_prefix` is prepended to math functions ("std::" for C++, "" for C).
+  CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix);
+
+  /// Adds an output `lhs = e;` (outputs are printed in the order added).
+  void add_output(std::string lhs, const GiNaC::ex& e);
+
+  /// The body: one `const double vN = ...;` per shared inner node, then the outputs.
+  std::string str(const std::string& indent) const;
+
+  /// Number of inner (non-leaf) nodes of the DAG.
+  std::size_t inner_nodes() const;
+
+ private:
+  enum class Kind { sym, constant, add, mul, div, neg, pow_int, pow_real, sqrt, func };
+  struct Node {
+    Kind kind;
+    std::string key;   // canonical structural key
+    std::string text;  // leaf text (sym, constant) or function name (func)
+    long k = 0;        // exponent (pow_int)
+    std::vector<int> kids;
+  };
+  int intern(Node n);
+  int lower(const GiNaC::ex& e);
+  int lower_power(const GiNaC::ex& base, const GiNaC::ex& expo);
+  int make(Kind kind, std::vector<int> kids, std::string text = {}, long k = 0,
+           bool commutative = false);
+  int constant(double v);
+  std::string leaf_or_temp(int id, const std::vector<int>& temp) const;
+  std::string node_expr(int id, const std::vector<int>& temp) const;
+
+  std::map<std::string, std::string> symbol_text_;
+  std::string math_prefix_;
+  std::vector<Node> nodes_;
+  std::map<std::string, int> by_key_;
+  std::vector<std::pair<std::string, int>> outputs_;
+};
+
+}  // namespace ppfxt::symbolic
