@@ -64,7 +64,7 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
       need_positive(p_.ubf_params.m, "m", "(29)");
       need_positive(p_.ubf_params.n, "n", "(29)");
     }
-    eta_ = generated::eta_function(p_.ubf, p_.pf);
+    eta_ = generated::eta_kernel(p_.ubf, p_.pf);
     need(eta_ != nullptr, "no generated eta kernel for this (ubf, pf) pair");
   }
   pow_p_ = make_signed_power(p_.p, "p");

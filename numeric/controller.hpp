@@ -97,10 +97,8 @@ class ProposedController {
   ProposedState initial_state(double x1_0, double x2_0) const;
 
  private:
-  using EtaFn = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, double, double,
-                        generated::EtaOut&) noexcept;
   ProposedLawParams p_;
-  EtaFn eta_ = nullptr;  ///< the generated kernel for (ubf, pf); null when !funnel
+  generated::EtaKernel eta_ = nullptr;  ///< the generated kernel for (ubf, pf); null when !funnel
   SignedPower pow_p_, pow_q_, pow_1p2p_;
   double d1sq_ = 0, e1sq_ = 0, d2sq_ = 0, e2sq_ = 0;
 };
