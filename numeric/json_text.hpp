@@ -1,0 +1,16 @@
+// JSON text with 17 significant digits for every double (DESIGN.md section 4: "numbers with 17
+// significant digits"), so that every double read back is the double written. Non-finite doubles
+// are written as null (JSON has no NaN or infinity). Used for report/verification.json and, via
+// app::dump_json, for every --json output.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace ppfxt::numeric {
+
+/// Serialises `j`; indent < 0 gives one line, otherwise `indent` spaces per level.
+std::string json_text(const nlohmann::json& j, int indent = 2);
+
+}  // namespace ppfxt::numeric
