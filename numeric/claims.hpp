@@ -15,4 +15,9 @@ void register_inequality_claims(Registry& r);
 /// Interval (Arb) certificates, verdict `certified` (numeric/certify.cpp).
 void register_certified_claims(Registry& r);
 
+/// Every numeric claim, in the paper's order: settling (Lemma 1 - Lemma 4), inequalities
+/// (Lemmas 5-8), then the interval certificates (numeric/claims.cpp). Throws
+/// std::invalid_argument if two claims share an id (Registry::add).
+Registry build_registry();
+
 }  // namespace ppfxt::numeric

@@ -1,0 +1,13 @@
+#include "numeric/claims.hpp"
+
+namespace ppfxt::numeric {
+
+Registry build_registry() {
+  Registry r;
+  register_settling_claims(r);
+  register_inequality_claims(r);
+  register_certified_claims(r);
+  return r;
+}
+
+}  // namespace ppfxt::numeric
