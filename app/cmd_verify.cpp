@@ -1,0 +1,155 @@
+// ppfxt verify (DESIGN.md sections 3-4): runs every claim of the registry (numeric claims in the
+// paper's order, then the symbolic identities when ppfxt links symbolic/), writes
+// <out>/verification.json, <out>/verification.md and the figures <out>/figures/*.png, and prints
+// a summary table (or, with --json, only the report JSON on stdout). Progress goes to stderr,
+// and only when stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <regex>
+
+#include <fmt/core.h>
+
+#include "app/cli.hpp"
+#include "app/figures.hpp"
+#include "app/progress.hpp"
+#include "numeric/claims.hpp"
+#include "numeric/gnuplot.hpp"
+#include "numeric/report.hpp"
+
+#if defined(PPFXT_HAVE_SYMBOLIC) && __has_include("symbolic/claims.hpp")
+#include "symbolic/claims.hpp"
+#define PPFXT_VERIFY_WITH_SYMBOLIC 1
+#endif
+
+namespace ppfxt::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct VerifyOptions {
+  std::uint64_t samples = 0;
+  std::uint64_t seed = numeric::RunContext{}.seed;
+  std::string out = "report";
+  std::string only = "*";
+  std::string shard = "0/1";
+  bool strict = false;
+  bool json = false;
+};
+
+numeric::Shard parse_shard(const std::string& text) {
+  static const std::regex form(R"(^\s*(\d+)\s*/\s*(\d+)\s*$)");
+  std::smatch m;
+  if (std::regex_match(text, m, form)) {
+    try {
+      const numeric::Shard s{std::stoull(m[1].str()), std::stoull(m[2].str())};
+      if (s.count >= 1 && s.index < s.count) return s;
+    } catch (const std::out_of_range&) {
+    }
+  }
+  throw UsageError(
+      fmt::format("--shard: '{}' must be K/N with 0 <= K < N (DESIGN.md section 6)", text));
+}
+
+numeric::Registry full_registry() {
+  numeric::Registry r = numeric::build_registry();
+#ifdef PPFXT_VERIFY_WITH_SYMBOLIC
+  symbolic::register_symbolic_claims(r);
+#endif
+  return r;
+}
+
+int run_verify(const VerifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  numeric::RunContext ctx;
+  ctx.seed = o.seed;
+  ctx.samples = o.samples;
+  ctx.shard = parse_shard(o.shard);
+  const numeric::Registry registry = full_registry();
+  std::vector<const numeric::ClaimSpec*> selected;
+  for (const auto& s : registry.specs()) {
+    if (numeric::glob_match(o.only, s.id)) selected.push_back(&s);
+  }
+  if (selected.empty()) {
+    throw UsageError(fmt::format("--only: '{}' matches no claim id", o.only));
+  }
+
+  std::unique_ptr<TerminalProgress> progress;
+  if (stderr_is_terminal()) progress = std::make_unique<TerminalProgress>();
+  ctx.progress = progress.get();
+  std::vector<numeric::ClaimRecord> records;
+  for (const auto* spec : selected) {
+    if (progress) progress->start(spec->id);
+    // Registry::run with the claim's own id as the glob runs exactly that claim, timed.
+    auto one = registry.run(ctx, spec->id);
+    for (auto& rec : one) {
+      if (rec.spec != spec) continue;
+      if (progress)
+        progress->finish(spec->id, numeric::verdict_name(rec.result.verdict), rec.seconds);
+      records.push_back(std::move(rec));
+    }
+  }
+  const double check_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const fs::path out(o.out);
+  std::vector<fs::path> figures;
+  if (numeric::gnuplot_available()) {
+    figures = draw_verify_figures(out / "figures");
+  } else {
+    fmt::print(stderr, "ppfxt verify: no gnuplot found at configure time, figures skipped\n");
+  }
+
+  numeric::ReportRun run;
+  run.version = PPFXT_VERSION;
+  run.seed = ctx.seed;
+  run.samples = ctx.samples;
+  run.shard = ctx.shard;
+  run.only = o.only;
+  run.wall_seconds = check_seconds;
+  const numeric::ReportFiles files = numeric::write_report(out, records, run);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  bool any_fails = false;
+  for (const auto& r : records) any_fails |= r.result.verdict == numeric::Verdict::fails;
+
+  if (o.json) {
+    print_json(numeric::report_json(records, run));
+  } else {
+    fmt::print("{:<40} {:<14} {:<10} {:>12} {:>9}\n", "claim", "source", "verdict", "samples",
+               "seconds");
+    for (const auto& r : records) {
+      fmt::print("{:<40} {:<14} {:<10} {:>12} {:>9.2f}\n", r.spec->id, r.spec->source,
+                 numeric::verdict_name(r.result.verdict), r.result.samples, r.seconds);
+    }
+    const auto findings = numeric::gather_findings(records);
+    fmt::print("\n{} claims, {} findings; report: {}, {}\n", records.size(), findings.size(),
+               files.json.string(), files.markdown.string());
+    for (const auto& f : figures) fmt::print("figure: {}\n", f.string());
+    fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, check_seconds);
+  }
+  return o.strict && any_fails ? kStrictFailure : kDone;
+}
+
+}  // namespace
+
+Command add_verify_command(CLI::App& root) {
+  auto options = std::make_shared<VerifyOptions>();
+  CLI::App* app = root.add_subcommand(
+      "verify", "Check every claim of the paper; write the report and the figures");
+  app->add_option("--samples", options->samples,
+                  "samples per sampled claim (default: each claim's own, e.g. 1e7 for Remark 1)");
+  app->add_option("--seed", options->seed, "seed of every sample stream")->capture_default_str();
+  app->add_option("--out", options->out, "report directory")->capture_default_str();
+  app->add_option("--only", options->only, "run only the claims whose id matches this glob")
+      ->capture_default_str();
+  app->add_option("--shard", options->shard, "run shard K of N (K/N, 0 <= K < N)")
+      ->capture_default_str();
+  app->add_flag("--strict", options->strict, "exit 1 if any claim fails");
+  app->add_flag("--json", options->json, "print only the report JSON on stdout");
+  return {app, [options] { return run_verify(*options); }};
+}
+
+}  // namespace ppfxt::app

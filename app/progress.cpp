@@ -1,0 +1,46 @@
+#include "app/progress.hpp"
+
+#include <cstdio>
+
+#include <fmt/core.h>
+
+namespace ppfxt::app {
+
+namespace {
+/// ANSI "erase to end of line", after a carriage return.
+constexpr const char* kClearLine = "\r\033[K";
+}  // namespace
+
+void TerminalProgress::start(std::string_view claim_id) {
+  std::lock_guard lock(mutex_);
+  current_ = claim_id;
+  started_ = std::chrono::steady_clock::now();
+  last_draw_ = {};
+  fmt::print(stderr, "{}  {} ...", kClearLine, current_);
+  std::fflush(stderr);
+}
+
+void TerminalProgress::update(std::string_view claim_id, std::uint64_t done, std::uint64_t total) {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_draw_ < kRedrawInterval && done < total) return;
+  last_draw_ = now;
+  const double elapsed = std::chrono::duration<double>(now - started_).count();
+  const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+  const int filled = static_cast<int>(fraction * kBarWidth + 0.5);
+  std::string bar(static_cast<std::size_t>(std::min(filled, kBarWidth)), '#');
+  bar.append(static_cast<std::size_t>(kBarWidth - static_cast<int>(bar.size())), '-');
+  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+  fmt::print(stderr, "{}  {}  [{}] {:>12}/{:<12} {:.2g}/s", kClearLine, claim_id, bar, done, total,
+             rate);
+  std::fflush(stderr);
+}
+
+void TerminalProgress::finish(std::string_view claim_id, std::string_view verdict, double seconds) {
+  std::lock_guard lock(mutex_);
+  fmt::print(stderr, "{}  {:<40} {:<10} {:8.2f} s\n", kClearLine, claim_id, verdict, seconds);
+  std::fflush(stderr);
+  current_.clear();
+}
+
+}  // namespace ppfxt::app

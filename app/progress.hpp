@@ -1,0 +1,36 @@
+// The progress bar of `ppfxt verify` on a terminal (stderr only): one line per claim,
+//   "  remark1.t1_lt_t2  [##########----------]   5000000/10000000   2.1e+06/s"
+// redrawn at most every kRedrawInterval, and replaced by the claim's verdict line when the claim
+// finishes. Thread-safe: sampled claims report from several threads.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "numeric/claim.hpp"
+
+namespace ppfxt::app {
+
+class TerminalProgress final : public numeric::Progress {
+ public:
+  /// Redraws faster than this are skipped (a terminal cannot show them and they cost time).
+  static constexpr std::chrono::milliseconds kRedrawInterval{100};
+  /// Width of the bar in characters.
+  static constexpr int kBarWidth = 24;
+
+  /// Called before a claim runs.
+  void start(std::string_view claim_id);
+  void update(std::string_view claim_id, std::uint64_t done, std::uint64_t total) override;
+  /// Called after the claim ran: prints its verdict line.
+  void finish(std::string_view claim_id, std::string_view verdict, double seconds);
+
+ private:
+  std::mutex mutex_;
+  std::string current_;
+  std::chrono::steady_clock::time_point started_{}, last_draw_{};
+};
+
+}  // namespace ppfxt::app
