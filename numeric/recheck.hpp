@@ -41,8 +41,11 @@ class MarginTally {
   /// Records one point. `margin` and `scale` (> 0) are the double evaluation; `recheck()` returns
   /// the mp50 margin and is called only for near misses; `point()` returns a JSON description of
   /// the sample and is called only when the point becomes the worst or a counterexample.
+  /// `index` (the sample index) breaks ties: among equal worst margins, and among witnesses, the
+  /// lowest index is kept, so tallies of shards or threads merge to the single-run result in any
+  /// order (callers that pass no index get the first-come behaviour).
   template <class Recheck, class Point>
-  void add(double margin, double scale, Recheck&& recheck, Point&& point) {
+  void add(double margin, double scale, Recheck&& recheck, Point&& point, std::uint64_t index = 0) {
     ++samples_;
     double rel = scale > 0 ? margin / scale : margin;
     bool violated = false;
@@ -54,15 +57,17 @@ class MarginTally {
       rel = scale > 0 ? static_cast<double>(m / mp50(scale)) : static_cast<double>(m);
       violated = strict_ == Strictness::strict ? !(m > 0) : !(m >= 0);
     }
-    if (!worst_ || rel < worst_rel_) {
+    if (!worst_ || rel < worst_rel_ || (rel == worst_rel_ && index < worst_index_)) {
       worst_rel_ = rel;
+      worst_index_ = index;
       worst_ = nlohmann::json{
           {"relative_margin", rel}, {"margin", margin}, {"scale", scale}, {"point", point()}};
       if (mp_margin) (*worst_)["margin_mp50"] = *mp_margin;
     }
     if (violated) {
       ++violations_;
-      if (!witness_) {
+      if (!witness_ || index < witness_index_) {
+        witness_index_ = index;
         witness_ = nlohmann::json{{"margin_mp50", *mp_margin},
                                   {"margin_double", margin},
                                   {"scale", scale},
@@ -71,16 +76,22 @@ class MarginTally {
     }
   }
 
-  /// Merges another tally (threads, shards). The earlier witness is kept.
+  /// Merges another tally (threads, shards). On equal indices the earlier witness / worst point
+  /// is kept, otherwise the one with the lower sample index.
   void merge(const MarginTally& o) {
     samples_ += o.samples_;
     rechecks_ += o.rechecks_;
     violations_ += o.violations_;
-    if (o.worst_ && (!worst_ || o.worst_rel_ < worst_rel_)) {
+    if (o.worst_ && (!worst_ || o.worst_rel_ < worst_rel_ ||
+                     (o.worst_rel_ == worst_rel_ && o.worst_index_ < worst_index_))) {
       worst_ = o.worst_;
       worst_rel_ = o.worst_rel_;
+      worst_index_ = o.worst_index_;
     }
-    if (!witness_ && o.witness_) witness_ = o.witness_;
+    if (o.witness_ && (!witness_ || o.witness_index_ < witness_index_)) {
+      witness_ = o.witness_;
+      witness_index_ = o.witness_index_;
+    }
   }
 
   std::uint64_t samples() const { return samples_; }
@@ -95,6 +106,7 @@ class MarginTally {
   double near_miss_rel_;
   std::uint64_t samples_ = 0, rechecks_ = 0, violations_ = 0;
   double worst_rel_ = std::numeric_limits<double>::infinity();
+  std::uint64_t worst_index_ = 0, witness_index_ = 0;
   std::optional<nlohmann::json> worst_;
   std::optional<nlohmann::json> witness_;
 };
