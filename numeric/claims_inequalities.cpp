@@ -248,7 +248,10 @@ Campaign run_lemma5_young(const RunContext& ctx, const YoungOptions& opt) {
           return nlohmann::json{
               {"index", i}, {"psi1", psi1}, {"psi2", psi2}, {"gamma1", g1}, {"gamma2", g2}};
         };
-        record(c.sides[0], i, 1.0, margin, point, Rounding::cancels);
+        // The relative gap loses at most log10(1/|D|) digits to cancellation, D = g ln|psi2/psi1|,
+        // and |D| >= 4e-22 for distinct doubles psi and g >= 2e-6: 50 digits keep >= 28 of them,
+        // so they decide the sign however small the gap (D = 0 gives an exact 0).
+        record(c.sides[0], i, 1.0, margin, point, Rounding::cancellation_free);
       });
 }
 
@@ -256,7 +259,7 @@ ClaimResult check_lemma5_young(const RunContext& ctx, const YoungOptions& opt) {
   ClaimResult r = summarise(run_lemma5_young(ctx, opt));
   const auto& t = r.worst["young"];
   r.evidence = fmt::format(
-      "{} samples, gamma in [1e-6, 1e3], |psi| in [1e-300, 1e300] (log space), 20% equal "
+      "{} samples, gamma in [1e-6, 1e3], |psi| in [1e-300, 1e300] (log space), 10% equal "
       "magnitudes, 10% near ties; smallest relative gap 1 - lhs/rhs = {:.3g}; {} rechecked at 50 "
       "digits",
       r.samples, t.value("relative_margin", 0.0), r.rechecks);
@@ -310,7 +313,15 @@ Campaign run_lemma6_power_sum(const RunContext& ctx, bool upper, const PowerSumO
         using T = decltype(tag);
         std::array<T, kPowerSumMaxEntries> x;
         for (int k = 0; k < s; ++k) x[k] = T(chi[k]);
-        return lemmas::lemma6_upper_relative_gap(std::span<const T>(x.data(), s), T(h));
+        const std::span<const T> sp(x.data(), s);
+        // Each form is exact in one equality case: the printed 1 - middle/right at h = 1
+        // (s^0 = 1, pow(S, 1) = S summed in the same order as the middle), the normalised one
+        // for equal entries (s |chi_k| / S = 1).
+        if (h == 1) {
+          const T right = lemmas::lemma6_right(sp, T(h));
+          return right == 0 ? T(0) : T(1 - lemmas::lemma6_middle(sp, T(h)) / right);  // 0 <= 0
+        }
+        return lemmas::lemma6_upper_relative_gap(sp, T(h));
       };
       record(c.sides[0], i, 1.0, margin, point, Rounding::cancels);
     } else {
@@ -456,6 +467,11 @@ ClaimResult check_lemma7(const RunContext& ctx, const Lemma7Options& opt) {
               "(not attained); argmax -> eps phi^(-1/2) (resp. delta phi^(-1/2))"},
              {"limit_phi_pow_minus_5_2_30", digits(limit)},
              {"limit_minus_C_at_rho_1e-8", to_double(limit - first.C)},
+             {"limit_minus_C_over_rho2_at_rho_1e-8",
+              to_double((limit - first.C) / (first.rho * first.rho))},
+             {"rule",
+              "fails if a confirmed counterexample or sup C >= printed; holds if printed - sup C "
+              "< 1e-30 (the printed constant is the tight one); loose otherwise"},
              {"argmax_over_eps_at_rho_1e-8", to_double(first.argmax / first.rho)},
              {"phi_pow_minus_1_2", to_double(sqrt(mp50(2) / (mp50(1) + sqrt(mp50(5)))))},
              {"min_C_at_rho_1", to_double(rows[kHalfDecades].C)},
@@ -709,6 +725,20 @@ nlohmann::json lemma8_atan_approach() {
 
 ClaimResult check_lemma8_atan(const RunContext& ctx, const Lemma8AtanOptions& opt) {
   ClaimResult r = summarise(run_lemma8_atan(ctx, opt));
+  // Far out the relative margins (~ (dv/v)^2 / 3, down to 1e-500) underflow double and print as
+  // 0: give the worst points' 50-digit margins as text.
+  for (const char* side : {"lower", "upper"}) {
+    auto& w = r.worst[side];
+    if (!w.contains("point")) continue;
+    const mp50 v(w["point"]["v"].get<double>()), dv(w["point"]["delta_v"].get<double>());
+    const mp50 m = std::string_view(side) == "lower"
+                       ? lemmas::lemma8_atan_gap(v, dv)
+                       : mp50((mp50(opt.bound_factor) - 1) * lemmas::lemma8_atan_bound(dv) +
+                              lemmas::lemma8_atan_margin(v, dv));
+    w["margin_mp50_text"] = digits(m, 20);
+    w["relative_margin_mp50_text"] = digits(
+        mp50(m / (std::string_view(side) == "lower" ? abs(v) : lemmas::lemma8_atan_bound(dv))), 20);
+  }
   r.tight = lemma8_atan_approach();
   // The constant is tight if (2/pi) dv - h(v) -> 0: the last asymptote row is at v = 1e20 dv.
   const double far_margin = r.tight["asymptote"].back()["bound_minus_h_over_dv"];

@@ -67,6 +67,15 @@ RunContext test_ctx(std::uint64_t samples = kTestSamples) {
   return c;
 }
 
+/// No near miss was left unresolved by the 200-digit rung.
+void expect_all_resolved(const ClaimResult& r) {
+  for (const auto& [name, side] : r.worst.items()) {
+    if (side.is_object()) {
+      EXPECT_EQ(side["unresolved_at_200_digits"].get<int>(), 0) << name;
+    }
+  }
+}
+
 void expect_confirmed_witness(const ClaimResult& r) {
   EXPECT_EQ(r.verdict, Verdict::fails);
   ASSERT_FALSE(r.witness.is_null());
@@ -221,6 +230,7 @@ TEST(Lemma5Young, HoldsAsPrinted) {
   EXPECT_EQ(r.samples, kTestSamples);
   EXPECT_GT(r.rechecks, 0u);  // the equality cases are always rechecked
   EXPECT_EQ(r.worst["young"]["relative_margin"].get<double>(), 0.0);  // equality is reached
+  expect_all_resolved(r);
 }
 
 TEST(Lemma5Young, SwappedWeightsAreCaught) {
@@ -245,6 +255,7 @@ TEST(Lemma6PowerSum, HoldsAsPrinted) {
     const ClaimResult r = upper ? check_lemma6_upper(c) : check_lemma6_lower(c);
     EXPECT_EQ(r.verdict, Verdict::holds) << upper << r.witness.dump();
     EXPECT_EQ(r.worst[upper ? "upper" : "lower"]["relative_margin"].get<double>(), 0.0);
+    expect_all_resolved(r);
   }
 }
 
@@ -290,6 +301,7 @@ TEST(Lemma8Sqrt, HoldsAsPrinted) {
   const ClaimResult r = check_lemma8_sqrt(test_ctx());
   EXPECT_EQ(r.verdict, Verdict::holds) << r.witness.dump();
   EXPECT_NEAR(r.tight["sup"].get<double>(), 0.25759796240152180, 1e-16);
+  expect_all_resolved(r);
 }
 
 TEST(Lemma8Sqrt, SmallerConstantIsCaught) {
@@ -321,6 +333,9 @@ TEST(Lemma8Atan, FarOutDoubleAlarmsAreSettled) {
   // The printed form in double reaches or passes the bound far out: the recheck settles it.
   EXPECT_GT(r.worst["upper"]["double_violations"].get<std::uint64_t>(), 0u);
   EXPECT_EQ(r.worst["upper"]["confirmed_violations"].get<std::uint64_t>(), 0u);
+  expect_all_resolved(r);
+  // The worst upper margin is positive at 50 digits, though far below double's range.
+  EXPECT_GT(mp50(r.worst["upper"]["margin_mp50_text"].get<std::string>()), 0);
   const auto& t = r.tight;
   EXPECT_TRUE(t["slope_positive_on_1e-6_to_1e30"].get<bool>());
   EXPECT_TRUE(t["h_increasing_on_1e-6_to_1e30"].get<bool>());
