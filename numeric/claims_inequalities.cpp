@@ -248,9 +248,11 @@ Campaign run_lemma5_young(const RunContext& ctx, const YoungOptions& opt) {
           return nlohmann::json{
               {"index", i}, {"psi1", psi1}, {"psi2", psi2}, {"gamma1", g1}, {"gamma2", g2}};
         };
-        // The relative gap loses at most log10(1/|D|) digits to cancellation, D = g ln|psi2/psi1|,
-        // and |D| >= 4e-22 for distinct doubles psi and g >= 2e-6: 50 digits keep >= 28 of them,
-        // so they decide the sign however small the gap (D = 0 gives an exact 0).
+        // The relative gap cancels in its numerator: ~ w1 w2 D^2 / 2 against terms ~ w2 |D|, with
+        // D = g ln|psi2/psi1|, |D| >= 2e-22 for distinct doubles psi and g >= 2e-6, and
+        // min(w1, w2) >= 1e-9 for gamma in [1e-6, 1e3]: at most ~31 digits are lost (and ~19
+        // more of D's own digits from ln|psi2| - ln|psi1|, which only enter relatively), so 50
+        // digits keep >= 19 and decide the sign however small the gap (D = 0: an exact 0).
         record(c.sides[0], i, 1.0, margin, point, Rounding::cancellation_free);
       });
 }
