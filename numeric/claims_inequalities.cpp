@@ -458,29 +458,31 @@ ClaimResult check_lemma7(const RunContext& ctx, const Lemma7Options& opt) {
   const mp50 sup_c = lemmas::max_of(limit, table_max);
   const mp50 printed(opt.bound_factor);
   const auto& first = rows.front();  // rho = 1e-8
-  r.tight = {{"what",
-              "C(rho) = sup_w gap(w) / (eps delta / sqrt(eps^2 + delta^2)), rho = eps/delta, "
-              "delta = 1, at 50 digits (grid + Brent)"},
-             {"printed_constant", opt.bound_factor},
-             {"sup_C", to_double(sup_c)},
-             {"sup_C_30", digits(sup_c)},
-             {"sup_C_analytic",
-              "phi^(-5/2), phi = (1+sqrt 5)/2, the limit rho -> 0 and rho -> inf "
-              "(not attained); argmax -> eps phi^(-1/2) (resp. delta phi^(-1/2))"},
-             {"limit_phi_pow_minus_5_2_30", digits(limit)},
-             {"limit_minus_C_at_rho_1e-8", to_double(limit - first.C)},
-             {"limit_minus_C_over_rho2_at_rho_1e-8",
-              to_double((limit - first.C) / (first.rho * first.rho))},
-             {"rule",
-              "fails if a confirmed counterexample or sup C >= printed; holds if printed - sup C "
-              "< 1e-30 (the printed constant is the tight one); loose otherwise"},
-             {"argmax_over_eps_at_rho_1e-8", to_double(first.argmax / first.rho)},
-             {"phi_pow_minus_1_2", to_double(sqrt(mp50(2) / (mp50(1) + sqrt(mp50(5)))))},
-             {"min_C_at_rho_1", to_double(rows[kHalfDecades].C)},
-             {"C_decreasing_on_rho_le_1", monotone},
-             {"symmetry_max_abs_C_rho_minus_C_inv_rho", to_double(sym_c)},
-             {"symmetry_max_rel_argmax_rho_minus_rho_argmax_inv_rho", to_double(sym_w)},
-             {"table", table}};
+  r.tight = {
+      {"what",
+       "C(rho) = sup_w gap(w) / (eps delta / sqrt(eps^2 + delta^2)), rho = eps/delta, "
+       "delta = 1, at 50 digits (grid + Brent)"},
+      {"printed_constant", opt.bound_factor},
+      {"sup_C", to_double(sup_c)},
+      {"sup_C_30", digits(sup_c)},
+      {"sup_C_analytic",
+       "phi^(-5/2), phi = (1+sqrt 5)/2, the limit rho -> 0 and rho -> inf "
+       "(not attained); argmax -> eps phi^(-1/2) (resp. delta phi^(-1/2))"},
+      {"limit_phi_pow_minus_5_2_30", digits(limit)},
+      {"limit_minus_C_at_rho_1e-8", to_double(limit - first.C)},
+      {"limit_minus_C_over_rho2_at_rho_1e-8",
+       to_double((limit - first.C) / (first.rho * first.rho))},
+      {"phi_pow_minus_7_2_over_2", to_double(pow((mp50(1) + sqrt(mp50(5))) / 2, mp50(-7) / 2) / 2)},
+      {"rule",
+       "fails if a confirmed counterexample or sup C >= printed; holds if printed - sup C "
+       "< 1e-30 (the printed constant is the tight one); loose otherwise"},
+      {"argmax_over_eps_at_rho_1e-8", to_double(first.argmax / first.rho)},
+      {"phi_pow_minus_1_2", to_double(sqrt(mp50(2) / (mp50(1) + sqrt(mp50(5)))))},
+      {"min_C_at_rho_1", to_double(rows[kHalfDecades].C)},
+      {"C_decreasing_on_rho_le_1", monotone},
+      {"symmetry_max_abs_C_rho_minus_C_inv_rho", to_double(sym_c)},
+      {"symmetry_max_rel_argmax_rho_minus_rho_argmax_inv_rho", to_double(sym_w)},
+      {"table", table}};
   if (r.verdict != Verdict::fails && sup_c >= printed) {
     // The sampler missed it, the analysis does not: the maximiser at the smallest rho.
     r.verdict = Verdict::fails;

@@ -54,7 +54,7 @@ struct PowerSumOptions {
   /// h is drawn in (0, h_max]; the lemma needs h_max <= 1. Test hook: h_max > 1. Range (0, 4].
   double h_max = 1.0;
 };
-inline constexpr std::uint64_t kPowerSumDefaultSamples = 10000;
+inline constexpr std::uint64_t kPowerSumDefaultSamples = 20000;
 inline constexpr int kPowerSumMaxEntries = 64;  ///< s from 1 to 64 (the brief's range)
 Campaign run_lemma6_power_sum(const RunContext& ctx, bool upper, const PowerSumOptions& opt = {});
 ClaimResult check_lemma6_lower(const RunContext& ctx, const PowerSumOptions& opt = {});
@@ -77,6 +77,7 @@ struct Lemma7Tight {
 Lemma7Tight lemma7_tight_constant(const mp50& rho);
 /// lim C(rho) as rho -> 0 (and, by the symmetry eps <-> delta, as rho -> inf): phi^(-5/2),
 /// phi = (1 + sqrt 5)/2, attained at w = eps phi^(-1/2) in the limit (derivation in the .cpp).
+/// Measured (not derived): phi^(-5/2) - C(rho) = (phi^(-7/2)/2) rho^2 + o(rho^2).
 mp50 lemma7_tight_limit();
 
 // ---- Lemma 8 (19) ------------------------------------------------------------------------------

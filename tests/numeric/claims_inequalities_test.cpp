@@ -282,6 +282,9 @@ TEST(Lemma7, LooseWithTightConstant) {
   EXPECT_LT(t["symmetry_max_rel_argmax_rho_minus_rho_argmax_inv_rho"].get<double>(), 1e-18);
   EXPECT_NEAR(t["argmax_over_eps_at_rho_1e-8"].get<double>(), t["phi_pow_minus_1_2"].get<double>(),
               1e-7);
+  // The approach to the limit, measured: phi^(-5/2) - C(rho) ~ (phi^(-7/2)/2) rho^2.
+  EXPECT_NEAR(t["limit_minus_C_over_rho2_at_rho_1e-8"].get<double>(),
+              t["phi_pow_minus_7_2_over_2"].get<double>(), 1e-9);
   ASSERT_EQ(r.findings.size(), 1u);
   EXPECT_EQ(r.findings[0].source, "Lemma 7");
 }
