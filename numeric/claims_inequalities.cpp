@@ -9,6 +9,7 @@
 #include <boost/math/tools/minima.hpp>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
+#include <exception>
 #include <span>
 #include <stdexcept>
 #include <string_view>
@@ -97,22 +98,30 @@ Campaign run_campaign(const RunContext& ctx, std::string_view id, std::uint64_t 
   if (owned < 2 * kProgressEvery) threads = 1;
   std::vector<Campaign> parts(threads, proto);
   std::atomic<std::uint64_t> done{0};
+  std::vector<std::exception_ptr> errors(threads);
   auto work = [&](unsigned t) {
-    const std::uint64_t k0 = owned * t / threads, k1 = owned * (t + 1) / threads;
-    for (std::uint64_t k = k0; k < k1; ++k) {
-      const std::uint64_t i = ctx.shard.index + k * ctx.shard.count;
-      SampleStream rng(ctx.seed, id, i);
-      per_sample(rng, i, parts[t]);
-      if ((k - k0 + 1) % kProgressEvery == 0) {
-        const auto d = done.fetch_add(kProgressEvery) + kProgressEvery;
-        if (t == 0) ctx.report(id, d, owned);
+    try {
+      const std::uint64_t k0 = owned * t / threads, k1 = owned * (t + 1) / threads;
+      for (std::uint64_t k = k0; k < k1; ++k) {
+        const std::uint64_t i = ctx.shard.index + k * ctx.shard.count;
+        SampleStream rng(ctx.seed, id, i);
+        per_sample(rng, i, parts[t]);
+        if ((k - k0 + 1) % kProgressEvery == 0) {
+          const auto d = done.fetch_add(kProgressEvery) + kProgressEvery;
+          if (t == 0) ctx.report(id, d, owned);
+        }
       }
+    } catch (...) {
+      errors[t] = std::current_exception();  // rethrown on the calling thread below
     }
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
   work(0);
   for (auto& th : pool) th.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
   Campaign out = proto;
   for (const auto& p : parts) out.merge(p);
   ctx.report(id, owned, owned);
