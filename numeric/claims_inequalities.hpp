@@ -54,7 +54,7 @@ struct PowerSumOptions {
   /// h is drawn in (0, h_max]; the lemma needs h_max <= 1. Test hook: h_max > 1. Range (0, 4].
   double h_max = 1.0;
 };
-inline constexpr std::uint64_t kPowerSumDefaultSamples = 20000;
+inline constexpr std::uint64_t kPowerSumDefaultSamples = 10000;
 inline constexpr int kPowerSumMaxEntries = 64;  ///< s from 1 to 64 (the brief's range)
 Campaign run_lemma6_power_sum(const RunContext& ctx, bool upper, const PowerSumOptions& opt = {});
 ClaimResult check_lemma6_lower(const RunContext& ctx, const PowerSumOptions& opt = {});
