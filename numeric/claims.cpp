@@ -7,6 +7,7 @@ Registry build_registry() {
   register_settling_claims(r);
   register_inequality_claims(r);
   register_certified_claims(r);
+  register_closed_loop_claims(r);
   return r;
 }
 

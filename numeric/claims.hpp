@@ -12,6 +12,9 @@ namespace ppfxt::numeric {
 void register_settling_claims(Registry& r);
 /// Lemmas 5-8 (numeric/claims_inequalities.cpp).
 void register_inequality_claims(Registry& r);
+/// Theorem 1, Remark 3 / Fig. 2 and the settling bounds on the Section IV runs
+/// (numeric/claims_closed_loop.cpp).
+void register_closed_loop_claims(Registry& r);
 /// Interval (Arb) certificates, verdict `certified` (numeric/certify.cpp).
 void register_certified_claims(Registry& r);
 

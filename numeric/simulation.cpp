@@ -201,7 +201,12 @@ class Runner {
       return false;
     }
     const double ae = std::fabs(row.e1);
-    if (t >= funnel_.params.Ts) m.max_abs_e1_after_Ts = std::max(m.max_abs_e1_after_Ts, ae);
+    if (t >= funnel_.params.Ts) {
+      m.max_abs_e1_after_Ts = std::max(m.max_abs_e1_after_Ts, ae);
+      m.min_e1_after_Ts = after_Ts_ ? std::min(m.min_e1_after_Ts, row.e1) : row.e1;
+      m.max_e1_after_Ts = after_Ts_ ? std::max(m.max_e1_after_Ts, row.e1) : row.e1;
+      after_Ts_ = true;
+    }
     m.max_e1 = steps_ == 0 ? row.e1 : std::max(m.max_e1, row.e1);
     m.overshoot = std::max(0.0, m.max_e1 - funnel_.params.einf_u);
     m.peak_abs_u1 = std::max(m.peak_abs_u1, std::fabs(row.u1));
@@ -238,6 +243,7 @@ class Runner {
   RunResult res_;
   std::uint64_t steps_ = 0;
   bool failed_ = false;
+  bool after_Ts_ = false;
   bool stage_failed_ = false;
   StepStatus stage_status_ = StepStatus::ok;
   double stage_t_ = 0;

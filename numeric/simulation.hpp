@@ -70,6 +70,8 @@ struct RunMetrics {
   std::optional<FunnelExit> funnel_exit;   ///< first time e1 left (K_l, K_u) (any law)
   std::optional<FunnelExit> law_failure;   ///< the run stopped: the law could not be evaluated
   double max_abs_e1_after_Ts = 0;          ///< max |e1| over t >= Ts [rad]
+  double min_e1_after_Ts = 0;              ///< min e1 over t >= Ts [rad]
+  double max_e1_after_Ts = 0;              ///< max e1 over t >= Ts [rad]
   double max_e1 = 0;                       ///< max e1 over the run [rad]
   double overshoot = 0;                    ///< max(0, max e1 - ebar_inf) [rad]
   double integral_u1_sq = 0;               ///< int_0^T u1^2 dt [N^2 s]
