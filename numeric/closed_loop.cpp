@@ -182,6 +182,7 @@ std::vector<std::filesystem::path> draw_scenario_figures(const Scenario& sc,
         fig.series.push_back({label, t, column(r.result, [](const Sample& s) { return s.u1; })});
       } else if (fs.kind == "e1_funnel") {
         fig.y.label = "e1 [rad]";
+        fig.key_position = "bottom right";
         if (fig.bands.empty()) {
           fig.bands.push_back({"funnel K_l(t) < e1 < K_u(t)", t,
                                column(r.result, [](const Sample& s) { return s.Kl; }),

@@ -100,13 +100,9 @@ StepStatus ProposedController::evaluate(double t, double x1, double x2, const Pr
       (eta2 + p_.k12 * pow_q_(w1) + p_.k11 * w1_1p2p * smoothing(a1, d1sq_, e1sq_)) / eta1;
   // (33)-(34)
   const double sigma = s.x1f - alpha1;
-  const double root = std::sqrt(std::fabs(sigma));
-  const double sgn = sigma > 0 ? 1.0 : (sigma < 0 ? -1.0 : 0.0);
-  const double phi1 = sgn * root + p_.mu_f * sigma * root;
-  const double phi2 =
-      0.5 * sgn + 2 * p_.mu_f * sigma + 1.5 * p_.mu_f * p_.mu_f * sigma * std::fabs(sigma);
-  const double dx1f = -p_.k1f * phi1 + s.x2f;
-  const double dx2f = -p_.k2f * phi2;
+  const DifferentiatorRates diff =
+      differentiator_rhs(DifferentiatorParams{p_.k1f, p_.k2f, p_.mu_f}, s.x1f, s.x2f, alpha1);
+  const double dx1f = diff.dx1f, dx2f = diff.dx2f;
   // (35)
   const double dzeta1 = -p_.k11 * pow_p_(s.zeta1) - p_.k12 * pow_q_(s.zeta1) +
                         eta1 * (s.x1f - alpha1) + eta1 * s.zeta2;

@@ -33,6 +33,7 @@
 #include "lemmas/barrier_function.hpp"
 #include "lemmas/performance_function.hpp"
 #include "lemmas/rational.hpp"
+#include "numeric/differentiator.hpp"
 #include "numeric/plant.hpp"
 #include "numeric/reference.hpp"
 #include "numeric/signed_power.hpp"
