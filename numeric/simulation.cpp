@@ -106,30 +106,54 @@ class Runner {
         if (!record(t, x)) return finish(t);
       }
     } else {
-      auto stepper =
-          odeint::make_controlled(o_.abs_tol, o_.rel_tol, odeint::runge_kutta_dopri5<State>());
-      double dt = o_.step;
-      const double dt_min = o_.step * std::ldexp(1.0, -static_cast<int>(o_.max_halvings)) * 1e-3;
+      // Dormand-Prince 5(4) with its embedded error estimate and the standard controller:
+      // err = max_i |xerr_i| / (abs_tol + rel_tol |x_i|), accept if err <= 1,
+      // dt <- dt * clamp(0.9 err^(-1/5), 1/5, 5), never above `step`. The differentiator states
+      // (slots 2, 3 of the proposed law) are advanced by the same steps but left out of err:
+      // dx2f/dt is discontinuous (sgn in (34)), so its local error does not shrink with dt and
+      // would stall the controller; x1f, x2f enter u1 and the plant only continuously.
+      odeint::runge_kutta_dopri5<State> stepper;
       auto sys = [this](const State& xx, State& dd, double tt) { rhs(xx, dd, tt); };
-      while (t < o_.horizon) {
+      const double dt_min = o_.step * std::ldexp(1.0, -static_cast<int>(o_.max_halvings));
+      double dt = o_.step;
+      State dxdt{}, x_new{}, dxdt_new{}, xerr{};
+      stage_failed_ = false;
+      sys(x, dxdt, t);
+      if (stage_failed_) {
+        fail_stage(t);
+        return finish(t);
+      }
+      while (t < o_.horizon * (1 - 1e-15)) {
         dt = std::min({dt, o_.step, o_.horizon - t});
-        const State x_old = x;
-        const double t_old = t;
         stage_failed_ = false;
-        const auto r = stepper.try_step(sys, x, t, dt);
-        if (stage_failed_) {
-          x = x_old, t = t_old;
-          stepper.reset();
-          dt /= 2;
-          ++res_.metrics.halvings;
-          if (dt < dt_min) return fail_stage(t);
+        stepper.do_step(sys, x, dxdt, t, x_new, dxdt_new, dt, xerr);
+        double err = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          if (i == 2 || i == 3) continue;  // x1f, x2f: dx2f/dt jumps with sgn (34)
+          err = std::max(
+              err, std::fabs(xerr[i]) /
+                       (o_.abs_tol + o_.rel_tol * std::max(std::fabs(x[i]), std::fabs(x_new[i]))));
+        }
+        if (stage_failed_ || !(err <= 1)) {
+          if (stage_failed_) ++res_.metrics.halvings;
+          dt = stage_failed_ || !std::isfinite(err) ? dt / 2
+                                                    : dt * std::max(0.2, 0.9 * std::pow(err, -0.2));
+          if (dt < dt_min) {
+            if (!stage_failed_) {  // the error control alone cannot go on: report the state
+              stage_status_ = StepStatus::non_finite;
+              stage_t_ = t;
+              stage_x_ = x;
+            }
+            fail_stage(t);
+            return finish(t);
+          }
           continue;
         }
-        if (r != odeint::success) {
-          if (dt < dt_min) return fail_stage(t);
-          continue;
-        }
+        x = x_new;
+        dxdt = dxdt_new;
+        t += dt;
         if (!record(t, x)) return finish(t);
+        dt *= err > 0 ? std::min(5.0, 0.9 * std::pow(err, -0.2)) : 5.0;
       }
     }
     return finish(t);
