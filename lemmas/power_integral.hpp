@@ -6,7 +6,7 @@
 //   head(X) = X^(1-p)/(1-p) int_0^1 du / (c1 + c2 X^(q-p) u^((q-p)/(1-p)))
 //   tail(R) = R^(1-q)/(q-1) int_0^1 du / (c2 + c1 R^(p-q) u^((q-p)/(q-1)))
 // and evaluated with Boost.Math tanh-sinh quadrature in the scalar type T (double or mp50).
-// Preconditions: c1, c2 > 0, 0 < p < 1 < q, X >= 0, R > 0. Throws std::domain_error if the
+// Preconditions: c1, c2 > 0, 0 < p < 1 < q, X >= 0, R >= 0. Throws std::domain_error if the
 // quadrature does not reach its tolerance.
 #pragma once
 
@@ -14,6 +14,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "lemmas/lemma1.hpp"
 #include "lemmas/scalar.hpp"
 
 namespace ppfxt::lemmas {
@@ -27,26 +28,31 @@ T power_integral_tolerance() {
   return sqrt(std::numeric_limits<T>::epsilon());
 }
 
-/// int_0^1 du / (A + B u^k), A > 0, B >= 0, k > 0. Where B >> A the integrand falls off inside a
-/// layer of width (A/B)^(1/k) near u = 0; the interval is split there once the layer is thinner
-/// than kLayerSplitWidth (a wider layer is resolved by tanh-sinh unaided).
+/// int_0^1 du / (A + B u^k), A > 0, B >= 0, k > 0. The integrand falls from 1/A to 1/(A + B)
+/// around u* = (A/B)^(1/k) within a relative width ~1/k: for B >> A that is a thin layer near 0,
+/// for large k (p -> 1 in head, q -> 1 in tail: k = 2901 for p = 0.99, q = 30) a near-step at
+/// u* inside (0, 1). The interval is split at u* whenever 0 < u* < 1, so the transition sits at
+/// an endpoint, where tanh-sinh clusters its nodes double-exponentially.
 template <class T>
 T inverse_binomial_integral(const T& A, const T& B, const T& k) {
   // integrate() is not const in Boost 1.74 (abscissas grow lazily): one integrator per thread.
   thread_local boost::math::quadrature::tanh_sinh<T> integrator;
-  auto f = [&](const T& u) { return T(1) / (A + B * pow(u, k)); };
   const T tol = power_integral_tolerance<T>();
+  // Each piece [lo, hi] is mapped onto [0, 1]: Boost's error estimate on a short interval is
+  // not scaled by its length (on [0, 1e-4] it came out 1e4 times the true error and failed the
+  // convergence test below), on [0, 1] it is.
   auto integrate = [&](const T& lo, const T& hi) {
+    const T width = hi - lo;
+    auto f = [&](const T& t) { return width / (A + B * pow(lo + width * t, k)); };
     T err(0), l1(0);
-    const T v = integrator.integrate(f, lo, hi, tol, &err, &l1);
+    const T v = integrator.integrate(f, T(0), T(1), tol, &err, &l1);
     if (!(err <= tol * T(16) * l1)) {
       throw std::domain_error("power_integral: tanh-sinh quadrature did not converge");
     }
     return v;
   };
-  constexpr double kLayerSplitWidth = 0.25;
   const T layer = pow(A / B, T(1) / k);
-  if (layer < T(kLayerSplitWidth)) return integrate(T(0), layer) + integrate(layer, T(1));
+  if (layer > T(0) && layer < T(1)) return integrate(T(0), layer) + integrate(layer, T(1));
   return integrate(T(0), T(1));
 }
 
@@ -58,9 +64,16 @@ T power_integral_head(const T& c1, const T& c2, const T& p, const T& q, const T&
          inverse_binomial_integral(c1, c2 * pow(X, q - p), (q - p) / (T(1) - p));
 }
 
-/// tail(R) = int_R^inf dV / (c1 V^p + c2 V^q).
+/// tail(R) = int_R^inf dV / (c1 V^p + c2 V^q). Below the crossover level V* = (c1/c2)^(1/(q-p))
+/// (where c1 V^p = c2 V^q) it is evaluated as full - head(R), with the closed form (9) for the
+/// full integral: the substitution above would need R^(p-q), which overflows for tiny R (and R
+/// itself may underflow to 0, e.g. R6 = (mu3/((1-tau) mu1))^(1/p) for p -> 0).
 template <class T>
 T power_integral_tail(const T& c1, const T& c2, const T& p, const T& q, const T& R) {
+  const T crossover = pow(c1 / c2, T(1) / (q - p));
+  if (R < crossover) {
+    return full_integral_reflection(c1, c2, p, q) - power_integral_head(c1, c2, p, q, R);
+  }
   return pow(R, T(1) - q) / (q - T(1)) *
          inverse_binomial_integral(c2, c1 * pow(R, p - q), (q - p) / (q - T(1)));
 }
