@@ -94,8 +94,16 @@ ex pf_stable(PfVariant v, PfSide side, bool as_printed) {
 
 ex pf_stable_dt(PfVariant v, PfSide side, bool as_printed) {
   const auto& s = syms();
-  const ex k = pf_stable(v, side, as_printed);
-  return k.diff(s.t) - k.diff(s.tau);
+  if (v == PfVariant::exp) {
+    const ex k = pf_stable(v, side, as_printed);
+    return k.diff(s.t) - k.diff(s.tau);
+  }
+  // K = A g(x) + K_inf with x = a t / tau, so dK/dt = A g'(x) x' with x' = a Ts / tau^2
+  // (one term, no cancellation between the partial derivatives in t and tau).
+  const SideParams p = side_params(v, side, as_printed);
+  const GiNaC::realsymbol X("x");
+  const ex dg = stable_shape(v, X, p.b_shape, p.b_const).diff(X);
+  return (p.A * dg).subs(X == p.a * s.t / s.tau) * (p.a * s.Ts / GiNaC::pow(s.tau, 2));
 }
 
 namespace {
@@ -126,11 +134,18 @@ struct ExpToMonomial : GiNaC::map_function {
 };
 }  // namespace
 
-ex pf_stable_residual(PfVariant v, PfSide side, bool as_printed) {
+ex pf_stable_residual(PfVariant v, PfSide side, bool as_printed, bool derivative) {
+  const auto& s = syms();
+  const ex tmpl = pf_template(v, side, as_printed);
+  return pf_identity_residual(
+      derivative ? pf_stable_dt(v, side, as_printed) : pf_stable(v, side, as_printed),
+      derivative ? tmpl.diff(s.t) : tmpl, v, side, as_printed);
+}
+
+ex pf_identity_residual(const ex& lhs, const ex& rhs, PfVariant v, PfSide side, bool as_printed) {
   const auto& s = syms();
   const SideParams p = side_params(v, side, as_printed);
-  ex diff = pf_stable(v, side, as_printed) - pf_template(v, side, as_printed);
-  diff = diff.subs(s.tau == s.Ts - s.t);
+  ex diff = (lhs - rhs).subs(s.tau == s.Ts - s.t);
   if (v == PfVariant::exp) return GiNaC::normal(diff);
   // Replace a by X (Ts - t)/t, so that a t/(Ts - t) = X exactly; then exponentials become
   // monomials in exp(X), exp(b_shape), exp(b_const).

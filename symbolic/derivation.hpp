@@ -51,9 +51,15 @@ GiNaC::ex pf_stable(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed);
 /// dK/dt of pf_stable (d/dt = partial_t - partial_tau).
 GiNaC::ex pf_stable_dt(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed);
 
-/// Residual pf_stable - pf_template after substituting tau = Ts - t and writing every exponential
-/// as a monomial in exp(x), exp(b); zero when GiNaC proves the two forms equal.
-GiNaC::ex pf_stable_residual(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed);
+/// Residual pf_stable - pf_template (derivative: pf_stable_dt - d/dt pf_template) after
+/// substituting tau = Ts - t, a = x (Ts - t)/t and writing every exponential as a monomial in
+/// exp(x), exp(b); normal() of it is zero exactly when GiNaC proves the two forms equal.
+GiNaC::ex pf_stable_residual(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed,
+                             bool derivative = false);
+
+/// The same reduction for any two expressions in t, tau and the parameters of the PF `v`/`side`.
+GiNaC::ex pf_identity_residual(const GiNaC::ex& lhs, const GiNaC::ex& rhs, lemmas::PfVariant v,
+                               lemmas::PfSide side, bool as_printed);
 
 /// z1, eta1, eta2 of the UBF layer in e1, sl, su, dKl, dKu, c1, c2, m, n.
 struct UbfLayer {
