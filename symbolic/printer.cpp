@@ -45,17 +45,50 @@ int CsePrinter::intern(Node n) {
   return id;
 }
 
+int CsePrinter::negate(int id) {
+  if (nodes_[id].kind == Kind::neg) return nodes_[id].kids[0];
+  return make(Kind::neg, {id});
+}
+
 int CsePrinter::make(Kind kind, std::vector<int> kids, std::string text, long k, bool commutative) {
+  // Canonical signs, so that equal values built with different term orders (GiNaC's order
+  // depends on run-time hashes) print the same: a sum whose first term (by key) is negated is
+  // printed as the negation of the opposite sum; signs of factors move out of products.
+  if (kind == Kind::neg && nodes_[kids[0]].kind == Kind::neg) return nodes_[kids[0]].kids[0];
+  bool negative = false;
+  if (kind == Kind::mul || kind == Kind::div) {
+    for (int& c : kids) {
+      if (nodes_[c].kind == Kind::neg) {
+        c = nodes_[c].kids[0];
+        negative = !negative;
+      }
+    }
+  }
+  if (kind == Kind::pow_int && nodes_[kids[0]].kind == Kind::neg) {
+    kids[0] = nodes_[kids[0]].kids[0];
+    negative = (k % 2) != 0;
+  }
+  auto key_of = [&](int c) -> const std::string& {
+    return nodes_[nodes_[c].kind == Kind::neg ? nodes_[c].kids[0] : c].key;
+  };
   if (commutative) {
-    std::sort(kids.begin(), kids.end(),
-              [&](int a, int b) { return nodes_[a].key < nodes_[b].key; });
+    std::sort(kids.begin(), kids.end(), [&](int a, int b) {
+      const std::string &ka = key_of(a), &kb = key_of(b);
+      if (ka != kb) return ka < kb;
+      return nodes_[a].kind != Kind::neg && nodes_[b].kind == Kind::neg;
+    });
+  }
+  if (kind == Kind::add && !kids.empty() && nodes_[kids[0]].kind == Kind::neg) {
+    for (int& c : kids) c = negate(c);
+    negative = true;
   }
   Node n{kind, {}, std::move(text), k, std::move(kids)};
   std::string key = std::to_string(static_cast<int>(kind)) + n.text + "^" + std::to_string(k) + "(";
   for (int c : n.kids) key += nodes_[c].key + ",";
   key += ")";
   n.key = std::move(key);
-  return intern(std::move(n));
+  const int id = intern(std::move(n));
+  return negative ? make(Kind::neg, {id}) : id;
 }
 
 int CsePrinter::constant(double v) {
@@ -108,7 +141,7 @@ int CsePrinter::lower(const ex& e) {
   }
   if (GiNaC::is_a<numeric>(e)) {
     const double v = to_double(GiNaC::ex_to<numeric>(e), e);
-    if (v < 0) return make(Kind::neg, {constant(-v)});
+    if (v < 0) return negate(constant(-v));
     return constant(v);
   }
   if (GiNaC::is_a<GiNaC::add>(e)) {
@@ -119,7 +152,7 @@ int CsePrinter::lower(const ex& e) {
   if (GiNaC::is_a<GiNaC::mul>(e)) {
     const ex last = e.op(e.nops() - 1);
     if (GiNaC::is_a<numeric>(last) && GiNaC::ex_to<numeric>(last).is_negative()) {
-      return make(Kind::neg, {lower(-e)});
+      return negate(lower(-e));
     }
     std::vector<int> num, den;
     for (std::size_t i = 0; i < e.nops(); ++i) {

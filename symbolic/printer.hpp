@@ -58,6 +58,7 @@ class CsePrinter {
   int make(Kind kind, std::vector<int> kids, std::string text = {}, long k = 0,
            bool commutative = false);
   int constant(double v);
+  int negate(int id);
   std::string leaf_or_temp(int id, const std::vector<int>& temp) const;
   std::string node_expr(int id, const std::vector<int>& temp) const;
 

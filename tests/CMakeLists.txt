@@ -2,6 +2,22 @@ ppfxt_add_test_suite(ppfxt_lemmas_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/lemmas L
 if(TARGET ppfxt::symbolic)
   ppfxt_add_test_suite(ppfxt_symbolic_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/symbolic
                        LIBS ppfxt::symbolic ppfxt::numeric)
+  # The generated kernels built twice, at -O2 and at -O3 -ffast-math, for codegen_test.cpp.
+  foreach(flavour o2 fastmath)
+    add_executable(ppfxt_eta_probe_${flavour} symbolic/probe/eta_probe.cpp)
+    ppfxt_set_warnings(ppfxt_eta_probe_${flavour})
+    target_link_libraries(ppfxt_eta_probe_${flavour} PRIVATE ppfxt::generated ppfxt::lemmas)
+    target_include_directories(ppfxt_eta_probe_${flavour} PRIVATE ${PROJECT_SOURCE_DIR})
+  endforeach()
+  target_compile_options(ppfxt_eta_probe_o2 PRIVATE -O2 -fno-fast-math)
+  target_compile_options(ppfxt_eta_probe_fastmath PRIVATE -O3 -ffast-math)
+  add_dependencies(ppfxt_symbolic_tests ppfxt_eta_probe_o2 ppfxt_eta_probe_fastmath ppfxt-codegen)
+  target_compile_definitions(ppfxt_symbolic_tests PRIVATE
+    PPFXT_C_COMPILER="${CMAKE_C_COMPILER}" PPFXT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+    PPFXT_GENERATED_C_HEADER="${PPFXT_GENERATED_DIR}/ppfxt_eta.h"
+    PPFXT_CODEGEN_EXE="$<TARGET_FILE:ppfxt-codegen>"
+    PPFXT_PROBE_O2="$<TARGET_FILE:ppfxt_eta_probe_o2>"
+    PPFXT_PROBE_FASTMATH="$<TARGET_FILE:ppfxt_eta_probe_fastmath>")
 endif()
 ppfxt_add_test_suite(ppfxt_numeric_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric LIBS ppfxt::numeric)
 ppfxt_add_test_suite(ppfxt_app_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS ppfxt::app)
