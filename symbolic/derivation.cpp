@@ -134,6 +134,13 @@ struct ExpToMonomial : GiNaC::map_function {
 };
 }  // namespace
 
+ex exp_to_monomials(const ex& e, const std::vector<ex>& atoms, const std::vector<ex>& bases) {
+  ExpToMonomial f;
+  f.atoms = atoms;
+  f.bases = bases;
+  return f(e);
+}
+
 ex pf_stable_residual(PfVariant v, PfSide side, bool as_printed, bool derivative) {
   const auto& s = syms();
   const ex tmpl = pf_template(v, side, as_printed);

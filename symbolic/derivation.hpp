@@ -74,6 +74,11 @@ struct FullEta {
 };
 FullEta full_eta(lemmas::UbfVariant u, lemmas::PfVariant v, bool as_printed);
 
+/// Replaces every exp(sum_i c_i atoms_i + r) with integer c_i by prod bases_i^c_i exp(r), and
+/// cosh, sinh, expm1 by their exponential forms first.
+GiNaC::ex exp_to_monomials(const GiNaC::ex& e, const std::vector<GiNaC::ex>& atoms,
+                           const std::vector<GiNaC::ex>& bases);
+
 /// Exact rational equal to the double x (x finite).
 GiNaC::numeric exact(double x);
 
