@@ -53,5 +53,7 @@ bool stderr_is_terminal();
 // One factory per subcommand (app/cmd_<name>.cpp).
 Command add_verify_command(CLI::App& root);
 Command add_settle_command(CLI::App& root);
+Command add_eta_command(CLI::App& root);
+Command add_codegen_command(CLI::App& root);
 
 }  // namespace ppfxt::app
