@@ -3,7 +3,8 @@
 //   (20) 0 <= |v| - (2/pi) v atan(v/dv) < (2/pi) dv.
 // Cancellation-free forms of the same quantities (used for sampling; the as-printed forms are
 // kept for the identity checks):
-//   (19) gap = |v| x / (1 + sqrt(1 - x)),  x = dv^4 / (v^4 + v^2 dv^2 + dv^4);
+//   (19) gap = |v| x / (1 + sqrt(1 - x)),  x = dv^4 / D,  1 - x = v^2 (v^2 + dv^2) / D,
+//        D = v^4 + v^2 dv^2 + dv^4;
 //   (20) gap = (2/pi) |v| atan(dv/|v|)  (v != 0; 0 at v = 0).
 // Preconditions: dv > 0 (not checked).
 #pragma once
@@ -26,8 +27,11 @@ T lemma8_sqrt_gap_as_printed(const T& v, const T& dv) {
 template <class T>
 T lemma8_sqrt_gap(const T& v, const T& dv) {
   const T v2 = v * v, d2 = dv * dv;
-  const T x = d2 * d2 / (v2 * v2 + v2 * d2 + d2 * d2);
-  return abs(v) * x / (T(1) + sqrt(T(1) - x));
+  const T D = v2 * v2 + v2 * d2 + d2 * d2;
+  const T x = d2 * d2 / D;
+  // 1 - x written out (v^2 (v^2 + dv^2) / D): computing 1 - x by subtraction cancels for
+  // |v| << dv and cost up to 70 ulp at v = 1e-3 dv.
+  return abs(v) * x / (T(1) + sqrt(v2 * (v2 + d2) / D));
 }
 
 /// Right side of (19): 0.2576 dv.

@@ -371,6 +371,9 @@ LEMMA7_SETS = [  # w, delta, eps
 ]
 LEMMA8_V = [0.0, 1e-3, 0.5, -1.0, 1.2, 2.0, 10.0, -1e3, 1e6]
 LEMMA8_DV = [1.0, 0.01, 100.0]
+# Working precision for the printed gaps of (18)-(20): |v| - v^2 sqrt(...) loses up to
+# 4 log10(|v|/dv) = 24 digits at |v| = 1e6 dv, so evaluate them with 60 extra digits.
+GAP_DPS = 120
 
 
 def lemma5_6_7_8():
@@ -394,15 +397,17 @@ def lemma5_6_7_8():
         v, s = params(d)
         w, de, ep = v["w"], v["delta"], v["eps"]
         w2 = w * w
-        gap = abs(w) - w2 * mp.sqrt((w2 + de**2 + ep**2) / ((w2 + ep**2) * (w2 + de**2)))
+        with mp.workdps(GAP_DPS):  # the printed gap cancels ~2 log10|w| digits
+            gap = abs(w) - w2 * mp.sqrt((w2 + de**2 + ep**2) / ((w2 + ep**2) * (w2 + de**2)))
         l7.append({"params": s, "gap": out(gap), "bound": out(ep * de / mp.sqrt(ep**2 + de**2))})
     l8 = []
     for dv_ in LEMMA8_DV:
         for v_ in LEMMA8_V:
             v, s = params({"v": v_ * dv_, "dv": dv_})
             x, dv = v["v"], v["dv"]
-            g19 = abs(x) - x * x * mp.sqrt((x**2 + dv**2) / (x**4 + x**2 * dv**2 + dv**4))
-            g20 = abs(x) - 2 / mp.pi * x * mp.atan(x / dv)
+            with mp.workdps(GAP_DPS):  # the printed gaps cancel ~4 log10|v/dv| digits
+                g19 = abs(x) - x * x * mp.sqrt((x**2 + dv**2) / (x**4 + x**2 * dv**2 + dv**4))
+                g20 = abs(x) - 2 / mp.pi * x * mp.atan(x / dv)
             l8.append({"params": s, "sqrt_gap": out(g19), "atan_gap": out(g20)})
     # The supremum of (19)'s gap for dv = 1: maximise over v > 0 (for the certify claim report).
     g = lambda x: abs(x) - x * x * mp.sqrt((x**2 + 1) / (x**4 + x**2 + 1))

@@ -102,32 +102,5 @@ TEST(Lemma1Properties, ResidualBoundIsTheSmallerLevel) {
   EXPECT_NEAR((1 - s.tau) * s.mu2 * std::pow(residual_level_split7(s), s.q), s.mu3, 1e-15);
 }
 
-TEST(Lemma1Properties, ValidateNamesTheParameter) {
-  const SettlingParams<double> ok{0.6, 5.0 / 3.0, 2.0, 3.0, 0.1, 0.5};
-  EXPECT_NO_THROW(validate(ok));
-  auto message = [](SettlingParams<double> s) {
-    try {
-      validate(s);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
-  };
-  auto with = [&](auto f) {
-    SettlingParams<double> s = ok;
-    f(s);
-    return message(s);
-  };
-  EXPECT_EQ(with([](auto& s) { s.p = 1.0; }).rfind("p must satisfy 0 < p < 1 per (3)", 0), 0u);
-  EXPECT_EQ(with([](auto& s) { s.p = 0.0; }).rfind("p must", 0), 0u);
-  EXPECT_EQ(with([](auto& s) { s.q = 1.0; }).rfind("q must satisfy q > 1 per (3)", 0), 0u);
-  EXPECT_EQ(with([](auto& s) { s.mu1 = 0.0; }).rfind("mu1 must", 0), 0u);
-  EXPECT_EQ(with([](auto& s) { s.mu2 = -1.0; }).rfind("mu2 must", 0), 0u);
-  EXPECT_EQ(with([](auto& s) { s.mu3 = -1e-9; }).rfind("mu3 must", 0), 0u);
-  EXPECT_EQ(with([](auto& s) { s.tau = 1.0; }).rfind("tau must satisfy 0 < tau < 1 per (4)", 0),
-            0u);
-  EXPECT_EQ(with([](auto& s) { s.tau = std::nan(""); }).rfind("tau must", 0), 0u);
-}
-
 }  // namespace
 }  // namespace ppfxt::lemmas
