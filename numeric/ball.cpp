@@ -146,7 +146,7 @@ Ball operator/(const Ball& a, const Ball& b) {
     arbfn(r.x_, a.x_, t_precision);   \
     return r;                         \
   }
-PPFXT_BALL_UNARY(sqrt, arb_sqrt)
+PPFXT_BALL_UNARY(sqrt, arb_sqrtpos)  // see ball.hpp: sqrt of the nonnegative part
 PPFXT_BALL_UNARY(exp, arb_exp)
 PPFXT_BALL_UNARY(log, arb_log)
 PPFXT_BALL_UNARY(sin, arb_sin)

@@ -19,6 +19,11 @@
 // true only if every point of a is less than every point of b; a == b only for two exact equal
 // balls; a != b only if the balls are disjoint. So !(a < b) does not mean a >= b.
 //
+// sqrt encloses sqrt(max(x, 0)) (arb_sqrtpos): in the lemmas/ formulas every sqrt argument is
+// nonnegative in exact arithmetic, but its ball can dip below 0 (v*v of a ball around 0 is
+// [-v^2/2, v^2] in midpoint-radius form), and plain arb_sqrt would then return an unbounded
+// ball. Do not rely on sqrt to detect a negative argument.
+//
 // Throws: nothing except std::invalid_argument from from_string on text Arb cannot parse, and
 // std::invalid_argument from BallPrecision on bits < 2.
 #pragma once

@@ -72,6 +72,33 @@ TEST(Ball, ArithmeticWithIntAndDouble) {
   EXPECT_EQ(abs(Ball(-2.5)).midpoint(), 2.5);
 }
 
+TEST(Ball, SqrtOfABallDippingBelowZeroStaysFinite) {
+  const Ball v = Ball::interval(0, 1e-3);
+  const Ball s = sqrt(v * v);  // v*v is [-5e-7, 1e-6] as a ball; sqrt encloses [0, 1e-3]
+  EXPECT_TRUE(s.is_finite());
+  EXPECT_LE(s.lower(), 0.0);
+  EXPECT_GE(s.upper(), 1e-3);
+  EXPECT_LT(s.upper(), 2e-3);
+}
+
+TEST(Ball, T1FromTheTableIsEnclosed) {
+  // tests/lemmas/data/lemmas_table.json (mpmath, 55 digits): the ball of T1 at the table's first
+  // parameter set, widened by the table's rounding (1e-54 relative), contains the table value.
+  std::ifstream in(std::string(PPFXT_SOURCE_DIR) + "/tests/lemmas/data/lemmas_table.json");
+  ASSERT_TRUE(in);
+  const auto table = nlohmann::json::parse(in);
+  for (const auto& row : table.at("lemma1")) {
+    const auto& p = row.at("params");
+    auto d = [&](const char* k) { return Ball(std::stod(p.at(k).get<std::string>())); };
+    const lemmas::SettlingParams<Ball> s{d("p"), d("q"), d("mu1"), d("mu2"), d("mu3"), d("tau")};
+    const Ball t1 = lemmas::settling_time_lemma1(s);
+    const Ball want = Ball::from_string(row.at("T1").get<std::string>());
+    const Ball widened = t1 + Ball::from_string("[0 +/- 1e-54]") * abs(want);
+    EXPECT_TRUE(widened.contains(want)) << t1 << " vs " << want;
+    EXPECT_LT(t1.radius(), 1e-60 * want.midpoint());
+  }
+}
+
 TEST(Ball, CertainlyPredicates) {
   const Ball around_zero = Ball::interval(-1e-3, 2e-3);
   EXPECT_TRUE(around_zero.contains_zero());
