@@ -53,5 +53,6 @@ bool stderr_is_terminal();
 // One factory per subcommand (app/cmd_<name>.cpp).
 Command add_verify_command(CLI::App& root);
 Command add_settle_command(CLI::App& root);
+Command add_certify_command(CLI::App& root);
 
 }  // namespace ppfxt::app

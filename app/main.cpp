@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   try {
     commands.push_back(add_verify_command(root));
     commands.push_back(add_settle_command(root));
+    commands.push_back(add_certify_command(root));
   } catch (const std::exception& e) {
     fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", e.what());
     return kInternalError;

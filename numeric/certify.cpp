@@ -311,7 +311,9 @@ ClaimResult certify_lemma7_bound(double rho_min, double rho_max, double factor) 
   MaxSearchOptions opt;
   opt.threshold = factor;
   opt.precision_bits = kPrecisionBits;
-  opt.sup_tolerance = 1e-6;
+  // The supremum of the ratio (~0.30, the printed bound is loose by a factor ~3) to 1e-2: the
+  // plain ball evaluation converges only linearly in the box width on this 2-D domain.
+  opt.sup_tolerance = 1e-2;
   opt.max_boxes = 400'000;
   const Ball ln10 = log(Ball(10));
   const BoxFunction g = [&](std::span<const Ball> x) {
