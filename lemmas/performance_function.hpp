@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "lemmas/scalar.hpp"
 
@@ -100,10 +101,17 @@ T pf_shape_pre(PfVariant v, const T& t, const T& Ts, const T& a, const T& b_shap
     case PfVariant::csch:
       return T(1) / sinh(a * t / (Ts - t) + b_shape) / pf_constant(v, b_const);
     case PfVariant::coth:
-      // coth(x) - 1 = 2/(e^(2x) - 1): cosh(x)/sinh(x) - 1 is inf/inf = NaN once cosh overflows
-      // (x > 710, reached as t -> Ts) and cancels for large x; this form tends to 0 instead and
-      // is the same expression as c3 = 2/(e^(2b) - 1), so g(0) = 1 exactly.
-      return T(2) / (exp(T(2) * (a * t / (Ts - t) + b_shape)) - T(1)) / pf_constant(v, b_const);
+      if constexpr (std::is_floating_point_v<T> || boost::multiprecision::is_number<T>::value) {
+        // Floating types: coth(x) - 1 = 2/(e^(2x) - 1). cosh(x)/sinh(x) - 1 is inf/inf = NaN in
+        // double once cosh overflows (x > 710, reached as t -> Ts) and cancels for large x; this
+        // form tends to 0 instead and is the expression of c3 = 2/(e^(2b) - 1), so g(0) = 1.
+        return T(2) / (exp(T(2) * (a * t / (Ts - t) + b_shape)) - T(1)) / pf_constant(v, b_const);
+      } else {
+        // Symbolic (GiNaC) and ball types: the printed form (27)/(28); symbolic/ derives
+        // eta1, eta2 from it and Arb does not overflow.
+        return (cosh(a * t / (Ts - t) + b_shape) / sinh(a * t / (Ts - t) + b_shape) - T(1)) /
+               pf_constant(v, b_const);
+      }
   }
   throw std::invalid_argument("unknown PF variant");
 }

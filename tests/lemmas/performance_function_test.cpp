@@ -81,6 +81,21 @@ TEST(PerformanceFunctionProperties, StartAndEndValues) {
   }
 }
 
+TEST(PerformanceFunctionProperties, FiniteInDoubleAsTApproachesTs) {
+  // a t/(Ts - t) passes 710 (cosh overflows in double) as t -> Ts: every variant stays finite
+  // and tends to its end value.
+  const auto p = row_params<double>(table().at("performance_function")[0]);
+  for (PfVariant v : kVariants) {
+    for (double frac : {1 - 1e-3, 1 - 1e-6, 1 - 1e-12, std::nextafter(1.0, 0.0)}) {
+      const double t = p.Ts * frac;
+      const double kl = pf(v, PfSide::lower, t, p), ku = pf(v, PfSide::upper, t, p);
+      ASSERT_TRUE(std::isfinite(kl) && std::isfinite(ku)) << pf_name(v) << " t/Ts=" << frac;
+      EXPECT_NEAR(kl, -p.einf_l, 1e-3) << pf_name(v);
+      EXPECT_NEAR(ku, p.einf_u, 1e-3) << pf_name(v);
+    }
+  }
+}
+
 TEST(PerformanceFunctionProperties, Eq28AsPrintedMissesItsStartWhenBuDiffersFromBl) {
   auto p = row_params<mp50>(table().at("performance_function")[0]);
   ASSERT_NE(p.b_u, p.b_l);
