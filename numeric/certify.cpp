@@ -101,6 +101,7 @@ MaxSearchResult maximize_below(const BoxFunction& g, std::span<const Range> doma
     if (!(lo <= hi)) throw std::invalid_argument("maximize_below: inverted range");
   }
   BallPrecision precision(opt.precision_bits);
+  const double refute_at = std::isnan(opt.refute_threshold) ? opt.threshold : opt.refute_threshold;
   const std::size_t n = domain.size();
   MaxSearchResult res;
   res.sup_lower = -std::numeric_limits<double>::infinity();
@@ -137,7 +138,7 @@ MaxSearchResult maximize_below(const BoxFunction& g, std::span<const Range> doma
   while (true) {
     const double top = queue.empty() ? -std::numeric_limits<double>::infinity() : queue.top().upper;
     res.sup_upper = std::max(top, stuck_upper);
-    if (res.sup_lower >= opt.threshold) {
+    if (res.sup_lower >= refute_at) {
       res.outcome = SearchOutcome::refuted;  // a point ball lies certainly at or above threshold
       break;
     }
@@ -221,7 +222,9 @@ ClaimResult certify_lemma8_sqrt_bound(long num, long den, double v_max) {
   BallPrecision precision(kPrecisionBits);
   const Ball bound = Ball::ratio(num, den);
   MaxSearchOptions opt;
-  opt.threshold = bound.lower();  // rounding down: a box certified below this is below bound
+  // 2576/10000 is not a double: certify below its lower end, refute above its upper end.
+  opt.threshold = bound.lower();
+  opt.refute_threshold = bound.upper();
   opt.sup_tolerance = kSupTolerance;
   opt.precision_bits = kPrecisionBits;
   // Nonnegativity (the left inequality) is analytic, not searched: the cancellation-free form is
@@ -264,6 +267,7 @@ ClaimResult certify_lemma8_atan_bound(double factor, double v_max) {
   const Ball bound = two_over_pi * factor;
   MaxSearchOptions opt;
   opt.threshold = bound.lower();
+  opt.refute_threshold = bound.upper();
   opt.precision_bits = kPrecisionBits;
   const BoxFunction g = [&](std::span<const Ball> x) {
     const Ball& v = x[0];

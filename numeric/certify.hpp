@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -40,7 +41,10 @@ using Range = std::pair<double, double>;
 using BoxFunction = std::function<Ball(std::span<const Ball>)>;
 
 struct MaxSearchOptions {
-  double threshold = 0;                 ///< the claim is sup g < threshold
+  double threshold = 0;  ///< the claim is sup g < threshold (certified below it)
+  /// A point whose ball lies at or above this refutes the claim; when the true threshold is not
+  /// a double, certify below its lower end and refute above its upper end. NaN: `threshold`.
+  double refute_threshold = std::numeric_limits<double>::quiet_NaN();
   double sup_tolerance = 0;             ///< > 0: also narrow [sup_lower, sup_upper] to this width
   std::uint64_t max_boxes = 1'000'000;  ///< evaluation budget (boxes evaluated)
   double min_width = 1e-14;   ///< a box narrower than this (per unit of domain width) is not split
