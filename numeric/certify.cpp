@@ -16,9 +16,89 @@
 #include "lemmas/remark1.hpp"
 #include "numeric/claims.hpp"
 
+namespace ppfxt::numeric::detail {
+
+/// Forward-mode derivative over balls: value and derivative enclosures, enough of the scalar
+/// interface for the lemmas/ gap templates (+ - * /, abs, sqrt, construction from numbers). Used
+/// for the mean-value form g(X) in g(m) + g'(X)(X - m), whose overestimate near a maximum is
+/// second order in the box width (the plain ball evaluation's is first order): the Lemma 8
+/// supremum is narrowed to 1e-11 with a few hundred boxes, and Remark 1 on q <= 20 (where T1/T2
+/// comes within 0.003 of 1) is decided in ~1e5 boxes instead of not at all in 1e6.
+struct DualBall {
+  Ball v, d;
+  DualBall() = default;
+  DualBall(int x) : v(x), d(0) {}     // NOLINT(google-explicit-constructor)
+  DualBall(double x) : v(x), d(0) {}  // NOLINT(google-explicit-constructor)
+  explicit DualBall(const Ball& constant) : v(constant), d(0) {}
+  DualBall(Ball value, Ball deriv) : v(std::move(value)), d(std::move(deriv)) {}
+  friend DualBall operator+(const DualBall& a, const DualBall& b) { return {a.v + b.v, a.d + b.d}; }
+  friend DualBall operator-(const DualBall& a, const DualBall& b) { return {a.v - b.v, a.d - b.d}; }
+  friend DualBall operator-(const DualBall& a) { return {-a.v, -a.d}; }
+  friend DualBall operator*(const DualBall& a, const DualBall& b) {
+    return {a.v * b.v, a.d * b.v + a.v * b.d};
+  }
+  friend DualBall operator/(const DualBall& a, const DualBall& b) {
+    const Ball q = a.v / b.v;
+    return {q, (a.d - q * b.d) / b.v};
+  }
+  friend DualBall abs(const DualBall& a) {
+    if (a.v.certainly_nonnegative()) return a;
+    if (a.v.certainly_negative()) return -a;
+    return {abs(a.v), a.d * Ball::interval(-1, 1)};  // |x|' in [-1, 1]
+  }
+  friend DualBall sqrt(const DualBall& a) {
+    const Ball s = sqrt(a.v);
+    return {s, a.d / (2 * s)};
+  }
+  friend DualBall exp(const DualBall& a) {
+    const Ball e = exp(a.v);
+    return {e, e * a.d};
+  }
+  friend DualBall log(const DualBall& a) { return {log(a.v), a.d / a.v}; }
+  friend DualBall pow(const DualBall& a, const DualBall& b) {
+    const Ball v = pow(a.v, b.v);
+    return {v, v * (b.d * log(a.v) + b.v * a.d / a.v)};
+  }
+};
+
+/// Gamma with derivative Gamma(x) psi(x) x' (arb_digamma).
+inline DualBall dual_gamma(const DualBall& a) {
+  const Ball g = ScalarOps<Ball>::tgamma(a.v);
+  Ball psi;
+  arb_digamma(psi.get(), a.v.get(), ball_precision());
+  return {g, g * psi * a.d};
+}
+/// max of two functions: where the order is not certain, the slope of max(f, g) between two
+/// points lies in the hull of the two slopes (Lebourg's mean value theorem for the Clarke
+/// gradient), so the hull of the derivative enclosures is a valid slope enclosure.
+inline DualBall dual_max(const DualBall& a, const DualBall& b) {
+  if (a.v > b.v) return a;
+  if (b.v > a.v) return b;
+  return {ScalarOps<Ball>::max(a.v, b.v), Ball::hull(a.d, b.d)};
+}
+inline DualBall dual_min(const DualBall& a, const DualBall& b) {
+  if (a.v < b.v) return a;
+  if (b.v < a.v) return b;
+  return {ScalarOps<Ball>::min(a.v, b.v), Ball::hull(a.d, b.d)};
+}
+
+}  // namespace ppfxt::numeric::detail
+
+namespace ppfxt {
+template <>
+struct ScalarOps<numeric::detail::DualBall> {
+  using D = numeric::detail::DualBall;
+  static D pi() { return {Ball::pi(), Ball(0)}; }
+  static D tgamma(const D& x) { return numeric::detail::dual_gamma(x); }
+  static D max(const D& a, const D& b) { return numeric::detail::dual_max(a, b); }
+  static D min(const D& a, const D& b) { return numeric::detail::dual_min(a, b); }
+};
+}  // namespace ppfxt
+
 namespace ppfxt::numeric {
 
 namespace {
+using detail::DualBall;
 
 struct Box {
   std::vector<double> lo, hi;
@@ -48,38 +128,6 @@ nlohmann::json point_json(const std::vector<double>& x, const std::vector<std::s
 }
 
 std::string fmt_range(double lo, double hi) { return fmt::format("[{:.12g}, {:.12g}]", lo, hi); }
-
-/// Forward-mode derivative over balls: value and derivative enclosures, enough of the scalar
-/// interface for the lemmas/ gap templates (+ - * /, abs, sqrt, construction from numbers). Used
-/// for the mean-value form g(X) in g(m) + g'(X)(X - m), whose overestimate near a maximum is
-/// second order in the box width (the plain ball evaluation's is first order), so the supremum
-/// enclosure can be narrowed to 1e-11 with a few thousand boxes.
-struct DualBall {
-  Ball v, d;
-  DualBall() = default;
-  DualBall(int x) : v(x), d(0) {}     // NOLINT(google-explicit-constructor)
-  DualBall(double x) : v(x), d(0) {}  // NOLINT(google-explicit-constructor)
-  DualBall(Ball value, Ball deriv) : v(std::move(value)), d(std::move(deriv)) {}
-  friend DualBall operator+(const DualBall& a, const DualBall& b) { return {a.v + b.v, a.d + b.d}; }
-  friend DualBall operator-(const DualBall& a, const DualBall& b) { return {a.v - b.v, a.d - b.d}; }
-  friend DualBall operator-(const DualBall& a) { return {-a.v, -a.d}; }
-  friend DualBall operator*(const DualBall& a, const DualBall& b) {
-    return {a.v * b.v, a.d * b.v + a.v * b.d};
-  }
-  friend DualBall operator/(const DualBall& a, const DualBall& b) {
-    const Ball q = a.v / b.v;
-    return {q, (a.d - q * b.d) / b.v};
-  }
-  friend DualBall abs(const DualBall& a) {
-    if (a.v.certainly_nonnegative()) return a;
-    if (a.v.certainly_negative()) return -a;
-    return {abs(a.v), a.d * Ball::interval(-1, 1)};  // |x|' in [-1, 1]
-  }
-  friend DualBall sqrt(const DualBall& a) {
-    const Ball s = sqrt(a.v);
-    return {s, a.d / (2 * s)};
-  }
-};
 
 /// The tighter of the plain ball evaluation and the mean-value form of f on the ball x.
 template <class F>
@@ -376,13 +424,26 @@ ClaimResult certify_remark1(const Remark1Box& box, double t2_factor, std::uint64
   constexpr double kOutward = 1e-12;
   const Range log10_l{std::log10(l_lo) - kOutward, std::log10(std::min(l_hi, 1.0)) + kOutward};
   const Ball tau_hi(box.tau.second);
+  // T1/T2 - 1 at (log10 l, log10(mu1/mu2)); mu2 = 1, mu3 = 0 (T1, T2 do not read mu3).
+  const auto ratio_minus_one = [&](const auto& lam, const auto& s10) {
+    using T = std::decay_t<decltype(lam)>;
+    const T ln10_t(ln10);
+    const T l = exp(lam * ln10_t);
+    const lemmas::SettlingParams<T> s{T(1) - l, T(2) - l, exp(s10 * ln10_t), T(1), T(0), T(tau_hi)};
+    const T t1 = lemmas::settling_time_lemma1(s);
+    const T t2 = lemmas::settling_time_classical(s) * T(t2f);
+    return t1 / t2 - T(1);  // T1 < T2  <=>  T1/T2 - 1 < 0
+  };
   const BoxFunction g = [&](std::span<const Ball> x) {
-    // x = (log10 l, log10(mu1/mu2)); mu2 = 1, mu3 = 0 (T1, T2 do not read mu3).
-    const Ball l = exp(x[0] * ln10);
-    const lemmas::SettlingParams<Ball> s{1 - l, 2 - l, exp(x[1] * ln10), Ball(1), Ball(0), tau_hi};
-    const Ball t1 = lemmas::settling_time_lemma1(s);
-    const Ball t2 = lemmas::settling_time_classical(s) * t2f;
-    return t1 / t2 - 1;  // T1 < T2  <=>  T1/T2 - 1 < 0
+    const Ball plain = ratio_minus_one(x[0], x[1]);
+    if (x[0].is_exact() && x[1].is_exact()) return plain;
+    // Mean-value form: g(m) + dg/dx0 (X0 - m0) + dg/dx1 (X1 - m1), slopes over the box.
+    const Ball m0(x[0].midpoint()), m1(x[1].midpoint());
+    const Ball at_mid = ratio_minus_one(m0, m1);
+    const Ball d0 = ratio_minus_one(DualBall(x[0], Ball(1)), DualBall(x[1], Ball(0))).d;
+    const Ball d1 = ratio_minus_one(DualBall(x[0], Ball(0)), DualBall(x[1], Ball(1))).d;
+    const Ball mvf = at_mid + d0 * (x[0] - m0) + d1 * (x[1] - m1);
+    return mvf.is_finite() && mvf.upper() < plain.upper() ? mvf : plain;
   };
   const std::vector<Range> domain{log10_l, box.log10_mu_ratio};
   const MaxSearchResult s = maximize_below(g, domain, opt);
@@ -426,7 +487,7 @@ void register_certified_claims(Registry& reg) {
            "tests/numeric/certify_test.cpp:Certify.Lemma7Bound",
            [](const RunContext&) { return certify_lemma7_bound(); }});
   reg.add({"remark1.t1_lt_t2.certified", "Remark 1, (8)",
-           "T1 < T2, here on p in [0.05, 0.95], q in [1.05, 5], tau in [0.05, 0.95], mu1/mu2 in "
+           "T1 < T2, here on p in [0.05, 0.95], q in [1.05, 20], tau in [0.05, 0.95], mu1/mu2 in "
            "[1e-3, 1e3]",
            "tests/numeric/certify_test.cpp:Certify.Remark1T1BelowT2",
            [](const RunContext&) { return certify_remark1(); }});

@@ -18,7 +18,8 @@
 //   remark1.t1_lt_t2.certified   (8) vs (5) on a compact box, mu2 = 1 and mu1 = mu1/mu2 (T1 and
 //                                T2 are homogeneous of degree -1 in (mu1, mu2)); T1/T2 depends on
 //                                (p, q) only through l = (1-p)/(q-p) and increases with tau, so
-//                                the search runs on (l, mu1/mu2) at the largest tau.
+//                                the search runs on (l, mu1/mu2) at the largest tau, with the
+//                                mean-value form (ball dual numbers, digamma for Gamma').
 // Throws std::invalid_argument on an empty or inverted domain.
 #pragma once
 
@@ -77,7 +78,7 @@ ClaimResult certify_lemma7_bound(double rho_min = 1e-3, double rho_max = 1e3, do
 /// The compact box of the Remark 1 certificate.
 struct Remark1Box {
   Range p{0.05, 0.95};
-  Range q{1.05, 5};  ///< q up to 20 is not decided within 1e6 boxes (T1/T2 -> 1 as l -> 0)
+  Range q{1.05, 20};
   Range tau{0.05, 0.95};
   Range log10_mu_ratio{-3, 3};  ///< log10(mu1/mu2)
 };
