@@ -63,5 +63,6 @@ Command add_settle_command(CLI::App& root);
 Command add_simulate_command(CLI::App& root);
 Command add_eta_command(CLI::App& root);
 Command add_codegen_command(CLI::App& root);
+Command add_certify_command(CLI::App& root);
 
 }  // namespace ppfxt::app
