@@ -53,11 +53,12 @@ struct ParamSet {
   ppfxt_ubf_params ubf;
 };
 
-// Section IV (Sim I, Delta_bar = Delta, ebar_inf = e_inf) and two sets far from it.
+// Section IV (Sim I, Delta_bar = Delta, ebar_inf = e_inf) and two sets far from it, chosen so
+// that K_l < K_u for all t (the corrected PFs; not every (a, b) choice keeps the funnel open).
 const ParamSet kSets[] = {
     {{-7 * M_PI / 90, 0.05, 0.05, 0.03, 0.03, 1.2, 1.0, 0.5, 1.0, 0.5}, {1, 1, 1, 1}},
-    {{0.5, 0.2, 0.1, 0.01, 0.02, 2.0, 0.5, 1.5, 0.5, 0.2}, {0.2, 0.2, 1, 1}},
-    {{-1.0, 0.5, 0.3, 0.05, 0.04, 0.5, 3.0, 0.1, 0.3, 2.0}, {2.0, 0.5, 1, 1}},
+    {{0.5, 0.2, 0.1, 0.01, 0.02, 2.0, 1.0, 1.5, 0.5, 1.5}, {0.2, 0.2, 1, 1}},
+    {{-1.0, 0.5, 0.3, 0.05, 0.04, 0.5, 0.3, 2.0, 3.0, 0.1}, {2.0, 0.5, 1, 1}},
 };
 const double kExponents[] = {1.0, 1.0 / 3, 1.0 / 5, 1.0 / 7, 3.0 / 5, 5.0 / 3, 7.0 / 3};
 
