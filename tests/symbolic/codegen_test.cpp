@@ -166,10 +166,11 @@ std::map<std::string, double> double_map(const ppfxt_pf_params& p, const ppfxt_u
 }
 
 struct Stats {
-  std::vector<double> ulps;
+  std::vector<double> ulps, ulps_interior;  // all points; e1 not within 1e-9 of an edge
   double max_rel = 0, max_term_ulps = 0;
   long by_terms = 0, nonfinite = 0, failures = 0, outside = 0;
-  void add(double y, const numeric& ref, double mag, const char* what, double t, double e1) {
+  void add(double y, const numeric& ref, double mag, const char* what, double t, double e1,
+           bool edge = false) {
     if (!std::isfinite(y)) {
       ++nonfinite;
       return;
@@ -179,6 +180,7 @@ struct Stats {
     const double ulp =
         std::max(std::nextafter(std::fabs(r), INFINITY) - std::fabs(r), DBL_TRUE_MIN);
     ulps.push_back(err / ulp);
+    if (!edge) ulps_interior.push_back(err / ulp);
     const double rel = std::fabs(r) > 0 ? err / std::fabs(r) : (err == 0 ? 0 : INFINITY);
     const double term_ulps = mag > 0 ? err / (DBL_EPSILON * mag) : INFINITY;
     const bool tiny = std::fabs(r) < kTiny && err < kTiny;
@@ -194,9 +196,9 @@ struct Stats {
       }
     }
   }
-  double quantile(double q) {
-    if (ulps.empty()) return 0;
-    std::vector<double> v = ulps;
+  double quantile(double q, bool interior = false) {
+    std::vector<double> v = interior ? ulps_interior : ulps;
+    if (v.empty()) return 0;
     const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1)));
     std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
     return v[k];
@@ -310,6 +312,7 @@ TEST(GeneratedKernels, AccuracyAgainstGinac60DigitsAllPairs) {
         }
         double e1 = 0;
         const double pick = rs.uniform01();
+        const bool edge = pick >= 0.6;
         const double gap = std::pow(10.0, rs.uniform(-13, -9));
         if (pick < 0.6) {
           e1 = rs.uniform(kl, ku);
@@ -350,23 +353,25 @@ TEST(GeneratedKernels, AccuracyAgainstGinac60DigitsAllPairs) {
             if (in_mag[j] == 0 || ubf_ref[u].d[k][j].is_zero()) continue;
             mag += std::fabs(eval_double(ubf_ref[u].d[k][j], du, false)) * in_mag[j];
           }
-          stats[u][c][k].add(got[k], ref, mag, out_names[k], t, e1);
+          stats[u][c][k].add(got[k], ref, mag, out_names[k], t, e1, edge);
         }
       }
     }
   }
-  std::printf("%-6s %-16s %-5s %10s %10s %12s %10s %8s %8s %6s\n", "ubf", "pf", "out", "median_ulp",
-              "p99_ulp", "max_ulp", "max_rel", "by_terms", "max_tu", "nonfin");
+  std::printf("%-6s %-16s %-5s %10s %10s %12s %10s %8s %8s %6s %10s %10s %10s\n", "ubf", "pf",
+              "out", "median_ulp", "p99_ulp", "max_ulp", "max_rel", "by_terms", "max_tu", "nonfin",
+              "int_median", "int_p99", "int_max");
   for (std::size_t c = 0; c < std::size(kPfCases); ++c) {
     const char* names[4] = {"Kl", "Ku", "dKl", "dKu"};
     for (int k = 0; k < 4; ++k) {
       Stats& st = pf_stats[c][k];
-      std::printf("%-6s %-16s %-5s %10.3g %10.3g %12.4g %10.3g %8ld %8.3g %6ld\n", "-",
+      std::printf("%-6s %-16s %-5s %10.3g %10.3g %12.4g %10.3g %8ld %8.3g %6ld %10s %10s %10s\n",
+                  "-",
                   (std::string(lemmas::pf_name(kPfCases[c].v)) +
                    (kPfCases[c].as_printed ? "_as_printed" : ""))
                       .c_str(),
                   names[k], st.quantile(0.5), st.quantile(0.99), st.quantile(1.0), st.max_rel,
-                  st.by_terms, st.max_term_ulps, st.nonfinite);
+                  st.by_terms, st.max_term_ulps, st.nonfinite, "-", "-", "-");
       EXPECT_EQ(st.nonfinite, 0);
       EXPECT_EQ(st.failures, 0);
     }
@@ -375,13 +380,15 @@ TEST(GeneratedKernels, AccuracyAgainstGinac60DigitsAllPairs) {
     for (std::size_t c = 0; c < std::size(kPfCases); ++c) {
       for (int k = 0; k < 3; ++k) {
         Stats& st = stats[u][c][k];
-        std::printf("%-6s %-16s %-5s %10.3g %10.3g %12.4g %10.3g %8ld %8.3g %6ld\n",
-                    lemmas::ubf_name(all_ubf_variants()[u]).data(),
-                    (std::string(lemmas::pf_name(kPfCases[c].v)) +
-                     (kPfCases[c].as_printed ? "_as_printed" : ""))
-                        .c_str(),
-                    out_names[k], st.quantile(0.5), st.quantile(0.99), st.quantile(1.0), st.max_rel,
-                    st.by_terms, st.max_term_ulps, st.nonfinite);
+        std::printf(
+            "%-6s %-16s %-5s %10.3g %10.3g %12.4g %10.3g %8ld %8.3g %6ld %10.3g %10.3g %10.4g\n",
+            lemmas::ubf_name(all_ubf_variants()[u]).data(),
+            (std::string(lemmas::pf_name(kPfCases[c].v)) +
+             (kPfCases[c].as_printed ? "_as_printed" : ""))
+                .c_str(),
+            out_names[k], st.quantile(0.5), st.quantile(0.99), st.quantile(1.0), st.max_rel,
+            st.by_terms, st.max_term_ulps, st.nonfinite, st.quantile(0.5, true),
+            st.quantile(0.99, true), st.quantile(1.0, true));
         EXPECT_EQ(st.nonfinite, 0);
         EXPECT_EQ(st.failures, 0);
         EXPECT_GE(st.ulps.size() + static_cast<std::size_t>(stats[u][c][0].outside),
