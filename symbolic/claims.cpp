@@ -332,6 +332,26 @@ void register_symbolic_claims(ppfxt::numeric::Registry& reg) {
       }});
 
   reg.add(ClaimSpec{
+      "sym.eta_chain_rule", "(31)",
+      "dz1/dt = eta1 de1/dt + eta2: the generated two-layer eta1, eta2 (UBF on s_l, s_u times "
+      "dK/dt) equal the direct derivatives of z1(t, e1) for every UBF x PF pair",
+      std::string(kTestFile) + "SymbolicClaims.EtaChainRule", [](const RunContext&) {
+        const auto& s = syms();
+        ex total = 0;
+        for (UbfVariant u : all_ubf_variants()) {
+          const UbfLayer l = ubf_layer(u);
+          for (PfVariant v : all_pf_variants()) {
+            const FullEta f = full_eta(u, v, false);
+            const GiNaC::exmap m{
+                {s.sl, s.e1 - f.Kl}, {s.su, f.Ku - s.e1}, {s.dKl, f.dKl}, {s.dKu, f.dKu}};
+            total += GiNaC::abs(GiNaC::normal(l.eta1.subs(m) - f.eta1)) +
+                     GiNaC::abs(GiNaC::normal(l.eta2.subs(m) - f.eta2));
+          }
+        }
+        return from_residual(total.is_zero() ? ex(0) : total, "12 pairs, eta1 and eta2");
+      }});
+
+  reg.add(ClaimSpec{
       "ubf.ubf30_of_ubf29", "(30)",
       "UBF (30) = e1 + (29)/2 (the printed fractions with P = (K_l - e1)^m, Q = (K_u - e1)^n)",
       std::string(kTestFile) + "SymbolicClaims.Ubf30OfUbf29", [](const RunContext&) {

@@ -75,6 +75,8 @@ TEST(SymbolicClaims, GeneratedFormEqualsTemplate) {
   EXPECT_EQ(verdict("pf.generated_form"), Verdict::certified);
 }
 
+TEST(SymbolicClaims, EtaChainRule) { EXPECT_EQ(verdict("sym.eta_chain_rule"), Verdict::certified); }
+
 TEST(SymbolicClaims, Ubf30OfUbf29) { EXPECT_EQ(verdict("ubf.ubf30_of_ubf29"), Verdict::certified); }
 
 TEST(SymbolicClaims, Lemma3Derivative) {
