@@ -1,5 +1,6 @@
 #include "symbolic/claims.hpp"
 
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ ClaimResult from_residual(const ex& residual, const std::string& what) {
     r.witness = {{"residual", str(residual)}};
   }
   return r;
+}
+
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
 }
 
 std::string side_name(PfSide s) { return s == PfSide::lower ? "lower" : "upper"; }
@@ -416,7 +423,7 @@ void register_symbolic_claims(ppfxt::numeric::Registry& reg) {
                                        "GiNaC keeps cos((2k-1)pi/a) symbolic (no radical form) and "
                                        "normal() cannot close it: 60-digit residual at x in {0, "
                                        "1/4, 1/2, 1, 2, 7} <= " +
-                                       std::to_string(worst));
+                                       sci(worst));
         r.worst = {{"residual_60_digits", worst}};
         r.samples = 15;
         return r;
