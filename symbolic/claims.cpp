@@ -1,5 +1,6 @@
 #include "symbolic/claims.hpp"
 
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ ClaimResult from_residual(const ex& residual, const std::string& what) {
     r.witness = {{"residual", str(residual)}};
   }
   return r;
+}
+
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
 }
 
 std::string side_name(PfSide s) { return s == PfSide::lower ? "lower" : "upper"; }
@@ -332,6 +339,26 @@ void register_symbolic_claims(ppfxt::numeric::Registry& reg) {
       }});
 
   reg.add(ClaimSpec{
+      "sym.eta_chain_rule", "(31)",
+      "dz1/dt = eta1 de1/dt + eta2: the generated two-layer eta1, eta2 (UBF on s_l, s_u times "
+      "dK/dt) equal the direct derivatives of z1(t, e1) for every UBF x PF pair",
+      std::string(kTestFile) + "SymbolicClaims.EtaChainRule", [](const RunContext&) {
+        const auto& s = syms();
+        ex total = 0;
+        for (UbfVariant u : all_ubf_variants()) {
+          const UbfLayer l = ubf_layer(u);
+          for (PfVariant v : all_pf_variants()) {
+            const FullEta f = full_eta(u, v, false);
+            const GiNaC::exmap m{
+                {s.sl, s.e1 - f.Kl}, {s.su, f.Ku - s.e1}, {s.dKl, f.dKl}, {s.dKu, f.dKu}};
+            total += GiNaC::abs(GiNaC::normal(l.eta1.subs(m) - f.eta1)) +
+                     GiNaC::abs(GiNaC::normal(l.eta2.subs(m) - f.eta2));
+          }
+        }
+        return from_residual(total.is_zero() ? ex(0) : total, "12 pairs, eta1 and eta2");
+      }});
+
+  reg.add(ClaimSpec{
       "ubf.ubf30_of_ubf29", "(30)",
       "UBF (30) = e1 + (29)/2 (the printed fractions with P = (K_l - e1)^m, Q = (K_u - e1)^n)",
       std::string(kTestFile) + "SymbolicClaims.Ubf30OfUbf29", [](const RunContext&) {
@@ -396,7 +423,7 @@ void register_symbolic_claims(ppfxt::numeric::Registry& reg) {
                                        "GiNaC keeps cos((2k-1)pi/a) symbolic (no radical form) and "
                                        "normal() cannot close it: 60-digit residual at x in {0, "
                                        "1/4, 1/2, 1, 2, 7} <= " +
-                                       std::to_string(worst));
+                                       sci(worst));
         r.worst = {{"residual_60_digits", worst}};
         r.samples = 15;
         return r;
