@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/core.h>
 
@@ -60,7 +61,12 @@ int run_settle(const SettleOptions& o) {
                       r));
     }
   }
-  validate_settle_input(in);
+  try {
+    validate_settle_input(in);
+  } catch (const std::invalid_argument& e) {
+    // lemmas::validate names the parameter first ("p must satisfy ..."): make it the flag.
+    throw UsageError(std::string("--") + e.what());
+  }
   // Preconditions named in --require are decided before any computation.
   for (const auto& r : required) {
     const Precondition pre = r == "lemma2"   ? lemma2_precondition(in.p, in.q)

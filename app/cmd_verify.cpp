@@ -1,7 +1,8 @@
 // ppfxt verify (DESIGN.md sections 3-4): runs every claim of the registry (numeric claims in the
 // paper's order, then the symbolic identities when ppfxt links symbolic/), writes
 // <out>/verification.json, <out>/verification.md and the figures <out>/figures/*.png, and prints
-// a summary table (or, with --json, only the report JSON on stdout). Progress goes to stderr,
+// a summary table (or, with --json, only the report JSON on stdout). --list prints the selected
+// claims without running them. Progress goes to stderr,
 // and only when stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`.
 #include <chrono>
 #include <cstdio>
@@ -37,6 +38,7 @@ struct VerifyOptions {
   std::string shard = "0/1";
   bool strict = false;
   bool json = false;
+  bool list = false;
 };
 
 numeric::Shard parse_shard(const std::string& text) {
@@ -74,6 +76,15 @@ int run_verify(const VerifyOptions& o) {
   }
   if (selected.empty()) {
     throw UsageError(fmt::format("--only: '{}' matches no claim id", o.only));
+  }
+  if (o.list) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto* spec : selected) {
+      list.push_back({{"id", spec->id}, {"source", spec->source}, {"statement", spec->statement}});
+      if (!o.json) fmt::print("{:<40} {:<14} {}\n", spec->id, spec->source, spec->statement);
+    }
+    if (o.json) print_json(list);
+    return kDone;
   }
 
   std::unique_ptr<TerminalProgress> progress;
@@ -149,6 +160,8 @@ Command add_verify_command(CLI::App& root) {
       ->capture_default_str();
   app->add_flag("--strict", options->strict, "exit 1 if any claim fails");
   app->add_flag("--json", options->json, "print only the report JSON on stdout");
+  app->add_flag("--list", options->list,
+                "list the selected claims (id, source, statement) and exit without running them");
   return {app, [options] { return run_verify(*options); }};
 }
 

@@ -99,7 +99,7 @@ std::vector<fs::path> draw_verify_figures(const fs::path& dir, const SettlingFig
   tradeoff.y = {"settling time [s]", true, std::nullopt, std::nullopt};
   tradeoff.series = {
       PlotSeries{"T1 (5)", s.residual_V, s.T1, PlotStyle::lines_points, 2},
-      PlotSeries{"tight bound", s.residual_V, s.lemma4_tight, PlotStyle::lines_points, 2},
+      PlotSeries{"Lemma 4 tight bound", s.residual_V, s.lemma4_tight, PlotStyle::lines_points, 2},
       PlotSeries{"T_exact", s.residual_V, s.T_exact, PlotStyle::lines_points, 2},
   };
   written.push_back(dir / (tradeoff.name + ".png"));

@@ -116,12 +116,13 @@ Precondition lemma4_precondition(const Number& p, const Number& q) {
 }
 
 void validate_settle_input(const SettleInput& in) {
-  lemmas::validate(params(in));
   // Lemma 1 states 0 < mu3 < inf; T_exact (numeric/settling_truth.hpp) needs mu3 > 0 as well.
+  // lemmas::validate accepts mu3 = 0 (the unperturbed case), so this comes first.
   if (!(in.mu3.value > 0)) {
     throw std::invalid_argument(
         fmt::format("mu3 must satisfy 0 < mu3 < inf per (3); got {}", in.mu3.text));
   }
+  lemmas::validate(params(in));
   if (!(in.V0 > 0)) {
     throw std::invalid_argument(
         fmt::format("V0 must satisfy V0 > 0 (V is a Lyapunov function, "
@@ -163,7 +164,7 @@ SettleBounds compute_settle_bounds(const SettleInput& in) {
       b.invalid.push_back(name);
       continue;
     }
-    if (value < best) {
+    if (value < best * (1 - kBoundTieRelTol)) {
       best = value;
       b.tightest = name;
     }

@@ -34,6 +34,12 @@ inline constexpr long kMaxLemma3A = 100000;
 /// (a bug or a false lemma) and is never named `tightest`.
 inline constexpr double kBoundBelowTruthRelTol = 1e-9;
 
+/// Bounds that agree to this relative difference are equal up to the rounding of their different
+/// evaluations (closed form against quadrature: a few 1e-16 measured, e.g. Lemma 3 and the tight
+/// bound, which are the same integral for (a-1)p + q = a); the first in the order T1, T2,
+/// lemma2, lemma3, lemma4, lemma4_tight is then named `tightest`, so a printed lemma wins a tie.
+inline constexpr double kBoundTieRelTol = 1e-12;
+
 struct SettleInput {
   Number p, q, mu1, mu2, mu3, tau;  ///< as parsed; the double values are used for the formulas
   double V0 = std::numeric_limits<double>::infinity();  ///< initial V, > 0 (default: worst case)

@@ -1,0 +1,245 @@
+// Tests of `ppfxt settle` (app/cmd_settle.cpp, app/settle_bounds.cpp), running the real
+// executable: known values tabulated with mpmath at 50 digits (tests/app/data/
+// settle_reference.inc, made by tests/app/make_settle_reference.py), pure 17-digit JSON, the
+// exact preconditions of Lemmas 2-4, --require, and every kind of bad input (exit 2, the
+// parameter and the paper's constraint named, nothing written).
+#include <cmath>
+#include <limits>
+#include <regex>
+
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/settle_bounds.hpp"
+#include "tests/app/run_exe.hpp"
+
+namespace ppfxt::app {
+namespace {
+
+using testing::run_ppfxt;
+using testing::TempDir;
+
+constexpr double kNull = std::numeric_limits<double>::quiet_NaN();
+
+struct Reference {
+  const char *label, *p, *q, *mu1, *mu2, *mu3, *tau, *V0;
+  double T1, T2, lemma2;
+  long lemma3_a;
+  double lemma3, lemma4, lemma4_tight, residual_V, T_exact;
+};
+
+const Reference kReference[] = {
+#include "tests/app/data/settle_reference.inc"
+};
+
+/// Closed forms (Gamma, pow, atan, I_a) in double: the rounding of p, q, mu3 ("0.1") and a few
+/// ulps of each elementary function, amplified by the condition of the formula (< 1e3 for the
+/// cases tabulated).
+constexpr double kClosedFormRelTol = 1e-13;
+/// Quadratures (Lemma 4, the tight bound, T_exact): T_exact is specified to 1e-10 relative
+/// (numeric/settling_truth.hpp); the Lemma 4 quadratures are tighter. Ten times that.
+constexpr double kQuadratureRelTol = 1e-9;
+
+std::vector<std::string> settle_args(const Reference& r) {
+  std::vector<std::string> a{"settle", "--p", r.p,     "--q", r.q,     "--mu1", r.mu1,
+                             "--mu2",  r.mu2, "--mu3", r.mu3, "--tau", r.tau,   "--json"};
+  if (*r.V0) {
+    a.push_back("--V0");
+    a.push_back(r.V0);
+  }
+  return a;
+}
+
+void expect_value(const nlohmann::json& j, double expected, double tol, const std::string& what) {
+  if (std::isnan(expected)) {
+    EXPECT_TRUE(j.is_null()) << what << " should be null, is " << j;
+    return;
+  }
+  ASSERT_TRUE(j.is_number()) << what << " = " << j;
+  EXPECT_NEAR(j.get<double>(), expected, tol * std::abs(expected)) << what;
+}
+
+TEST(Settle, KnownValuesFromMpmath) {
+  for (const auto& r : kReference) {
+    SCOPED_TRACE(r.label);
+    TempDir dir;
+    const auto res = run_ppfxt(settle_args(r), dir.path);
+    ASSERT_EQ(res.exit_code, 0) << res.err;
+    const auto j = nlohmann::json::parse(res.out);
+    expect_value(j["T1"], r.T1, kClosedFormRelTol, "T1");
+    expect_value(j["T2"], r.T2, kClosedFormRelTol, "T2");
+    expect_value(j["residual_V"], r.residual_V, kClosedFormRelTol, "residual_V");
+    expect_value(j["lemma2"], r.lemma2, kClosedFormRelTol, "lemma2");
+    if (r.lemma3_a == 0) {
+      EXPECT_TRUE(j["lemma3"].is_null()) << j["lemma3"];
+    } else {
+      ASSERT_TRUE(j["lemma3"].is_object()) << j["lemma3"];
+      EXPECT_EQ(j["lemma3"]["a"], r.lemma3_a);
+      expect_value(j["lemma3"]["bound"], r.lemma3, kClosedFormRelTol, "lemma3");
+    }
+    expect_value(j["lemma4"], r.lemma4, kQuadratureRelTol, "lemma4");
+    expect_value(j["lemma4_tight"], r.lemma4_tight, kQuadratureRelTol, "lemma4_tight");
+    expect_value(j["T_exact"], r.T_exact, kQuadratureRelTol, "T_exact");
+  }
+}
+
+TEST(Settle, TightestIsTheSmallestValidBound) {
+  for (const auto& r : kReference) {
+    SCOPED_TRACE(r.label);
+    TempDir dir;
+    const auto j = nlohmann::json::parse(run_ppfxt(settle_args(r), dir.path).out);
+    const std::string tightest = j["tightest"];
+    const double t =
+        tightest == "lemma3" ? j["lemma3"]["bound"].get<double>() : j[tightest].get<double>();
+    EXPECT_GE(t, j["T_exact"].get<double>());
+    for (const char* key : {"T1", "T2", "lemma2", "lemma4", "lemma4_tight"}) {
+      if (j[key].is_number()) {
+        EXPECT_LE(t, j[key].get<double>() * (1 + kBoundTieRelTol)) << key;
+      }
+    }
+    if (j["lemma3"].is_object()) {
+      EXPECT_LE(t, j["lemma3"]["bound"].get<double>() * (1 + kBoundTieRelTol));
+    }
+    EXPECT_TRUE(j["below_T_exact"].empty()) << j["below_T_exact"];
+  }
+}
+
+TEST(Settle, JsonIsPureWithSeventeenDigits) {
+  TempDir dir;
+  const auto res = run_ppfxt(settle_args(kReference[0]), dir.path);
+  ASSERT_EQ(res.exit_code, 0);
+  EXPECT_TRUE(res.err.empty()) << res.err;
+  EXPECT_TRUE(nlohmann::json::accept(res.out));  // the whole stdout is one JSON value
+  // Every number is written as {:.17g} writes it, i.e. with 17 significant digits (trailing
+  // zeros dropped), so that it reads back as the same double.
+  static const std::regex number(R"((?:^|[\[:,\s])(-?\d[\d.eE+-]*))");
+  std::size_t checked = 0;
+  for (std::sregex_iterator it(res.out.begin(), res.out.end(), number), end; it != end; ++it) {
+    const std::string tok = (*it)[1];
+    EXPECT_EQ(fmt::format("{:.17g}", std::stod(tok)), tok);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10u);
+  EXPECT_NE(res.out.find("0.068399037867067872"), std::string::npos) << res.out;  // 17 digits
+}
+
+TEST(Settle, HumanTableNamesTheTightestBound) {
+  TempDir dir;
+  auto args = settle_args(kReference[0]);
+  args.erase(std::find(args.begin(), args.end(), "--json"));
+  const auto res = run_ppfxt(args, dir.path);
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+  EXPECT_NE(res.out.find("tightest valid bound: lemma2"), std::string::npos) << res.out;
+  EXPECT_NE(res.out.find("T_exact"), std::string::npos);
+}
+
+TEST(Settle, PreconditionsAreExact) {
+  TempDir dir;
+  // 0.6 + 1.4 = 2 exactly (decimals are exact rationals), so Lemma 2 applies;
+  // 0.6 + 1.4000000000000001 does not.
+  auto j = nlohmann::json::parse(run_ppfxt({"settle", "--p", "0.6", "--q", "1.4", "--mu1", "1",
+                                            "--mu2", "1", "--mu3", "0.1", "--tau", "0.5", "--json"},
+                                           dir.path)
+                                     .out);
+  EXPECT_TRUE(j["lemma2"].is_number());
+  j = nlohmann::json::parse(run_ppfxt({"settle", "--p", "0.6", "--q", "1.4000000000000001", "--mu1",
+                                       "1", "--mu2", "1", "--mu3", "0.1", "--tau", "0.5", "--json"},
+                                      dir.path)
+                                .out);
+  EXPECT_TRUE(j["lemma2"].is_null());
+  EXPECT_TRUE(j["lemma3"].is_null());  // a = (q-p)/(1-p) is then not an integer
+  EXPECT_TRUE(j["lemma4"].is_number());
+}
+
+struct RequireCase {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+TEST(Settle, RequireNamesTheLemmaAndItsPrecondition) {
+  const std::vector<std::string> base{"--mu1", "1", "--mu2", "2", "--mu3", "0.1", "--tau", "0.4"};
+  const std::vector<RequireCase> cases{
+      {{"--p", "sqrt(2)/2", "--q", "3/2", "--require", "lemma4"},
+       "Lemma 4 needs p = p2/p1 with naturals p1, p2 per (14); got p = sqrt(2)/2 (irrational)"},
+      {{"--p", "1/2", "--q", "pi", "--require", "lemma4"},
+       "Lemma 4 needs q = q2/q1 with naturals q1, q2 per (14); got q = pi (irrational)"},
+      {{"--p", "3/5", "--q", "5/3", "--require", "lemma2"},
+       "Lemma 2 needs p + q = 2 exactly per (10); got p = 3/5, q = 5/3 (p + q = 34/15)"},
+      {{"--p", "3/5", "--q", "5/3", "--require", "lemma4,lemma3"},
+       "Lemma 3 needs (a - 1) p + q = a for an integer a >= 2 per (11); got p = 3/5, q = 5/3 "
+       "(a = (q - p)/(1 - p) = 8/3 is not an integer)"},
+  };
+  for (const auto& c : cases) {
+    TempDir dir;
+    std::vector<std::string> args{"settle"};
+    args.insert(args.end(), base.begin(), base.end());
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto res = run_ppfxt(args, dir.path);
+    EXPECT_EQ(res.exit_code, 2) << c.message;
+    EXPECT_NE(res.err.find(c.message), std::string::npos) << res.err;
+    EXPECT_TRUE(res.out.empty());
+  }
+  // When the preconditions hold, --require changes nothing.
+  TempDir dir;
+  const auto ok = run_ppfxt({"settle", "--p", "1/2", "--q", "2", "--mu1", "1", "--mu2", "1",
+                             "--mu3", "0.1", "--tau", "0.5", "--require", "lemma3,lemma4"},
+                            dir.path);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+struct BadInput {
+  std::string flag;   ///< the flag whose value is replaced (or added)
+  std::string value;  ///< "" for a flag without a value
+  std::string named;  ///< what the message must contain
+};
+
+TEST(Settle, BadInputExitsTwoNamingTheParameterAndWritesNothing) {
+  const std::vector<BadInput> cases{
+      {"--p", "1.5", "--p must satisfy 0 < p < 1 per (3)"},
+      {"--p", "0", "--p must satisfy 0 < p < 1 per (3)"},
+      {"--p", "1", "--p must satisfy 0 < p < 1 per (3)"},
+      {"--p", "-1/2", "--p must satisfy 0 < p < 1 per (3)"},
+      {"--q", "1", "--q must satisfy q > 1 per (3)"},
+      {"--q", "1/2", "--q must satisfy q > 1 per (3)"},
+      {"--tau", "1", "--tau must satisfy 0 < tau < 1 per (4)"},
+      {"--tau", "0", "--tau must satisfy 0 < tau < 1 per (4)"},
+      {"--tau", "1.5", "--tau must satisfy 0 < tau < 1 per (4)"},
+      {"--mu1", "0", "--mu1 must satisfy mu1 > 0 per (3)"},
+      {"--mu2", "-2", "--mu2 must satisfy mu2 > 0 per (3)"},
+      {"--mu3", "0", "--mu3 must satisfy 0 < mu3 < inf per (3)"},
+      {"--mu3", "-0.1", "--mu3 must satisfy 0 < mu3 < inf per (3)"},
+      {"--V0", "0", "--V0 must satisfy V0 > 0"},
+      {"--p", "abc", "--p: 'abc' is not a number"},
+      {"--q", "5/3x", "--q: '5/3x' is not a number"},
+      {"--tau", "1/0", "--tau: '1/0' has a zero denominator"},
+      {"--mu1", "sqrt(x)", "--mu1: 'sqrt(x)' is not a number"},
+      {"--require", "lemma9", "--require: unknown lemma 'lemma9'"},
+      {"--bogus", "", "--bogus"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.flag + " " + c.value);
+    std::vector<std::string> args{"settle", "--p", "3/5",   "--q", "7/5",   "--mu1", "1",
+                                  "--mu2",  "1",   "--mu3", "0.1", "--tau", "0.5",   "--json"};
+    const auto it = std::find(args.begin(), args.end(), c.flag);
+    if (it != args.end()) {
+      *(it + 1) = c.value;
+    } else {
+      args.push_back(c.flag);
+      if (!c.value.empty()) args.push_back(c.value);
+    }
+    TempDir dir;
+    const auto res = run_ppfxt(args, dir.path);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    EXPECT_NE(res.err.find(c.named), std::string::npos) << res.err;
+    EXPECT_TRUE(res.out.empty()) << res.out;
+    EXPECT_EQ(dir.entries(), 0u);
+  }
+  TempDir dir;
+  const auto missing = run_ppfxt({"settle", "--p", "3/5", "--q", "7/5"}, dir.path);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--mu1"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+}  // namespace ppfxt::app
