@@ -15,6 +15,7 @@
 #include "app/cli.hpp"
 #include "app/figures.hpp"
 #include "app/progress.hpp"
+#include "app/verify_outcome.hpp"
 #include "numeric/claims.hpp"
 #include "numeric/gnuplot.hpp"
 #include "numeric/report.hpp"
@@ -123,9 +124,6 @@ int run_verify(const VerifyOptions& o) {
   const numeric::ReportFiles files = numeric::write_report(out, records, run);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  bool any_fails = false;
-  for (const auto& r : records) any_fails |= r.result.verdict == numeric::Verdict::fails;
-
   if (o.json) {
     print_json(numeric::report_json(records, run));
   } else {
@@ -141,7 +139,7 @@ int run_verify(const VerifyOptions& o) {
     for (const auto& f : figures) fmt::print("figure: {}\n", f.string());
     fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, check_seconds);
   }
-  return o.strict && any_fails ? kStrictFailure : kDone;
+  return verify_exit_code(records, o.strict);
 }
 
 }  // namespace

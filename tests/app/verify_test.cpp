@@ -103,20 +103,19 @@ TEST(Verify, SameSeedSameResult) {
   EXPECT_EQ(a, b);
 }
 
-TEST(Verify, StrictExitsOneExactlyWhenAClaimFails) {
+TEST(Verify, StrictExitCodeFollowsTheVerdicts) {
+  // One run of every claim with few samples gives each claim's verdict; --strict on a claim that
+  // does not fail exits 0, on one that fails (if this build has one) exits 1. The rule itself
+  // is tested on synthetic records in verify_outcome_test.cpp.
   TempDir dir;
-  const auto all = list_claims();
+  const auto all =
+      run_ppfxt({"verify", "--samples", kFewSamples, "--json", "--out", "all"}, dir.path);
+  ASSERT_EQ(all.exit_code, 0) << all.err;
   std::string failing, holding;
-  // Run each claim once (small samples) to find one that fails and one that does not.
-  for (const auto& c : all) {
-    const std::string id = c["id"];
-    const auto res =
-        run_ppfxt({"verify", "--only", id, "--samples", kFewSamples, "--json"}, dir.path);
-    ASSERT_EQ(res.exit_code, 0) << id << ": " << res.err;
-    const std::string verdict = nlohmann::json::parse(res.out)["claims"][0]["verdict"];
-    if (verdict == "fails" && failing.empty()) failing = id;
-    if (verdict != "fails" && holding.empty()) holding = id;
-    if (!failing.empty() && !holding.empty()) break;
+  const auto report = nlohmann::json::parse(all.out);
+  for (const auto& c : report["claims"]) {
+    if (c["verdict"] == "fails" && failing.empty()) failing = c["id"];
+    if (c["verdict"] != "fails" && holding.empty()) holding = c["id"];
   }
   ASSERT_FALSE(holding.empty());
   EXPECT_EQ(run_ppfxt({"verify", "--only", holding, "--samples", kFewSamples, "--strict"}, dir.path)
