@@ -1,5 +1,6 @@
 #include "app/progress.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <fmt/core.h>
@@ -26,14 +27,19 @@ void TerminalProgress::update(std::string_view claim_id, std::uint64_t done, std
   if (now - last_draw_ < kRedrawInterval && done < total) return;
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - started_).count();
-  const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
-  const int filled = static_cast<int>(fraction * kBarWidth + 0.5);
-  std::string bar(static_cast<std::size_t>(std::min(filled, kBarWidth)), '#');
-  bar.append(static_cast<std::size_t>(kBarWidth - static_cast<int>(bar.size())), '-');
-  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-  fmt::print(stderr, "{}  {}  [{}] {:>12}/{:<12} {:.2g}/s", kClearLine, claim_id, bar, done, total,
-             rate);
+  fmt::print(stderr, "{}{}", kClearLine, bar_line(claim_id, done, total, elapsed));
   std::fflush(stderr);
+}
+
+std::string TerminalProgress::bar_line(std::string_view claim_id, std::uint64_t done,
+                                       std::uint64_t total, double elapsed_seconds) {
+  const double fraction =
+      total ? std::min(1.0, static_cast<double>(done) / static_cast<double>(total)) : 1.0;
+  const int filled = static_cast<int>(fraction * kBarWidth + 0.5);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.append(static_cast<std::size_t>(kBarWidth - filled), '-');
+  const double rate = elapsed_seconds > 0 ? static_cast<double>(done) / elapsed_seconds : 0.0;
+  return fmt::format("  {}  [{}] {:>12}/{:<12} {:.2g}/s", claim_id, bar, done, total, rate);
 }
 
 void TerminalProgress::finish(std::string_view claim_id, std::string_view verdict, double seconds) {

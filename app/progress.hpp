@@ -27,6 +27,11 @@ class TerminalProgress final : public numeric::Progress {
   /// Called after the claim ran: prints its verdict line.
   void finish(std::string_view claim_id, std::string_view verdict, double seconds);
 
+  /// The bar line (without the leading carriage return) for `done` of `total` samples after
+  /// `elapsed_seconds`.
+  static std::string bar_line(std::string_view claim_id, std::uint64_t done, std::uint64_t total,
+                              double elapsed_seconds);
+
  private:
   std::mutex mutex_;
   std::string current_;
