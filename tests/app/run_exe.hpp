@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-namespace ppfxt::app::testing {
+namespace ppfxt::app::exe_test {
 
 struct ExeResult {
   int exit_code = -1;
@@ -96,4 +96,4 @@ inline ExeResult run_ppfxt(const std::vector<std::string>& args, const std::file
   return r;
 }
 
-}  // namespace ppfxt::app::testing
+}  // namespace ppfxt::app::exe_test

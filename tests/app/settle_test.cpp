@@ -17,8 +17,8 @@
 namespace ppfxt::app {
 namespace {
 
-using testing::run_ppfxt;
-using testing::TempDir;
+using exe_test::run_ppfxt;
+using exe_test::TempDir;
 
 constexpr double kNull = std::numeric_limits<double>::quiet_NaN();
 

@@ -16,9 +16,9 @@ namespace ppfxt::app {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_ppfxt;
-using testing::slurp;
-using testing::TempDir;
+using exe_test::run_ppfxt;
+using exe_test::slurp;
+using exe_test::TempDir;
 
 /// Samples for the verify runs of these tests: enough to exercise the sampling path, small
 /// enough to keep each run well under a second.
