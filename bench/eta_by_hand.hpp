@@ -74,7 +74,7 @@ inline int eta_by_hand(lemmas::UbfVariant ubf, lemmas::PfVariant pf, const HandP
                        const HandUbf& u, double t, double e1, HandEta& out) noexcept {
   double Kl = -p.einf_l, Ku = p.einf_u, dKl = 0, dKu = 0;
   if (t < p.Ts) {
-    double g, dg;
+    double g = 0, dg = 0;
     const double Al = p.e0 - p.delta_l + p.einf_l;
     detail::shape(pf, t, p.Ts, p.a_l, p.b_l, g, dg);
     Kl = Al * g - p.einf_l;

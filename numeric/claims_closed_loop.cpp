@@ -100,8 +100,8 @@ ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
     const double energy_ratio = m.integral_u1_sq / c.integral_u1_sq;
     const double peak_ratio = m.peak_abs_u1 / c.peak_abs_u1;
     table.push_back({{"run", run_id(d)},
-                     {"m", d.spec->m.str()},
-                     {"n", d.spec->n.str()},
+                     {"m", ratio_text(d.spec->m)},
+                     {"n", ratio_text(d.spec->n)},
                      {"integral_u1_sq", m.integral_u1_sq},
                      {"peak_abs_u1", m.peak_abs_u1},
                      {"energy_ratio_to_classical", energy_ratio},
@@ -126,7 +126,7 @@ ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
     return res;
   }
   res.tight = {{"best_run", run_id(*best)},
-               {"m", best->spec->m.str()},
+               {"m", ratio_text(best->spec->m)},
                {"energy_ratio_to_classical", best_ratio}};
   std::string parts;
   for (const auto& row : table) {

@@ -123,8 +123,8 @@ nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, do
   if (spec.kind != LawKind::cfb) {
     j["ubf"] = spec.kind == LawKind::proposed ? std::string(lemmas::ubf_name(spec.proposed.ubf))
                                               : std::string("none");
-    j["m"] = spec.m.str();
-    j["n"] = spec.n.str();
+    j["m"] = ratio_text(spec.m);
+    j["n"] = ratio_text(spec.n);
     j["c1"] = spec.proposed.ubf_params.c1;
     j["c2"] = spec.proposed.ubf_params.c2;
     j["z2_reading"] = spec.proposed.z2 == Z2Reading::z1 ? "z1" : "w1";

@@ -22,12 +22,6 @@ inline double smoothing(double a, double dsq, double esq) noexcept {
   return std::sqrt((a + dsq + esq) / ((a + esq) * (a + dsq)));
 }
 
-inline bool finite_all(const ProposedEval& o) noexcept {
-  return std::isfinite(o.u1) && std::isfinite(o.dot.x1f) && std::isfinite(o.dot.x2f) &&
-         std::isfinite(o.dot.zeta1) && std::isfinite(o.dot.zeta2) &&
-         std::isfinite(o.dot.omega_hat) && std::isfinite(o.alpha1);
-}
-
 }  // namespace
 
 ProposedController::ProposedController(const ProposedLawParams& params) : p_(params) {
@@ -64,9 +58,8 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
       need_positive(p_.ubf_params.m, "m", "(29)");
       need_positive(p_.ubf_params.n, "n", "(29)");
     }
-    eta_ = generated::eta_kernel(p_.ubf, p_.pf);
-    need(eta_ != nullptr, "no generated eta kernel for this (ubf, pf) pair");
   }
+  step_ = select_step(p_.ubf, p_.pf, p_.funnel);
   pow_p_ = make_signed_power(p_.p, "p");
   pow_q_ = make_signed_power(p_.q, "q");
   pow_1p2p_ = make_signed_power(lemmas::Ratio::make(p_.p.den + 2 * p_.p.num, p_.p.den), "1+2p");
@@ -76,14 +69,19 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
   e2sq_ = p_.epsilon2 * p_.epsilon2;
 }
 
-StepStatus ProposedController::evaluate(double t, double x1, double x2, const ProposedState& s,
-                                        ProposedEval& out) const noexcept {
-  out = ProposedEval{};
+/// The law with the eta kernel K fixed at compile time (inlined into the step); K = nullptr is
+/// the law without PF (z1 = e1, eta1 = 1, eta2 = 0).
+template <generated::EtaKernel K>
+StepStatus ProposedController::step_impl(const ProposedController& c, double t, double x1,
+                                         double x2, const ProposedState& s,
+                                         ProposedEval& out) noexcept {
+  const ProposedLawParams& p_ = c.p_;
   const double e1 = x1 - p_.reference.value(t);
   double z1 = e1, eta1 = 1, eta2 = 0, Kl = -HUGE_VAL, Ku = HUGE_VAL;
-  if (eta_ != nullptr) {
+  if constexpr (K != nullptr) {
     generated::EtaOut k;
-    if (eta_(p_.pf_params, p_.ubf_params, t, e1, k) != 0) {
+    if (K(p_.pf_params, p_.ubf_params, t, e1, k) != 0) {
+      out = ProposedEval{};
       out.e1 = e1;
       return StepStatus::outside_funnel;
     }
@@ -93,42 +91,71 @@ StepStatus ProposedController::evaluate(double t, double x1, double x2, const Pr
   const double w1 = z1 - s.zeta1;
   const double w2 = x2 - s.x1f - s.zeta2;
   // (36), virtual law: w1^(1+2p) and |w1|^(2+2p) = |w1| |w1^(1+2p)|
-  const double w1_1p2p = pow_1p2p_(w1);
+  double w1_q, w1_1p2p;
+  signed_power_pair(w1, c.pow_q_, c.pow_1p2p_, w1_q, w1_1p2p);
   const double a1 = std::fabs(w1) * std::fabs(w1_1p2p);
   const double alpha1 =
       p_.reference.rate(t) -
-      (eta2 + p_.k12 * pow_q_(w1) + p_.k11 * w1_1p2p * smoothing(a1, d1sq_, e1sq_)) / eta1;
+      (eta2 + p_.k12 * w1_q + p_.k11 * w1_1p2p * smoothing(a1, c.d1sq_, c.e1sq_)) / eta1;
   // (33)-(34)
   const double sigma = s.x1f - alpha1;
   const DifferentiatorRates diff =
       differentiator_rhs(DifferentiatorParams{p_.k1f, p_.k2f, p_.mu_f}, s.x1f, s.x2f, alpha1);
   const double dx1f = diff.dx1f, dx2f = diff.dx2f;
   // (35)
-  const double dzeta1 = -p_.k11 * pow_p_(s.zeta1) - p_.k12 * pow_q_(s.zeta1) +
-                        eta1 * (s.x1f - alpha1) + eta1 * s.zeta2;
-  const double dzeta2 = -p_.k21 * pow_p_(s.zeta2) - p_.k22 * pow_q_(s.zeta2) - eta1 * s.zeta1;
+  double z1p, z1q, z2p, z2q;
+  signed_power_pair(s.zeta1, c.pow_p_, c.pow_q_, z1p, z1q);
+  signed_power_pair(s.zeta2, c.pow_p_, c.pow_q_, z2p, z2q);
+  const double dzeta1 = -p_.k11 * z1p - p_.k12 * z1q + eta1 * (s.x1f - alpha1) + eta1 * s.zeta2;
+  const double dzeta2 = -p_.k21 * z2p - p_.k22 * z2q - eta1 * s.zeta1;
   // (36), control; z2 per the chosen reading
-  const double S2 = smoothing(w2 * w2, d2sq_, e2sq_);
+  const double S2 = smoothing(w2 * w2, c.d2sq_, c.e2sq_);
   const double z2 = p_.z2 == Z2Reading::z1 ? z1 : w1;
   const auto& m = p_.model;
-  const double u1 =
-      m.J_alpha / m.L_a *
-      (-p_.k21 * pow_p_(w2) - p_.k22 * pow_q_(w2) + m.g / m.J_alpha * m.m_e * m.L_a * std::cos(x1) +
-       dx1f - eta1 * z2 - s.omega_hat * w2 * S2);
+  double w2p, w2q;
+  signed_power_pair(w2, c.pow_p_, c.pow_q_, w2p, w2q);
+  const double u1 = m.J_alpha / m.L_a *
+                    (-p_.k21 * w2p - p_.k22 * w2q + m.g / m.J_alpha * m.m_e * m.L_a * std::cos(x1) +
+                     dx1f - eta1 * z2 - s.omega_hat * w2 * S2);
   // (37)
   const double domega =
-      p_.lambda1 * (w2 * w2 * S2 - p_.lambda2 * s.omega_hat - p_.lambda3 * pow_q_(s.omega_hat));
+      p_.lambda1 * (w2 * w2 * S2 - p_.lambda2 * s.omega_hat - p_.lambda3 * c.pow_q_(s.omega_hat));
 
   out.u1 = u1;
   out.dot = ProposedState{dx1f, dx2f, dzeta1, dzeta2, domega};
   out.e1 = e1, out.z1 = z1, out.eta1 = eta1, out.eta2 = eta2, out.Kl = Kl, out.Ku = Ku;
   out.alpha1 = alpha1, out.w1 = w1, out.w2 = w2, out.sigma_f = sigma;
-  if (!finite_all(out)) {
+  // One sum is non-finite iff some term is (or their sum overflows, which is as unusable).
+  if (!std::isfinite(u1 + dx1f + dx2f + dzeta1 + dzeta2 + domega + alpha1)) {
     out = ProposedEval{};
     out.e1 = e1;
     return StepStatus::non_finite;
   }
   return StepStatus::ok;
+}
+
+ProposedController::StepFn ProposedController::select_step(lemmas::UbfVariant u,
+                                                           lemmas::PfVariant v, bool funnel) {
+  using U = lemmas::UbfVariant;
+  using V = lemmas::PfVariant;
+  namespace g = generated;
+  if (!funnel) return &step_impl<nullptr>;
+#define PPFXT_STEP(ubf, pf) \
+  if (u == U::ubf && v == V::pf) return &step_impl<&g::eta_##ubf##_##pf>;
+  PPFXT_STEP(ubf29, exp)
+  PPFXT_STEP(ubf29, sech)
+  PPFXT_STEP(ubf29, csch)
+  PPFXT_STEP(ubf29, coth)
+  PPFXT_STEP(ubf30, exp)
+  PPFXT_STEP(ubf30, sech)
+  PPFXT_STEP(ubf30, csch)
+  PPFXT_STEP(ubf30, coth)
+  PPFXT_STEP(ppc, exp)
+  PPFXT_STEP(ppc, sech)
+  PPFXT_STEP(ppc, csch)
+  PPFXT_STEP(ppc, coth)
+#undef PPFXT_STEP
+  throw std::invalid_argument("no generated eta kernel for this (ubf, pf) pair");
 }
 
 ProposedState ProposedController::initial_state(double x1_0, double x2_0) const {

@@ -90,7 +90,9 @@ class ProposedController {
 
   /// The law (32)-(37) at time t for the plant state (x1, x2).
   StepStatus evaluate(double t, double x1, double x2, const ProposedState& s,
-                      ProposedEval& out) const noexcept;
+                      ProposedEval& out) const noexcept {
+    return step_(*this, t, x1, x2, s, out);
+  }
 
   /// zeta1(0), zeta2(0), Omega_hat(0) from the parameters; the differentiator starts on its
   /// input, x1f(0) = alpha1(0), x2f(0) = 0. Throws std::domain_error if e1(0) is outside the
@@ -98,8 +100,16 @@ class ProposedController {
   ProposedState initial_state(double x1_0, double x2_0) const;
 
  private:
+  using StepFn = StepStatus (*)(const ProposedController&, double, double, double,
+                                const ProposedState&, ProposedEval&) noexcept;
+  template <generated::EtaKernel K>
+  static StepStatus step_impl(const ProposedController& c, double t, double x1, double x2,
+                              const ProposedState& s, ProposedEval& out) noexcept;
+  /// The step specialised for the generated kernel of (ubf, pf) (or the law without PF).
+  static StepFn select_step(lemmas::UbfVariant u, lemmas::PfVariant v, bool funnel);
+
   ProposedLawParams p_;
-  generated::EtaKernel eta_ = nullptr;  ///< the generated kernel for (ubf, pf); null when !funnel
+  StepFn step_ = nullptr;
   SignedPower pow_p_, pow_q_, pow_1p2p_;
   double d1sq_ = 0, e1sq_ = 0, d2sq_ = 0, e2sq_ = 0;
 };

@@ -72,6 +72,11 @@ Scenario parse_scenario(std::string_view text, const std::string& source);
 /// Reads and parses a file; throws std::invalid_argument if it cannot be read.
 Scenario load_scenario(const std::filesystem::path& path);
 
+/// "1/7", or "1" for an integer ratio.
+inline std::string ratio_text(const lemmas::Ratio& r) {
+  return r.den == 1 ? std::to_string(r.num) : r.str();
+}
+
 /// The law of one run (constructs and validates the controller).
 Law make_law(const RunSpec& run);
 

@@ -27,6 +27,22 @@ struct SignedPower {
   }
 };
 
+/// x^a and x^b of the same base with one logarithm: |x|^r = exp(r ln|x|) (two exp and one log
+/// instead of two pow; relative error a few ulps times |r ln|x||, far below the step's own).
+inline void signed_power_pair(double x, const SignedPower& a, const SignedPower& b, double& xa,
+                              double& xb) noexcept {
+  const double ax = std::fabs(x);
+  if (!(ax > 0) || !std::isfinite(ax)) {  // 0 (and inf/NaN, passed on for the status check)
+    xa = a(x);
+    xb = b(x);
+    return;
+  }
+  const double l = std::log(ax);
+  const double ya = std::exp(a.exponent * l), yb = std::exp(b.exponent * l);
+  xa = (a.odd_numerator && x < 0) ? -ya : ya;
+  xb = (b.odd_numerator && x < 0) ? -yb : yb;
+}
+
 /// Builds x^r for r = num/den; throws std::invalid_argument naming `name` unless den is odd.
 inline SignedPower make_signed_power(const lemmas::Ratio& r, const std::string& name) {
   if (r.den % 2 == 0) {
