@@ -61,5 +61,7 @@ bool stderr_is_terminal();
 Command add_verify_command(CLI::App& root);
 Command add_settle_command(CLI::App& root);
 Command add_simulate_command(CLI::App& root);
+Command add_eta_command(CLI::App& root);
+Command add_codegen_command(CLI::App& root);
 
 }  // namespace ppfxt::app
