@@ -15,8 +15,9 @@
 //
 // The symbol z2 in (36) is not defined by the paper. Z2Reading::z1 (the default) reads it as z1:
 // then the cross terms eta1 w1 w2 of w1 dw1/dt and -eta1 (z1 - zeta1) w2 of w2 dw2/dt cancel in
-// dV/dt of (38) (claim `theorem1.z2_reading`, checked symbolically by the Lyapunov check of
-// symbolic/); Z2Reading::w1 is the other plausible reading, which leaves eta1 zeta1 w2.
+// dV/dt of (38) (claim `control.z2_reading` of symbolic/claims.cpp: GiNaC shows the eta1 terms of
+// dV/dt along (32)-(37) are eta1 w2 (z1 - z2), zero only for z2 := z1). Z2Reading::w1 is the
+// other plausible reading, which leaves eta1 zeta1 w2.
 //
 // K_l, K_u, z1, eta1 and eta2 come from the generated kernels (ppfxt::generated, issue 3), never
 // from a re-typed formula. Controller::funnel == false is the "without PF" comparison law of
