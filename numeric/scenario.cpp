@@ -72,8 +72,7 @@ class Section {
     } else {
       fail(line_of(n), key, "must be a number");
     }
-    if (!r.contains(v))
-      fail(line_of(n), key, fmt::format("= {} must be {} ({})", v, r.str(), r.why));
+    if (!r.contains(v)) fail(line_of(n), key, fmt::format("{} must be {} ({})", v, r.str(), r.why));
     dst = v;
   }
   void count(const char* key, unsigned& dst, long lo, long hi) {
@@ -139,7 +138,7 @@ class Section {
       fail(line_of(n), key, "= " + v.str() + " must be a ratio of odd integers (" + r.why + ")");
     }
     if (!r.contains(v.value<double>())) {
-      fail(line_of(n), key, fmt::format("= {} must be {} ({})", v.str(), r.str(), r.why));
+      fail(line_of(n), key, fmt::format("{} must be {} ({})", v.str(), r.str(), r.why));
     }
     dst = v;
   }
