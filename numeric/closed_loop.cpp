@@ -173,6 +173,7 @@ std::vector<std::filesystem::path> draw_scenario_figures(const Scenario& sc,
     fig.name = fs.name;
     fig.title = fs.title;
     fig.x.label = "t [s]";
+    if (fs.t_max > 0) fig.x.max = fs.t_max;
     for (const auto& name : fs.runs) {
       const ScenarioRun& r = *by_name.at(name);
       const auto t = column(r.result, [](const Sample& s) { return s.t; });

@@ -409,6 +409,9 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
                  "must be one of \"u1\", \"e1_funnel\", \"adaptive\"");
         }
         s.text("title", fig.title);
+        if (s.get_optional("t_max")) {
+          s.num("t_max", fig.t_max, positive("t_max > 0 s"));
+        }
         const toml::node* rn = s.get("runs");
         const toml::array* ra = rn->as_array();
         if (!ra || ra->empty()) s.fail(Section::line_of(rn), "runs", "must be a non-empty array");

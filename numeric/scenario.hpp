@@ -16,7 +16,7 @@
 //   numeric/cfb_controller.hpp)
 //   [[run]]     name, label, controller ("proposed" | "proposed_no_pf" | "cfb"), and optional
 //               [run.funnel], [run.law], [run.cfb] tables overriding any key of the sections.
-//   [[figure]]  name, kind ("u1" | "e1_funnel" | "adaptive"), title, runs = [names]
+//   [[figure]]  name, kind ("u1" | "e1_funnel" | "adaptive"), title, runs = [names], optional t_max
 // Every key of [plant] ... [cfb] is required (the paper leaves most of them open; the file says
 // why each value was chosen). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
 // The plant's m_e is derived from the masses (numeric/plant.hpp, derive_effective_mass).
@@ -54,6 +54,7 @@ struct FigureSpec {
   std::string kind;  ///< "u1", "e1_funnel", "adaptive"
   std::string title;
   std::vector<std::string> runs;  ///< run names, each must exist
+  double t_max = 0;               ///< right end of the time axis [s]; 0 = the whole horizon
 };
 
 struct Scenario {
