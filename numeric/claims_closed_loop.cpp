@@ -302,7 +302,7 @@ void register_closed_loop_claims(Registry& r) {
            }
            return check_funnel_runs(runs);
          }});
-  r.add({"remark3.control_effort", "Remark 3, Fig. 2",
+  r.add({"fig2.control_effort", "Remark 3, Fig. 2",
          "by selecting appropriate designed parameters, the newly developed UBFs can effectively "
          "diminish the consumption of the control input energy caused by the introduction of "
          "constraints",

@@ -1,7 +1,7 @@
 // Claims checked on the closed-loop runs of Section IV (scenarios/sim1.toml, sim2.toml):
 //   theorem1.funnel          Theorem 1: e1 stays in (K_l, K_u), lies in [-e_inf, ebar_inf] from
 //                            Ts on, and every signal stays bounded (proposed law, UBF (29)/(30)).
-//   remark3.control_effort   Remark 3 / Fig. 2: a suitable m, n reduces the control effort
+//   fig2.control_effort   Remark 3 / Fig. 2: a suitable m, n reduces the control effort
 //                            (int u1^2 dt and peak |u1|) against the classical barrier.
 //   theorem1.settling_bound  (38)-(40) with Lemma 1: the fixed-time bound T1 (5) for the Sim I
 //                            gains against the simulated time V(t) of (38) takes to reach its
@@ -38,7 +38,7 @@ struct RunEvidence {
 /// theorem1.funnel on the given runs: fails with the first offending run as witness.
 ClaimResult check_funnel_runs(const std::vector<RunEvidence>& runs);
 
-/// remark3.control_effort: holds iff some designed run has both a smaller int u1^2 and a smaller
+/// fig2.control_effort: holds iff some designed run has both a smaller int u1^2 and a smaller
 /// peak |u1| than the classical run.
 ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
                                  const RunEvidence& classical);
