@@ -15,8 +15,9 @@
 //
 // The symbol z2 in (36) is not defined by the paper. Z2Reading::z1 (the default) reads it as z1:
 // then the cross terms eta1 w1 w2 of w1 dw1/dt and -eta1 (z1 - zeta1) w2 of w2 dw2/dt cancel in
-// dV/dt of (38) (claim `theorem1.z2_reading`, checked symbolically by the Lyapunov check of
-// symbolic/); Z2Reading::w1 is the other plausible reading, which leaves eta1 zeta1 w2.
+// dV/dt of (38) (claim `control.z2_reading` of symbolic/claims.cpp: GiNaC shows the eta1 terms of
+// dV/dt along (32)-(37) are eta1 w2 (z1 - z2), zero only for z2 := z1). Z2Reading::w1 is the
+// other plausible reading, which leaves eta1 zeta1 w2.
 //
 // K_l, K_u, z1, eta1 and eta2 come from the generated kernels (ppfxt::generated, issue 3), never
 // from a re-typed formula. Controller::funnel == false is the "without PF" comparison law of
@@ -90,7 +91,9 @@ class ProposedController {
 
   /// The law (32)-(37) at time t for the plant state (x1, x2).
   StepStatus evaluate(double t, double x1, double x2, const ProposedState& s,
-                      ProposedEval& out) const noexcept;
+                      ProposedEval& out) const noexcept {
+    return step_(*this, t, x1, x2, s, out);
+  }
 
   /// zeta1(0), zeta2(0), Omega_hat(0) from the parameters; the differentiator starts on its
   /// input, x1f(0) = alpha1(0), x2f(0) = 0. Throws std::domain_error if e1(0) is outside the
@@ -98,8 +101,16 @@ class ProposedController {
   ProposedState initial_state(double x1_0, double x2_0) const;
 
  private:
+  using StepFn = StepStatus (*)(const ProposedController&, double, double, double,
+                                const ProposedState&, ProposedEval&) noexcept;
+  template <generated::EtaKernel K>
+  static StepStatus step_impl(const ProposedController& c, double t, double x1, double x2,
+                              const ProposedState& s, ProposedEval& out) noexcept;
+  /// The step specialised for the generated kernel of (ubf, pf) (or the law without PF).
+  static StepFn select_step(lemmas::UbfVariant u, lemmas::PfVariant v, bool funnel);
+
   ProposedLawParams p_;
-  generated::EtaKernel eta_ = nullptr;  ///< the generated kernel for (ubf, pf); null when !funnel
+  StepFn step_ = nullptr;
   SignedPower pow_p_, pow_q_, pow_1p2p_;
   double d1sq_ = 0, e1sq_ = 0, d2sq_ = 0, e2sq_ = 0;
 };

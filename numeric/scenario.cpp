@@ -72,8 +72,7 @@ class Section {
     } else {
       fail(line_of(n), key, "must be a number");
     }
-    if (!r.contains(v))
-      fail(line_of(n), key, fmt::format("= {} must be {} ({})", v, r.str(), r.why));
+    if (!r.contains(v)) fail(line_of(n), key, fmt::format("{} must be {} ({})", v, r.str(), r.why));
     dst = v;
   }
   void count(const char* key, unsigned& dst, long lo, long hi) {
@@ -139,7 +138,7 @@ class Section {
       fail(line_of(n), key, "= " + v.str() + " must be a ratio of odd integers (" + r.why + ")");
     }
     if (!r.contains(v.value<double>())) {
-      fail(line_of(n), key, fmt::format("= {} must be {} ({})", v.str(), r.str(), r.why));
+      fail(line_of(n), key, fmt::format("{} must be {} ({})", v.str(), r.str(), r.why));
     }
     dst = v;
   }
@@ -410,6 +409,9 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
                  "must be one of \"u1\", \"e1_funnel\", \"adaptive\"");
         }
         s.text("title", fig.title);
+        if (s.get_optional("t_max")) {
+          s.num("t_max", fig.t_max, positive("t_max > 0 s"));
+        }
         const toml::node* rn = s.get("runs");
         const toml::array* ra = rn->as_array();
         if (!ra || ra->empty()) s.fail(Section::line_of(rn), "runs", "must be a non-empty array");
