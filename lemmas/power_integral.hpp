@@ -39,6 +39,9 @@ T inverse_binomial_integral(const T& A, const T& B, const T& k) {
   auto integrate = [&](const T& lo, const T& hi) {
     T err(0), l1(0);
     const T v = integrator.integrate(f, lo, hi, tol, &err, &l1);
+    // Boost 1.74 reports a finite-interval error in the units of [-1, 1] (l1 is scaled, err is
+    // not): scale it by the half-width before comparing.
+    err *= (hi - lo) / T(2);
     if (!(err <= tol * T(16) * l1)) {
       throw std::domain_error("power_integral: tanh-sinh quadrature did not converge");
     }

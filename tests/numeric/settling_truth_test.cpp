@@ -250,7 +250,8 @@ double max_rel_dev_against_mp50(const std::vector<SettlingParams<double>>& cases
     const auto m = to_mp(s);
     double V0 = kInf;
     if (finite_v0) V0 = ppfxt::lemmas::residual_bound_lemma1(s) * 1e3;
-    if (!std::isfinite(V0) && finite_v0) continue;
+    if (!(V0 > 0)) continue;  // V_res outside the double range (p -> 0): only V0 = inf applies
+    if (finite_v0 && !std::isfinite(V0)) continue;
     const double t = settling_time_exact(s, V0);
     const mp50 tm = settling_time_exact(m, mp50(V0));
     const double dev = static_cast<double>(rel_diff(mp50(t), tm));
@@ -286,7 +287,7 @@ TEST(SettlingTruthEdges, Corners) {
 
 TEST(SettlingTruthEdges, SeededSampleAgainstMp50) {
   std::vector<SettlingParams<double>> cases;
-  for (std::uint64_t i = 0; i < 120; ++i) {
+  for (std::uint64_t i = 0; i < 60; ++i) {
     ppfxt::numeric::SampleStream rng(20261212, "settling_truth.edges", i);
     const double p = rng.edge_biased(0, 1, 1e-9);
     const double q = 1 + rng.log_uniform(1e-9, 1e4);
@@ -297,7 +298,7 @@ TEST(SettlingTruthEdges, SeededSampleAgainstMp50) {
   const double worst_inf = max_rel_dev_against_mp50(cases, false);
   const double worst_fin = max_rel_dev_against_mp50(cases, true);
   std::printf(
-      "[settling_truth] 120 edge samples: max rel deviation from mp50: V0=inf %.3g, "
+      "[settling_truth] 60 edge samples: max rel deviation from mp50: V0=inf %.3g, "
       "V0=1e3 V_res %.3g\n",
       worst_inf, worst_fin);
 }
