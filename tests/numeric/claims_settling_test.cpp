@@ -1,0 +1,188 @@
+// Tests of the settling-time checkers (numeric/claims_settling.*): each checker is handed a
+// bound that must fail and shown to catch it with a 50-digit-rechecked witness; shards merge to
+// the single-run result; the same seed gives the same worst case whatever the thread count; the
+// stable Remark 1 margin agrees with the printed formulas at 50 digits; the registered claims
+// reach their verdicts on small runs.
+#include "numeric/claims_settling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <initializer_list>
+
+#include "lemmas/lemma1.hpp"
+#include "lemmas/remark1.hpp"
+#include "numeric/claims.hpp"
+#include "numeric/remark1_margin.hpp"
+
+namespace {
+
+using namespace ppfxt::numeric;
+using namespace ppfxt::numeric::settling;
+using ppfxt::mp50;
+
+RunContext ctx_with(unsigned threads, Shard shard = {}) {
+  RunContext c;
+  c.seed = 4242;
+  c.threads = threads;
+  c.shard = shard;
+  return c;
+}
+
+Params benign_sample(SampleStream& rng) {
+  return {rng.uniform(0.1, 0.9),    1 + rng.log_uniform(0.05, 20), rng.log_uniform(0.1, 10),
+          rng.log_uniform(0.1, 10), rng.log_uniform(0.1, 10),      rng.uniform(0.1, 0.9)};
+}
+ParamsMp lift(const Params& s) { return ppfxt::lemmas::convert<mp50>(s); }
+
+Bound scaled_t1(double k) {
+  return {[k](const Params& s) { return k * ppfxt::lemmas::settling_time_lemma1(s); },
+          [k](const ParamsMp& m) { return mp50(k) * ppfxt::lemmas::settling_time_lemma1(m); },
+          [](const Params& s) { return ppfxt::lemmas::settling_time_lemma1(s); }};
+}
+
+TEST(ClaimsSettling, BoundVsTruthCatchesHalfT1) {
+  const auto ctx = ctx_with(2);
+  const auto good = check_bound_vs_truth(ctx, "test.t1", 300, benign_sample, scaled_t1(1.0), lift);
+  EXPECT_EQ(good.violations(), 0u);
+  EXPECT_GT(good.worst_relative_margin(), 0.0);
+  const auto bad = check_bound_vs_truth(ctx, "test.t1", 300, benign_sample, scaled_t1(0.5), lift);
+  EXPECT_GT(bad.violations(), 0u);
+  const ClaimResult r = result_from_tally(bad, "half T1");
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  ASSERT_TRUE(r.witness.contains("margin_mp50"));
+  EXPECT_LT(r.witness["margin_mp50"].get<double>(), 0.0);
+  EXPECT_GT(bad.rechecks(), 0u);
+}
+
+/// T2 replaced by k T2: margin ln(T2/T1) + ln k, a difference of terms of size |ln k|.
+RatioModel scaled_t2(double k) {
+  return {[k](const Params& s) {
+            const double lr = remark1_log_ratio(s).total();
+            return std::pair<double, double>{lr + std::log(k), lr + std::abs(std::log(k))};
+          },
+          [k](const ParamsMp& m) { return remark1_log_ratio_printed(m) + log(mp50(k)); }};
+}
+
+TEST(ClaimsSettling, Remark1CatchesSlightlySmallT2) {
+  const auto ctx = ctx_with(2);
+  constexpr std::uint64_t n = 200'000;
+  const auto good_acc = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n, remark1_model());
+  const auto& good = good_acc.tally;
+  EXPECT_EQ(good.violations(), 0u);
+  EXPECT_EQ(good_acc.printed_violations, 0u);
+  EXPECT_GT(good_acc.printed_checks, 0u);
+  EXPECT_LT(good_acc.min_log_ratio, 1e-12);  // the tight stratum reaches T2/T1 -> 1
+  // A T2 too small by one part in 1e9 is wrong only where T2/T1 < 1 + 1e-9: the tight stratum
+  // must find such points and confirm them at 50 digits.
+  const auto slight = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0).tally;
+  EXPECT_GT(slight.violations(), 0u);
+  const ClaimResult r = result_from_tally(slight, "slightly small T2");
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  EXPECT_LT(r.witness["margin_mp50"].get<double>(), 0.0);
+  const auto half = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", 20'000, scaled_t2(0.5), 0).tally;
+  EXPECT_GT(half.violations(), 1000u);
+}
+
+TEST(ClaimsSettling, Remark1StableMarginMatchesPrintedAt50Digits) {
+  // The stable ln(T2/T1) (numeric/remark1_margin.hpp) against (5) and (8) evaluated at 50
+  // digits, over the Remark 1 sample including its tight stratum: relative to the margin.
+  double worst = 0;
+  for (std::uint64_t i = 0; i < 3000; ++i) {
+    SampleStream rng(99, "remark1.t1_lt_t2", i);
+    const Params s = sample_remark1(rng);
+    const double stable = remark1_log_ratio(s).total();
+    const mp50 printed = remark1_log_ratio_printed(ppfxt::lemmas::convert<mp50>(s));
+    const double rel = static_cast<double>(abs(mp50(stable) - printed) / printed);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, 1e-9) << "p=" << s.p << " q=" << s.q << " tau=" << s.tau
+                         << " rho=" << s.mu1 / s.mu2;
+  }
+  std::printf("[claims_settling] stable ln(T2/T1) vs printed at 50 digits: max rel dev %.3g\n",
+              worst);
+}
+
+TEST(ClaimsSettling, ShardsMergeToSingleRunAndThreadsDoNotMatter) {
+  constexpr std::uint64_t n = 60'000;
+  const auto single =
+      check_t1_lt_t2(ctx_with(1), "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0).tally;
+  const auto two = check_t1_lt_t2(ctx_with(2), "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0).tally;
+  MarginTally merged(Strictness::strict);
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    merged.merge(
+        check_t1_lt_t2(ctx_with(2, Shard{k, 3}), "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0)
+            .tally);
+  }
+  for (const MarginTally* t : std::initializer_list<const MarginTally*>{&two, &merged}) {
+    EXPECT_EQ(t->samples(), single.samples());
+    EXPECT_EQ(t->rechecks(), single.rechecks());
+    EXPECT_EQ(t->violations(), single.violations());
+    EXPECT_EQ(t->worst(), single.worst());
+  }
+  EXPECT_EQ(single.samples(), n);
+  EXPECT_GT(single.violations(), 0u);  // a run where the worst case is a real witness
+}
+
+TEST(ClaimsSettling, SameSeedSameWorstCase) {
+  const auto a =
+      check_bound_vs_truth(ctx_with(2), "test.seed", 200, benign_sample, scaled_t1(1.0), lift);
+  const auto b =
+      check_bound_vs_truth(ctx_with(1), "test.seed", 200, benign_sample, scaled_t1(1.0), lift);
+  EXPECT_EQ(a.worst(), b.worst());
+  auto other = ctx_with(2);
+  other.seed = 4243;
+  const auto c = check_bound_vs_truth(other, "test.seed", 200, benign_sample, scaled_t1(1.0), lift);
+  EXPECT_NE(a.worst(), c.worst());
+}
+
+// The registered claims on small runs reach the verdicts the analysis predicts.
+ClaimRecord run_one(const char* id, std::uint64_t samples) {
+  Registry r;
+  register_settling_claims(r);
+  RunContext ctx;
+  ctx.samples = samples;
+  auto recs = r.run(ctx, id);
+  EXPECT_EQ(recs.size(), 1u) << id;
+  return recs.at(0);
+}
+
+TEST(ClaimsSettling, ResidualSetHolds) {
+  const auto rec = run_one("lemma1.residual_set", 300);
+  EXPECT_EQ(rec.result.verdict, Verdict::holds) << rec.result.evidence;
+  EXPECT_EQ(rec.result.samples, 300u);
+}
+
+TEST(ClaimsSettling, Remark2Holds) {
+  const auto rec = run_one("remark2.reflection", 3000);
+  EXPECT_EQ(rec.result.verdict, Verdict::holds) << rec.result.evidence;
+  EXPECT_LT(rec.result.worst["max_relative_deviation_mp50"].get<double>(), 1e-30);
+}
+
+TEST(ClaimsSettling, Lemma2Relation) {
+  const auto rec = run_one("lemma2.relation", 3000);
+  EXPECT_EQ(rec.result.verdict, Verdict::holds) << rec.result.evidence;
+}
+
+TEST(ClaimsSettling, IaClosedForm) {
+  const auto rec = run_one("lemma3.ia_closed_form", 60);
+  EXPECT_EQ(rec.result.verdict, Verdict::holds) << rec.result.evidence;
+  const auto full = run_one("lemma3.full_integral", 1);
+  EXPECT_EQ(full.result.verdict, Verdict::holds) << full.result.evidence;
+}
+
+TEST(ClaimsSettling, Lemma4PrintedVsTight) {
+  const auto rec = run_one("lemma4.printed_vs_tight", 500);
+  EXPECT_EQ(rec.result.verdict, Verdict::loose) << rec.result.evidence;
+  EXPECT_GT(rec.result.tight["max_ratio"].get<double>(), 1.0);
+  EXPECT_GE(rec.result.tight["min_ratio"].get<double>(), 1.0);
+  ASSERT_EQ(rec.result.findings.size(), 1u);
+  EXPECT_EQ(rec.result.findings[0].source, "Lemma 4");
+}
+
+TEST(ClaimsSettling, Lemma4WithLemma23) {
+  const auto rec = run_one("lemma4.with_lemma2_3", 500);
+  EXPECT_EQ(rec.result.verdict, Verdict::misprint) << rec.result.evidence;
+  EXPECT_TRUE(rec.result.tight["tight_equals_lemma2_3"].get<bool>());
+}
+
+}  // namespace
