@@ -5,6 +5,10 @@
 // by Boost.Math quadrature, to 1e-10 relative or better (kSettlingTruthRelTol). V_res lies
 // strictly above the equilibrium of the comparison system, so the integrand is finite on
 // [V_res, V0]; from infinity the integral converges because q > 1.
+// Method and measured accuracy: numeric/settling_truth.cpp (log variable, no cancellation near
+// the equilibrium, tail rescaled for q -> 1); where the logarithms of the coefficients exceed
+// 1e5 in magnitude (V_res far outside the double range, q ~ 1e5 and beyond) the double version
+// evaluates at 50 digits and rounds.
 // Preconditions: lemmas::validate(s) and mu3 > 0 (mu3 = 0: V_res = 0 and T_exact is the Gamma
 // integral of (5) with tau = 1); V0 > 0. Throws std::invalid_argument on bad parameters and
 // std::domain_error if the quadrature cannot reach its tolerance.
