@@ -127,10 +127,10 @@ int run_verify(const VerifyOptions& o) {
   if (o.json) {
     print_json(numeric::report_json(records, run));
   } else {
-    fmt::print("{:<40} {:<14} {:<10} {:>12} {:>9}\n", "claim", "source", "verdict", "samples",
+    fmt::print("{:<40} {:<20} {:<10} {:>12} {:>9}\n", "claim", "source", "verdict", "samples",
                "seconds");
     for (const auto& r : records) {
-      fmt::print("{:<40} {:<14} {:<10} {:>12} {:>9.2f}\n", r.spec->id, r.spec->source,
+      fmt::print("{:<40} {:<20} {:<10} {:>12} {:>9.2f}\n", r.spec->id, r.spec->source,
                  numeric::verdict_name(r.result.verdict), r.result.samples, r.seconds);
     }
     const auto findings = numeric::gather_findings(records);
