@@ -101,6 +101,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
      << "  const double su = Ku - e1;\n"
      << "  if (!(sl > 0.0) || !(su > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
   if (u == UbfVariant::ppc) os << "  (void)ubf;\n";
+  p.set_outer_factors({"dKl", "dKu"});
   p.add_output(out + "z1", layer.z1);
   p.add_output(out + "eta1", layer.eta1);
   p.add_output(out + "eta2", layer.eta2);

@@ -36,6 +36,21 @@ double to_double(const numeric& v, const ex& where) {
 CsePrinter::CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix)
     : symbol_text_(std::move(symbol_text)), math_prefix_(std::move(math_prefix)) {}
 
+void CsePrinter::set_outer_factors(const std::vector<std::string>& names) {
+  outer_texts_.clear();
+  for (const std::string& name : names) {
+    auto it = symbol_text_.find(name);
+    if (it == symbol_text_.end()) throw std::invalid_argument("printer: unmapped symbol " + name);
+    outer_texts_.push_back(it->second);
+  }
+}
+
+bool CsePrinter::is_outer(int id) const {
+  const Node& n = nodes_[id];
+  return n.kind == Kind::sym &&
+         std::find(outer_texts_.begin(), outer_texts_.end(), n.text) != outer_texts_.end();
+}
+
 int CsePrinter::intern(Node n) {
   auto it = by_key_.find(n.key);
   if (it != by_key_.end()) return it->second;
@@ -77,6 +92,37 @@ int CsePrinter::make(Kind kind, std::vector<int> kids, std::string text, long k,
       if (ka != kb) return ka < kb;
       return nodes_[a].kind != Kind::neg && nodes_[b].kind == Kind::neg;
     });
+  }
+  if (kind == Kind::mul) {
+    // A constant factor multiplies the product of the others as one node, so that c * a * t
+    // shares a * t with the plain a * t (e.g. the 2 * a * t / tau next to a * t / tau of (22)).
+    std::vector<int> consts, rest;
+    for (int c : kids) (nodes_[c].kind == Kind::constant ? consts : rest).push_back(c);
+    if (!consts.empty() && rest.size() >= 2) {
+      consts.push_back(make(Kind::mul, std::move(rest), {}, 0, true));
+      const int id = make(Kind::mul, std::move(consts), {}, 0, true);
+      return negative ? make(Kind::neg, {id}) : id;
+    }
+    // An outer factor multiplies the product of the others (set_outer_factors).
+    const auto outer = std::find_if(kids.begin(), kids.end(), [&](int c) { return is_outer(c); });
+    if (consts.empty() && kids.size() >= 3 && outer != kids.end()) {
+      const int o = *outer;
+      kids.erase(outer);
+      const int id =
+          make(Kind::mul, {o, make(Kind::mul, std::move(kids), {}, 0, true)}, {}, 0, true);
+      return negative ? make(Kind::neg, {id}) : id;
+    }
+  }
+  if (kind == Kind::div && nodes_[kids[0]].kind == Kind::mul && nodes_[kids[0]].kids.size() == 2) {
+    // (c * x) / d = c * (x / d) for a constant or outer factor c: shares x / d (the 2 a t / tau
+    // next to a t / tau of (22); the dK_l c1 m s_l^-m / s_l next to c1 m s_l^-m / s_l).
+    std::vector<int> cx = nodes_[kids[0]].kids;
+    auto pulled = [&](int c) { return nodes_[c].kind == Kind::constant || is_outer(c); };
+    if (pulled(cx[1]) && !pulled(cx[0])) std::swap(cx[0], cx[1]);
+    if (pulled(cx[0]) && !pulled(cx[1])) {
+      const int id = make(Kind::mul, {cx[0], make(Kind::div, {cx[1], kids[1]})}, {}, 0, true);
+      return negative ? make(Kind::neg, {id}) : id;
+    }
   }
   if (kind == Kind::add && !kids.empty() && nodes_[kids[0]].kind == Kind::neg) {
     for (int& c : kids) c = negate(c);
@@ -158,7 +204,13 @@ int CsePrinter::lower(const ex& e) {
     for (std::size_t i = 0; i < e.nops(); ++i) {
       const ex f = e.op(i);
       if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<numeric>(f.op(1)) &&
-          GiNaC::ex_to<numeric>(f.op(1)).is_negative()) {
+          GiNaC::ex_to<numeric>(f.op(1)).is_integer() && GiNaC::is_a<GiNaC::power>(f.op(0)) &&
+          !GiNaC::is_a<numeric>(f.op(0).op(1))) {
+        // (x^r)^k with symbolic r, integer k: x^(r k), one pow(x, -r) instead of a division
+        // by pow(x, r) (bases are positive where the kernels are evaluated: s_l, s_u > 0).
+        num.push_back(lower_power(f.op(0).op(0), f.op(0).op(1) * f.op(1)));
+      } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<numeric>(f.op(1)) &&
+                 GiNaC::ex_to<numeric>(f.op(1)).is_negative()) {
         den.push_back(lower_power(f.op(0), -f.op(1)));
       } else {
         num.push_back(lower(f));
@@ -283,16 +335,37 @@ std::string CsePrinter::str(const std::string& indent) const {
       }
       state[id] = 2;
       const Kind k = nodes_[id].kind;
-      if (k != Kind::sym && k != Kind::constant && k != Kind::neg) {
-        temp[id] = static_cast<int>(order.size());
-        order.push_back(id);
-      }
+      if (k != Kind::sym && k != Kind::constant && k != Kind::neg) order.push_back(id);
       stack.pop_back();
     }
   }
-  std::string s;
+  // A divisor used by more than one division is inverted once: x / d prints as x * r with
+  // r = 1.0 / d (emitted just before its first use; an existing 1.0 / d is that r).
+  std::vector<int> divisor_uses(nodes_.size(), 0), reciprocal(nodes_.size(), -1);
   for (int id : order) {
-    s += indent + "const double v" + std::to_string(temp[id]) + " = " + node_expr(id, temp) + ";\n";
+    if (nodes_[id].kind == Kind::div) ++divisor_uses[nodes_[id].kids[1]];
+  }
+  std::string s;
+  int next_temp = 0;
+  auto emit = [&](const std::string& rhs) {
+    s += indent + "const double v" + std::to_string(next_temp) + " = " + rhs + ";\n";
+    return next_temp++;
+  };
+  for (int id : order) {
+    const Node& n = nodes_[id];
+    if (n.kind != Kind::div || divisor_uses[n.kids[1]] < 2) {
+      const std::string rhs = node_expr(id, temp);
+      temp[id] = emit(rhs);
+      continue;
+    }
+    const int d = n.kids[1];
+    if (reciprocal[d] < 0) reciprocal[d] = emit("1.0 / " + leaf_or_temp(d, temp));
+    const Node& num = nodes_[n.kids[0]];
+    if (num.kind == Kind::constant && num.text == "1.0") {
+      temp[id] = reciprocal[d];
+    } else {
+      temp[id] = emit(leaf_or_temp(n.kids[0], temp) + " * v" + std::to_string(reciprocal[d]));
+    }
   }
   for (const auto& [lhs, id] : outputs_) s += indent + lhs + " = " + leaf_or_temp(id, temp) + ";\n";
   return s;

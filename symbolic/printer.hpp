@@ -7,7 +7,11 @@
 // expressions, never on GiNaC's run-dependent term order: regenerating gives identical bytes.
 // Printing rules: integer powers as multiplication chains (k <= kMaxChain), negative powers as
 // one division, x^(1/2) as sqrt, x^(k + r) with symbolic r as pow(x, r) times x^k (so pow(s, -m)
-// is shared by z1, eta1, eta2), constants with 17 significant digits.
+// is shared by z1, eta1, eta2), (x^r)^k with symbolic r as pow(x, r k) (no division by pow),
+// constants with 17 significant digits. A divisor used by two or more divisions is inverted once
+// (r = 1.0 / d, then x * r); a single division stays x / d. A constant factor multiplies the
+// product of the other factors as one node, and (c x) / d is c (x / d), so 2 a t / tau reuses
+// a t / tau; outer factors (set_outer_factors) do the same for eta2 = dK * (eta1 term).
 // Preconditions: real rational constants; functions among exp, log, cosh, sinh, tanh, expm1;
 // throws std::invalid_argument otherwise (naming the offending expression).
 #pragma once
@@ -34,6 +38,11 @@ class CsePrinter {
   /// `math_prefix` is prepended to math functions ("std::" for C++, "" for C).
   CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix);
 
+  /// Symbols (GiNaC names) that multiply the rest of any product they appear in, e.g. dK_l in
+  /// eta2 = -dK_l dz1/ds_l: dK_l * (c1 m s_l^-m / s_l) reuses the eta1 term. Call before
+  /// add_output.
+  void set_outer_factors(const std::vector<std::string>& names);
+
   /// Adds an output `lhs = e;` (outputs are printed in the order added).
   void add_output(std::string lhs, const GiNaC::ex& e);
 
@@ -58,12 +67,14 @@ class CsePrinter {
   int make(Kind kind, std::vector<int> kids, std::string text = {}, long k = 0,
            bool commutative = false);
   int constant(double v);
+  bool is_outer(int id) const;
   int negate(int id);
   std::string leaf_or_temp(int id, const std::vector<int>& temp) const;
   std::string node_expr(int id, const std::vector<int>& temp) const;
 
   std::map<std::string, std::string> symbol_text_;
   std::string math_prefix_;
+  std::vector<std::string> outer_texts_;  // symbol texts of the outer factors
   std::vector<Node> nodes_;
   std::map<std::string, int> by_key_;
   std::vector<std::pair<std::string, int>> outputs_;

@@ -64,6 +64,64 @@ TEST(Printer, SymbolicExponentSharesPow) {
             "  d = v1;\n");
 }
 
+TEST(Printer, RepeatedDivisorIsInvertedOnce) {
+  // x / y and y^-1 share one 1.0 / y; the single division by x stays a division.
+  Fixture f;
+  f.printer.add_output("a", f.x / f.y);
+  f.printer.add_output("b", pow(f.y, -1) + GiNaC::exp(f.x) / f.y);
+  f.printer.add_output("c", f.y / f.x);
+  EXPECT_EQ(f.printer.str(""),
+            "const double v0 = 1.0 / p->y;\n"
+            "const double v1 = x * v0;\n"
+            "const double v2 = exp(x);\n"
+            "const double v3 = v2 * v0;\n"
+            "const double v4 = v3 + v0;\n"
+            "const double v5 = p->y / x;\n"
+            "a = v1;\n"
+            "b = v4;\n"
+            "c = v5;\n");
+}
+
+TEST(Printer, ConstantTimesProductSharesTheProduct) {
+  // 2 x y reuses the x y of the first output.
+  Fixture f;
+  f.printer.add_output("a", GiNaC::exp(f.x * f.y));
+  f.printer.add_output("b", GiNaC::exp(2 * f.x * f.y));
+  EXPECT_EQ(f.printer.str(""),
+            "const double v0 = p->y * x;\n"
+            "const double v1 = exp(v0);\n"
+            "const double v2 = v0 * 2.0;\n"
+            "const double v3 = exp(v2);\n"
+            "a = v1;\n"
+            "b = v3;\n");
+}
+
+TEST(Printer, PowerOfSymbolicPowerIsOnePow) {
+  // y / x^m is y * pow(x, -m): no division.
+  Fixture f;
+  f.printer.add_output("a", f.y / pow(f.x, f.m));
+  EXPECT_EQ(f.printer.str(""),
+            "const double v0 = pow(x, (-m));\n"
+            "const double v1 = v0 * p->y;\n"
+            "a = v1;\n");
+}
+
+TEST(Printer, OuterFactorMultipliesTheSharedRest) {
+  // With y outer, y m exp(x) / x is y times the m exp(x) / x of the first output.
+  Fixture f;
+  f.printer.set_outer_factors({"y"});
+  f.printer.add_output("a", f.m * GiNaC::exp(f.x) / f.x);
+  f.printer.add_output("b", f.y * f.m * GiNaC::exp(f.x) / f.x);
+  EXPECT_EQ(f.printer.str(""),
+            "const double v0 = exp(x);\n"
+            "const double v1 = v0 * m;\n"
+            "const double v2 = v1 / x;\n"
+            "const double v3 = v2 * p->y;\n"
+            "a = v2;\n"
+            "b = v3;\n");
+  EXPECT_THROW(f.printer.set_outer_factors({"w"}), std::invalid_argument);
+}
+
 TEST(Printer, RejectsUnmappedSymbolAndUnsupportedFunction) {
   Fixture f;
   GiNaC::realsymbol w{"w"};
