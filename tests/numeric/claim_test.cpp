@@ -1,0 +1,71 @@
+// numeric/claim.hpp: the registry refuses claims without a test or with a duplicate id, runs the
+// claims --only selects, and writes the DESIGN.md section 3 fields.
+#include "numeric/claim.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ppfxt::numeric {
+namespace {
+
+ClaimSpec spec(std::string id, Verdict v) {
+  return {std::move(id), "Lemma 9", "statement", "tests/numeric/claim_test.cpp:Claim.X",
+          [v](const RunContext&) {
+            ClaimResult r;
+            r.verdict = v;
+            r.samples = 3;
+            return r;
+          }};
+}
+
+TEST(Claim, GlobMatch) {
+  EXPECT_TRUE(glob_match("*", "anything"));
+  EXPECT_TRUE(glob_match("lemma8.*", "lemma8.sqrt_bound"));
+  EXPECT_TRUE(glob_match("lemma?.bound", "lemma7.bound"));
+  EXPECT_TRUE(glob_match("*.certified", "remark1.t1_lt_t2.certified"));
+  EXPECT_FALSE(glob_match("lemma8.*", "lemma7.bound"));
+  EXPECT_FALSE(glob_match("lemma?.bound", "lemma10.bound"));
+  EXPECT_FALSE(glob_match("", "x"));
+}
+
+TEST(Claim, RegistryRefusesDuplicatesAndMissingTests) {
+  Registry r;
+  r.add(spec("a.b", Verdict::holds));
+  EXPECT_THROW(r.add(spec("a.b", Verdict::holds)), std::invalid_argument);
+  ClaimSpec untested = spec("c.d", Verdict::holds);
+  untested.test.clear();
+  EXPECT_THROW(r.add(untested), std::invalid_argument);
+  EXPECT_EQ(r.specs().size(), 1u);
+}
+
+TEST(Claim, RunSelectsByGlobAndRecordsVerdicts) {
+  Registry r;
+  r.add(spec("lemma8.x", Verdict::holds));
+  r.add(spec("lemma7.y", Verdict::fails));
+  const auto only8 = r.run(RunContext{}, "lemma8.*");
+  ASSERT_EQ(only8.size(), 1u);
+  EXPECT_EQ(only8[0].spec->id, "lemma8.x");
+  const auto all = r.run(RunContext{});
+  ASSERT_EQ(all.size(), 2u);
+  const nlohmann::json j = to_json(all[1]);
+  EXPECT_EQ(j["id"], "lemma7.y");
+  EXPECT_EQ(j["verdict"], "fails");
+  EXPECT_EQ(j["samples"], 3);
+  for (const char* key : {"id", "source", "statement", "verdict", "samples", "worst", "witness",
+                          "tight", "seconds"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+}
+
+TEST(Claim, ShardOwnership) {
+  const Shard s{1, 3};
+  EXPECT_FALSE(s.owns(0));
+  EXPECT_TRUE(s.owns(1));
+  EXPECT_TRUE(s.owns(4));
+  EXPECT_EQ(RunContext{}.samples_or(42), 42u);
+  RunContext c;
+  c.samples = 5;
+  EXPECT_EQ(c.samples_or(42), 5u);
+}
+
+}  // namespace
+}  // namespace ppfxt::numeric
