@@ -67,6 +67,9 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
   e1sq_ = p_.epsilon1 * p_.epsilon1;
   d2sq_ = p_.delta2 * p_.delta2;
   e2sq_ = p_.epsilon2 * p_.epsilon2;
+  const auto& m = p_.model;
+  input_gain_ = m.J_alpha / m.L_a;
+  gravity_coeff_ = m.g / m.J_alpha * m.m_e * m.L_a;
 }
 
 /// The law with the eta kernel K fixed at compile time (inlined into the step); K = nullptr is
@@ -87,36 +90,39 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
     }
     z1 = k.z1, eta1 = k.eta1, eta2 = k.eta2, Kl = k.Kl, Ku = k.Ku;
   }
+  // Order of evaluation: the libm calls that do not depend on the kernel (powers of zeta1,
+  // zeta2, w2, Omega_hat; cos x1) are placed between the dependent ones (w1 powers, then
+  // the roots of alpha1 and sigma), so that the processor overlaps independent work with the
+  // latency chain eta -> w1 -> alpha1 -> sigma. Each value is the same expression as before.
   // (32)
   const double w1 = z1 - s.zeta1;
   const double w2 = x2 - s.x1f - s.zeta2;
   // (36), virtual law: w1^(1+2p) and |w1|^(2+2p) = |w1| |w1^(1+2p)|
   double w1_q, w1_1p2p;
   signed_power_pair(w1, c.pow_q_, c.pow_1p2p_, w1_q, w1_1p2p);
+  // (35), independent of w1
+  double z1p, z1q, z2p, z2q;
+  signed_power_pair(s.zeta1, c.pow_p_, c.pow_q_, z1p, z1q);
   const double a1 = std::fabs(w1) * std::fabs(w1_1p2p);
   const double alpha1 =
       p_.reference.rate(t) -
       (eta2 + p_.k12 * w1_q + p_.k11 * w1_1p2p * smoothing(a1, c.d1sq_, c.e1sq_)) / eta1;
+  signed_power_pair(s.zeta2, c.pow_p_, c.pow_q_, z2p, z2q);
   // (33)-(34)
   const double sigma = s.x1f - alpha1;
   const DifferentiatorRates diff =
       differentiator_rhs(DifferentiatorParams{p_.k1f, p_.k2f, p_.mu_f}, s.x1f, s.x2f, alpha1);
   const double dx1f = diff.dx1f, dx2f = diff.dx2f;
-  // (35)
-  double z1p, z1q, z2p, z2q;
-  signed_power_pair(s.zeta1, c.pow_p_, c.pow_q_, z1p, z1q);
-  signed_power_pair(s.zeta2, c.pow_p_, c.pow_q_, z2p, z2q);
+  double w2p, w2q;
+  signed_power_pair(w2, c.pow_p_, c.pow_q_, w2p, w2q);
   const double dzeta1 = -p_.k11 * z1p - p_.k12 * z1q + eta1 * (s.x1f - alpha1) + eta1 * s.zeta2;
   const double dzeta2 = -p_.k21 * z2p - p_.k22 * z2q - eta1 * s.zeta1;
   // (36), control; z2 per the chosen reading
   const double S2 = smoothing(w2 * w2, c.d2sq_, c.e2sq_);
   const double z2 = p_.z2 == Z2Reading::z1 ? z1 : w1;
-  const auto& m = p_.model;
-  double w2p, w2q;
-  signed_power_pair(w2, c.pow_p_, c.pow_q_, w2p, w2q);
-  const double u1 = m.J_alpha / m.L_a *
-                    (-p_.k21 * w2p - p_.k22 * w2q + m.g / m.J_alpha * m.m_e * m.L_a * std::cos(x1) +
-                     dx1f - eta1 * z2 - s.omega_hat * w2 * S2);
+  const double u1 =
+      c.input_gain_ * (-p_.k21 * w2p - p_.k22 * w2q + c.gravity_coeff_ * std::cos(x1) + dx1f -
+                       eta1 * z2 - s.omega_hat * w2 * S2);
   // (37)
   const double domega =
       p_.lambda1 * (w2 * w2 * S2 - p_.lambda2 * s.omega_hat - p_.lambda3 * c.pow_q_(s.omega_hat));

@@ -113,6 +113,9 @@ class ProposedController {
   StepFn step_ = nullptr;
   SignedPower pow_p_, pow_q_, pow_1p2p_;
   double d1sq_ = 0, e1sq_ = 0, d2sq_ = 0, e2sq_ = 0;
+  // Step constants of (36), formed once with the step's own operation order (bit-identical):
+  double input_gain_ = 0;     ///< J_alpha / L_a
+  double gravity_coeff_ = 0;  ///< (g / J_alpha) m_e L_a, times cos x1 in u1
 };
 
 }  // namespace ppfxt::numeric
