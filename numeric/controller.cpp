@@ -90,10 +90,13 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
     }
     z1 = k.z1, eta1 = k.eta1, eta2 = k.eta2, Kl = k.Kl, Ku = k.Ku;
   }
-  // Order of evaluation: the libm calls that do not depend on the kernel (powers of zeta1,
-  // zeta2, w2, Omega_hat; cos x1) are placed between the dependent ones (w1 powers, then
-  // the roots of alpha1 and sigma), so that the processor overlaps independent work with the
-  // latency chain eta -> w1 -> alpha1 -> sigma. Each value is the same expression as before.
+  // Order of evaluation (issue 4, timing only; every value is the same expression as before, so
+  // the results are bit-identical): the libm calls that do not depend on the kernel (Omega_hat^q,
+  // the zeta1 and zeta2 powers) sit between the dependent ones of the chain
+  // eta -> w1 powers -> alpha1 (sqrt, division) -> sigma, so that the processor overlaps them with
+  // that chain's latency instead of running them after it (142-148 ns against 168-175 ns per step;
+  // README, Benchmark).
+  const double omega_q = c.pow_q_(s.omega_hat);  // (37), independent of the kernel
   // (32)
   const double w1 = z1 - s.zeta1;
   const double w2 = x2 - s.x1f - s.zeta2;
@@ -125,7 +128,7 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
                        eta1 * z2 - s.omega_hat * w2 * S2);
   // (37)
   const double domega =
-      p_.lambda1 * (w2 * w2 * S2 - p_.lambda2 * s.omega_hat - p_.lambda3 * c.pow_q_(s.omega_hat));
+      p_.lambda1 * (w2 * w2 * S2 - p_.lambda2 * s.omega_hat - p_.lambda3 * omega_q);
 
   out.u1 = u1;
   out.dot = ProposedState{dx1f, dx2f, dzeta1, dzeta2, domega};
