@@ -94,8 +94,8 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
   // the results are bit-identical): the libm calls that do not depend on the kernel (Omega_hat^q,
   // the zeta1 and zeta2 powers) sit between the dependent ones of the chain
   // eta -> w1 powers -> alpha1 (sqrt, division) -> sigma, so that the processor overlaps them with
-  // that chain's latency instead of running them after it (142-148 ns against 168-175 ns per step;
-  // README, Benchmark).
+  // that chain's latency instead of running them after it (README, Benchmark: 142-190 ns per
+  // step against 173-175 ns before; the hand-written step, old order, 170-214 ns in those runs).
   const double omega_q = c.pow_q_(s.omega_hat);  // (37), independent of the kernel
   // (32)
   const double w1 = z1 - s.zeta1;
