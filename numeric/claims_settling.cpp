@@ -402,14 +402,14 @@ struct ResidualAcc {
   }
 };
 
-ClaimResult claim_lemma1_residual(const RunContext& ctx) {
+ClaimResult claim_lemma1_residual(const RunContext& ctx, const Formula& level) {
   const char* id = "lemma1.residual_set";
   const std::uint64_t n = ctx.samples_or(20'000);
   const auto acc = run_samples(
       ctx, id, n, [] { return ResidualAcc{}; },
       [&](std::uint64_t i, SampleStream& rng, ResidualAcc& a) {
         const Params s = sample_truth_params(rng);
-        const double v_res = lemmas::residual_bound_lemma1(s);
+        const double v_res = level.value(s);
         for (double f : kDriftOffsets) {
           // Margin: -(dV/dt)/(mu1 V^p + mu2 V^q) = 1 - mu3/(mu1 V^p + mu2 V^q) > 0, through
           // logarithms (V^q overflows double for large q).
@@ -420,7 +420,7 @@ ClaimResult claim_lemma1_residual(const RunContext& ctx) {
               -std::expm1(std::log(s.mu3) - log_pos), 1.0,
               [&] {
                 const ParamsMp m = lemmas::convert<mp50>(s);
-                const mp50 vm = lemmas::residual_bound_lemma1(m) * (1 + mp50(f));
+                const mp50 vm = level.value_mp(m) * (1 + mp50(f));
                 const mp50 pos = m.mu1 * pow(vm, m.p) + m.mu2 * pow(vm, m.q);
                 return mp50(-lemmas::comparison_rhs(m, vm) / pos);
               },
@@ -512,7 +512,7 @@ struct ReflectionAcc {
   }
 };
 
-ClaimResult claim_remark2(const RunContext& ctx) {
+ClaimResult claim_remark2(const RunContext& ctx, const Formula& reflection) {
   const char* id = "remark2.reflection";
   const std::uint64_t n = ctx.samples_or(1'000'000);
   const std::uint64_t n_mp = std::min(n, kReflectionMp50Samples);
@@ -521,7 +521,7 @@ ClaimResult claim_remark2(const RunContext& ctx) {
       [&](std::uint64_t i, SampleStream& rng, ReflectionAcc& a) {
         const Params s = sample_remark1(rng);
         const double t5 = lemmas::settling_time_lemma1(s);
-        const double t9 = lemmas::settling_time_lemma1_reflection(s);
+        const double t9 = reflection.value(s);
         auto point = [&] {
           auto j = params_json(s);
           j.erase("mu3");
@@ -534,8 +534,7 @@ ClaimResult claim_remark2(const RunContext& ctx) {
         a.ulps_double.add(std::abs(t9 - t5) / (std::abs(t5) * kEps), point);
         if (i < n_mp) {
           const ParamsMp m = lemmas::convert<mp50>(s);
-          const mp50 m5 = lemmas::settling_time_lemma1(m),
-                     m9 = lemmas::settling_time_lemma1_reflection(m);
+          const mp50 m5 = lemmas::settling_time_lemma1(m), m9 = reflection.value_mp(m);
           a.rel_mp50.add(static_cast<double>(abs(m9 - m5) / m5), point);
         }
       });
@@ -584,14 +583,14 @@ struct RelationAcc {
   }
 };
 
-ClaimResult claim_lemma2_relation(const RunContext& ctx) {
+ClaimResult claim_lemma2_relation(const RunContext& ctx, const Formula& lemma2) {
   const char* id = "lemma2.relation";
   const std::uint64_t n = ctx.samples_or(200'000);
   const auto acc = run_samples(
       ctx, id, n, [] { return RelationAcc{}; },
       [&](std::uint64_t i, SampleStream& rng, RelationAcc& a) {
         const Params s = sample_lemma2_params(rng);
-        const double l2 = lemmas::settling_time_lemma2(s);
+        const double l2 = lemma2.value(s);
         const double t1 = lemmas::settling_time_lemma1(s);
         const double l3 = lemmas::settling_time_lemma3(2, s);
         const double scale = lemma2_scale(s);
@@ -607,13 +606,13 @@ ClaimResult claim_lemma2_relation(const RunContext& ctx) {
             t1 - l2, std::max(t1, scale),
             [&] {
               const ParamsMp m = lift_lemma2(s);
-              return mp50(lemmas::settling_time_lemma1(m) - lemmas::settling_time_lemma2(m));
+              return mp50(lemmas::settling_time_lemma1(m) - lemma2.value_mp(m));
             },
             point);
         a.ulps_l3.add(std::abs(l2 - l3) / (scale * kEps), point);
         if (i < kRelationMp50Samples) {
           const ParamsMp m = lift_lemma2(s);
-          const mp50 m2 = lemmas::settling_time_lemma2(m), m3 = lemmas::settling_time_lemma3(2, m);
+          const mp50 m2 = lemma2.value_mp(m), m3 = lemmas::settling_time_lemma3(2, m);
           a.rel_l3_mp50.add(static_cast<double>(abs(m2 - m3) / mp50(scale)), point);
         }
       });
@@ -629,7 +628,7 @@ ClaimResult claim_lemma2_relation(const RunContext& ctx) {
              {"lemma2_vs_lemma3_a2_mp50", acc.rel_l3_mp50.max_dev}};
   const bool eq_ok = acc.ulps_l3.max_dev <= kLemma2Lemma3MaxUlps &&
                      acc.rel_l3_mp50.max_dev <= static_cast<double>(kLemma2Lemma3Mp50Tol);
-  if (!eq_ok) {
+  if (!eq_ok && r.verdict != Verdict::fails) {  // a violation of (10) < T1 stays the witness
     r.verdict = Verdict::fails;
     r.witness = acc.ulps_l3.where;
   }
@@ -668,7 +667,7 @@ struct IaAcc {
   }
 };
 
-ClaimResult claim_lemma3_ia(const RunContext& ctx) {
+ClaimResult claim_lemma3_ia(const RunContext& ctx, const IaFormula& ia) {
   const char* id = "lemma3.ia_closed_form";
   const std::uint64_t per_a =
       ctx.samples ? std::max<std::uint64_t>(ctx.samples / 15, 2) : kIaPointsPerA;
@@ -682,8 +681,8 @@ ClaimResult claim_lemma3_ia(const RunContext& ctx) {
         double x = k == 0 ? 0.0 : k == 1 ? kIaMaxX : rng.log_uniform(1e-8, kIaMaxX);
         const mp50 xm(x);
         const mp50 ref = ia_quadrature(a, xm);
-        const mp50 cf = lemmas::lemma3_Ia(a, xm) - lemmas::lemma3_Ia(a, mp50(0));
-        const double cfd = lemmas::lemma3_Ia(a, x) - lemmas::lemma3_Ia(a, 0.0);
+        const mp50 cf = ia.value_mp(a, xm) - ia.value_mp(a, mp50(0));
+        const double cfd = ia.value(a, x) - ia.value(a, 0.0);
         const mp50 full = lemmas::lemma3_full_integral<mp50>(a);
         auto point = [&] {
           return nlohmann::json{{"a", a}, {"x", x}, {"quadrature", static_cast<double>(ref)}};
@@ -717,12 +716,12 @@ constexpr int kFullIntegralMaxA = 64;
 const mp50 kFullIntegralX("1e20");
 const mp50 kFullIntegralMp50Tol("1e-40");
 
-ClaimResult claim_lemma3_full(const RunContext&) {
+ClaimResult claim_lemma3_full(const RunContext&, const IaFormula& ia) {
   DeviationStats dev;
   for (int a = 2; a <= kFullIntegralMaxA; ++a) {
     const mp50 X = kFullIntegralX;
     const mp50 tail = pow(X, 1 - a) / (a - 1) - pow(X, 1 - 2 * a) / (2 * a - 1);
-    const mp50 lhs = lemmas::lemma3_Ia(a, X) + tail - lemmas::lemma3_Ia(a, mp50(0));
+    const mp50 lhs = ia.value_mp(a, X) + tail - ia.value_mp(a, mp50(0));
     const mp50 rhs = lemmas::lemma3_full_integral<mp50>(a);
     dev.add(static_cast<double>(abs(lhs - rhs) / rhs), [&] {
       return nlohmann::json{
@@ -825,13 +824,14 @@ struct PrintedTightAcc {
   }
 };
 
-PrintedTightAcc sample_printed_vs_tight(const RunContext& ctx, std::uint64_t n) {
+PrintedTightAcc sample_printed_vs_tight(const RunContext& ctx, std::uint64_t n,
+                                        const Formula& tight) {
   return run_samples(
       ctx, "lemma4.printed_vs_tight", n, [] { return PrintedTightAcc{}; },
       [&](std::uint64_t i, SampleStream& rng, PrintedTightAcc& a) {
         const RationalSample r = sample_lemma4(rng);
         const double pr = lemmas::settling_time_lemma4(r.s, r.p, r.q);
-        const double ti = lemmas::settling_time_lemma4_tight(r.s);
+        const double ti = tight.value(r.s);
         auto point = [&] {
           auto j = params_json(r.s);
           j["index"] = i;
@@ -845,16 +845,15 @@ PrintedTightAcc sample_printed_vs_tight(const RunContext& ctx, std::uint64_t n) 
             pr - ti, lemma4_scale(r.s),
             [&] {
               const ParamsMp m = lift_rational(r.s, r.p, r.q);
-              return mp50(lemmas::settling_time_lemma4(m, r.p, r.q) -
-                          lemmas::settling_time_lemma4_tight(m));
+              return mp50(lemmas::settling_time_lemma4(m, r.p, r.q) - tight.value_mp(m));
             },
             point);
         a.ratio.add(pr / ti, pr - ti > kLemma4NearMissRel * lemma4_scale(r.s), point);
       });
 }
 
-ClaimResult claim_lemma4_printed_vs_tight(const RunContext& ctx) {
-  const auto acc = sample_printed_vs_tight(ctx, ctx.samples_or(20'000));
+ClaimResult claim_lemma4_printed_vs_tight(const RunContext& ctx, const Formula& tight) {
+  const auto acc = sample_printed_vs_tight(ctx, ctx.samples_or(20'000), tight);
   ClaimResult r = result_from_tally(
       acc.above,
       fmt::format("printed (14) >= tight on {} samples; printed/tight from {:.6g} to {:.6g} "
@@ -886,7 +885,7 @@ struct WithLemma23Acc {
   }
 };
 
-ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx) {
+ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx, const Formula& tight) {
   const char* id = "lemma4.with_lemma2_3";
   const std::uint64_t n = ctx.samples_or(10'000);
   const auto acc = run_samples(
@@ -906,7 +905,7 @@ ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx) {
         const double closed =
             a_ == 2 ? lemmas::settling_time_lemma2(s) : lemmas::settling_time_lemma3(a_, s);
         const double scale = a_ == 2 ? lemma2_scale(s) : lemma3_scale(a_, s);
-        const double ti = lemmas::settling_time_lemma4_tight(s);
+        const double ti = tight.value(s);
         const double pr = lemmas::settling_time_lemma4(s, p, q);
         auto point = [&] {
           auto j = params_json(s);
@@ -925,7 +924,7 @@ ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx) {
           const ParamsMp m = lift_rational(s, p, q);
           const mp50 cm =
               a_ == 2 ? lemmas::settling_time_lemma2(m) : lemmas::settling_time_lemma3(a_, m);
-          const mp50 tm = lemmas::settling_time_lemma4_tight(m);
+          const mp50 tm = tight.value_mp(m);
           a.tight_dev_mp.add(static_cast<double>(abs(tm - cm) / mp50(scale)), point);
         }
       });
@@ -941,7 +940,12 @@ ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx) {
              {"where", acc.tight_dev.where}};
   r.tight = {{"printed_over_lemma2_3", acc.printed_ratio.json()},
              {"tight_equals_lemma2_3", tight_ok}};
-  if (!printed_equal) r.witness = acc.printed_ratio.at_max;
+  if (!tight_ok) {  // the tight bound itself is off: its worst deviation is the witness
+    r.witness = acc.tight_dev.where;
+    r.witness["tight_vs_lemma2_3_dev"] = acc.tight_dev.max_dev;
+  } else if (!printed_equal) {
+    r.witness = acc.printed_ratio.at_max;
+  }
   r.evidence = fmt::format(
       "under p+q=2 / (a-1)p+q=a ({} samples): tight == Lemma 2/3 to {:.3g} (double) and {:.3g} "
       "(50 digits) of the scale; printed (14) exceeds them by a factor up to {:.6g} (geometric "
@@ -973,6 +977,50 @@ Finding lemma4_finding() {
 }
 
 }  // namespace
+
+Formula residual_level_lemma1() {
+  return {[](const Params& s) { return lemmas::residual_bound_lemma1(s); },
+          [](const ParamsMp& m) { return lemmas::residual_bound_lemma1(m); }};
+}
+Formula reflection_form_remark2() {
+  return {[](const Params& s) { return lemmas::settling_time_lemma1_reflection(s); },
+          [](const ParamsMp& m) { return lemmas::settling_time_lemma1_reflection(m); }};
+}
+Formula bound_lemma2() {
+  return {[](const Params& s) { return lemmas::settling_time_lemma2(s); },
+          [](const ParamsMp& m) { return lemmas::settling_time_lemma2(m); }};
+}
+IaFormula ia_lemma3() {
+  return {[](int a, double x) { return lemmas::lemma3_Ia(a, x); },
+          [](int a, const mp50& x) { return lemmas::lemma3_Ia(a, x); }};
+}
+Formula tight_bound_lemma4() {
+  return {[](const Params& s) { return lemmas::settling_time_lemma4_tight(s); },
+          [](const ParamsMp& m) { return lemmas::settling_time_lemma4_tight(m); }};
+}
+
+ClaimResult check_residual_set(const RunContext& ctx, const Formula& level) {
+  return claim_lemma1_residual(ctx, level);
+}
+ClaimResult check_reflection(const RunContext& ctx, const Formula& reflection) {
+  return claim_remark2(ctx, reflection);
+}
+ClaimResult check_lemma2_relation(const RunContext& ctx, const Formula& lemma2) {
+  return claim_lemma2_relation(ctx, lemma2);
+}
+ClaimResult check_ia_closed_form(const RunContext& ctx, const IaFormula& ia) {
+  return claim_lemma3_ia(ctx, ia);
+}
+ClaimResult check_full_integral(const RunContext& ctx, const IaFormula& ia) {
+  return claim_lemma3_full(ctx, ia);
+}
+ClaimResult check_printed_vs_tight(const RunContext& ctx, const Formula& tight) {
+  return claim_lemma4_printed_vs_tight(ctx, tight);
+}
+ClaimResult check_with_lemma23(const RunContext& ctx, const Formula& tight) {
+  return claim_lemma4_with_lemma23(ctx, tight);
+}
+
 }  // namespace settling
 
 void register_settling_claims(Registry& r) {
@@ -984,25 +1032,30 @@ void register_settling_claims(Registry& r) {
   r.add({"lemma1.residual_set", "Lemma 1, (4)",
          "the residual set F_x = {V <= min{(mu3/((1-tau)mu1))^(1/p), (mu3/((1-tau)mu2))^(1/q)}} is "
          "reached in finite time and kept",
-         test_name("ClaimsSettling.ResidualSetHolds"), claim_lemma1_residual});
+         test_name("ClaimsSettling.ResidualSetCatchesLevelBelowEquilibrium"),
+         [](const RunContext& c) { return check_residual_set(c); }});
   r.add({"remark1.t1_lt_t2", "Remark 1, (8)",
          "T1 < T2 = 1/(tau mu1 (1-p)) + 1/(tau mu2 (q-1)) for 0<p<1<q, tau in (0,1), mu1, mu2 > 0",
          test_name("ClaimsSettling.Remark1CatchesSlightlySmallT2"), claim_remark1});
   r.add({"remark2.reflection", "Remark 2, (9)",
          "with Gamma(l)Gamma(1-l) = pi/sin(l pi), T1 of (5) equals (9)",
-         test_name("ClaimsSettling.Remark2Holds"), claim_remark2});
+         test_name("ClaimsSettling.Remark2CatchesPerturbedReflection"),
+         [](const RunContext& c) { return check_reflection(c); }});
   r.add({"lemma2.valid_bound", "Lemma 2, (10)",
          "if p + q = 2, T <= Tbar max{pi/2 - atan(...), pi/2 - atan(...)}",
          test_name("ClaimsSettling.BoundVsTruthCatchesHalfT1"), claim_lemma2_valid});
   r.add({"lemma2.relation", "Lemma 2, (10)",
          "(10) is a further (smaller) estimate than T1 of (5), and equals Lemma 3 with a = 2",
-         test_name("ClaimsSettling.Lemma2Relation"), claim_lemma2_relation});
+         test_name("ClaimsSettling.Lemma2RelationCatchesBoundAboveT1"),
+         [](const RunContext& c) { return check_lemma2_relation(c); }});
   r.add({"lemma3.ia_closed_form", "Lemma 3, (13)",
          "I_a(x) of (13) is an antiderivative of 1/(1+x^a) (a >= 2 integer)",
-         test_name("ClaimsSettling.IaClosedForm"), claim_lemma3_ia});
+         test_name("ClaimsSettling.IaCatchesWrongAtanCoefficient"),
+         [](const RunContext& c) { return check_ia_closed_form(c); }});
   r.add({"lemma3.full_integral", "Lemma 3, (11)-(12)",
          "int_0^inf ds/(1+s^a) = pi/(a sin(pi/a)) = I_a(inf) - I_a(0)",
-         test_name("ClaimsSettling.IaClosedForm"), claim_lemma3_full});
+         test_name("ClaimsSettling.IaCatchesWrongAtanCoefficient"),
+         [](const RunContext& c) { return check_full_integral(c); }});
   r.add({"lemma3.valid_bound", "Lemma 3, (11)-(12)",
          "if (a-1)p + q = a, a >= 2 integer, T <= max{T3, T4}",
          test_name("ClaimsSettling.BoundVsTruthCatchesHalfT1"), claim_lemma3_valid});
@@ -1015,15 +1068,17 @@ void register_settling_claims(Registry& r) {
        test_name("ClaimsSettling.BoundVsTruthCatchesHalfT1"), claim_lemma4_tight_valid});
   r.add({"lemma4.printed_vs_tight", "Lemma 4, (14)-(15)",
          "Lemma 4 as printed against the bound its proof gives",
-         test_name("ClaimsSettling.Lemma4PrintedVsTight"), [](const RunContext& ctx) {
-           ClaimResult res = claim_lemma4_printed_vs_tight(ctx);
+         test_name("ClaimsSettling.Lemma4PrintedVsTightCatchesTightAbovePrinted"),
+         [](const RunContext& ctx) {
+           ClaimResult res = check_printed_vs_tight(ctx);
            if (res.verdict == Verdict::loose) res.findings.push_back(lemma4_finding());
            return res;
          }});
   r.add({"lemma4.with_lemma2_3", "Lemma 4, (14)-(15)",
          "under the preconditions of Lemma 2 (p+q=2) or Lemma 3 ((a-1)p+q=a), Lemma 4 gives "
          "Lemma 2 / Lemma 3",
-         test_name("ClaimsSettling.Lemma4WithLemma23"), claim_lemma4_with_lemma23});
+         test_name("ClaimsSettling.Lemma4WithLemma23CatchesTightOffClosedForm"),
+         [](const RunContext& c) { return check_with_lemma23(c); }});
 }
 
 }  // namespace ppfxt::numeric

@@ -2,9 +2,10 @@
 // (9), Lemma 2 (10), Lemma 3 (11)-(13), Lemma 4 (14)-(15)); register_settling_claims
 // (numeric/claims.hpp) wires them into the registry with their default sample counts.
 //
-// The checkers take the quantity under test as a parameter (a bound functor, a log-ratio
-// model), so tests/numeric/claims_settling_test.cpp can hand them deliberately wrong bounds and
-// see them caught with a 50-digit-rechecked witness.
+// Every checker takes the quantity under test as a parameter (a bound functor, a log-ratio
+// model, a Formula / IaFormula defaulting to the lemmas/ template), so
+// tests/numeric/claims_settling_test.cpp can hand each one a deliberately wrong formula and see
+// it caught (failing verdict, witness showing the error).
 //
 // Sampling: sample i of claim `id` is drawn from SampleStream(ctx.seed, id, i) and evaluated only
 // if ctx.shard.owns(i); the owned indices are cut into contiguous blocks, one per thread, and the
@@ -154,6 +155,54 @@ struct Remark1Acc {
 /// evaluated from the printed (5), (8) at 50 digits (0: never).
 Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::string_view id, std::uint64_t n,
                           const RatioModel& model, std::uint64_t printed_stride = 64);
+
+/// A formula under test evaluated in double and at 50 digits (a residual level, a closed form, a
+/// tight bound). The registered claims pass the lemmas/ templates; tests inject wrong ones.
+struct Formula {
+  std::function<double(const Params&)> value;
+  std::function<mp50(const ParamsMp&)> value_mp;
+};
+/// I_a(x) of (13) in double and at 50 digits (a >= 2 integer).
+struct IaFormula {
+  std::function<double(int, double)> value;
+  std::function<mp50(int, const mp50&)> value_mp;
+};
+
+/// The lemmas/ formulas the registered claims use: V_res of (4), T1 of (9) (the reflection
+/// form), (10), I_a of (13), the tight Lemma 4 bound (I_ef with tau mu1 / tau mu2).
+Formula residual_level_lemma1();
+Formula reflection_form_remark2();
+Formula bound_lemma2();
+IaFormula ia_lemma3();
+Formula tight_bound_lemma4();
+
+// The checkers of the remaining claims. Each draws the claim's own sample stream (same id, same
+// sample counts from ctx as the registered claim), so with the default formula it returns
+// exactly the registered claim's result.
+
+/// lemma1.residual_set: the drift dV/dt of the comparison ODE is < 0 at level(s) (1 + f) for
+/// the offsets f >= 0 (strict, rechecked at 50 digits), and T_exact is finite. A level at or
+/// below the comparison equilibrium fails with the most violated point as witness.
+ClaimResult check_residual_set(const RunContext& ctx,
+                               const Formula& level = residual_level_lemma1());
+/// remark2.reflection: (9) == (5) to kReflectionMp50Tol at 50 digits; witness the worst point.
+ClaimResult check_reflection(const RunContext& ctx,
+                             const Formula& reflection = reflection_form_remark2());
+/// lemma2.relation: bound < T1 of (5) (strict, rechecked at 50 digits) and bound == (11)-(12)
+/// with a = 2. A bound reaching T1 fails with the most violated point (margin_mp50 < 0).
+ClaimResult check_lemma2_relation(const RunContext& ctx, const Formula& lemma2 = bound_lemma2());
+/// lemma3.ia_closed_form: I_a(x) - I_a(0) == the 50-digit quadrature of 1/(1+s^a) over [0, x].
+ClaimResult check_ia_closed_form(const RunContext& ctx, const IaFormula& ia = ia_lemma3());
+/// lemma3.full_integral: I_a(inf) - I_a(0) == pi/(a sin(pi/a)) at 50 digits, a = 2..64.
+ClaimResult check_full_integral(const RunContext& ctx, const IaFormula& ia = ia_lemma3());
+/// lemma4.printed_vs_tight: printed (14) >= tight (fails otherwise, witness margin_mp50 < 0),
+/// loose when strictly above somewhere, holds when equal everywhere.
+ClaimResult check_printed_vs_tight(const RunContext& ctx,
+                                   const Formula& tight = tight_bound_lemma4());
+/// lemma4.with_lemma2_3: under p+q=2 / (a-1)p+q=a, tight == Lemma 2/3 and printed (14) ==
+/// Lemma 2/3: holds if printed equals them, misprint if only tight does, fails if tight does
+/// not either (witness: the worst tight deviation).
+ClaimResult check_with_lemma23(const RunContext& ctx, const Formula& tight = tight_bound_lemma4());
 
 /// The claim result of a tally: holds if no violation, fails with the worst (50-digit
 /// rechecked) point as witness otherwise.

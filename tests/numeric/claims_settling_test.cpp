@@ -7,11 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
 #include "lemmas/lemma1.hpp"
+#include "lemmas/lemma2.hpp"
+#include "lemmas/lemma4.hpp"
 #include "lemmas/remark1.hpp"
+#include "lemmas/scalar.hpp"
 #include "numeric/claims.hpp"
 #include "numeric/remark1_margin.hpp"
 
@@ -183,6 +187,126 @@ TEST(ClaimsSettling, Lemma4WithLemma23) {
   const auto rec = run_one("lemma4.with_lemma2_3", 500);
   EXPECT_EQ(rec.result.verdict, Verdict::misprint) << rec.result.evidence;
   EXPECT_TRUE(rec.result.tight["tight_equals_lemma2_3"].get<bool>());
+}
+
+// Must-fail tests of the remaining checkers: each is handed a deliberately wrong formula (the
+// registered claims use the lemmas/ templates) and must reach the failing verdict, with a
+// witness that shows the error.
+
+RunContext ctx_samples(std::uint64_t samples) {
+  RunContext c = ctx_with(2);
+  c.samples = samples;
+  return c;
+}
+
+TEST(ClaimsSettling, ResidualSetCatchesLevelBelowEquilibrium) {
+  // min{(mu3/(2 mu1))^(1/p), (mu3/(2 mu2))^(1/q)}: each term of mu1 V^p + mu2 V^q is at most
+  // mu3/2 there, so the level is at or below the comparison equilibrium and dV/dt >= 0 on it.
+  const Formula below{[](const Params& s) {
+                        return std::min(std::pow(s.mu3 / (2 * s.mu1), 1 / s.p),
+                                        std::pow(s.mu3 / (2 * s.mu2), 1 / s.q));
+                      },
+                      [](const ParamsMp& m) {
+                        const mp50 r6 = pow(m.mu3 / (2 * m.mu1), 1 / m.p);
+                        const mp50 r7 = pow(m.mu3 / (2 * m.mu2), 1 / m.q);
+                        return r6 < r7 ? r6 : r7;
+                      }};
+  const ClaimResult good = check_residual_set(ctx_samples(300));
+  EXPECT_EQ(good.verdict, Verdict::holds) << good.evidence;
+  const ClaimResult bad = check_residual_set(ctx_samples(300), below);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  ASSERT_TRUE(bad.witness.contains("margin_mp50")) << bad.witness.dump();
+  EXPECT_LT(bad.witness["margin_mp50"].get<double>(), 0.0);  // drift >= 0 at the witness
+  EXPECT_GT(bad.witness["violations"].get<std::uint64_t>(), 0u);
+}
+
+TEST(ClaimsSettling, Remark2CatchesPerturbedReflection) {
+  // (9) with pi/sin(l pi) (1 + 1e-9): 1e-9 relative off, far above the 1e-30 asked at 50 digits.
+  static constexpr double kPerturbation = 1e-9;
+  const Formula perturbed{
+      [](const Params& s) {
+        return ppfxt::lemmas::settling_time_lemma1_reflection(s) * (1 + kPerturbation);
+      },
+      [](const ParamsMp& m) {
+        return mp50(ppfxt::lemmas::settling_time_lemma1_reflection(m) * (1 + mp50(kPerturbation)));
+      }};
+  const ClaimResult bad = check_reflection(ctx_samples(300), perturbed);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  const double dev = bad.worst["max_relative_deviation_mp50"].get<double>();
+  EXPECT_NEAR(dev, kPerturbation, 1e-3 * kPerturbation);
+  ASSERT_TRUE(bad.witness.contains("l")) << bad.witness.dump();
+  EXPECT_NE(bad.witness["T1_9"].get<double>(), bad.witness["T1_5"].get<double>());
+}
+
+TEST(ClaimsSettling, Lemma2RelationCatchesBoundAboveT1) {
+  // 1.5 x (10): above T1 wherever R6 is small (then (10) -> T1).
+  const Formula scaled{
+      [](const Params& s) { return 1.5 * ppfxt::lemmas::settling_time_lemma2(s); },
+      [](const ParamsMp& m) { return mp50(mp50(1.5) * ppfxt::lemmas::settling_time_lemma2(m)); }};
+  const ClaimResult bad = check_lemma2_relation(ctx_samples(3000), scaled);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  ASSERT_TRUE(bad.witness.contains("margin_mp50")) << bad.witness.dump();
+  EXPECT_LT(bad.witness["margin_mp50"].get<double>(), 0.0);  // T1 - bound < 0 at 50 digits
+  EXPECT_GT(bad.witness["point"]["lemma2"].get<double>(), bad.witness["point"]["T1"].get<double>());
+}
+
+/// I_a of (13) with 1/a instead of 2/a on the atan sum.
+template <class T>
+T ia_half_atan(int a, const T& x) {
+  using std::atan, std::cos, std::log, std::sin;
+  const T A(a);
+  T sum_atan(0), sum_log(0);
+  for (int k = 1; k <= a / 2; ++k) {
+    const T phi = ppfxt::lemmas::pi<T>() * T(2 * k - 1) / A;
+    const T s = sin(phi), c = cos(phi);
+    sum_atan += s * atan((x - c) / s);
+    sum_log += c * log(x * x - T(2) * x * c + T(1));
+  }
+  return T(a % 2) / A * log(x + T(1)) + T(1) / A * sum_atan - sum_log / A;
+}
+
+TEST(ClaimsSettling, IaCatchesWrongAtanCoefficient) {
+  const IaFormula wrong{[](int a, double x) { return ia_half_atan(a, x); },
+                        [](int a, const mp50& x) { return ia_half_atan(a, x); }};
+  const ClaimResult bad = check_ia_closed_form(ctx_samples(60), wrong);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  EXPECT_GT(bad.worst["max_deviation_mp50_rel_full"].get<double>(), 1e-3);
+  ASSERT_TRUE(bad.witness.contains("x")) << bad.witness.dump();
+  EXPECT_GT(bad.witness["x"].get<double>(), 0.0);
+  const ClaimResult full = check_full_integral(ctx_samples(1), wrong);
+  EXPECT_EQ(full.verdict, Verdict::fails) << full.evidence;
+  ASSERT_TRUE(full.witness.contains("lhs")) << full.witness.dump();
+  EXPECT_GT(std::abs(full.witness["lhs"].get<double>() - full.witness["rhs"].get<double>()),
+            1e-3 * full.witness["rhs"].get<double>());
+}
+
+TEST(ClaimsSettling, Lemma4PrintedVsTightCatchesTightAbovePrinted) {
+  // A "tight" bound 2 T1 lies above printed (14): loose must turn into fails.
+  const Formula above{
+      [](const Params& s) { return 2 * ppfxt::lemmas::settling_time_lemma1(s); },
+      [](const ParamsMp& m) { return mp50(2 * ppfxt::lemmas::settling_time_lemma1(m)); }};
+  const ClaimResult bad = check_printed_vs_tight(ctx_samples(300), above);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  ASSERT_TRUE(bad.witness.contains("margin_mp50")) << bad.witness.dump();
+  EXPECT_LT(bad.witness["margin_mp50"].get<double>(), 0.0);  // printed - tight < 0
+  EXPECT_LT(bad.witness["point"]["printed"].get<double>(),
+            bad.witness["point"]["tight"].get<double>());
+}
+
+TEST(ClaimsSettling, Lemma4WithLemma23CatchesTightOffClosedForm) {
+  // The tight bound 1e-6 relative off Lemma 2/3: misprint must turn into fails.
+  static constexpr double kOff = 1e-6;
+  const Formula off{
+      [](const Params& s) { return ppfxt::lemmas::settling_time_lemma4_tight(s) * (1 + kOff); },
+      [](const ParamsMp& m) {
+        return mp50(ppfxt::lemmas::settling_time_lemma4_tight(m) * (1 + mp50(kOff)));
+      }};
+  const ClaimResult bad = check_with_lemma23(ctx_samples(300), off);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  EXPECT_FALSE(bad.tight["tight_equals_lemma2_3"].get<bool>());
+  ASSERT_TRUE(bad.witness.contains("tight_vs_lemma2_3_dev")) << bad.witness.dump();
+  EXPECT_GT(bad.witness["tight_vs_lemma2_3_dev"].get<double>(), 1e-10);
+  EXPECT_NE(bad.witness["tight"].get<double>(), bad.witness["closed_form"].get<double>());
 }
 
 }  // namespace
