@@ -281,11 +281,12 @@ TEST(ClaimsSettling, IaCatchesWrongAtanCoefficient) {
 }
 
 TEST(ClaimsSettling, Lemma4PrintedVsTightCatchesTightAbovePrinted) {
-  // A "tight" bound 2 T1 lies above printed (14): loose must turn into fails.
+  // A "tight" bound 2 T1 lies above printed (14): loose must turn into fails. Every sample is
+  // then a violation rechecked at 50 digits (quadrature), hence the small count.
   const Formula above{
       [](const Params& s) { return 2 * ppfxt::lemmas::settling_time_lemma1(s); },
       [](const ParamsMp& m) { return mp50(2 * ppfxt::lemmas::settling_time_lemma1(m)); }};
-  const ClaimResult bad = check_printed_vs_tight(ctx_samples(300), above);
+  const ClaimResult bad = check_printed_vs_tight(ctx_samples(40), above);
   EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
   ASSERT_TRUE(bad.witness.contains("margin_mp50")) << bad.witness.dump();
   EXPECT_LT(bad.witness["margin_mp50"].get<double>(), 0.0);  // printed - tight < 0
