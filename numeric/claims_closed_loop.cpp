@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/core.h>
@@ -275,6 +276,19 @@ std::vector<RunEvidence> evidence(const Scenario& sc, const ScenarioResult& res)
   return out;
 }
 
+/// The runs of the proposed law (32)-(37) in a scenario; with the classical ppc barrier or with
+/// the new UBFs (29)/(30) only.
+std::vector<RunEvidence> proposed_runs(const Scenario& sc, const ScenarioResult& res,
+                                       bool include_classical) {
+  std::vector<RunEvidence> out;
+  for (const auto& e : evidence(sc, res)) {
+    if (e.spec->kind != LawKind::proposed) continue;
+    if (!include_classical && e.spec->proposed.ubf == lemmas::UbfVariant::ppc) continue;
+    out.push_back(e);
+  }
+  return out;
+}
+
 /// tau of Lemma 1 for the settling claim: the paper leaves it open; 1/2 splits (6)-(7) evenly.
 constexpr double kSettlingTau = 0.5;
 /// The residual level of V is its maximum over the last quarter of the horizon.
@@ -290,16 +304,8 @@ void register_closed_loop_claims(Registry& r) {
          "tests/numeric/claims_closed_loop_test.cpp:ClosedLoopClaims.FunnelCheckerCatchesExit",
          [](const RunContext&) {
            const auto& s = section4();
-           std::vector<RunEvidence> runs;
-           for (const auto& e : evidence(s.sim1, s.res1)) {
-             if (e.spec->kind == LawKind::proposed &&
-                 e.spec->proposed.ubf != lemmas::UbfVariant::ppc) {
-               runs.push_back(e);
-             }
-           }
-           for (const auto& e : evidence(s.sim2, s.res2)) {
-             if (e.spec->kind == LawKind::proposed) runs.push_back(e);
-           }
+           std::vector<RunEvidence> runs = proposed_runs(s.sim1, s.res1, false);
+           for (const auto& e : proposed_runs(s.sim2, s.res2, true)) runs.push_back(e);
            return check_funnel_runs(runs);
          }});
   r.add({"fig2.control_effort", "Remark 3, Fig. 2",
@@ -309,20 +315,12 @@ void register_closed_loop_claims(Registry& r) {
          "tests/numeric/claims_closed_loop_test.cpp:ClosedLoopClaims.EffortCheckerFailsWithoutGain",
          [](const RunContext&) {
            const auto& s = section4();
-           std::vector<RunEvidence> designed;
-           const RunEvidence* classical = nullptr;
-           static std::vector<RunEvidence> all;
-           all = evidence(s.sim1, s.res1);
-           for (const auto& e : all) {
-             if (e.spec->kind != LawKind::proposed) continue;
-             if (e.spec->proposed.ubf == lemmas::UbfVariant::ppc) {
-               classical = &e;
-             } else {
-               designed.push_back(e);
-             }
+           std::optional<RunEvidence> classical;
+           for (const auto& e : proposed_runs(s.sim1, s.res1, true)) {
+             if (e.spec->proposed.ubf == lemmas::UbfVariant::ppc) classical = e;
            }
            if (!classical) throw std::runtime_error("sim1.toml has no classical (ppc) run");
-           return check_control_effort(designed, *classical);
+           return check_control_effort(proposed_runs(s.sim1, s.res1, false), *classical);
          }});
   r.add({"theorem1.settling_bound", "Theorem 1, (38)-(40), Lemma 1",
          "w_i, zeta_i converge to the residual set (41) within a fixed time (T1 of (5) with mu1, "
@@ -330,14 +328,8 @@ void register_closed_loop_claims(Registry& r) {
          "tests/numeric/claims_closed_loop_test.cpp:ClosedLoopClaims.SettlingCheckerCatchesLateRun",
          [](const RunContext&) {
            const auto& s = section4();
-           std::vector<RunEvidence> runs;
-           for (const auto& e : evidence(s.sim1, s.res1)) {
-             if (e.spec->kind == LawKind::proposed &&
-                 e.spec->proposed.ubf != lemmas::UbfVariant::ppc) {
-               runs.push_back(e);
-             }
-           }
-           return check_settling_bound(runs, s.sim1.plant.d_amp, kSettlingTau, kResidualTail);
+           return check_settling_bound(proposed_runs(s.sim1, s.res1, false), s.sim1.plant.d_amp,
+                                       kSettlingTau, kResidualTail);
          }});
 }
 
