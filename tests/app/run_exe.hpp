@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include "tests/temp_dir.hpp"
 
 namespace ppfxt::app::exe_test {
 
@@ -22,30 +23,7 @@ struct ExeResult {
   std::string err;
 };
 
-/// A fresh empty directory for one test, removed afterwards.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    static int counter = 0;  // several directories may live in one test
-    path = std::filesystem::temp_directory_path() /
-           ("ppfxt_app_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-            std::to_string(counter++));
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  /// Number of entries in the directory.
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(path)) ++n;
-    return n;
-  }
-};
+using ppfxt::test::TempDir;
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);

@@ -10,24 +10,14 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include "tests/temp_dir.hpp"
 
 namespace ppfxt::numeric {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh directory under the system temp dir, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("ppfxt_gnuplot_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using ppfxt::test::TempDir;
 
 /// The eight bytes every PNG file starts with (PNG specification, section 5.2).
 constexpr std::array<unsigned char, 8> kPngSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
