@@ -10,7 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libflint-arb-dev libflint-dev libmpfr-dev libgmp-dev
-  gnuplot-nox
+  gnuplot-nox fonts-dejavu-core
 )
 
 missing=()
