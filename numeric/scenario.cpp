@@ -255,16 +255,18 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     if (n && !t) top.fail(Section::line_of(n), key, "must be a table");
     return t;
   };
-  {
-    const toml::table* t = table("scenario");
-    Section s(t, "scenario", source, true, line_of_table(t));
+  // Every top-level table is read the same way: its keys, then a check that none is unknown.
+  auto read_section = [&](const char* key, auto&& read) {
+    const toml::table* t = table(key);
+    Section s(t, key, source, true, line_of_table(t));
+    read(s);
+    s.finish();
+  };
+  read_section("scenario", [&](Section& s) {
     s.text("name", sc.name);
     s.text("description", sc.description);
-    s.finish();
-  }
-  {
-    const toml::table* t = table("plant");
-    Section s(t, "plant", source, true, line_of_table(t));
+  });
+  read_section("plant", [&](Section& s) {
     auto& p = sc.plant;
     s.num("J_alpha", p.J_alpha, positive("J_alpha > 0 in (1)"));
     s.num("L_a", p.L_a, positive("L_a > 0 in (1)"));
@@ -277,27 +279,18 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     s.boolean("saturate", p.saturate);
     s.num("K_f", p.K_f, positive("thrust constant > 0"));
     s.num("V_max", p.V_max, positive("voltage limit > 0"));
-    s.finish();
-    p.m_e = derive_effective_mass(sc.masses, p.L_a);
-  }
-  {
-    const toml::table* t = table("initial");
-    Section s(t, "initial", source, true, line_of_table(t));
+  });
+  sc.plant.m_e = derive_effective_mass(sc.masses, sc.plant.L_a);
+  read_section("initial", [&](Section& s) {
     s.num("x1", sc.x1_0, Range{-1.6, 1.6, false, false, "|x1(0)| <= pi/2 (elevation)"});
     s.num("x2", sc.x2_0, kAny);
-    s.finish();
-  }
-  {
-    const toml::table* t = table("reference");
-    Section s(t, "reference", source, true, line_of_table(t));
+  });
+  read_section("reference", [&](Section& s) {
     s.num("amplitude", sc.reference.amplitude, kAny);
     s.num("omega", sc.reference.omega, kAny);
     s.num("phase", sc.reference.phase, kAny);
-    s.finish();
-  }
-  {
-    const toml::table* t = table("simulation");
-    Section s(t, "simulation", source, true, line_of_table(t));
+  });
+  read_section("simulation", [&](Section& s) {
     auto& o = sc.sim;
     s.choice("integrator", o.integrator,
              {{"rk4", Integrator::rk4}, {"dopri5", Integrator::dopri5}});
@@ -307,29 +300,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     s.num("abs_tol", o.abs_tol, positive("tolerance > 0"));
     s.num("rel_tol", o.rel_tol, positive("tolerance > 0"));
     s.count("max_halvings", o.max_halvings, 0, 40);
-    s.finish();
-  }
+  });
   FunnelSpec base_funnel;
-  {
-    const toml::table* t = table("funnel");
-    Section s(t, "funnel", source, true, line_of_table(t));
-    read_funnel(s, base_funnel);
-    s.finish();
-  }
+  read_section("funnel", [&](Section& s) { read_funnel(s, base_funnel); });
   LawKeys base_law;
-  {
-    const toml::table* t = table("law");
-    Section s(t, "law", source, true, line_of_table(t));
-    read_law(s, base_law);
-    s.finish();
-  }
+  read_section("law", [&](Section& s) { read_law(s, base_law); });
   CfbParams base_cfb;
-  {
-    const toml::table* t = table("cfb");
-    Section s(t, "cfb", source, true, line_of_table(t));
-    read_cfb(s, base_cfb);
-    s.finish();
-  }
+  read_section("cfb", [&](Section& s) { read_cfb(s, base_cfb); });
   const double e0 = sc.x1_0 - sc.reference.value(0.0);
   std::set<std::string> run_names;
   {
