@@ -3,7 +3,8 @@
 // <out>/verification.json, <out>/verification.md and the figures <out>/figures/*.png, and prints
 // a summary table (or, with --json, only the report JSON on stdout). --list prints the selected
 // claims without running them. Progress goes to stderr,
-// and only when stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`.
+// and only when stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`;
+// --strict-undecided: also if any is `undecided`.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,7 @@ struct VerifyOptions {
   std::string only = "*";
   std::string shard = "0/1";
   bool strict = false;
+  bool strict_undecided = false;
   bool json = false;
   bool list = false;
 };
@@ -94,14 +96,9 @@ int run_verify(const VerifyOptions& o) {
   std::vector<numeric::ClaimRecord> records;
   for (const auto* spec : selected) {
     if (progress) progress->start(spec->id);
-    // Registry::run with the claim's own id as the glob runs exactly that claim, timed.
-    auto one = registry.run(ctx, spec->id);
-    for (auto& rec : one) {
-      if (rec.spec != spec) continue;
-      if (progress)
-        progress->finish(spec->id, numeric::verdict_name(rec.result.verdict), rec.seconds);
-      records.push_back(std::move(rec));
-    }
+    numeric::ClaimRecord rec = numeric::Registry::run_one(*spec, ctx);
+    if (progress) progress->finish(spec->id, numeric::verdict_name(rec.verdict()), rec.seconds);
+    records.push_back(std::move(rec));
   }
   const double check_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -131,7 +128,7 @@ int run_verify(const VerifyOptions& o) {
                "seconds");
     for (const auto& r : records) {
       fmt::print("{:<40} {:<20} {:<10} {:>12} {:>9.2f}\n", r.spec->id, r.spec->source,
-                 numeric::verdict_name(r.result.verdict), r.result.samples, r.seconds);
+                 numeric::verdict_name(r.verdict()), r.result.samples, r.seconds);
     }
     const auto findings = numeric::gather_findings(records);
     fmt::print("\n{} claims, {} findings; report: {}, {}\n", records.size(), findings.size(),
@@ -139,7 +136,7 @@ int run_verify(const VerifyOptions& o) {
     for (const auto& f : figures) fmt::print("figure: {}\n", f.string());
     fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, check_seconds);
   }
-  return verify_exit_code(records, o.strict);
+  return verify_exit_code(records, Strictness{o.strict, o.strict_undecided});
 }
 
 }  // namespace
@@ -157,6 +154,8 @@ Command add_verify_command(CLI::App& root) {
   app->add_option("--shard", options->shard, "run shard K of N (K/N, 0 <= K < N)")
       ->capture_default_str();
   app->add_flag("--strict", options->strict, "exit 1 if any claim fails");
+  app->add_flag("--strict-undecided", options->strict_undecided,
+                "exit 1 if any claim fails or is undecided (a proof that did not finish)");
   app->add_flag("--json", options->json, "print only the report JSON on stdout");
   app->add_flag("--list", options->list,
                 "list the selected claims (id, source, statement) and exit without running them");

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -18,7 +19,10 @@
 
 namespace ppfxt::numeric {
 
-enum class Verdict { holds, certified, fails, misprint, loose };
+/// The verdicts of DESIGN.md section 3. `undecided`: a proof was attempted and did not finish
+/// (budget, tail); what is left is reported. Interval certification answers only `certified`,
+/// `fails` or `undecided`.
+enum class Verdict { holds, certified, fails, misprint, loose, undecided };
 
 inline std::string_view verdict_name(Verdict v) {
   switch (v) {
@@ -32,8 +36,24 @@ inline std::string_view verdict_name(Verdict v) {
       return "misprint";
     case Verdict::loose:
       return "loose";
+    case Verdict::undecided:
+      return "undecided";
   }
   return "?";
+}
+
+/// Every verdict, in the order of DESIGN.md section 3 (for counts and documentation).
+inline constexpr Verdict kAllVerdicts[] = {Verdict::holds, Verdict::certified,
+                                           Verdict::fails, Verdict::misprint,
+                                           Verdict::loose, Verdict::undecided};
+
+/// A claim's verdict once its checker has run: a checker that ends without deciding is an
+/// internal error (std::logic_error naming the claim), never a default pass.
+inline Verdict decided(const std::optional<Verdict>& v, std::string_view claim_id) {
+  if (!v) {
+    throw std::logic_error("claim " + std::string(claim_id) + ": the checker set no verdict");
+  }
+  return *v;
 }
 
 /// A misprint, undefined symbol or loose spot the suite shows, with the paper's number.
@@ -63,6 +83,8 @@ struct RunContext {
   Shard shard{};                  ///< --shard
   Progress* progress = nullptr;   ///< may be null
   unsigned threads = 0;           ///< 0 = hardware concurrency
+  std::uint64_t max_boxes = 0;    ///< interval certificates: box budget (0 = each one's own)
+  double max_seconds = 0;         ///< interval certificates: time budget in s (0 = none)
   /// The sample count a claim with default `d` uses in this run.
   std::uint64_t samples_or(std::uint64_t d) const { return samples ? samples : d; }
   void report(std::string_view id, std::uint64_t done, std::uint64_t total) const {
@@ -71,7 +93,8 @@ struct RunContext {
 };
 
 struct ClaimResult {
-  Verdict verdict = Verdict::holds;
+  /// Set by the checker from its evidence; empty (no default) until it decides.
+  std::optional<Verdict> verdict;
   std::uint64_t samples = 0;                        ///< points evaluated (this shard)
   std::uint64_t rechecks = 0;                       ///< near misses re-evaluated at >= 50 digits
   nlohmann::json worst = nlohmann::json::object();  ///< smallest margin found and where
@@ -79,6 +102,9 @@ struct ClaimResult {
   nlohmann::json tight = nullptr;    ///< the tight constant or bound (loose)
   std::string evidence;              ///< one line for the Markdown table
   std::vector<Finding> findings;     ///< findings this claim shows
+  /// Interval certificates only: {"domain", "boxes", "max_depth", "precision_bits",
+  /// "enclosure", "left"} as `ppfxt certify --json` prints them (null for other claims).
+  nlohmann::json certificate = nullptr;
 };
 
 struct ClaimSpec {
@@ -89,11 +115,13 @@ struct ClaimSpec {
   std::function<ClaimResult(const RunContext&)> check;
 };
 
-/// A ClaimResult together with its spec and timing, as written to verification.json.
+/// A ClaimResult together with its spec and timing, as written to verification.json. Records
+/// come from Registry::run, which refuses a result without a verdict, so `verdict()` is set.
 struct ClaimRecord {
   const ClaimSpec* spec = nullptr;
   ClaimResult result;
   double seconds = 0;
+  Verdict verdict() const { return decided(result.verdict, spec ? spec->id : "?"); }
 };
 
 /// The JSON of one claim in verification.json (DESIGN.md section 3), plus the recheck count,
@@ -102,7 +130,7 @@ inline nlohmann::json to_json(const ClaimRecord& r) {
   return nlohmann::json{{"id", r.spec->id},
                         {"source", r.spec->source},
                         {"statement", r.spec->statement},
-                        {"verdict", std::string(verdict_name(r.result.verdict))},
+                        {"verdict", std::string(verdict_name(r.verdict()))},
                         {"samples", r.result.samples},
                         {"rechecks", r.result.rechecks},
                         {"worst", r.result.worst},
@@ -110,6 +138,7 @@ inline nlohmann::json to_json(const ClaimRecord& r) {
                         {"tight", r.result.tight},
                         {"evidence", r.result.evidence},
                         {"test", r.spec->test},
+                        {"certificate", r.result.certificate},
                         {"seconds", r.seconds}};
 }
 
@@ -146,15 +175,19 @@ class Registry {
     specs_.push_back(std::move(spec));
   }
   const std::vector<ClaimSpec>& specs() const { return specs_; }
+  /// Runs one claim, timed. Throws std::logic_error when its checker decided no verdict.
+  static ClaimRecord run_one(const ClaimSpec& s, const RunContext& ctx) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ClaimRecord rec{&s, s.check(ctx), 0};
+    rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    decided(rec.result.verdict, s.id);
+    return rec;
+  }
   /// Runs every claim whose id matches `only` (a glob; "*" = all), in registration order.
   std::vector<ClaimRecord> run(const RunContext& ctx, std::string_view only = "*") const {
     std::vector<ClaimRecord> out;
     for (const auto& s : specs_) {
-      if (!glob_match(only, s.id)) continue;
-      const auto t0 = std::chrono::steady_clock::now();
-      ClaimRecord rec{&s, s.check(ctx), 0};
-      rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out.push_back(std::move(rec));
+      if (glob_match(only, s.id)) out.push_back(run_one(s, ctx));
     }
     return out;
   }

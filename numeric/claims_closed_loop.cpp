@@ -77,13 +77,16 @@ ClaimResult check_funnel_runs(const std::vector<RunEvidence>& runs) {
     }
   }
   res.worst["runs"] = table;
+  if (res.witness.is_null()) res.verdict = Verdict::holds;
   res.evidence =
       res.verdict == Verdict::fails
           ? fmt::format("{} of {} runs: {}", res.witness["run"].get<std::string>(), runs.size(),
                         res.witness["why"].get<std::string>())
           : fmt::format(
                 "{} runs inside the funnel to the horizon; from Ts on e1 uses at most {:.3g}% "
-                "of [-e_inf, ebar_inf]",
+                "of [-e_inf, ebar_inf]; boundedness checked only as: every signal finite on the "
+                "simulated horizon (maxima of |z1|, |Omega_hat|, |u1| in the worst case), not "
+                "against the residual set (41)",
                 runs.size(), 100 * (1 - worst_rel));
   return res;
 }
@@ -126,6 +129,7 @@ ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
         "classical barrier";
     return res;
   }
+  res.verdict = Verdict::holds;
   res.tight = {{"best_run", run_id(*best)},
                {"m", ratio_text(best->spec->m)},
                {"energy_ratio_to_classical", best_ratio}};
@@ -299,8 +303,9 @@ constexpr double kResidualTail = 0.25;
 void register_closed_loop_claims(Registry& r) {
   r.add({"theorem1.funnel", "Theorem 1",
          "the attitude tracking error converges to a predefined region within a designer-defined "
-         "time while the whole variables of the system are FxT bounded (K_l < e1 < K_u, e1 in "
-         "[-e_inf, ebar_inf] for t >= Ts)",
+         "time while the whole variables of the system are FxT bounded; checked on the Section IV "
+         "runs as: K_l < e1 < K_u at every step, e1 in [-e_inf, ebar_inf] for t >= Ts, and every "
+         "signal finite to the horizon (finiteness, not a stated bound)",
          "tests/numeric/claims_closed_loop_test.cpp:ClosedLoopClaims.FunnelCheckerCatchesExit",
          [](const RunContext&) {
            const auto& s = section4();

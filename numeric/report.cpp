@@ -87,6 +87,12 @@ nlohmann::json report_json(const std::vector<ClaimRecord>& records, const Report
   for (const auto& r : records) claims.push_back(to_json(r));
   nlohmann::json findings = nlohmann::json::array();
   for (const auto& f : gather_findings(records)) findings.push_back(to_json(f));
+  nlohmann::json counts = nlohmann::json::object();
+  for (Verdict v : kAllVerdicts) counts[std::string(verdict_name(v))] = 0;
+  for (const auto& r : records) {
+    auto& n = counts[std::string(verdict_name(r.verdict()))];
+    n = n.get<int>() + 1;
+  }
   return nlohmann::json{{"tool", "ppfxt"},
                         {"version", run.version},
                         {"seed", run.seed},
@@ -95,6 +101,7 @@ nlohmann::json report_json(const std::vector<ClaimRecord>& records, const Report
                           {"shard", shard_text(run.shard)},
                           {"only", run.only},
                           {"wall_seconds", run.wall_seconds}}},
+                        {"verdict_counts", std::move(counts)},
                         {"claims", std::move(claims)},
                         {"findings", std::move(findings)}};
 }
@@ -108,7 +115,8 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
       "counterexample in the seeded samples, near misses rechecked at 50 digits), `certified` "
       "(interval or symbolic proof), `fails` (a rechecked counterexample is the witness), "
       "`misprint` (fails as printed, a stated correction holds), `loose` (holds; the tight "
-      "value is reported).\n\n";
+      "value is reported), `undecided` (a proof was attempted and did not finish; what is left "
+      "is reported).\n\n";
   md += "## Run\n\n";
   md += "| parameter | value |\n|---|---|\n";
   md += fmt::format("| ppfxt version | {} |\n", cell(run.version));
@@ -120,7 +128,7 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
   md += fmt::format("| wall time of the checks | {:.3f} s |\n\n", run.wall_seconds);
 
   std::map<std::string, int> counts;
-  for (const auto& r : records) ++counts[std::string(verdict_name(r.result.verdict))];
+  for (const auto& r : records) ++counts[std::string(verdict_name(r.verdict()))];
   md += fmt::format("{} claims:", records.size());
   bool first = true;
   for (const auto& [name, n] : counts) {
@@ -133,7 +141,7 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
   md += "| claim | source | verdict | evidence |\n|---|---|---|---|\n";
   for (const auto& r : records) {
     md += fmt::format("| `{}` | {} | **{}** | {} |\n", cell(r.spec->id), cell(r.spec->source),
-                      verdict_name(r.result.verdict), cell(r.result.evidence));
+                      verdict_name(r.verdict()), cell(r.result.evidence));
   }
   md += "\n## Findings\n\n";
   const auto findings = gather_findings(records);
@@ -148,8 +156,7 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
     md += fmt::format(
         "Verdict **{}**; {} samples, {} rechecked at 50 digits, {:.3f} s; checker "
         "test `{}`.\n\n",
-        verdict_name(r.result.verdict), r.result.samples, r.result.rechecks, r.seconds,
-        r.spec->test);
+        verdict_name(r.verdict()), r.result.samples, r.result.rechecks, r.seconds, r.spec->test);
     const auto block = [&](const char* label, const nlohmann::json& j) {
       if (j.is_null() || (j.is_object() && j.empty())) return;
       md += fmt::format("{}:\n\n```json\n{}\n```\n\n", label, json_text(j, kReportJsonIndent));
@@ -157,6 +164,7 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
     block("Worst case", r.result.worst);
     block("Witness", r.result.witness);
     block("Tight value", r.result.tight);
+    block("Certificate", r.result.certificate);
   }
   return md;
 }

@@ -1,4 +1,5 @@
-// Tests of app/verify_outcome.hpp: --strict gives exit code 1 exactly when a claim fails.
+// Tests of app/verify_outcome.hpp: --strict gives exit code 1 exactly when a claim fails,
+// --strict-undecided also when a proof did not finish.
 #include "app/verify_outcome.hpp"
 
 #include <gtest/gtest.h>
@@ -25,11 +26,25 @@ TEST(VerifyOutcome, StrictFailsOnlyOnAFailsVerdict) {
   const auto clean =
       records_with({Verdict::holds, Verdict::certified, Verdict::misprint, Verdict::loose}, spec);
   const auto failing = records_with({Verdict::holds, Verdict::fails, Verdict::loose}, spec);
-  EXPECT_EQ(verify_exit_code(clean, true), kDone);
-  EXPECT_EQ(verify_exit_code(clean, false), kDone);
-  EXPECT_EQ(verify_exit_code(failing, true), kStrictFailure);
-  EXPECT_EQ(verify_exit_code(failing, false), kDone);
-  EXPECT_EQ(verify_exit_code({}, true), kDone);
+  const auto open = records_with({Verdict::certified, Verdict::undecided}, spec);
+  const Strictness none{}, strict{true, false}, strict_undecided{false, true};
+  EXPECT_EQ(verify_exit_code(clean, strict), kDone);
+  EXPECT_EQ(verify_exit_code(clean, strict_undecided), kDone);
+  EXPECT_EQ(verify_exit_code(clean, none), kDone);
+  EXPECT_EQ(verify_exit_code(failing, strict), kStrictFailure);
+  EXPECT_EQ(verify_exit_code(failing, strict_undecided), kStrictFailure);
+  EXPECT_EQ(verify_exit_code(failing, none), kDone);
+  EXPECT_EQ(verify_exit_code({}, strict), kDone);
+  // An unfinished proof is not a failure, unless asked for.
+  EXPECT_EQ(verify_exit_code(open, strict), kDone);
+  EXPECT_EQ(verify_exit_code(open, strict_undecided), kStrictFailure);
+}
+
+TEST(VerifyOutcome, ARecordWithoutAVerdictIsAnInternalError) {
+  const ClaimSpec spec{"synthetic.undecided_checker", "Lemma 1", "s", "t", nullptr};
+  const ClaimRecord r{&spec, {}, 0};
+  EXPECT_THROW(r.verdict(), std::logic_error);
+  EXPECT_THROW(verify_exit_code({r}, Strictness{true, false}), std::logic_error);
 }
 
 }  // namespace

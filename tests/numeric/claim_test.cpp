@@ -56,6 +56,29 @@ TEST(Claim, RunSelectsByGlobAndRecordsVerdicts) {
   }
 }
 
+TEST(Claim, ACheckerThatDecidesNothingIsAnInternalError) {
+  // No default verdict: a checker path that forgets to decide must not pass as `holds`.
+  Registry r;
+  r.add({"lemma9.forgetful", "Lemma 9", "statement", "tests/numeric/claim_test.cpp:Claim.X",
+         [](const RunContext&) {
+           ClaimResult res;
+           res.samples = 7;  // evidence gathered, verdict never set
+           return res;
+         }});
+  EXPECT_THROW(r.run(RunContext{}), std::logic_error);
+  EXPECT_THROW(Registry::run_one(r.specs().front(), RunContext{}), std::logic_error);
+  EXPECT_FALSE(ClaimResult{}.verdict.has_value());
+}
+
+TEST(Claim, UndecidedIsAVerdictOfItsOwn) {
+  Registry r;
+  r.add(spec("lemma9.open", Verdict::undecided));
+  const auto rec = r.run(RunContext{});
+  ASSERT_EQ(rec.size(), 1u);
+  EXPECT_EQ(to_json(rec[0])["verdict"], "undecided");
+  EXPECT_EQ(verdict_name(Verdict::undecided), "undecided");
+}
+
 TEST(Claim, ShardOwnership) {
   const Shard s{1, 3};
   EXPECT_FALSE(s.owns(0));
