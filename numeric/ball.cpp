@@ -97,6 +97,12 @@ std::string Ball::str(long digits) const {
   return std::string(s.get());
 }
 
+std::string Ball::midpoint_str(long digits) const {
+  std::unique_ptr<char, void (*)(char*)> s(arb_get_str(x_, digits, ARB_STR_NO_RADIUS),
+                                           [](char* p) { flint_free(p); });
+  return std::string(s.get());
+}
+
 Ball& Ball::operator+=(const Ball& o) {
   arb_add(x_, x_, o.x_, t_precision);
   return *this;

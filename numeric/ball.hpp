@@ -121,6 +121,9 @@ class Ball {
   bool contains(const Ball& inner) const { return arb_contains(x_, inner.x_) != 0; }
   /// Arb's decimal form "[mid +/- rad]" with `digits` significant digits of the midpoint.
   std::string str(long digits = 20) const;
+  /// The midpoint in decimal with `digits` significant digits, no radius (for reporting, or to
+  /// hand a value to another number type).
+  std::string midpoint_str(long digits = 20) const;
 
   arb_srcptr get() const { return x_; }
   arb_ptr get() { return x_; }

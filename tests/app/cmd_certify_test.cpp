@@ -37,6 +37,45 @@ TEST(CmdCertify, JsonHasTheCertifiedLemma8Claims) {
   EXPECT_LT(j["claims"][0]["tight"]["sup_upper"].get<double>(), 0.2576);
 }
 
+TEST(CmdCertify, JsonHasTheCertificateFields) {
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run_certify({"--only", "lemma8.sqrt*", "--json"}), kDone);
+  const auto j = nlohmann::json::parse(testing::internal::GetCapturedStdout());
+  ASSERT_EQ(j["claims"].size(), 1u);
+  const auto& c = j["claims"][0];
+  for (const char* key : {"id", "verdict", "domain", "boxes", "max_depth", "precision_bits",
+                          "seconds", "enclosure", "witness", "left"}) {
+    EXPECT_TRUE(c.contains(key)) << key;
+  }
+  EXPECT_EQ(c["domain"]["v"], nlohmann::json::array({nullptr, nullptr}));
+  EXPECT_EQ(c["domain"]["open"], true);
+  EXPECT_EQ(c["precision_bits"], 128);
+  EXPECT_TRUE(c["left"].is_null());
+  EXPECT_LT(c["enclosure"][1].get<double>(), 0.2576);
+  EXPECT_GT(c["enclosure"][0].get<double>(), 0.2575);
+}
+
+TEST(CmdCertify, ATooSmallBudgetIsUndecidedNeverCertified) {
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run_certify({"--only", "lemma8.sqrt*", "--max-boxes", "3", "--json"}), kDone);
+  const auto j = nlohmann::json::parse(testing::internal::GetCapturedStdout());
+  const auto& c = j["claims"][0];
+  EXPECT_EQ(c["verdict"], "undecided") << c.dump();
+  ASSERT_TRUE(c["left"].is_array());
+  EXPECT_NE(c["left"][0]["reason"].get<std::string>().find("box budget"), std::string::npos);
+  EXPECT_GE(c["left"][0]["boxes"].get<int>(), 1);
+  // --strict-undecided turns it into exit 1; --strict alone does not.
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run_certify({"--only", "lemma8.sqrt*", "--max-boxes", "3", "--strict"}), kDone);
+  const std::string table = testing::internal::GetCapturedStdout();
+  EXPECT_NE(table.find("undecided"), std::string::npos);
+  EXPECT_NE(table.find("left:"), std::string::npos);
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run_certify({"--only", "lemma8.sqrt*", "--max-boxes", "3", "--strict-undecided"}),
+            kStrictFailure);
+  testing::internal::GetCapturedStdout();
+}
+
 TEST(CmdCertify, TablePrintsOneRowPerClaim) {
   testing::internal::CaptureStdout();
   EXPECT_EQ(run_certify({"--only", "lemma8.atan*"}), kDone);

@@ -3,7 +3,10 @@
 // wrong claim is false).
 #include "numeric/certify.hpp"
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lemmas/lemma1.hpp"
 #include "lemmas/remark1.hpp"
@@ -34,13 +37,48 @@ TEST(Certify, Lemma8SqrtBoundCatchesAWrongConstant) {
   EXPECT_LT(v, 0.8);
 }
 
+TEST(Certify, Lemma8SqrtConstantComesFromLemmas) {
+  // The registered certificate uses lemmas/lemma8.hpp's constant, not a default of its own.
+  Registry reg;
+  register_certified_claims(reg);
+  for (const auto& s : reg.specs()) {
+    if (s.id != "lemma8.sqrt_bound.certified") continue;
+    const ClaimResult r = s.check(RunContext{});
+    EXPECT_EQ(r.tight["printed"], fmt::format("{}/{}", lemmas::kLemma8PrintedConstantNum,
+                                              lemmas::kLemma8PrintedConstantDen));
+  }
+}
+
+TEST(Certify, ATooSmallBudgetIsUndecidedWithWhatIsLeft) {
+  CertifyBudget tiny;
+  tiny.max_boxes = 3;
+  const ClaimResult r = certify_lemma8_sqrt_bound(2576, 10000, 4, tiny);
+  ASSERT_TRUE(r.verdict.has_value());
+  EXPECT_EQ(*r.verdict, Verdict::undecided) << r.evidence;
+  ASSERT_TRUE(r.certificate["left"].is_array());
+  const auto& left = r.certificate["left"][0];
+  EXPECT_NE(left["reason"].get<std::string>().find("box budget"), std::string::npos);
+  EXPECT_GE(left["boxes"].get<int>(), 1);
+  EXPECT_TRUE(left["union"].contains("v"));
+  // A time budget of a microsecond on Remark 1 does not decide either.
+  CertifyBudget instant;
+  instant.max_seconds = 1e-6;
+  EXPECT_EQ(*certify_remark1({}, "1", instant).verdict, Verdict::undecided);
+}
+
 TEST(Certify, Lemma8AtanBound) {
   const ClaimResult r = certify_lemma8_atan_bound();
   EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
   // A bound 1% below 2/pi is false (the sup 2/pi is approached as v -> inf): never certified.
-  const ClaimResult wrong = certify_lemma8_atan_bound(0.99);
-  EXPECT_NE(wrong.verdict, Verdict::certified) << wrong.evidence;
+  const ClaimResult wrong = certify_lemma8_atan_bound("0.99");
   EXPECT_EQ(wrong.verdict, Verdict::fails) << wrong.evidence;
+  // 0.9999 (2/pi) is false only beyond v = 57 dv, outside the searched [0, 10]: the tail probe
+  // finds the witness; it was reported `holds` before.
+  const ClaimResult far = certify_lemma8_atan_bound("0.9999");
+  EXPECT_EQ(far.verdict, Verdict::fails) << far.evidence;
+  ASSERT_FALSE(far.witness.is_null());
+  EXPECT_GT(far.witness["point"]["v"].get<double>(), 10.0);
+  EXPECT_GT(far.witness["value_lower_bound"].get<double>(), 0.9999 * 2 / M_PI);
 }
 
 TEST(Certify, Lemma7Bound) {
@@ -48,15 +86,22 @@ TEST(Certify, Lemma7Bound) {
   EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
   const double hi = r.tight["sup_ratio_upper"];
   EXPECT_LT(hi, 1.0);
-  // Half the printed bound is false somewhere: caught.
-  const ClaimResult wrong = certify_lemma7_bound(1e-3, 1e3, 0.3);
+  EXPECT_GT(hi, 0.3);  // phi^(-5/2) = 0.30028 is approached as rho -> 0
+  EXPECT_EQ(r.certificate["domain"]["eps"], nlohmann::json::array({0.0, nullptr}));
+  // A bound at 0.3 of the printed one is false somewhere: caught.
+  const ClaimResult wrong = certify_lemma7_bound("0.3");
   EXPECT_EQ(wrong.verdict, Verdict::fails) << wrong.evidence;
+  // 0.3002 is false only as rho -> 0 (C(rho) -> 0.30028 from below, C(1e-3) < 0.3002 is not
+  // refuted in the 2-D box): never certified.
+  const ClaimResult edge = certify_lemma7_bound("0.3002");
+  EXPECT_NE(edge.verdict, Verdict::certified) << edge.evidence;
 }
 
 TEST(Certify, Remark1T1BelowT2) {
   const ClaimResult r = certify_remark1();
   EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
   EXPECT_LT(r.tight["max_T1_over_T2_upper"].get<double>(), 1.0);
+  EXPECT_EQ(r.certificate["domain"]["tau"], nlohmann::json::array({"0.05", "0.95"}));
 }
 
 TEST(Certify, Remark1ReductionsHold) {
@@ -88,9 +133,33 @@ TEST(Certify, Remark1ReductionsHold) {
 TEST(Certify, Remark1CatchesAShrunkT2) {
   // T2 scaled by 0.5 is below T1 somewhere on the box: a witness must be found.
   Remark1Box box;
-  const ClaimResult r = certify_remark1(box, 0.5, 50'000);
+  CertifyBudget budget;
+  budget.max_boxes = 50'000;
+  const ClaimResult r = certify_remark1(box, "0.5", budget);
   EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
-  EXPECT_FALSE(r.witness.is_null());
+  ASSERT_FALSE(r.witness.is_null());
+  // The witness lies inside the stated box, in its own coordinates.
+  const auto& pt = r.witness["point"];
+  EXPECT_GE(pt["p"].get<double>(), 0.05);
+  EXPECT_LE(pt["p"].get<double>(), 0.95);
+  EXPECT_GE(pt["q"].get<double>(), 1.05);
+  EXPECT_LE(pt["q"].get<double>(), 20.0);
+  EXPECT_EQ(pt["tau"], "0.95");
+  EXPECT_GE(pt["mu1_over_mu2"].get<double>(), 1e-3);
+  EXPECT_LE(pt["mu1_over_mu2"].get<double>(), 1e3);
+  EXPECT_GE(r.witness["T1_lower"].get<double>(), r.witness["T2_upper"].get<double>());
+}
+
+TEST(Certify, Remark1BoxEndsAreExactDecimals) {
+  // tau_hi = 0.95 enters as the decimal 0.95, not as the double below it: a box whose tau_hi
+  // is the decimal is evaluated on a ball containing 0.95 itself.
+  Remark1Box box;
+  box.q_hi = "3";
+  const ClaimResult r = certify_remark1(box);
+  EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
+  Remark1Box bad = box;
+  bad.tau_hi = "0.9x";
+  EXPECT_THROW(certify_remark1(bad), std::invalid_argument);
 }
 
 TEST(Certify, MaximizeBelowOnAKnownFunction) {
