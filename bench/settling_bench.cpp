@@ -1,6 +1,6 @@
-// Google Benchmark of the settling-time claims: the Remark 1 (T1 < T2) sampling throughput on
-// one thread (samples per second per core, the unit of the 1e7-sample default), and the cost of
-// the ground truth T_exact (numeric/settling_truth) in double and at 50 digits.
+// Google Benchmark of the settling-time claims: the Remark 1 (T1 < T2, printed formulas) sampling
+// throughput on one thread (samples per second per core, the unit of the 1e7-sample default),
+// and the cost of the ground truth T_exact (numeric/settling_truth) in double and at 50 digits.
 #include <benchmark/benchmark.h>
 
 #include <limits>
@@ -13,15 +13,14 @@ namespace {
 using ppfxt::numeric::RunContext;
 using ppfxt::numeric::settling::Params;
 
-/// Remark 1 sampling on one thread: sample, stable margin, tally (and its rechecks).
+/// Remark 1 sampling on one thread: sample, printed (5) and (8), tally (and its rechecks).
 void BM_Remark1SamplingOneThread(benchmark::State& state) {
   RunContext ctx;
   ctx.threads = 1;
   const auto n = static_cast<std::uint64_t>(state.range(0));
-  const auto model = ppfxt::numeric::settling::remark1_model();
   for (auto _ : state) {
-    auto acc = ppfxt::numeric::settling::check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n, model);
-    benchmark::DoNotOptimize(acc.min_log_ratio);
+    auto acc = ppfxt::numeric::settling::check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n);
+    benchmark::DoNotOptimize(acc.tally.samples());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * state.range(0));
 }

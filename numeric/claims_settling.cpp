@@ -16,6 +16,7 @@
 #include "lemmas/lemma4.hpp"
 #include "lemmas/rational.hpp"
 #include "lemmas/remark1.hpp"
+#include "numeric/ball.hpp"
 #include "numeric/claims.hpp"
 #include "numeric/remark1_margin.hpp"
 #include "numeric/settling_truth.hpp"
@@ -126,8 +127,8 @@ ClaimResult result_from_tally(const MarginTally& t, std::string evidence) {
   r.samples = t.samples();
   r.rechecks = t.rechecks();
   r.worst = t.worst();
+  r.verdict = t.violations() > 0 ? Verdict::fails : Verdict::holds;
   if (t.violations() > 0) {
-    r.verdict = Verdict::fails;
     r.witness = t.worst();  // the most violated point; rechecked at 50 digits (margin_mp50)
     r.witness["violations"] = t.violations();
   }
@@ -166,15 +167,6 @@ MarginTally check_bound_vs_truth(const RunContext& ctx, std::string_view id, std
   });
 }
 
-RatioModel remark1_model() {
-  return {[](const Params& s) {
-            const auto r = remark1_log_ratio(s);
-            const double total = r.total();
-            return std::pair<double, double>{total, total + r.term1_terms};
-          },
-          [](const ParamsMp& m) { return remark1_log_ratio(m).total(); }};
-}
-
 /// Remark 1 sampling ranges (issue 2: q up to 1e6, mu over 1e-12..1e12, edges of p and tau).
 constexpr double kRemark1MuMin = 1e-12, kRemark1MuMax = 1e12;
 constexpr double kRemark1Qm1Min = 1e-15, kRemark1Qm1Max = 1e6 - 1;
@@ -211,65 +203,124 @@ Params sample_remark1(SampleStream& rng, bool* tight) {
 
 void Remark1Acc::merge(const Remark1Acc& o) {
   tally.merge(o.tally);
-  if (o.min_log_ratio < min_log_ratio) {
-    min_log_ratio = o.min_log_ratio;
-    at_min = o.at_min;
-  }
-  printed_checks += o.printed_checks;
-  printed_violations += o.printed_violations;
-  printed_max_rel_dev = std::max(printed_max_rel_dev, o.printed_max_rel_dev);
-  printed_max_normalized_dev = std::max(printed_max_normalized_dev, o.printed_max_normalized_dev);
-  if (printed_witness.is_null()) printed_witness = o.printed_witness;
+  tight_samples += o.tight_samples;
+  unresolved += o.unresolved;
 }
 
-/// The stable form must agree with the printed (5), (8) at 50 digits to within
-/// kRemark1PrintedAbs + kRemark1PrintedRel |printed|: ln T2 - ln T1 from 50-digit values of size
-/// up to ~1e2 (Gamma near 0 losing a few digits) carries an absolute error ~1e-45; 1e-35 and
-/// 1e-30 leave ten decades of head-room.
-const mp50 kRemark1PrintedAbs("1e-35");
-const mp50 kRemark1PrintedRel("1e-30");
+namespace {
+
+/// ln T2 - ln T1 and 1 - T1/(k T2) of the printed (5), (8) at a double point, in Arb balls at
+/// `bits` (exact inputs: the double parameters and the decimal k).
+struct Remark1Balls {
+  Ball margin, log_ratio;
+};
+Remark1Balls remark1_balls(const Params& s, const std::string& t2_factor, long bits) {
+  BallPrecision precision(bits);
+  const lemmas::SettlingParams<Ball> b{Ball(s.p),   Ball(s.q), Ball(s.mu1),
+                                       Ball(s.mu2), Ball(0.0), Ball(s.tau)};
+  const Ball t1 = lemmas::settling_time_lemma1(b);
+  const Ball t2 = lemmas::settling_time_classical(b) * Ball::from_string(t2_factor);
+  return {Ball(1) - t1 / t2, log(t2) - log(t1)};
+}
+
+/// A ball's midpoint as mp50 (for the tally and the report).
+mp50 to_mp50(const Ball& b) { return mp50(b.midpoint_str(55)); }
+
+}  // namespace
 
 Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::string_view id, std::uint64_t n,
-                          const RatioModel& model, std::uint64_t printed_stride) {
+                          const std::string& t2_factor) {
+  const double k = std::stod(t2_factor);
+  if (!(k > 0) || !std::isfinite(k)) {
+    throw std::invalid_argument("check_t1_lt_t2: t2_factor must be a positive decimal");
+  }
   return run_samples(
       ctx, id, n, [] { return Remark1Acc{}; },
       [&](std::uint64_t i, SampleStream& rng, Remark1Acc& a) {
         bool tight = false;
         const Params s = sample_remark1(rng, &tight);
-        const auto [margin, scale] = model.margin_and_scale(s);
+        if (tight) ++a.tight_samples;
+        // 1 - T1/(k T2) > 0 <=> T1 < k T2, from the printed (5) and (8).
+        const double margin =
+            1 - lemmas::settling_time_lemma1(s) / (k * lemmas::settling_time_classical(s));
         auto point = [&] {
           auto j = params_json(s);
           j.erase("mu3");
           j["index"] = i;
           j["l"] = lemmas::reflection_l(s.p, s.q);
-          j["T2_over_T1"] = std::exp(margin);
-          j["log_T2_over_T1"] = margin;
+          j["tight_stratum"] = tight;
           return j;
         };
-        a.tally.add(
-            margin, scale, [&] { return model.log_ratio_mp(lemmas::convert<mp50>(s)); }, point);
-        if (margin < a.min_log_ratio) {
-          a.min_log_ratio = margin;
-          a.at_min = point();
-        }
-        if (tight && printed_stride && i % printed_stride == 0) {
-          const ParamsMp m = lemmas::convert<mp50>(s);
-          const mp50 printed = remark1_log_ratio_printed(m);
-          const mp50 stable = model.log_ratio_mp(m);
-          ++a.printed_checks;
-          a.printed_max_rel_dev = std::max(
-              a.printed_max_rel_dev, static_cast<double>(abs(stable - printed) / abs(printed)));
-          a.printed_max_normalized_dev = std::max(
-              a.printed_max_normalized_dev,
-              static_cast<double>(abs(stable - printed) /
-                                  (kRemark1PrintedAbs + kRemark1PrintedRel * abs(printed))));
-          if (!(printed > 0)) {
-            ++a.printed_violations;
-            if (a.printed_witness.is_null()) {
-              a.printed_witness = point();
-              a.printed_witness["log_T2_over_T1_printed_mp50"] = static_cast<double>(printed);
-            }
+        // The recheck: the same printed formulas in Arb, 192 bits, then 704 bits where the ball
+        // still contains 0; a ball that contains 0 even then is unresolved (counted; reported).
+        const auto recheck = [&] {
+          Ball m = remark1_balls(s, t2_factor, kRemark1RecheckBits).margin;
+          if (m.contains_zero()) m = remark1_balls(s, t2_factor, kRemark1RecheckBitsHigh).margin;
+          if (m.contains_zero()) {
+            ++a.unresolved;
+            return mp50(0);
           }
+          return to_mp50(m);
+        };
+        a.tally.add(margin, 1.0, recheck, point, i);
+      });
+}
+
+void Remark1DecompositionAcc::merge(const Remark1DecompositionAcc& o) {
+  term1.merge(o.term1);
+  term2.merge(o.term2);
+  tau_part.merge(o.tau_part);
+  identity.merge(o.identity);
+}
+
+Remark1Decomposition remark1_decomposition() {
+  return {[](const Params& s) { return remark1_log_ratio(s); },
+          [](const ParamsMp& m) { return remark1_log_ratio(m); }};
+}
+
+/// Rounding bound of the double term1 = ln(1 + m(r-1)) - m ln r relative to the magnitude of
+/// its two terms: a few ulps each (log1p, log, one product, one difference).
+constexpr double kTerm1RoundingRel = 16 * kEps;
+
+Remark1DecompositionAcc check_remark1_decomposition(const RunContext& ctx, std::string_view id,
+                                                    std::uint64_t n,
+                                                    const Remark1Decomposition& d) {
+  return run_samples(
+      ctx, id, n, [] { return Remark1DecompositionAcc{}; },
+      [&](std::uint64_t i, SampleStream& rng, Remark1DecompositionAcc& a) {
+        const Params s = sample_remark1(rng);
+        const Remark1LogRatio<double> r = d.value(s);
+        auto point = [&] {
+          auto j = params_json(s);
+          j.erase("mu3");
+          j["index"] = i;
+          j["l"] = lemmas::reflection_l(s.p, s.q);
+          j["term1"] = r.term1;
+          j["term2"] = r.term2;
+          j["tau_part"] = r.tau_part;
+          return j;
+        };
+        const auto mp = [&] { return d.value_mp(lemmas::convert<mp50>(s)); };
+        // term1 is a difference: relative margin against the size of its terms, so rounding
+        // (kTerm1RoundingRel) stays a near miss and only a 50-digit term1 < 0 is a witness.
+        a.term1.add(
+            r.term1, std::max(r.term1_terms, std::numeric_limits<double>::min()),
+            [&] { return mp().term1; }, point, i);
+        a.term2.add(
+            r.term2, std::abs(r.term2), [&] { return mp().term2; }, point, i);
+        a.tau_part.add(
+            r.tau_part, std::abs(r.tau_part), [&] { return mp().tau_part; }, point, i);
+        if (i % kRemark1IdentityStride == 0) {
+          // ln T2 - ln T1 of the printed (5), (8) in Arb at 192 bits (radius far below the
+          // allowance), against the decomposition at 50 digits.
+          BallPrecision precision(kRemark1RecheckBits);
+          const lemmas::SettlingParams<Ball> b{Ball(s.p),   Ball(s.q), Ball(s.mu1),
+                                               Ball(s.mu2), Ball(0.0), Ball(s.tau)};
+          const Ball ln1 = log(lemmas::settling_time_lemma1(b));
+          const Ball ln2 = log(lemmas::settling_time_classical(b));
+          const mp50 scale = 1 + abs(to_mp50(ln1)) + abs(to_mp50(ln2));
+          a.identity.add(d.value_mp(lemmas::convert<mp50>(s)).total(), to_mp50(ln2 - ln1), scale,
+                         point, i);
         }
       });
 }
@@ -454,46 +505,74 @@ ClaimResult claim_lemma1_residual(const RunContext& ctx, const Formula& level) {
   return r;
 }
 
-ClaimResult claim_remark1(const RunContext& ctx) {
+ClaimResult claim_remark1(const RunContext& ctx, const std::string& t2_factor) {
   const char* id = "remark1.t1_lt_t2";
-  const Remark1Acc a = check_t1_lt_t2(ctx, id, ctx.samples_or(10'000'000), remark1_model());
+  const Remark1Acc a = check_t1_lt_t2(ctx, id, ctx.samples_or(10'000'000), t2_factor);
   ClaimResult r = result_from_tally(a.tally, "");
-  // The smallest ratio once more from the printed (5) and (8) at 50 digits.
-  double printed_at_min = std::numeric_limits<double>::quiet_NaN();
-  if (a.at_min.contains("p")) {
-    const Params s{a.at_min["p"].get<double>(),
-                   a.at_min["q"].get<double>(),
-                   a.at_min["mu1"].get<double>(),
-                   a.at_min["mu2"].get<double>(),
-                   0.0,
-                   a.at_min["tau"].get<double>()};
-    printed_at_min = static_cast<double>(remark1_log_ratio_printed(lemmas::convert<mp50>(s)));
-    ++r.rechecks;
+  // An unresolved near miss is counted by the strict tally as a violation; it is not a
+  // counterexample: with no other violation the claim is undecided, not failed.
+  if (a.unresolved > 0 && a.tally.violations() <= a.unresolved) {
+    r.verdict = Verdict::undecided;
+    r.witness = nullptr;
   }
-  r.rechecks += a.printed_checks;
-  const bool printed_ok =
-      a.printed_violations == 0 && printed_at_min > 0 && a.printed_max_normalized_dev <= 1;
-  if (!printed_ok && r.verdict == Verdict::holds) {
-    r.verdict = Verdict::fails;
-    r.witness = a.printed_witness.is_null() ? a.at_min : a.printed_witness;
-  }
-  r.tight = {{"smallest_T2_over_T1_minus_1", std::expm1(a.min_log_ratio)},
-             {"smallest_log_T2_over_T1", a.min_log_ratio},
-             {"smallest_log_T2_over_T1_printed_mp50", printed_at_min},
-             {"where", a.at_min},
-             {"infimum", 1.0},
+  const nlohmann::json w = a.tally.worst();
+  const double smallest = w.value("relative_margin", kInf);  // 1 - T1/T2 at the worst point
+  r.tight = {{"smallest_1_minus_T1_over_T2", smallest},
+             {"where", w.value("point", nlohmann::json::object())},
+             {"infimum_T2_over_T1", 1.0},
+             {"attained", false},
              {"approached_when",
-              "min(l,1-l) -> 0 (l=(1-p)/(q-p)), tau -> 1, mu1/mu2 near 1; "
-              "ln(T2/T1) = [ln(1+l(rho-1)) - l ln rho] + [ln(sin(pi m)/(pi m)) - ln(1-m)] + "
-              "m ln(1/tau), m = min(l,1-l), rho = mu1/mu2"}};
+              "min(l,1-l) -> 0 (l=(1-p)/(q-p)), tau -> 1, mu1/mu2 near 1; see claim "
+              "remark1.log_ratio_decomposition: ln(T2/T1) = [ln(1+l(rho-1)) - l ln rho] + "
+              "[ln(sin(pi m)/(pi m)) - ln(1-m)] + m ln(1/tau), m = min(l,1-l), rho = mu1/mu2"}};
+  r.worst["unresolved_at_200_digits"] = a.unresolved;
+  r.worst["tight_stratum_samples"] = a.tight_samples;
   r.evidence = fmt::format(
-      "T1 < T2 on {} samples ({:.0f}% placed where T2/T1 -> 1); smallest T2/T1 - 1 = {:.3g} "
-      "(50 digits from (5), (8): ln ratio {:.3g}) at p={}, q={}, tau={}; stable margin vs printed "
-      "at 50 digits on {} tight samples: max rel dev {:.2g} ({:.2g} of the allowed); {} near "
-      "misses rechecked",
-      a.tally.samples(), 100 * kRemark1TightShare, std::expm1(a.min_log_ratio), printed_at_min,
-      a.at_min.value("p", 0.0), a.at_min.value("q", 0.0), a.at_min.value("tau", 0.0),
-      a.printed_checks, a.printed_max_rel_dev, a.printed_max_normalized_dev, a.tally.rechecks());
+      "T1 of (5) < {}T2 of (8), both as printed, on {} samples ({} placed where T2/T1 -> 1); {} "
+      "near misses (1 - T1/T2 < 1e-9) rechecked with the printed formulas in Arb balls at 57 "
+      "digits (211 where 57 cannot decide; {} undecided at 211){}; smallest 1 - T1/T2 = {:.3g} at "
+      "p={}, q={}, tau={}",
+      t2_factor == "1" ? "" : t2_factor + " ", a.tally.samples(), a.tight_samples,
+      a.tally.rechecks(), a.unresolved,
+      a.tally.violations() ? fmt::format("; {} counterexamples", a.tally.violations()) : "",
+      smallest, w.value("point", nlohmann::json::object()).value("p", 0.0),
+      w.value("point", nlohmann::json::object()).value("q", 0.0),
+      w.value("point", nlohmann::json::object()).value("tau", 0.0));
+  return r;
+}
+
+ClaimResult claim_remark1_decomposition(const RunContext& ctx, const Remark1Decomposition& d) {
+  const char* id = "remark1.log_ratio_decomposition";
+  const auto a = check_remark1_decomposition(ctx, id, ctx.samples_or(1'000'000), d);
+  ClaimResult r;
+  r.samples = a.term1.samples();
+  r.rechecks =
+      a.term1.rechecks() + a.term2.rechecks() + a.tau_part.rechecks() + a.identity.points();
+  r.worst = {{"term1", a.term1.worst()},
+             {"term2", a.term2.worst()},
+             {"tau_part", a.tau_part.worst()},
+             {"identity_mp50", a.identity.json()}};
+  const std::pair<const char*, const MarginTally*> parts[] = {
+      {"term1 >= 0", &a.term1}, {"term2 > 0", &a.term2}, {"tau part >= 0", &a.tau_part}};
+  for (const auto& [what, t] : parts) {
+    if (t->violations() > 0 && r.witness.is_null()) {
+      r.witness = t->witness();
+      r.witness["part"] = what;
+    }
+  }
+  if (!a.identity.ok() && r.witness.is_null()) {
+    r.witness = a.identity.json();
+    r.witness["part"] = "term1 + term2 + tau part = ln T2 - ln T1";
+  }
+  r.verdict = r.witness.is_null() ? Verdict::holds : Verdict::fails;
+  r.evidence = fmt::format(
+      "on {} samples: term1 >= 0 (smallest relative {:.3g}, {} rechecked at 50 digits), term2 > 0 "
+      "(smallest {:.3g}), m ln(1/tau) >= 0; the sum equals ln T2 - ln T1 of the printed (5), (8) "
+      "at 50 digits on {} samples ({} disagree; worst {:.3g} of the 1e-40 allowance){}",
+      a.term1.samples(), a.term1.worst_relative_margin(), a.term1.rechecks(),
+      a.term2.worst().value("margin", 0.0), a.identity.points(), a.identity.disagreements(),
+      a.identity.json().value("deviation_over_allowance", 0.0),
+      r.witness.is_null() ? "" : fmt::format("; fails: {}", r.witness["part"].get<std::string>()));
   return r;
 }
 
@@ -945,6 +1024,16 @@ ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx, const Formula& tigh
     r.witness["tight_vs_lemma2_3_dev"] = acc.tight_dev.max_dev;
   } else if (!printed_equal) {
     r.witness = acc.printed_ratio.at_max;
+    r.findings.push_back(Finding{
+        "Lemma 4",
+        "under the preconditions of Lemma 2 (p+q=2) or Lemma 3 ((a-1)p+q=a) the printed (14)-(15) "
+        "does not reduce to Lemma 2 / Lemma 3; with tau mu1 / tau mu2 in I_ef it does",
+        fmt::format("claim lemma4.with_lemma2_3, {} samples: printed/(Lemma 2/3) up to {:.6g}, "
+                    "strictly above on {}; the corrected bound equals Lemma 2/3 to {:.3g} "
+                    "(double) and {:.3g} (50 digits) of the scale",
+                    acc.printed_ratio.n, acc.printed_ratio.max_ratio,
+                    acc.printed_ratio.strictly_above, acc.tight_dev.max_dev,
+                    acc.tight_dev_mp.max_dev)});
   }
   r.evidence = fmt::format(
       "under p+q=2 / (a-1)p+q=a ({} samples): tight == Lemma 2/3 to {:.3g} (double) and {:.3g} "
@@ -957,23 +1046,27 @@ ClaimResult claim_lemma4_with_lemma23(const RunContext& ctx, const Formula& tigh
   return r;
 }
 
-/// The Lemma 4 finding, with numbers at the paper's exponents p = 3/5, q = 5/3 (Section IV).
-Finding lemma4_finding() {
+/// The Lemma 4 finding of lemma4.printed_vs_tight (verdict loose), with the sampled ratio range
+/// `ratio` (RatioStats::json) and numbers at the paper's exponents p = 3/5, q = 5/3.
+Finding lemma4_finding(const nlohmann::json& ratio) {
   const lemmas::Ratio p = lemmas::Ratio::make(3, 5), q = lemmas::Ratio::make(5, 3);
   const Params s{0.6, 5.0 / 3.0, 1.0, 1.0, 0.5, 0.5};
   const double pr = lemmas::settling_time_lemma4(s, p, q);
   const double ti = lemmas::settling_time_lemma4_tight(s);
   const double te = settling_time_exact(s);
   const double t1 = lemmas::settling_time_lemma1(s);
-  return {"Lemma 4",
-          "I_ef in (14)-(15) is printed with mu1, mu2, but T5 integrates the split (6) "
-          "(coefficients tau mu1, mu2) and T6 the split (7) (mu1, tau mu2): the subtracted "
-          "integrals are too small, so the printed bound is valid but looser than what the proof "
-          "gives, and it does not reduce to Lemma 2/3 under their preconditions",
-          fmt::format("p=3/5, q=5/3, mu1=mu2=1, mu3=0.5, tau=0.5: printed max{{T5,T6}} = {:.10g}, "
-                      "with tau mu1 / tau mu2 in I_ef = {:.10g}, T1 = {:.10g}, T_exact = {:.10g}; "
-                      "see claims lemma4.printed_vs_tight and lemma4.with_lemma2_3",
-                      pr, ti, t1, te)};
+  return {
+      "Lemma 4",
+      "I_ef in (14)-(15) is printed with mu1, mu2, but T5 integrates the split (6) "
+      "(coefficients tau mu1, mu2) and T6 the split (7) (mu1, tau mu2): the subtracted "
+      "integrals are too small, so the printed bound is valid but looser than what the proof "
+      "gives",
+      fmt::format("printed/tight from {:.6g} to {:.6g} on {} samples (claim "
+                  "lemma4.printed_vs_tight); p=3/5, q=5/3, mu1=mu2=1, mu3=0.5, tau=0.5: printed "
+                  "max{{T5,T6}} = {:.10g}, with tau mu1 / tau mu2 in I_ef = {:.10g}, T1 = "
+                  "{:.10g}, T_exact = {:.10g}",
+                  ratio.value("min_ratio", 0.0), ratio.value("max_ratio", 0.0),
+                  ratio.value("samples", 0), pr, ti, t1, te)};
 }
 
 }  // namespace
@@ -999,6 +1092,12 @@ Formula tight_bound_lemma4() {
           [](const ParamsMp& m) { return lemmas::settling_time_lemma4_tight(m); }};
 }
 
+ClaimResult check_remark1(const RunContext& ctx, const std::string& t2_factor) {
+  return claim_remark1(ctx, t2_factor);
+}
+ClaimResult check_remark1_decomposition(const RunContext& ctx, const Remark1Decomposition& d) {
+  return claim_remark1_decomposition(ctx, d);
+}
 ClaimResult check_residual_set(const RunContext& ctx, const Formula& level) {
   return claim_lemma1_residual(ctx, level);
 }
@@ -1036,7 +1135,13 @@ void register_settling_claims(Registry& r) {
          [](const RunContext& c) { return check_residual_set(c); }});
   r.add({"remark1.t1_lt_t2", "Remark 1, (8)",
          "T1 < T2 = 1/(tau mu1 (1-p)) + 1/(tau mu2 (q-1)) for 0<p<1<q, tau in (0,1), mu1, mu2 > 0",
-         test_name("ClaimsSettling.Remark1CatchesSlightlySmallT2"), claim_remark1});
+         test_name("ClaimsSettling.Remark1CatchesSlightlySmallT2"),
+         [](const RunContext& c) { return check_remark1(c); }});
+  r.add({"remark1.log_ratio_decomposition", "Remark 1, (5), (8)",
+         "ln(T2/T1) = [ln(1 + l(rho-1)) - l ln rho] + [ln(sin(pi m)/(pi m)) - ln(1-m)] + "
+         "m ln(1/tau) (m = min(l, 1-l), rho = mu1/mu2), each part >= 0 and the second > 0",
+         test_name("ClaimsSettling.Remark1DecompositionCatchesAWrongTerm"),
+         [](const RunContext& c) { return check_remark1_decomposition(c); }});
   r.add({"remark2.reflection", "Remark 2, (9)",
          "with Gamma(l)Gamma(1-l) = pi/sin(l pi), T1 of (5) equals (9)",
          test_name("ClaimsSettling.Remark2CatchesPerturbedReflection"),
@@ -1071,7 +1176,7 @@ void register_settling_claims(Registry& r) {
          test_name("ClaimsSettling.Lemma4PrintedVsTightCatchesTightAbovePrinted"),
          [](const RunContext& ctx) {
            ClaimResult res = check_printed_vs_tight(ctx);
-           if (res.verdict == Verdict::loose) res.findings.push_back(lemma4_finding());
+           if (res.verdict == Verdict::loose) res.findings.push_back(lemma4_finding(res.tight));
            return res;
          }});
   r.add({"lemma4.with_lemma2_3", "Lemma 4, (14)-(15)",

@@ -23,6 +23,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <thread>
 #include <utility>
@@ -31,7 +32,9 @@
 #include "lemmas/scalar.hpp"
 #include "lemmas/settling_params.hpp"
 #include "numeric/claim.hpp"
+#include "numeric/form_agreement.hpp"
 #include "numeric/recheck.hpp"
+#include "numeric/remark1_margin.hpp"
 #include "numeric/sampler.hpp"
 
 namespace ppfxt::numeric::settling {
@@ -122,39 +125,55 @@ MarginTally check_bound_vs_truth(const RunContext& ctx, std::string_view id, std
                                  const ParamSampler& sample, const Bound& bound,
                                  const ParamLift& lift);
 
-/// A model of ln(T2/T1) for Remark 1: the double margin with the magnitude of the terms it is
-/// the difference of (MarginTally's scale), and its 50-digit recheck.
-struct RatioModel {
-  std::function<std::pair<double, double>(const Params&)> margin_and_scale;
-  std::function<mp50(const ParamsMp&)> log_ratio_mp;
-};
-/// The true model: the stable form of numeric/remark1_margin.hpp. Its margin is a sum of three
-/// non-negative parts; the only difference inside is term1 = ln(1 + m(r-1)) - m ln r, so the
-/// scale is total + |ln(1 + m(r-1))| + |m ln r| (relative margin >= ~4e-3 by the analysis: no
-/// near misses unless the formula is wrong). Rechecked in the same form at 50 digits; the
-/// printed (5), (8) at 50 digits are compared at the smallest-ratio point and on a subsample of
-/// the tight stratum by check_t1_lt_t2, and on 3000 samples by the tests.
-RatioModel remark1_model();
 /// The Remark 1 sample: edges of 0 < p < 1 < q (q up to 1e6), tau, mu1/mu2 over 1e-12..1e12,
 /// with a stratum placed where T2/T1 -> 1 (see numeric/remark1_margin.hpp). `tight` is set when
 /// the sample comes from that stratum.
 Params sample_remark1(SampleStream& rng, bool* tight = nullptr);
 
-/// What the Remark 1 check gathers besides the margin tally.
+/// Near-miss threshold of the Remark 1 margin 1 - T1/T2 in double: (5) and (8) in double are
+/// good to a few 1e-14 relative over the sampled domain (measured against Arb in
+/// ClaimsSettling.Remark1DoubleMarginErrorIsFarBelowTheNearMissThreshold), so a double margin
+/// above 1e-9 has five decades of head-room and every smaller one is rechecked.
+inline constexpr double kRemark1NearMissRel = 1e-9;
+/// The Remark 1 recheck ladder, in Arb balls (rigorous, and Gamma in Arb is cheap): 192 bits
+/// (57 digits) first, 704 bits (211 digits) where that ball still contains 0.
+inline constexpr long kRemark1RecheckBits = 192;
+inline constexpr long kRemark1RecheckBitsHigh = 704;
+
+/// What the Remark 1 check gathers: the tally of the margin 1 - T1/(k T2) of the printed (5)
+/// and (8) on every sample (near misses rechecked in Arb at 57, then 211 digits), and the points
+/// even 211 digits could not decide.
 struct Remark1Acc {
-  MarginTally tally{Strictness::strict};
-  double min_log_ratio = std::numeric_limits<double>::infinity();  ///< smallest ln(T2/T1)
-  nlohmann::json at_min = nlohmann::json::object();
-  std::uint64_t printed_checks = 0, printed_violations = 0;
-  double printed_max_rel_dev = 0;         ///< |stable - printed| / printed at 50 digits
-  double printed_max_normalized_dev = 0;  ///< the same over its allowance (<= 1 required)
-  nlohmann::json printed_witness = nullptr;
+  MarginTally tally{Strictness::strict, kRemark1NearMissRel};
+  std::uint64_t tight_samples = 0;  ///< samples drawn in the stratum where T2/T1 -> 1
+  std::uint64_t unresolved = 0;     ///< near misses 211 digits could not decide (none expected)
   void merge(const Remark1Acc& o);
 };
-/// T1 < T2 on n samples (strict). Every `printed_stride`-th sample of the tight stratum is also
-/// evaluated from the printed (5), (8) at 50 digits (0: never).
+/// T1 < k T2 on n samples (strict), T1 of (5) and T2 of (8) as printed (lemmas/lemma1.hpp,
+/// lemmas/remark1.hpp), k the exact decimal `t2_factor` ("1" is Remark 1; tests pass
+/// "0.999999999" and "0.5" to see a false statement caught).
 Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::string_view id, std::uint64_t n,
-                          const RatioModel& model, std::uint64_t printed_stride = 64);
+                          const std::string& t2_factor = "1");
+
+/// What the decomposition check gathers (numeric/remark1_margin.hpp): each of the three parts of
+/// ln(T2/T1) against 0 (term1 >= 0, term2 > 0, tau part >= 0; near misses at 50 digits) and the
+/// identity term1 + term2 + tau part = ln T2 - ln T1 at 50 digits on every
+/// kRemark1IdentityStride-th sample.
+struct Remark1DecompositionAcc {
+  MarginTally term1{Strictness::non_strict}, term2{Strictness::strict},
+      tau_part{Strictness::non_strict};
+  FormAgreement identity;
+  void merge(const Remark1DecompositionAcc& o);
+};
+inline constexpr std::uint64_t kRemark1IdentityStride = 16;
+/// The decomposition under test: the stable form of numeric/remark1_margin.hpp by default.
+struct Remark1Decomposition {
+  std::function<Remark1LogRatio<double>(const Params&)> value;
+  std::function<Remark1LogRatio<mp50>(const ParamsMp&)> value_mp;
+};
+Remark1Decomposition remark1_decomposition();
+Remark1DecompositionAcc check_remark1_decomposition(const RunContext& ctx, std::string_view id,
+                                                    std::uint64_t n, const Remark1Decomposition& d);
 
 /// A formula under test evaluated in double and at 50 digits (a residual level, a closed form, a
 /// tight bound). The registered claims pass the lemmas/ templates; tests inject wrong ones.
@@ -183,6 +202,10 @@ Formula tight_bound_lemma4();
 /// lemma1.residual_set: the drift dV/dt of the comparison ODE is < 0 at level(s) (1 + f) for
 /// the offsets f >= 0 (strict, rechecked at 50 digits), and T_exact is finite. A level at or
 /// below the comparison equilibrium fails with the most violated point as witness.
+/// remark1.t1_lt_t2 (T1 < k T2 on the printed formulas) and remark1.log_ratio_decomposition.
+ClaimResult check_remark1(const RunContext& ctx, const std::string& t2_factor = "1");
+ClaimResult check_remark1_decomposition(const RunContext& ctx,
+                                        const Remark1Decomposition& d = remark1_decomposition());
 ClaimResult check_residual_set(const RunContext& ctx,
                                const Formula& level = residual_level_lemma1());
 /// remark2.reflection: (9) == (5) to kReflectionMp50Tol at 50 digits; witness the worst point.

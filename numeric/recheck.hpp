@@ -6,6 +6,8 @@
 // miss: its margin is re-evaluated in mp50 by the same template formula before anything is
 // concluded. A counterexample is only ever a point whose mp50 margin violates the claim.
 //
+// recheck_ladder goes up to 200 digits where 50 cannot decide the sign of a margin.
+//
 // MarginTally keeps the worst (smallest relative margin) point, the first confirmed
 // counterexample, and the counts; tallies of threads or shards merge.
 #pragma once
@@ -16,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <nlohmann/json.hpp>
 
 #include "lemmas/scalar.hpp"
@@ -28,6 +31,29 @@ namespace ppfxt::numeric {
 inline constexpr double kNearMissRel = 0x1.0p-20;
 
 enum class Strictness { non_strict, strict };  ///< claim is margin >= 0, or margin > 0
+
+/// The second rung of the recheck ladder: 200 decimal digits.
+using mp200 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<200>>;
+
+/// A 200-digit margin smaller than this (relative to the sample's scale) is unresolved: the
+/// rechecked formulas lose at most ~50 of the 200 digits. It is counted and taken as an
+/// equality (0), never as a counterexample.
+inline constexpr double kMp200ResolutionRel = 1e-150;
+
+/// The recheck ladder: margin(mp50{}) and, where its magnitude is below `mp50_resolution_rel`
+/// times `scale` (50 digits cannot decide its sign), margin(mp200{}). Sets `unresolved` (and
+/// returns 0) when 200 digits cannot decide either. An exact 0 at 50 digits is returned as is.
+template <class Margin>
+mp50 recheck_ladder(const Margin& margin, double scale, double mp50_resolution_rel,
+                    bool& unresolved) {
+  const mp50 m = margin(mp50{});
+  const double sc = scale > 0 ? scale : 1.0;
+  if (m == 0 || abs(m) >= mp50(mp50_resolution_rel) * mp50(sc)) return m;
+  const mp200 mh = margin(mp200{});
+  if (abs(mh) >= mp200(kMp200ResolutionRel) * mp200(sc)) return static_cast<mp50>(mh);
+  unresolved = true;
+  return mp50(0);
+}
 
 /// Converts an mp50 value to double for reporting.
 inline double to_double(const mp50& x) { return static_cast<double>(x); }

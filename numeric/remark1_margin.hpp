@@ -78,7 +78,7 @@ T log_sinc(const T& x) {
 /// The three non-negative parts of ln(T2/T1) (see the file comment).
 template <class T>
 struct Remark1LogRatio {
-  T term1;        ///< ln(1 + l (rho-1)) - l ln rho, rho = mu1/mu2
+  T term1;        ///< ln(1 + l (rho-1)) - l ln rho, rho = mu1/mu2 (>= 0 by AM-GM; not clamped)
   T term2;        ///< ln(sin(pi m)/(pi m)) - ln(1 - m), m = min(l, 1-l)
   T tau_part;     ///< m (-ln tau)
   T term1_terms;  ///< |ln(1 + m(r-1))| + |m ln r|: the size of what term1 is the difference of
@@ -100,7 +100,6 @@ Remark1LogRatio<T> remark1_log_ratio(const lemmas::SettlingParams<T>& s) {
   const T head = detail::log1p_any(T(m * (rho - T(1)))), tail = m * log(rho);
   r.term1 = head - tail;
   r.term1_terms = abs(head) + abs(tail);
-  if (r.term1 < T(0)) r.term1 = T(0);  // >= 0 exactly (weighted AM-GM); rounding only
   r.term2 = log_sinc(T(lemmas::pi<T>() * m)) - detail::log1p_any(T(-m));
   r.tau_part = -m * log(s.tau);
   return r;

@@ -16,6 +16,7 @@
 #include "lemmas/lemma4.hpp"
 #include "lemmas/remark1.hpp"
 #include "lemmas/scalar.hpp"
+#include "numeric/ball.hpp"
 #include "numeric/claims.hpp"
 #include "numeric/remark1_margin.hpp"
 
@@ -59,63 +60,115 @@ TEST(ClaimsSettling, BoundVsTruthCatchesHalfT1) {
   EXPECT_GT(bad.rechecks(), 0u);
 }
 
-/// T2 replaced by k T2: margin ln(T2/T1) + ln k, a difference of terms of size |ln k|.
-RatioModel scaled_t2(double k) {
-  return {[k](const Params& s) {
-            const double lr = remark1_log_ratio(s).total();
-            return std::pair<double, double>{lr + std::log(k), lr + std::abs(std::log(k))};
-          },
-          [k](const ParamsMp& m) { return remark1_log_ratio_printed(m) + log(mp50(k)); }};
-}
-
 TEST(ClaimsSettling, Remark1CatchesSlightlySmallT2) {
+  // The sampled claim evaluates the printed (5) and (8) on every sample: the true statement has
+  // near misses (the tight stratum), all decided at 50 digits, and no counterexample.
   const auto ctx = ctx_with(2);
   constexpr std::uint64_t n = 200'000;
-  const auto good_acc = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n, remark1_model());
-  const auto& good = good_acc.tally;
-  EXPECT_EQ(good.violations(), 0u);
-  EXPECT_EQ(good_acc.printed_violations, 0u);
-  EXPECT_GT(good_acc.printed_checks, 0u);
-  EXPECT_LT(good_acc.min_log_ratio, 1e-12);  // the tight stratum reaches T2/T1 -> 1
+  const auto good = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n);
+  EXPECT_EQ(good.tally.violations(), 0u);
+  EXPECT_GT(good.tally.rechecks(), 0u);
+  EXPECT_GT(good.tight_samples, 0u);
+  EXPECT_LT(good.tally.worst_relative_margin(), 1e-12);  // the tight stratum reaches T2/T1 -> 1
+  EXPECT_GT(good.tally.worst_relative_margin(), 0.0);
+  EXPECT_EQ(good.unresolved, 0u);
   // A T2 too small by one part in 1e9 is wrong only where T2/T1 < 1 + 1e-9: the tight stratum
   // must find such points and confirm them at 50 digits.
-  const auto slight = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0).tally;
+  const auto slight = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n, "0.999999999").tally;
   EXPECT_GT(slight.violations(), 0u);
   const ClaimResult r = result_from_tally(slight, "slightly small T2");
   EXPECT_EQ(r.verdict, Verdict::fails);
   EXPECT_LT(r.witness["margin_mp50"].get<double>(), 0.0);
-  const auto half = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", 20'000, scaled_t2(0.5), 0).tally;
+  const auto half = check_t1_lt_t2(ctx, "remark1.t1_lt_t2", 20'000, "0.5").tally;
   EXPECT_GT(half.violations(), 1000u);
 }
 
-TEST(ClaimsSettling, Remark1StableMarginMatchesPrintedAt50Digits) {
-  // The stable ln(T2/T1) (numeric/remark1_margin.hpp) against (5) and (8) evaluated at 50
-  // digits, over the Remark 1 sample including its tight stratum: relative to the margin.
+TEST(ClaimsSettling, Remark1DoubleMarginErrorIsFarBelowTheNearMissThreshold) {
+  // The near-miss threshold kRemark1NearMissRel rests on this: over the Remark 1 sample
+  // (including its tight stratum and the edges p, q -> 1, q = 1e6, tau -> 0, 1), the double
+  // margin 1 - T1/T2 of the printed formulas is within 1e-12 of its Arb value.
   double worst = 0;
-  for (std::uint64_t i = 0; i < 3000; ++i) {
-    SampleStream rng(99, "remark1.t1_lt_t2", i);
+  for (std::uint64_t i = 0; i < 20'000; ++i) {
+    SampleStream rng(20261212, "remark1.t1_lt_t2", i);
     const Params s = sample_remark1(rng);
-    const double stable = remark1_log_ratio(s).total();
-    const mp50 printed = remark1_log_ratio_printed(ppfxt::lemmas::convert<mp50>(s));
-    const double rel = static_cast<double>(abs(mp50(stable) - printed) / printed);
-    worst = std::max(worst, rel);
-    EXPECT_LT(rel, 1e-9) << "p=" << s.p << " q=" << s.q << " tau=" << s.tau
-                         << " rho=" << s.mu1 / s.mu2;
+    const double m =
+        1 - ppfxt::lemmas::settling_time_lemma1(s) / ppfxt::lemmas::settling_time_classical(s);
+    ppfxt::BallPrecision precision(kRemark1RecheckBits);
+    const ppfxt::lemmas::SettlingParams<ppfxt::Ball> b{ppfxt::Ball(s.p),   ppfxt::Ball(s.q),
+                                                       ppfxt::Ball(s.mu1), ppfxt::Ball(s.mu2),
+                                                       ppfxt::Ball(0.0),   ppfxt::Ball(s.tau)};
+    const ppfxt::Ball exact = ppfxt::Ball(1) - ppfxt::lemmas::settling_time_lemma1(b) /
+                                                   ppfxt::lemmas::settling_time_classical(b);
+    const double err = std::abs(m - exact.midpoint());
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 1e-12) << "p=" << s.p << " q=" << s.q << " tau=" << s.tau;
   }
-  std::printf("[claims_settling] stable ln(T2/T1) vs printed at 50 digits: max rel dev %.3g\n",
-              worst);
+  EXPECT_LT(worst * 1e3, kRemark1NearMissRel);
+  std::printf("[claims_settling] double Remark 1 margin vs Arb: max abs error %.3g\n", worst);
+}
+
+TEST(ClaimsSettling, Remark1RegisteredClaimFailsOnAShrunkT2) {
+  RunContext ctx = ctx_with(2);
+  ctx.samples = 100'000;
+  const ClaimResult good = check_remark1(ctx);
+  EXPECT_EQ(good.verdict, Verdict::holds) << good.evidence;
+  const ClaimResult bad = check_remark1(ctx, "0.999999999");
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  EXPECT_FALSE(bad.witness.is_null());
+}
+
+TEST(ClaimsSettling, Remark1DecompositionCatchesAWrongTerm) {
+  RunContext ctx = ctx_with(2);
+  ctx.samples = 20'000;
+  const ClaimResult good = check_remark1_decomposition(ctx);
+  EXPECT_EQ(good.verdict, Verdict::holds) << good.evidence;
+  EXPECT_GT(good.worst["identity_mp50"]["points"].get<int>(), 1000);
+  // term2 off by 1e-12 (positive still): only the 50-digit identity with the printed formulas
+  // can see it.
+  const Remark1Decomposition base = remark1_decomposition();
+  const Remark1Decomposition shifted{[&](const Params& s) {
+                                       auto r = base.value(s);
+                                       r.term2 += 1e-12;
+                                       return r;
+                                     },
+                                     [&](const ParamsMp& m) {
+                                       auto r = base.value_mp(m);
+                                       r.term2 += mp50("1e-12");
+                                       return r;
+                                     }};
+  const ClaimResult bad = check_remark1_decomposition(ctx, shifted);
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  EXPECT_EQ(bad.witness["part"], "term1 + term2 + tau part = ln T2 - ln T1");
+  // term1 with the weights swapped (ln(1 + (1-m)(r-1)) - m ln r) goes negative: a part fails,
+  // with a 50-digit witness (no clamp hides it).
+  const Remark1Decomposition swapped{
+      [&](const Params& s) {
+        auto r = base.value(s);
+        const double l = ppfxt::lemmas::reflection_l(s.p, s.q), m = std::min(l, 1 - l);
+        const double rho = l < 0.5 ? s.mu1 / s.mu2 : s.mu2 / s.mu1;
+        r.term1 = std::log1p((1 - m) * (rho - 1)) - m * std::log(rho);
+        return r;
+      },
+      [&](const ParamsMp& p) {
+        auto r = base.value_mp(p);
+        const mp50 l = ppfxt::lemmas::reflection_l(p.p, p.q);
+        const mp50 m = l < mp50(0.5) ? l : mp50(1 - l);
+        const mp50 rho = l < mp50(0.5) ? mp50(p.mu1 / p.mu2) : mp50(p.mu2 / p.mu1);
+        r.term1 = log(1 + (1 - m) * (rho - 1)) - m * log(rho);
+        return r;
+      }};
+  const ClaimResult neg = check_remark1_decomposition(ctx, swapped);
+  EXPECT_EQ(neg.verdict, Verdict::fails) << neg.evidence;
 }
 
 TEST(ClaimsSettling, ShardsMergeToSingleRunAndThreadsDoNotMatter) {
   constexpr std::uint64_t n = 60'000;
-  const auto single =
-      check_t1_lt_t2(ctx_with(1), "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0).tally;
-  const auto two = check_t1_lt_t2(ctx_with(2), "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0).tally;
+  const auto single = check_t1_lt_t2(ctx_with(1), "remark1.t1_lt_t2", n, "0.999999999").tally;
+  const auto two = check_t1_lt_t2(ctx_with(2), "remark1.t1_lt_t2", n, "0.999999999").tally;
   MarginTally merged(Strictness::strict);
   for (std::uint64_t k = 0; k < 3; ++k) {
     merged.merge(
-        check_t1_lt_t2(ctx_with(2, Shard{k, 3}), "remark1.t1_lt_t2", n, scaled_t2(1 - 1e-9), 0)
-            .tally);
+        check_t1_lt_t2(ctx_with(2, Shard{k, 3}), "remark1.t1_lt_t2", n, "0.999999999").tally);
   }
   for (const MarginTally* t : std::initializer_list<const MarginTally*>{&two, &merged}) {
     EXPECT_EQ(t->samples(), single.samples());
