@@ -28,37 +28,24 @@ namespace ppfxt::numeric {
 namespace inequalities {
 namespace {
 
-namespace bmp = boost::multiprecision;
-/// The second rung of the recheck ladder: 200 decimal digits.
-using mp200 = bmp::number<bmp::cpp_bin_float<200>>;
-
 /// A 50-digit margin smaller than this (relative to the sample's scale) is not trusted: the
 /// rechecked formulas lose at most ~25 of the 50 digits (Young's relative gap for |D| >= 1e-22,
 /// the printed power sums when the entries span 60 decades), so below 1e-25 the point is
-/// re-evaluated at 200 digits. An exact 0 is accepted at 50 digits: the forms used are exactly 0
-/// in the equality cases of the lemmas (equal magnitudes, h = 1, equal entries, w = 0, v = 0).
+/// re-evaluated at 200 digits (recheck_ladder). An exact 0 is accepted at 50 digits: the forms
+/// used are exactly 0 in the equality cases of the lemmas (equal magnitudes, h = 1, equal
+/// entries, w = 0, v = 0).
 constexpr double kMp50ResolutionRel = 1e-25;
-/// The same for the 200-digit rung (it loses at most ~50 of its 200 digits). A margin below it is
-/// unresolved: counted on its side and taken as 0 (an equality), never as a counterexample.
-constexpr double kMp200ResolutionRel = 1e-150;
 
 /// Whether a margin is a difference of nearby terms (its 50-digit value can lose its sign to
 /// rounding: go up the ladder) or a product of positive factors (cancellation-free: its relative
 /// accuracy does not depend on its size, however small, so 50 digits decide).
 enum class Rounding { cancels, cancellation_free };
 
-/// Evaluates margin(T{}) at 50 digits, and at 200 digits where 50 cannot resolve its sign.
-/// Sets `unresolved` when 200 digits cannot either.
+/// The ladder of numeric/recheck.hpp for a margin that cancels; 50 digits for one that cannot.
 template <class Margin>
 mp50 recheck_ladder(const Margin& margin, double scale, Rounding kind, bool& unresolved) {
-  const mp50 m = margin(mp50{});
-  if (kind == Rounding::cancellation_free) return m;
-  const double sc = scale > 0 ? scale : 1.0;
-  if (m == 0 || abs(m) >= mp50(kMp50ResolutionRel) * mp50(sc)) return m;
-  const mp200 mh = margin(mp200{});
-  if (abs(mh) >= mp200(kMp200ResolutionRel) * mp200(sc)) return static_cast<mp50>(mh);
-  unresolved = true;
-  return mp50(0);
+  if (kind == Rounding::cancellation_free) return margin(mp50{});
+  return numeric::recheck_ladder(margin, scale, kMp50ResolutionRel, unresolved);
 }
 
 /// Records one side of one sample: the double margin, the ladder recheck and the point.
@@ -150,9 +137,38 @@ ClaimResult summarise(const Campaign& c) {
     }
   }
   worst["double_false_alarms"] = alarms;
+  if (c.forms.points() > 0) {
+    worst["stable_vs_printed_mp50"] = c.forms.json();
+    if (!c.forms.ok() && r.witness.is_null()) {
+      // The sampled (cancellation-free) form is not the printed formula: nothing sampled speaks
+      // for the printed statement.
+      r.witness = c.forms.json();
+      r.witness["side"] = "stable form vs printed form";
+    }
+  }
   r.worst = worst;
   r.verdict = r.witness.is_null() ? Verdict::holds : Verdict::fails;
   return r;
+}
+
+/// The evidence line of a failed Lemma 7 / 8 claim: which check produced the witness.
+std::string failure_text(const ClaimResult& r, const std::string& statement) {
+  if (r.witness.value("side", "") == "stable form vs printed form") {
+    return fmt::format(
+        "{} samples; the cancellation-free form differs from the printed formula at 50 digits "
+        "(deviation {:.3g} of the allowance at the witness): the sampled check does not speak "
+        "for the printed {}",
+        r.samples, r.witness.value("deviation_over_allowance", 0.0), statement);
+  }
+  return fmt::format("{} samples; {} fails, counterexample confirmed at 50 digits", r.samples,
+                     statement);
+}
+
+/// Points at which the stable form was compared with the printed one (0 when not checked).
+std::uint64_t form_points(const ClaimResult& r) {
+  return r.worst.contains("stable_vs_printed_mp50")
+             ? r.worst["stable_vs_printed_mp50"]["points"].get<std::uint64_t>()
+             : 0;
 }
 
 std::string digits(const mp50& x, int n = 30) { return x.str(n, std::ios_base::scientific); }
@@ -223,6 +239,7 @@ void Campaign::merge(const Campaign& o) {
     sides[k].double_violations += o.sides[k].double_violations;
     sides[k].unresolved += o.sides[k].unresolved;
   }
+  forms.merge(o.forms);
 }
 
 // ================================ Lemma 5 (16) ===================================================
@@ -408,6 +425,11 @@ Campaign run_lemma7(const RunContext& ctx, const Lemma7Options& opt) {
         };
         // Both stable: the gap is a product of positive factors, the upper margin (bound - gap) is
         // at least 0.7 of the bound for the printed constant (C < 0.3003).
+        if (i % kFormCheckStride == 0) {
+          const mp50 wm(w), dm(delta), em(eps);
+          c.forms.add(opt.stable_form(wm, dm, em), lemmas::lemma7_gap_as_printed(wm, dm, em),
+                      abs(wm), point, i);
+        }
         record(c.sides[0], i, std::abs(w), lower, point, Rounding::cancellation_free);
         record(c.sides[1], i, opt.bound_factor * lemmas::lemma7_bound(delta, eps), upper, point,
                Rounding::cancels);
@@ -506,22 +528,23 @@ ClaimResult check_lemma7(const RunContext& ctx, const Lemma7Options& opt) {
   r.evidence = fmt::format(
       "{} samples, no counterexample on either side{}; tight constant C(eps/delta) in "
       "[{:.6f}, {:.6f}): min at eps = delta, sup phi^(-5/2) = {:.10f} as eps/delta -> 0 or inf, "
-      "against the printed 1",
+      "against the printed {}; stable form = printed form at 50 digits on {} samples",
       r.samples, r.verdict == Verdict::fails ? " NOT (see witness)" : "",
-      to_double(rows[kHalfDecades].C), to_double(sup_c), to_double(limit));
+      to_double(rows[kHalfDecades].C), to_double(sup_c), to_double(limit), opt.bound_factor,
+      form_points(r));
   if (r.verdict == Verdict::fails) {
-    r.evidence = fmt::format(
-        "{} samples; bound x {} fails, counterexample confirmed at 50 digits; "
-        "sup C = {:.10f}",
-        r.samples, opt.bound_factor, to_double(sup_c));
+    r.evidence = failure_text(r, fmt::format("bound x {}", opt.bound_factor)) +
+                 fmt::format("; sup C = {:.10f}", to_double(sup_c));
   }
   if (r.verdict == Verdict::loose) {
     r.findings.push_back(
         {"Lemma 7",
-         "(18) holds but its bound is loose by a factor ~3.3: gap < phi^(-5/2) eps delta / "
-         "sqrt(eps^2 + delta^2), phi^(-5/2) = 0.30028..., the constant approached only as "
-         "eps/delta "
-         "-> 0 or inf",
+         fmt::format("(18) holds but its bound is loose by a factor {:.4g}: gap < C eps delta / "
+                     "sqrt(eps^2 + delta^2) with the tight C = sup_rho C(rho) = {} (computed at 50 "
+                     "digits, phi^(-5/2) = {} in the limit eps/delta -> 0 or inf), against the "
+                     "printed {}",
+                     to_double(printed / sup_c), digits(sup_c, 12), digits(limit, 12),
+                     opt.bound_factor),
          r.evidence});
   }
   return r;
@@ -557,6 +580,11 @@ Campaign run_lemma8_sqrt(const RunContext& ctx, const Lemma8SqrtOptions& opt) {
           return T(lemmas::lemma8_sqrt_bound_with(T(dv), opt.constant_num, opt.constant_den) -
                    lemmas::lemma8_sqrt_gap(T(v), T(dv)));
         };
+        if (i % kFormCheckStride == 0) {
+          const mp50 vm(v), dm(dv);
+          c.forms.add(opt.stable_form(vm, dm), lemmas::lemma8_sqrt_gap_as_printed(vm, dm), abs(vm),
+                      point, i);
+        }
         record(c.sides[0], i, std::abs(v), lower, point, Rounding::cancellation_free);
         record(c.sides[1], i,
                lemmas::lemma8_sqrt_bound_with(dv, opt.constant_num, opt.constant_den), upper, point,
@@ -603,9 +631,12 @@ ClaimResult check_lemma8_sqrt(const RunContext& ctx, const Lemma8SqrtOptions& op
               "the last printed digit (c is sup rounded up); loose otherwise"}};
   r.evidence = fmt::format(
       "{} samples, {} rechecked at 50 digits; sup_v gap/dv = {} at v = {} dv, printed {}/{} "
-      "exceeds it by {:.3g}",
+      "exceeds it by {:.3g}; stable form = printed form at 50 digits on {} samples",
       r.samples, r.rechecks, digits(sup.sup, 16), digits(sup.argmax, 12), opt.constant_num,
-      opt.constant_den, to_double(c - sup.sup));
+      opt.constant_den, to_double(c - sup.sup), form_points(r));
+  if (r.verdict == Verdict::fails && r.witness.value("side", "") == "stable form vs printed form") {
+    r.evidence = failure_text(r, "(19)");
+  }
   return r;
 }
 
@@ -654,6 +685,15 @@ Campaign run_lemma8_atan(const RunContext& ctx, const Lemma8AtanOptions& opt) {
           }
         };
         // Both rechecks are cancellation-free (for f = 1; f != 1 adds a term of size |f - 1| dv).
+        // Both stable forms against the printed ones (gap, and the distance to the bound).
+        if (i % kFormCheckStride == 0) {
+          const mp50 vm(v), dm(dv);
+          const mp50 printed_gap = lemmas::lemma8_atan_gap_as_printed(vm, dm);
+          c.forms.add(lemmas::lemma8_atan_gap(vm, dm), printed_gap, abs(vm), point, i);
+          c.forms.add(lemmas::lemma8_atan_margin(vm, dm),
+                      mp50(lemmas::lemma8_atan_bound(dm) - printed_gap), mp50(abs(vm) + dm), point,
+                      i);
+        }
         record(c.sides[0], i, std::abs(v), lower, point, Rounding::cancellation_free);
         record(c.sides[1], i, opt.bound_factor * lemmas::lemma8_atan_bound(dv), upper, point,
                opt.bound_factor == 1.0 ? Rounding::cancellation_free : Rounding::cancels);
@@ -765,11 +805,11 @@ ClaimResult check_lemma8_atan(const RunContext& ctx, const Lemma8AtanOptions& op
   r.evidence = fmt::format(
       "{} samples (30% with |v| in 1e6..1e250 dv), {} rechecked at 50 digits in the stable form, "
       "{} double false alarms settled; h increasing, (2/pi) dv - h = (2/(3 pi)) dv^3/v^2 (1 + "
-      "O(dv^2/v^2)): sup (2/pi) dv approached, never attained",
-      r.samples, r.rechecks, r.worst.value("double_false_alarms", 0));
+      "O(dv^2/v^2)): sup (2/pi) dv approached, never attained; stable forms = printed forms at "
+      "50 digits on {} points",
+      r.samples, r.rechecks, r.worst.value("double_false_alarms", 0), form_points(r));
   if (r.verdict == Verdict::fails) {
-    r.evidence = fmt::format("{} samples; bound x {} fails, counterexample confirmed at 50 digits",
-                             r.samples, opt.bound_factor);
+    r.evidence = failure_text(r, fmt::format("bound x {}", opt.bound_factor));
   }
   return r;
 }

@@ -13,12 +13,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "lemmas/lemma7.hpp"
 #include "lemmas/lemma8.hpp"
 #include "lemmas/scalar.hpp"
 #include "numeric/claim.hpp"
+#include "numeric/form_agreement.hpp"
 #include "numeric/recheck.hpp"
 
 namespace ppfxt::numeric::inequalities {
@@ -36,9 +39,16 @@ struct Side {
 
 struct Campaign {
   std::vector<Side> sides;
+  /// The cancellation-free forms a campaign samples, checked against the printed ones at 50
+  /// digits on every kFormCheckStride-th sample (Lemmas 7 and 8; empty for the others).
+  FormAgreement forms;
   /// Merges another campaign of the same claim (threads, shards); sides match by position.
   void merge(const Campaign& o);
 };
+
+/// Every this many samples of Lemma 7 and 8 the stable form is compared with the printed one at
+/// 50 digits (the cost of two 50-digit evaluations against one double evaluation).
+inline constexpr std::uint64_t kFormCheckStride = 8;
 
 // ---- Lemma 5 (16) ------------------------------------------------------------------------------
 struct YoungOptions {
@@ -61,9 +71,18 @@ ClaimResult check_lemma6_lower(const RunContext& ctx, const PowerSumOptions& opt
 ClaimResult check_lemma6_upper(const RunContext& ctx, const PowerSumOptions& opt = {});
 
 // ---- Lemma 7 (18) ------------------------------------------------------------------------------
+/// A cancellation-free form at 50 digits, as the stable-vs-printed check evaluates it.
+using StableForm3 = std::function<mp50(const mp50&, const mp50&, const mp50&)>;
+using StableForm2 = std::function<mp50(const mp50&, const mp50&)>;
+
 struct Lemma7Options {
   /// Test hook: the printed bound multiplied by this factor. Range (0, inf).
   double bound_factor = 1.0;
+  /// Test hook: the form compared with the printed (18) (lemmas::lemma7_gap; a wrong one must
+  /// fail the claim).
+  StableForm3 stable_form = [](const mp50& w, const mp50& d, const mp50& e) {
+    return lemmas::lemma7_gap(w, d, e);
+  };
 };
 inline constexpr std::uint64_t kLemma7DefaultSamples = 200000;
 Campaign run_lemma7(const RunContext& ctx, const Lemma7Options& opt = {});
@@ -85,6 +104,10 @@ struct Lemma8SqrtOptions {
   /// The constant of (19) as num/den (printed: 2576/10000). Test hook: 2575/10000.
   int constant_num = lemmas::kLemma8PrintedConstantNum;
   int constant_den = lemmas::kLemma8PrintedConstantDen;
+  /// Test hook: the form compared with the printed (19) (lemmas::lemma8_sqrt_gap).
+  StableForm2 stable_form = [](const mp50& v, const mp50& dv) {
+    return lemmas::lemma8_sqrt_gap(v, dv);
+  };
 };
 inline constexpr std::uint64_t kLemma8SqrtDefaultSamples = 200000;
 Campaign run_lemma8_sqrt(const RunContext& ctx, const Lemma8SqrtOptions& opt = {});

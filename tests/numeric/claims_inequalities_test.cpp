@@ -70,7 +70,7 @@ RunContext test_ctx(std::uint64_t samples = kTestSamples) {
 /// No near miss was left unresolved by the 200-digit rung.
 void expect_all_resolved(const ClaimResult& r) {
   for (const auto& [name, side] : r.worst.items()) {
-    if (side.is_object()) {
+    if (side.is_object() && name != "stable_vs_printed_mp50") {
       EXPECT_EQ(side["unresolved_at_200_digits"].get<int>(), 0) << name;
     }
   }
@@ -298,6 +298,32 @@ TEST(Lemma7, ScaledBoundIsCaught) {
   const auto& p = r.witness["point"];
   const mp50 w(p["w"].get<double>()), d(p["delta"].get<double>()), e(p["eps"].get<double>());
   EXPECT_GT(lm::lemma7_gap_as_printed(w, d, e), mp50(0.2) * lm::lemma7_bound(d, e));
+}
+
+TEST(Lemma7, AWrongStableFormFailsTheClaim) {
+  // The claim samples the cancellation-free form; if that form is not the printed (18), the
+  // claim must fail, even though the (wrong) form itself stays below the bound.
+  const ClaimResult good = check_lemma7(test_ctx());
+  EXPECT_GT(good.worst["stable_vs_printed_mp50"]["points"].get<int>(), 100);
+  EXPECT_EQ(good.worst["stable_vs_printed_mp50"]["disagreements"], 0);
+  Lemma7Options o;
+  o.stable_form = [](const mp50& w, const mp50& d, const mp50& e) {
+    return lm::lemma7_gap(w, d, e) * mp50("0.999");
+  };
+  const ClaimResult r = check_lemma7(test_ctx(), o);
+  EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
+  EXPECT_EQ(r.witness["side"], "stable form vs printed form");
+  EXPECT_NE(r.evidence.find("cancellation-free form differs"), std::string::npos);
+}
+
+TEST(Lemma8Sqrt, AWrongStableFormFailsTheClaim) {
+  Lemma8SqrtOptions o;
+  o.stable_form = [](const mp50& v, const mp50& dv) {
+    return lm::lemma8_sqrt_gap(v, dv) + mp50("1e-30") * abs(v);
+  };
+  const ClaimResult r = check_lemma8_sqrt(test_ctx(), o);
+  EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
+  EXPECT_EQ(r.witness["side"], "stable form vs printed form");
 }
 
 TEST(Lemma8Sqrt, HoldsAsPrinted) {
