@@ -10,26 +10,100 @@
 //   (31)        eta1 > 0 inside the funnel for (29), (30), ppc (a sum of positive terms)
 //   (36)        the undefined z2: the reading z2 := z1 makes the cross terms of dV/dt cancel
 //   generated   the exp(-x) PF form of the generated code equals the template
-// Verdicts come from the computation: certified when the residual is zero, fails/misprint with
-// the residual expression otherwise. Header-only registry interface (numeric/claim.hpp); the
-// checks are in symbolic/claims.cpp (links GiNaC, not ppfxt_numeric).
+//   Lemma 7, 8  the cancellation-free forms the numeric claims sample and certify equal the
+//               printed (18), (19), (20) (symbolic/stable_form_claims.cpp)
+// Verdicts come from the computation: certified when every residual is zero on its own (never a
+// sum of residuals, which two wrong halves could cancel), fails/misprint with the residual
+// expressions otherwise. Each check takes the formula under test as a parameter, defaulting to
+// the lemmas/ template or the derivation, so tests/symbolic/claims_test.cpp can hand it a
+// deliberately wrong one and see it fail. Header-only registry interface (numeric/claim.hpp);
+// the checks are in symbolic/claims.cpp and symbolic/control_claims.cpp (link GiNaC, not
+// ppfxt_numeric).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <ginac/ginac.h>
 
+#include "lemmas/barrier_function.hpp"
 #include "lemmas/performance_function.hpp"
+#include "lemmas/settling_params.hpp"
 #include "numeric/claim.hpp"
+#include "symbolic/derivation.hpp"
 
 namespace ppfxt::symbolic {
 
 /// Highest derivative order whose limit at Ts^- is proven to vanish (the stated order).
 inline constexpr int kContinuityOrder = 4;
 
-/// Registers every symbolic claim (ids "sym.*", "pf.*", "ubf.*", "lemma3.*", "control.*").
+/// Registers every symbolic claim (ids "sym.*", "pf.*", "ubf.*", "lemma3.*", "control.*",
+/// "lemma7.*", "lemma8.*").
 void register_symbolic_claims(ppfxt::numeric::Registry& registry);
+
+/// A named residual; a claim is certified when every one of its residuals is zero.
+struct NamedResidual {
+  std::string name;
+  GiNaC::ex residual;
+};
+/// certified if each residual is zero on its own; else `fails` with the nonzero ones as witness.
+ppfxt::numeric::ClaimResult from_residuals(const std::vector<NamedResidual>& residuals,
+                                           const std::string& what);
+
+/// (34): phi2 = phi1 phi1' for both signs of sigma_f, with phi2's coefficients as printed:
+/// phi2 = c_sgn sgn(s) + c_lin mu_f s + c_sq mu_f^2 sig(s)^2 (1/2, 2, 3/2).
+struct Phi2Coefficients {
+  GiNaC::numeric c_sgn{1, 2}, c_lin{2}, c_sq{3, 2};
+};
+ppfxt::numeric::ClaimResult check_phi2(const Phi2Coefficients& c = {});
+
+/// (23)-(28): c_1 = sech b, c_2 = csch b, c_3 = coth b - 1 for the constants `c(v, b)`.
+using PfConstantFn = std::function<GiNaC::ex(lemmas::PfVariant, const GiNaC::ex& b)>;
+PfConstantFn printed_pf_constants();
+ppfxt::numeric::ClaimResult check_pf_constants(const PfConstantFn& c = printed_pf_constants());
+
+/// The PF forms under test: the template K(t) (lemmas::pf_pre) and the overflow-free form of
+/// the generated code with its t-derivative (symbolic/derivation.hpp by default).
+struct PfForms {
+  std::function<GiNaC::ex(lemmas::PfVariant, lemmas::PfSide, bool)> tmpl, stable, stable_dt;
+};
+PfForms derivation_pf_forms();
+/// (21)-(28): K(0) = e1(0) -/+ Delta, K -> K_inf at Ts with derivatives up to kContinuityOrder
+/// continuous; the coth upper side is also checked as printed ((28): misprint).
+ppfxt::numeric::ClaimResult check_pf_boundary(lemmas::PfVariant v, lemmas::PfSide side,
+                                              const PfForms& f = derivation_pf_forms());
+/// The exp(-x) form of the generated code equals the template: 16 identities (K and dK/dt).
+ppfxt::numeric::ClaimResult check_pf_generated_form(const PfForms& f = derivation_pf_forms());
+
+/// (31): the generated two-layer eta1, eta2 equal the direct derivatives of z1(t, e1).
+using UbfLayerFn = std::function<UbfLayer(lemmas::UbfVariant)>;
+ppfxt::numeric::ClaimResult check_eta_chain_rule(const UbfLayerFn& layer = ubf_layer);
+
+/// (30) = e1 + (29)/2: for the printed fractions, for the templates `z1` (lemmas::ubf_z1 by
+/// default) and for template (29) against printed (29).
+using UbfZ1Fn = std::function<GiNaC::ex(lemmas::UbfVariant, const GiNaC::ex& e1,
+                                        const GiNaC::ex& sl, const GiNaC::ex& su)>;
+UbfZ1Fn template_ubf_z1();
+ppfxt::numeric::ClaimResult check_ubf30_of_ubf29(const UbfZ1Fn& z1 = template_ubf_z1());
+
+/// (13): d/dx I_a(x) = 1/(1 + x^a) for a = 2..a_max, I_a from `ia` (lemmas::lemma3_Ia).
+using IaFn = std::function<GiNaC::ex(int a, const GiNaC::ex& x)>;
+IaFn template_lemma3_ia();
+ppfxt::numeric::ClaimResult check_lemma3_derivative(const IaFn& ia = template_lemma3_ia(),
+                                                    int a_max = 16);
+
+/// Lemma 3 with a = 2 equals Lemma 2, split by split: T3 - split (6), T4 - split (7).
+using SettlingSplitFn = std::function<GiNaC::ex(const lemmas::SettlingParams<GiNaC::ex>&)>;
+struct Lemma3A2Forms {
+  SettlingSplitFn t3, t4;
+};
+Lemma3A2Forms template_lemma3_a2();
+ppfxt::numeric::ClaimResult check_lemma3_a2_is_lemma2(
+    const Lemma3A2Forms& f = template_lemma3_a2());
+
+/// (31): eta1 > 0 inside the funnel for the UBF layer z1(e1, sl, su).
+ppfxt::numeric::ClaimResult check_eta1_positive(const GiNaC::ex& z1);
 
 /// The cross terms of dV/dt (38) along (32)-(37) that (39) needs to vanish, with z2 replaced by
 /// `reading` (an expression in the symbols returned by control_symbols()).
@@ -44,15 +118,42 @@ const ControlSymbols& control_symbols();
 /// dV/dt of (38) along (32)-(37), z2 kept as a symbol; eps_f = x_{1,f} - alpha_1.
 GiNaC::ex control_vdot();
 
+/// (36): which readings of the undefined z2 make the eta1 cross terms of `vdot` vanish
+/// (misprint naming every cancelling reading; fails when none does).
+ppfxt::numeric::ClaimResult check_z2_reading(const GiNaC::ex& vdot = control_vdot());
+
+/// Lemma 7 (18) and Lemma 8 (19), (20): the cancellation-free forms of lemmas/lemma7.hpp and
+/// lemmas/lemma8.hpp equal the printed expressions (symbolic/stable_form_claims.cpp).
+using GapFn2 = std::function<GiNaC::ex(const GiNaC::ex& v, const GiNaC::ex& dv)>;
+using GapFn3 =
+    std::function<GiNaC::ex(const GiNaC::ex& w, const GiNaC::ex& delta, const GiNaC::ex& eps)>;
+ppfxt::numeric::ClaimResult check_lemma7_stable_form(const GapFn3& stable, const GapFn3& printed);
+ppfxt::numeric::ClaimResult check_lemma8_sqrt_stable_form(const GapFn2& stable,
+                                                          const GapFn2& printed);
+ppfxt::numeric::ClaimResult check_lemma8_atan_stable_form(const GapFn2& stable,
+                                                          const GapFn2& printed);
+void register_stable_form_claims(ppfxt::numeric::Registry& registry);
+
+/// Remark 1 on its whole domain (symbolic/remark1_claims.cpp): T1 < T2 proven in three
+/// machine-checked steps, with T2 from `t2` (lemmas::settling_time_classical).
+SettlingSplitFn template_remark1_t2();
+ppfxt::numeric::ClaimResult check_remark1_proof(const SettlingSplitFn& t2 = template_remark1_t2());
+void register_remark1_claims(ppfxt::numeric::Registry& registry);
+
 /// Residual of "derivatives of K up to `order` vanish as t -> Ts-": for each order k the
 /// k-th derivative written as Y P(X, Y) / Q(X, Y), Y = exp(-X) -> 0, X -> inf; returns the
 /// first order whose numerator does not vanish at Y = 0 or whose denominator does, or -1.
 int pf_continuity_failure(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed, int order,
                           std::string* evidence);
+/// The same for a given stable-form expression `k_stable` of the PF v/side (in t and tau).
+int pf_continuity_failure_of(const GiNaC::ex& k_stable, lemmas::PfVariant v, lemmas::PfSide side,
+                             bool as_printed, int order, std::string* evidence);
 
 /// I_a'(x) - 1/(1 + x^a), after normal() when GiNaC wrote every cos((2k-1)pi/a) in radicals
 /// (`exact_attempted` tells which); zero when proven.
 GiNaC::ex lemma3_derivative_residual(int a, bool* exact_attempted = nullptr);
+/// The same for the I_a under test.
+GiNaC::ex lemma3_derivative_residual_of(const IaFn& ia, int a, bool* exact_attempted = nullptr);
 
 /// eta1 of a UBF layer expression z1(e1, sl, su) expanded into terms; returns the terms that
 /// GiNaC cannot show positive for sl, su, c1, c2, m, n > 0 (empty when eta1 > 0 is proven).

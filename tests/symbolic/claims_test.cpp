@@ -1,12 +1,16 @@
 // symbolic/claims.hpp: every symbolic claim gets the verdict its computation gives, and each
-// checker fails on a case where it must (a wrong identity is not certified).
+// checker fails on a case where it must: every check is handed a deliberately wrong identity
+// (a changed coefficient, a wrong constant, a wrong chain rule, ...) and must not certify it.
 #include "symbolic/claims.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "lemmas/lemma7.hpp"
+#include "lemmas/lemma8.hpp"
 #include "symbolic/derivation.hpp"
+#include "symbolic/ginac_scalar.hpp"
 
 namespace ppfxt::symbolic {
 namespace {
@@ -14,6 +18,8 @@ namespace {
 using GiNaC::ex;
 using lemmas::PfSide;
 using lemmas::PfVariant;
+using lemmas::UbfVariant;
+using ppfxt::numeric::ClaimResult;
 using ppfxt::numeric::Verdict;
 
 std::map<std::string, ppfxt::numeric::ClaimRecord> run_all() {
@@ -36,23 +42,42 @@ const std::map<std::string, ppfxt::numeric::ClaimRecord>& results() {
 Verdict verdict(const std::string& id) {
   const auto it = results().find(id);
   EXPECT_NE(it, results().end()) << id;
-  return it == results().end() ? Verdict::fails : it->second.result.verdict;
+  return it == results().end() ? Verdict::fails : it->second.verdict();
 }
 
 TEST(SymbolicClaims, EveryClaimNamesAnExistingTestAndPrintsItsEvidence) {
   for (const auto& [id, rec] : results()) {
     EXPECT_EQ(rec.spec->test.rfind("tests/symbolic/claims_test.cpp:", 0), 0u) << id;
     std::printf("%-32s %-10s %s\n", id.c_str(),
-                std::string(ppfxt::numeric::verdict_name(rec.result.verdict)).c_str(),
+                std::string(ppfxt::numeric::verdict_name(rec.verdict())).c_str(),
                 rec.result.evidence.substr(0, 160).c_str());
   }
 }
 
 TEST(SymbolicClaims, Phi2IsPhi1TimesDerivative) {
   EXPECT_EQ(verdict("sym.phi2_eq_phi1_dphi1"), Verdict::certified);
+  // A changed coefficient of mu_f^2 sig^2 in (34) fails.
+  Phi2Coefficients wrong_sq;
+  wrong_sq.c_sq = 1;
+  EXPECT_EQ(check_phi2(wrong_sq).verdict, Verdict::fails);
+  // sgn coefficient 1 instead of 1/2: the two halves are -1/2 and +1/2, which a summed residual
+  // would cancel; each half must be zero on its own.
+  Phi2Coefficients wrong_sgn;
+  wrong_sgn.c_sgn = 1;
+  const ClaimResult r = check_phi2(wrong_sgn);
+  EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
+  EXPECT_EQ(r.witness["residuals"].size(), 2u);
 }
 
-TEST(SymbolicClaims, PfConstants) { EXPECT_EQ(verdict("pf.constants"), Verdict::certified); }
+TEST(SymbolicClaims, PfConstants) {
+  EXPECT_EQ(verdict("pf.constants"), Verdict::certified);
+  // A wrong c_3 (2/(e^2b + 1) for 2/(e^2b - 1)) fails.
+  const auto printed = printed_pf_constants();
+  const PfConstantFn wrong = [&](PfVariant v, const ex& b) {
+    return v == PfVariant::coth ? 2 / (GiNaC::exp(2 * b) + 1) : printed(v, b);
+  };
+  EXPECT_EQ(check_pf_constants(wrong).verdict, Verdict::fails);
+}
 
 TEST(SymbolicClaims, PfBoundaryAndContinuity) {
   for (PfVariant v : all_pf_variants()) {
@@ -66,28 +91,139 @@ TEST(SymbolicClaims, PfBoundaryAndContinuity) {
   const auto& rec = results().at("pf.coth.upper.boundary");
   ASSERT_EQ(rec.result.findings.size(), 1u);
   EXPECT_EQ(rec.result.findings[0].source, "(28)");
-  // The continuity checker fails where it must: K itself does not tend to 0 (K_inf kept).
+  // The correct form is continuous up to the stated order (no failing order: -1) ...
   std::string ev;
   EXPECT_EQ(pf_continuity_failure(PfVariant::sech, PfSide::lower, false, 2, &ev), -1) << ev;
+  // ... and the checker fails where it must: a form off by (Ts - t) reaches K_inf at Ts, but
+  // only polynomially, not with the exponential flatness that makes every derivative vanish:
+  // the checker reports the first order it cannot show (here order 0).
+  const auto& s = syms();
+  const ex kinked = pf_stable(PfVariant::sech, PfSide::lower, false) + s.tau;
+  EXPECT_EQ(pf_continuity_failure_of(kinked, PfVariant::sech, PfSide::lower, false, 2, &ev), 0)
+      << ev;
+  PfForms f = derivation_pf_forms();
+  f.stable = [](PfVariant v, PfSide side, bool as_printed) {
+    return pf_stable(v, side, as_printed) + syms().tau;
+  };
+  EXPECT_EQ(check_pf_boundary(PfVariant::exp, PfSide::upper, f).verdict, Verdict::fails);
+  // A start value off by Delta fails.
+  PfForms g = derivation_pf_forms();
+  g.tmpl = [](PfVariant v, PfSide side, bool as_printed) {
+    return pf_template(v, side, as_printed) + syms().delta_l;
+  };
+  EXPECT_EQ(check_pf_boundary(PfVariant::csch, PfSide::lower, g).verdict, Verdict::fails);
 }
 
 TEST(SymbolicClaims, GeneratedFormEqualsTemplate) {
   EXPECT_EQ(verdict("pf.generated_form"), Verdict::certified);
+  // The derivative of the sech lower form doubled: one identity of 16 fails.
+  PfForms f = derivation_pf_forms();
+  f.stable_dt = [](PfVariant v, PfSide side, bool as_printed) {
+    const ex d = pf_stable_dt(v, side, as_printed);
+    return v == PfVariant::sech && side == PfSide::lower ? 2 * d : d;
+  };
+  const ClaimResult r = check_pf_generated_form(f);
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  EXPECT_EQ(r.witness["residuals"].size(), 1u);
 }
 
-TEST(SymbolicClaims, EtaChainRule) { EXPECT_EQ(verdict("sym.eta_chain_rule"), Verdict::certified); }
+TEST(SymbolicClaims, EtaChainRule) {
+  EXPECT_EQ(verdict("sym.eta_chain_rule"), Verdict::certified);
+  // A chain rule that forgets the dK/dt part (eta2 = 0) fails.
+  const UbfLayerFn wrong = [](UbfVariant u) {
+    UbfLayer l = ubf_layer(u);
+    l.eta2 = 0;
+    return l;
+  };
+  EXPECT_EQ(check_eta_chain_rule(wrong).verdict, Verdict::fails);
+}
 
-TEST(SymbolicClaims, Ubf30OfUbf29) { EXPECT_EQ(verdict("ubf.ubf30_of_ubf29"), Verdict::certified); }
+TEST(SymbolicClaims, Ubf30OfUbf29) {
+  EXPECT_EQ(verdict("ubf.ubf30_of_ubf29"), Verdict::certified);
+  // (30) without its factor 1/2 on the barrier terms fails.
+  const auto tmpl = template_ubf_z1();
+  const UbfZ1Fn wrong = [&](UbfVariant u, const ex& e1, const ex& sl, const ex& su) {
+    const ex z = tmpl(u, e1, sl, su);
+    return u == UbfVariant::ubf30 ? 2 * z - e1 : z;
+  };
+  EXPECT_EQ(check_ubf30_of_ubf29(wrong).verdict, Verdict::fails);
+}
 
 TEST(SymbolicClaims, Lemma3Derivative) {
   const Verdict v = verdict("lemma3.Ia_derivative");
   EXPECT_TRUE(v == Verdict::certified || v == Verdict::holds);
   EXPECT_TRUE(lemma3_derivative_residual(2).is_zero());
   EXPECT_TRUE(lemma3_derivative_residual(4).is_zero());
+  // I_a with its atan sum scaled by 1 + 1e-6: fails (exactly for a = 2, at 60 digits for a = 5).
+  const auto ia = template_lemma3_ia();
+  const IaFn wrong = [&](int a, const ex& x) {
+    return ia(a, x) + GiNaC::numeric(1, 1000000) * GiNaC::atan(x);
+  };
+  EXPECT_EQ(check_lemma3_derivative(wrong, 2).verdict, Verdict::fails);
+  const IaFn wrong5 = [&](int a, const ex& x) {
+    return a == 5 ? ia(a, x) + GiNaC::numeric(1, 1000000) * GiNaC::atan(x) : ia(a, x);
+  };
+  EXPECT_EQ(check_lemma3_derivative(wrong5, 5).verdict, Verdict::fails);
+}
+
+TEST(SymbolicClaims, Lemma3DerivativeReportIsTheSameEveryRun) {
+  // The 60-digit residual's trailing digits follow GiNaC's term order (memory addresses): the
+  // report states the decade it lies below, so two runs print the same evidence.
+  const ClaimResult a = check_lemma3_derivative();
+  const ClaimResult b = check_lemma3_derivative();
+  EXPECT_EQ(a.evidence, b.evidence);
+  EXPECT_EQ(a.worst, b.worst);
 }
 
 TEST(SymbolicClaims, Lemma3WithA2IsLemma2) {
   EXPECT_EQ(verdict("lemma3.a2_is_lemma2"), Verdict::certified);
+  Lemma3A2Forms wrong = template_lemma3_a2();
+  const auto t3 = wrong.t3;
+  wrong.t3 = [t3](const lemmas::SettlingParams<ex>& sp) { return t3(sp) * 2; };
+  const ClaimResult r = check_lemma3_a2_is_lemma2(wrong);
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  EXPECT_EQ(r.witness["residuals"].size(), 1u);
+}
+
+TEST(SymbolicClaims, Remark1Proof) {
+  EXPECT_EQ(verdict("remark1.t1_lt_t2.proof"), Verdict::certified)
+      << results().at("remark1.t1_lt_t2.proof").result.evidence;
+  // (8) with tau mu2 (q - 1) replaced by tau mu2 q: step A fails.
+  const SettlingSplitFn wrong = [](const lemmas::SettlingParams<ex>& s) {
+    return 1 / (s.tau * s.mu1 * (1 - s.p)) + 1 / (s.tau * s.mu2 * s.q);
+  };
+  const ClaimResult r = check_remark1_proof(wrong);
+  EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
+}
+
+TEST(SymbolicClaims, StableFormsEqualPrinted) {
+  for (const char* id :
+       {"lemma7.stable_form", "lemma8.sqrt_stable_form", "lemma8.atan_stable_form"}) {
+    EXPECT_EQ(verdict(id), Verdict::certified) << results().at(id).result.evidence;
+  }
+  // A cancellation-free form with a wrong denominator (2 + sqrt(1 - x)) fails, for each lemma.
+  const GapFn3 printed7 = [](const ex& w, const ex& d, const ex& e) {
+    return lemmas::lemma7_gap_as_printed(w, d, e);
+  };
+  const GapFn3 wrong7 = [](const ex& w, const ex& d, const ex& e) {
+    const ex w2 = w * w, D = (w2 + e * e) * (w2 + d * d);
+    return GiNaC::abs(w) * (e * e * d * d / D) / (2 + GiNaC::sqrt(w2 * (w2 + d * d + e * e) / D));
+  };
+  EXPECT_EQ(check_lemma7_stable_form(wrong7, printed7).verdict, Verdict::fails);
+  const GapFn2 printed8 = [](const ex& v, const ex& d) {
+    return lemmas::lemma8_sqrt_gap_as_printed(v, d);
+  };
+  const GapFn2 wrong8 = [](const ex& v, const ex& d) {
+    return lemmas::lemma8_sqrt_gap(v, 2 * d) / 2;
+  };
+  EXPECT_EQ(check_lemma8_sqrt_stable_form(wrong8, printed8).verdict, Verdict::fails);
+  const GapFn2 printed8a = [](const ex& v, const ex& d) {
+    return lemmas::lemma8_atan_gap_as_printed(v, d);
+  };
+  const GapFn2 wrong8a = [](const ex& v, const ex& d) {
+    return 2 / GiNaC::Pi * GiNaC::abs(v) * GiNaC::atan(2 * d / GiNaC::abs(v));
+  };
+  EXPECT_EQ(check_lemma8_atan_stable_form(wrong8a, printed8a).verdict, Verdict::fails);
 }
 
 TEST(SymbolicClaims, Eta1Positive) {
@@ -98,6 +234,7 @@ TEST(SymbolicClaims, Eta1Positive) {
   const auto& s = syms();
   const ex wrong = s.c1 / GiNaC::pow(s.sl, s.m) + s.c2 / GiNaC::pow(s.su, s.n);
   EXPECT_FALSE(eta1_nonpositive_terms(wrong).empty());
+  EXPECT_EQ(check_eta1_positive(wrong).verdict, Verdict::fails);
 }
 
 TEST(SymbolicClaims, ControlLawZ2Reading) {
@@ -110,6 +247,20 @@ TEST(SymbolicClaims, ControlLawZ2Reading) {
   const auto& rec = results().at("control.z2_reading");
   ASSERT_EQ(rec.result.findings.size(), 1u);
   EXPECT_EQ(rec.result.findings[0].source, "(36)");
+  // The finding names the reading the computation found, not a fixed text.
+  EXPECT_NE(rec.result.findings[0].what.find("z2 := z1 = w1 + zeta1"), std::string::npos);
+  EXPECT_EQ(rec.result.findings[0].what.find("z2 := w1,"), std::string::npos);
+  // A dV/dt with an extra eta1 w1 w2 term (a wrong compensator) cancels for no reading: fails.
+  const ClaimResult wrong = check_z2_reading(control_vdot() + c.eta1 * c.w1 * c.w2);
+  EXPECT_EQ(wrong.verdict, Verdict::fails) << wrong.evidence;
+  EXPECT_TRUE(wrong.findings.empty());
+  // With an extra -eta1 w2 zeta1 the cross terms are eta1 w2 (w1 - z2): the cancelling reading
+  // moves to z2 := w1, and the finding with it.
+  const ClaimResult moved = check_z2_reading(control_vdot() - c.eta1 * c.w2 * c.zeta1);
+  EXPECT_EQ(moved.verdict, Verdict::misprint) << moved.evidence;
+  ASSERT_EQ(moved.findings.size(), 1u);
+  EXPECT_EQ(moved.findings[0].what.find("z2 := z1 = w1 + zeta1"), std::string::npos);
+  EXPECT_NE(moved.findings[0].what.find("z2 := w1"), std::string::npos);
 }
 
 }  // namespace
