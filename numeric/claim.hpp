@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numeric/glob.hpp"
+
 namespace ppfxt::numeric {
 
 enum class Verdict { holds, certified, fails, misprint, loose };
@@ -115,24 +117,6 @@ inline nlohmann::json to_json(const ClaimRecord& r) {
 
 inline nlohmann::json to_json(const Finding& f) {
   return nlohmann::json{{"source", f.source}, {"what", f.what}, {"evidence", f.evidence}};
-}
-
-/// Glob with '*' and '?' (for --only).
-inline bool glob_match(std::string_view pattern, std::string_view text) {
-  std::size_t p = 0, t = 0, star = std::string_view::npos, mark = 0;
-  while (t < text.size()) {
-    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == text[t])) {
-      ++p, ++t;
-    } else if (p < pattern.size() && pattern[p] == '*') {
-      star = p++, mark = t;
-    } else if (star != std::string_view::npos) {
-      p = star + 1, t = ++mark;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
 }
 
 class Registry {
