@@ -1,6 +1,7 @@
 #include "numeric/gnuplot.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -106,6 +107,10 @@ void validate(const Figure& f) {
   }
 }
 
+/// The gnuplot child being waited for (0: none), for stop_running_gnuplot().
+std::atomic<pid_t> g_running_child{0};
+static_assert(std::atomic<pid_t>::is_always_lock_free, "read from a signal handler");
+
 /// Runs `gnuplot script`, stdout and stderr into `log`; returns the wait status.
 int run_gnuplot(const std::string& exe, const fs::path& script, const fs::path& log) {
   posix_spawn_file_actions_t actions;
@@ -121,11 +126,17 @@ int run_gnuplot(const std::string& exe, const fs::path& script, const fs::path& 
   const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) return -rc;  // negative: spawn failed with errno rc
+  g_running_child.store(pid);
   int status = 0;
+  int result = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -errno;
+    if (errno != EINTR) {
+      result = -errno;
+      break;
+    }
   }
-  return status;
+  g_running_child.store(0);
+  return result < 0 ? result : status;
 }
 
 }  // namespace
@@ -136,6 +147,15 @@ std::string gnuplot_path() {
 #else
   return "";
 #endif
+}
+
+void stop_running_gnuplot() noexcept {
+  const pid_t pid = g_running_child.exchange(0);
+  if (pid <= 0) return;
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
 }
 
 bool gnuplot_available() {

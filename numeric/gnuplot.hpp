@@ -76,4 +76,9 @@ std::string gnuplot_path();
 /// what it throws.
 void render_png(const Figure& figure, const std::filesystem::path& png);
 
+/// Kills (SIGKILL) and reaps the gnuplot that render_png is waiting for, if any, so that it writes
+/// nothing more. Async-signal-safe (kill, waitpid on a lock-free atomic pid): for the signal
+/// handler of the command line (app/interrupt.hpp).
+void stop_running_gnuplot() noexcept;
+
 }  // namespace ppfxt::numeric

@@ -1,0 +1,199 @@
+#include "app/output_dir.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/core.h>
+
+#include "app/cli.hpp"
+
+namespace ppfxt::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A hidden temporary an earlier, interrupted ppfxt left (figure or report temporaries): owned,
+/// so that the next run's replacement removes it.
+bool leftover_temporary(const std::string& name) {
+  return !name.empty() && name[0] == '.' &&
+         (name.find(".ppfxt-") != std::string::npos || name.find(".tmp-") != std::string::npos);
+}
+
+bool has_extension(const fs::path& p, const char* ext) { return p.extension() == ext; }
+
+/// True when `inner` is `outer` or lies inside it (both absolute and normalised).
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+/// The first entry below `dir` (relative path) that `owned` does not accept; empty if none.
+fs::path first_foreign(const fs::path& dir, const fs::path& rel_dir,
+                       const StagedOutput::Owned& owned) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const fs::path rel = rel_dir / e.path().filename();
+    const bool is_dir = e.symlink_status().type() == fs::file_type::directory;
+    if (!owned(rel, is_dir)) return rel;
+    if (is_dir) {
+      if (auto f = first_foreign(e.path(), rel, owned); !f.empty()) return f;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+bool verify_output_owned(const fs::path& relative, bool is_dir) {
+  const std::string name = relative.filename().string();
+  if (leftover_temporary(name)) return true;
+  const fs::path parent = relative.parent_path();
+  if (parent.empty()) {
+    if (is_dir) return name == "figures";
+    return name == "verification.json" || name == "verification.md";
+  }
+  return parent == "figures" && !is_dir && has_extension(relative, ".png");
+}
+
+bool simulate_output_owned(const fs::path& relative, bool is_dir) {
+  const std::string name = relative.filename().string();
+  if (is_dir || !relative.parent_path().empty()) return false;
+  return leftover_temporary(name) || name == "summary.json" || has_extension(relative, ".csv") ||
+         has_extension(relative, ".png");
+}
+
+StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owned owned) {
+  const auto refuse = [&](const std::string& why) {
+    throw UsageError(fmt::format("--{}: '{}' {}", flag, target.string(), why));
+  };
+  if (target.empty()) refuse("is not a folder name");
+  std::error_code ec;
+  fs::path abs = fs::absolute(target, ec);
+  if (ec) refuse("cannot be resolved: " + ec.message());
+  abs = abs.lexically_normal();
+  if (!abs.has_filename()) abs = abs.parent_path();  // "rep/" names the folder rep
+  if (const fs::path resolved = fs::weakly_canonical(abs, ec); !ec) abs = resolved;
+  if (!abs.has_filename() || abs == abs.root_path()) refuse("is the root folder");
+  target_ = abs;
+  const fs::path cwd = fs::weakly_canonical(fs::current_path(ec), ec);
+  if (!ec && is_within(cwd, target_)) {
+    refuse(
+        "is the current folder or one of its parents (ppfxt replaces the output folder as a "
+        "whole; give a folder below it)");
+  }
+  // The deepest part of the path that exists must be a folder.
+  std::vector<fs::path> missing;  // innermost first, target_ itself included if missing
+  fs::path existing = target_;
+  while (!fs::exists(fs::symlink_status(existing, ec))) {
+    missing.push_back(existing);
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(fs::status(existing, ec))) {
+    if (existing == target_) refuse("is a file, not a folder");
+    refuse(fmt::format("cannot be created: '{}' is a file, not a folder", existing.string()));
+  }
+  if (missing.empty()) {
+    struct stat self {
+    }, parent{};
+    if (::stat(target_.c_str(), &self) == 0 &&
+        ::stat(target_.parent_path().c_str(), &parent) == 0 && self.st_dev != parent.st_dev) {
+      refuse("is a mount point (a rename cannot replace it; give a folder inside it)");
+    }
+    fs::path foreign;
+    try {
+      foreign = first_foreign(target_, {}, owned);
+    } catch (const fs::filesystem_error& e) {
+      refuse(fmt::format("cannot be read: {}", e.code().message()));
+    }
+    if (!foreign.empty()) {
+      refuse(fmt::format(
+          "holds '{}', which this command does not write: replacing the folder would delete it "
+          "(give a new or empty folder, or one this command wrote before)",
+          foreign.string()));
+    }
+  }
+  try {
+    // Parents first; DIR itself appears only by the rename in commit().
+    for (std::size_t i = missing.size(); i-- > 1;) {
+      cleanups_.push_back(std::make_unique<InterruptCleanup>(missing[i], CleanupKind::empty_dir));
+      if (::mkdir(missing[i].c_str(), 0777) != 0) {
+        refuse(
+            fmt::format("cannot be created: '{}': {}", missing[i].string(), std::strerror(errno)));
+      }
+      created_.push_back(missing[i]);
+    }
+    staging_ =
+        target_.parent_path() / fmt::format(".{}.ppfxt-staging-{}", target_.filename().string(),
+                                            static_cast<long>(::getpid()));
+    fs::remove_all(staging_, ec);  // a staging folder of an earlier process with the same pid
+    cleanups_.push_back(std::make_unique<InterruptCleanup>(staging_, CleanupKind::tree));
+    if (::mkdir(staging_.c_str(), 0777) != 0) {
+      refuse(fmt::format("cannot be written: creating '{}' beside it: {}", staging_.string(),
+                         std::strerror(errno)));
+    }
+  } catch (...) {
+    staging_.clear();
+    for (auto it = created_.rbegin(); it != created_.rend(); ++it) ::rmdir(it->c_str());
+    created_.clear();
+    throw;
+  }
+}
+
+StagedOutput::~StagedOutput() {
+  if (!committed_) {
+    if (!staging_.empty()) remove_tree_signal_safe(staging_.c_str());
+    for (auto it = created_.rbegin(); it != created_.rend(); ++it) ::rmdir(it->c_str());
+  }
+}
+
+fs::path StagedOutput::final_path(const fs::path& p) const {
+  return target_ / p.lexically_relative(staging_);
+}
+
+void StagedOutput::commit() {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(target_, ec))) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      // The old content is under the staging name now (still registered for cleanup).
+      remove_tree_signal_safe(staging_.c_str());
+    } else if (errno == EINVAL || errno == ENOSYS) {
+      // A file system without RENAME_EXCHANGE: two renames that no signal may cut in two.
+      const BlockInterrupts block;
+      const fs::path old =
+          target_.parent_path() / fmt::format(".{}.ppfxt-old-{}", target_.filename().string(),
+                                              static_cast<long>(::getpid()));
+      if (::rename(target_.c_str(), old.c_str()) != 0) {
+        throw std::runtime_error(
+            fmt::format("cannot replace {}: {}", target_.string(), std::strerror(errno)));
+      }
+      if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+        const int err = errno;
+        ::rename(old.c_str(), target_.c_str());
+        throw std::runtime_error(
+            fmt::format("cannot replace {}: {}", target_.string(), std::strerror(err)));
+      }
+      remove_tree_signal_safe(old.c_str());
+    } else {
+      throw std::runtime_error(
+          fmt::format("cannot replace {}: {}", target_.string(), std::strerror(errno)));
+    }
+  } else if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+    throw std::runtime_error(
+        fmt::format("cannot create {}: {}", target_.string(), std::strerror(errno)));
+  }
+  committed_ = true;
+  for (auto& c : cleanups_) c->release();
+}
+
+}  // namespace ppfxt::app

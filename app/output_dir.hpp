@@ -1,0 +1,66 @@
+// The output folder of a command (--out DIR of verify and simulate), replaced as a whole: the
+// new content is written into a hidden staging folder beside DIR (.DIR.ppfxt-staging-PID) and
+// put in place by one rename. If DIR already exists the two are swapped atomically
+// (renameat2 RENAME_EXCHANGE) and the old content, now under the staging name, is removed. At any
+// moment -- an error, Ctrl-C, SIGTERM -- DIR is either the old folder whole or the new one whole,
+// and the staging folder is removed (on a signal by app/interrupt.hpp).
+//
+// The constructor checks the location before any work and throws UsageError ("--out: ...", exit
+// code 2) with the reason when
+//   - DIR is a file, or a file is in the way on the path to it;
+//   - DIR or a folder to create on the way cannot be created (read-only file system, /proc,
+//     no permission), or the staging folder cannot be created beside it;
+//   - DIR exists and holds an entry the command does not write (`owned` says which it writes):
+//     replacing the folder would delete it;
+//   - DIR is the current directory or one of its parents, or a mount point (a rename cannot
+//     replace it).
+// Folders created on the way to DIR are removed again if the command does not commit.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/interrupt.hpp"
+
+namespace ppfxt::app {
+
+class StagedOutput {
+ public:
+  /// Whether an entry of an existing DIR (its path relative to DIR, and whether it is a folder)
+  /// is one the command writes. A folder is owned only if everything in it is.
+  using Owned = std::function<bool(const std::filesystem::path& relative, bool is_dir)>;
+
+  /// `flag` names the option in messages ("out"); see the header comment for the checks.
+  StagedOutput(const std::string& flag, const std::filesystem::path& target, Owned owned);
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+  /// Without commit(): removes the staging folder and the folders created on the way.
+  ~StagedOutput();
+
+  /// The folder to write the new content into.
+  const std::filesystem::path& staging() const { return staging_; }
+  /// DIR, absolute and normalised.
+  const std::filesystem::path& target() const { return target_; }
+  /// The path `p` inside staging() as it will be once committed (for messages and JSON).
+  std::filesystem::path final_path(const std::filesystem::path& p) const;
+
+  /// Puts the staging folder in place of DIR (see the header comment). Throws
+  /// std::runtime_error if the rename fails (DIR then stays as it was).
+  void commit();
+
+ private:
+  std::filesystem::path target_, staging_;
+  std::vector<std::filesystem::path> created_;  ///< folders made on the way, outermost first
+  std::vector<std::unique_ptr<InterruptCleanup>> cleanups_;
+  bool committed_ = false;
+};
+
+/// The Owned rule of `ppfxt verify`: verification.json, verification.md, figures/ with PNGs.
+bool verify_output_owned(const std::filesystem::path& relative, bool is_dir);
+/// The Owned rule of `ppfxt simulate`: <run>.csv, summary.json, <figure>.png.
+bool simulate_output_owned(const std::filesystem::path& relative, bool is_dir);
+
+}  // namespace ppfxt::app
