@@ -158,6 +158,32 @@ Number parse_number(const std::string& name, const std::string& text) {
   return out;
 }
 
+std::uint64_t parse_count(const std::string& name, const std::string& text, std::uint64_t min,
+                          std::uint64_t max, const std::string& what) {
+  static const std::regex form(R"(^\s*(\d+)(?:[eE]\+?(\d+))?\s*$)");
+  const auto refuse = [&] {
+    throw UsageError(
+        fmt::format("--{}: '{}' is not an integer in {}..{} ({})", name, text, min, max, what));
+  };
+  std::smatch m;
+  if (!std::regex_match(text, m, form)) refuse();
+  cpp_int value = decimal_integer(m[1].str());
+  if (m[2].matched) {
+    // An exponent beyond the digits of max cannot give a value in range (unless the mantissa
+    // is 0); the check keeps pow10 small.
+    const std::string e = m[2].str();
+    const auto first = e.find_first_not_of('0');
+    const std::size_t digits = first == std::string::npos ? 0 : e.size() - first;
+    if (digits > 2) {
+      if (value != 0) refuse();
+    } else {
+      value *= pow10(std::stoi(e));
+    }
+  }
+  if (value < min || value > max) refuse();
+  return static_cast<std::uint64_t>(value);
+}
+
 std::string dump_json(const nlohmann::json& j, int indent) { return numeric::json_text(j, indent); }
 
 void print_json(const nlohmann::json& j) { fmt::print("{}\n", dump_json(j, 2)); }

@@ -2,6 +2,7 @@
 // parser, and JSON output with 17 significant digits.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -42,6 +43,13 @@ struct Number {
 
 /// Parses `text` for the parameter `name`; throws UsageError ("--p: '0.6x' is not a number").
 Number parse_number(const std::string& name, const std::string& text);
+
+/// Parses the integer flag `name` strictly: decimal digits with an optional non-negative decimal
+/// exponent ("20000", "1e7"), nothing else (no sign, no fraction, no hex), within [min, max].
+/// Throws UsageError naming the flag, the text and the range, e.g. "--samples: '-1' is not an
+/// integer in 1..10000000000 (samples per sampled claim)"; `what` says what the flag counts.
+std::uint64_t parse_count(const std::string& name, const std::string& text, std::uint64_t min,
+                          std::uint64_t max, const std::string& what);
 
 /// A subcommand: registered on the CLI11 app, run after parsing if it was selected.
 struct Command {

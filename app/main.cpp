@@ -1,15 +1,78 @@
 // ppfxt: the command line. Exit codes (DESIGN.md section 4): 0 done, 1 --strict and a claim
 // fails, 2 bad input, 3 internal error.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/interrupt.hpp"
+
+namespace {
+
+/// A standard stream the caller closed (`ppfxt ... >&-`) is opened read-only on /dev/null: writes
+/// to it then fail (EBADF) and are reported, and no file ppfxt opens can take its number and
+/// receive the output meant for the stream.
+void reserve_closed_std_streams() {
+  for (int fd : {STDIN_FILENO, STDOUT_FILENO, STDERR_FILENO}) {
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+      const int null_fd = ::open("/dev/null", O_RDONLY);
+      if (null_fd >= 0 && null_fd != fd) {
+        ::dup2(null_fd, fd);
+        ::close(null_fd);
+      }
+    }
+  }
+}
+
+/// Flushes stdout; exit code 2 with a message if anything written to it was lost (full disk,
+/// closed stream), so a lost result is never exit code 0.
+int finish_stdout(int code) {
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const int err = errno;
+    std::fprintf(stderr, "ppfxt: cannot write the output to standard output: %s\n",
+                 err ? std::strerror(err) : "write error");
+    return code == ppfxt::app::kDone ? ppfxt::app::kBadInput : code;
+  }
+  return code;
+}
+
+/// The flags of the root command (before the subcommand).
+bool is_root_flag(const std::string& arg) {
+  return arg == "-h" || arg == "--help" || arg == "--version";
+}
+
+/// The first word that is not an option: the subcommand (the root has flags only).
+const char* first_word(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') return argv[i];
+  }
+  return nullptr;
+}
+
+/// An option before the subcommand that the root does not know (CLI11 would only say that a
+/// subcommand is required).
+const char* unknown_root_option(int argc, char** argv) {
+  for (int i = 1; i < argc && argv[i][0] == '-'; ++i) {
+    if (!is_root_flag(argv[i])) return argv[i];
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace ppfxt::app;
+  reserve_closed_std_streams();
+  install_interrupt_cleanup();
   CLI::App root{
       "ppfxt: verification suite for 'Prescribed Performance Adaptive Fixed-Time "
       "Attitude Tracking Control of a 3-DOF Helicopter with Small Overshoot'"};
@@ -27,21 +90,38 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", e.what());
     return kInternalError;
   }
+  if (const char* option = unknown_root_option(argc, argv)) {
+    fmt::print(stderr, "ppfxt: unknown option '{}' before the subcommand (ppfxt --help)\n", option);
+    return kBadInput;
+  }
+  if (const char* word = first_word(argc, argv)) {
+    std::string names;
+    bool known = false;
+    for (const auto& c : commands) {
+      known = known || c.app->get_name() == word;
+      names += (names.empty() ? "" : ", ") + c.app->get_name();
+    }
+    if (!known) {
+      fmt::print(stderr, "ppfxt: '{}' is not a subcommand (choose one of {}; ppfxt --help)\n", word,
+                 names);
+      return kBadInput;
+    }
+  }
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return root.exit(e);
+    return finish_stdout(root.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return root.exit(e);
+    return finish_stdout(root.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return root.exit(e);
+    return finish_stdout(root.exit(e));
   } catch (const CLI::ParseError& e) {
     root.exit(e);  // prints CLI11's message naming the option
     return kBadInput;
   }
   try {
     for (auto& c : commands) {
-      if (c.app && c.app->parsed()) return c.run();
+      if (c.app && c.app->parsed()) return finish_stdout(c.run());
     }
     return kBadInput;
   } catch (const UsageError& e) {
@@ -51,6 +131,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "ppfxt: {}\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {
+    // fmt::print throws when a write to stdout fails (the buffer filled on a full disk).
+    if (std::ferror(stdout)) return finish_stdout(kDone);
     fmt::print(stderr, "ppfxt: internal error: {}\n", e.what());
     return kInternalError;
   }

@@ -3,6 +3,7 @@
 #include "app/cli.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,32 @@ TEST(ParseNumber, TextIsRejectedNamingTheParameter) {
 TEST(ParseNumber, ZeroDenominatorIsRejected) {
   EXPECT_THROW(parse_number("p", "3/0"), UsageError);
   EXPECT_THROW(parse_number("p", "pi/0"), UsageError);
+}
+
+TEST(ParseCount, DigitsAndExponentsInRange) {
+  EXPECT_EQ(parse_count("samples", "20000", 1, 100000, "samples"), 20000u);
+  EXPECT_EQ(parse_count("samples", "2e4", 1, 100000, "samples"), 20000u);
+  EXPECT_EQ(parse_count("samples", " 7 ", 1, 100000, "samples"), 7u);
+  EXPECT_EQ(parse_count("seed", "18446744073709551615", 0, UINT64_MAX, "seed"), UINT64_MAX);
+  EXPECT_EQ(parse_count("seed", "0", 0, UINT64_MAX, "seed"), 0u);
+  EXPECT_EQ(parse_count("seed", "0e999", 0, UINT64_MAX, "seed"), 0u);
+}
+
+TEST(ParseCount, SignsFractionsAndOutOfRangeAreRefusedNamingFlagAndRange) {
+  // -1 used to wrap to 2^64 - 1 and 0 to mean "the default".
+  for (const char* bad : {"-1", "0", "-0", "+-1", "1.5", "1e-3", "abc", "0x10", "", " ", "1e",
+                          "100001", "1e6", "1e999", "18446744073709551616"}) {
+    try {
+      parse_count("samples", bad, 1, 100000, "samples per claim");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("--samples: '"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("1..100000 (samples per claim)"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW(parse_count("seed", "18446744073709551616", 0, UINT64_MAX, "seed"), UsageError);
+  EXPECT_THROW(parse_count("seed", "-1", 0, UINT64_MAX, "seed"), UsageError);
 }
 
 TEST(DumpJson, SeventeenSignificantDigits) {
