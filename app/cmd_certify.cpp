@@ -56,7 +56,9 @@ Command add_certify_command(CLI::App& root) {
   auto options = std::make_shared<CertifyOptions>();
   CLI::App* app = root.add_subcommand(
       "certify", "Interval (Arb ball) proofs of Lemma 7, Lemma 8 and Remark 1 on stated domains");
-  app->add_option("--only", options->only, "run only the claims whose id matches this glob");
+  app->add_option("--only", options->only,
+                  "run only the claims whose id matches this shell glob: * ? [abc] [a-z] [!x] "
+                  "\\c (numeric/glob.hpp)");
   app->add_flag("--json", options->json, "one JSON object on stdout");
   return {app, [options] { return run_certify(*options); }};
 }

@@ -4,9 +4,13 @@
 // a summary table (or, with --json, only the report JSON on stdout). --list prints the selected
 // claims without running them. Progress goes to stderr,
 // and only when stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`.
+// --out is checked before any claim runs and replaced as a whole (app/output_dir.hpp): after an
+// error or a signal it is the previous report whole, never a mix. --samples and --seed are parsed
+// strictly (cli.hpp parse_count): a sign, a fraction or 0 samples is refused, not wrapped.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <regex>
 
@@ -14,6 +18,7 @@
 
 #include "app/cli.hpp"
 #include "app/figures.hpp"
+#include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "app/verify_outcome.hpp"
 #include "numeric/claims.hpp"
@@ -31,9 +36,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Largest --samples: a thousand times the largest claim default (1e7, Remark 1), i.e. hours of
+/// sampling; a larger count is a typo or a run that would not end.
+constexpr std::uint64_t kMaxSamples = 10'000'000'000;
+
 struct VerifyOptions {
-  std::uint64_t samples = 0;
-  std::uint64_t seed = numeric::RunContext{}.seed;
+  std::string samples;         ///< --samples as given
+  bool samples_given = false;  ///< false: each claim's own default
+  std::string seed = std::to_string(numeric::RunContext{}.seed);
   std::string out = "report";
   std::string only = "*";
   std::string shard = "0/1";
@@ -67,8 +77,12 @@ numeric::Registry full_registry() {
 int run_verify(const VerifyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   numeric::RunContext ctx;
-  ctx.seed = o.seed;
-  ctx.samples = o.samples;
+  ctx.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                         "seed of the sample streams");
+  ctx.samples = !o.samples_given ? 0
+                                 : parse_count("samples", o.samples, 1, kMaxSamples,
+                                               "samples per sampled claim; leave --samples out "
+                                               "for each claim's own default");
   ctx.shard = parse_shard(o.shard);
   const numeric::Registry registry = full_registry();
   std::vector<const numeric::ClaimSpec*> selected;
@@ -88,6 +102,10 @@ int run_verify(const VerifyOptions& o) {
     return kDone;
   }
 
+  // The output location is checked before any claim runs; the report and the figures are
+  // written into a staging folder that replaces --out as a whole (app/output_dir.hpp).
+  StagedOutput output("out", o.out, verify_output_owned);
+
   std::unique_ptr<TerminalProgress> progress;
   if (stderr_is_terminal()) progress = std::make_unique<TerminalProgress>();
   ctx.progress = progress.get();
@@ -106,10 +124,9 @@ int run_verify(const VerifyOptions& o) {
   const double check_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const fs::path out(o.out);
   std::vector<fs::path> figures;
   if (numeric::gnuplot_available()) {
-    figures = draw_verify_figures(out / "figures");
+    figures = draw_verify_figures(output.staging() / "figures");
   } else {
     fmt::print(stderr, "ppfxt verify: no gnuplot found at configure time, figures skipped\n");
   }
@@ -121,7 +138,11 @@ int run_verify(const VerifyOptions& o) {
   run.shard = ctx.shard;
   run.only = o.only;
   run.wall_seconds = check_seconds;
-  const numeric::ReportFiles files = numeric::write_report(out, records, run);
+  const numeric::ReportFiles staged = numeric::write_report(output.staging(), records, run);
+  output.commit();
+  const numeric::ReportFiles files{output.final_path(staged.json),
+                                   output.final_path(staged.markdown)};
+  for (auto& f : figures) f = output.final_path(f);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (o.json) {
@@ -149,10 +170,14 @@ Command add_verify_command(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "verify", "Check every claim of the paper; write the report and the figures");
   app->add_option("--samples", options->samples,
-                  "samples per sampled claim (default: each claim's own, e.g. 1e7 for Remark 1)");
+                  fmt::format("samples per sampled claim, 1..{} (default: each claim's own, e.g. "
+                              "1e7 for Remark 1)",
+                              kMaxSamples));
   app->add_option("--seed", options->seed, "seed of every sample stream")->capture_default_str();
   app->add_option("--out", options->out, "report directory")->capture_default_str();
-  app->add_option("--only", options->only, "run only the claims whose id matches this glob")
+  app->add_option("--only", options->only,
+                  "run only the claims whose id matches this shell glob: * ? [abc] [a-z] [!x] "
+                  "\\c (numeric/glob.hpp)")
       ->capture_default_str();
   app->add_option("--shard", options->shard, "run shard K of N (K/N, 0 <= K < N)")
       ->capture_default_str();
@@ -160,7 +185,10 @@ Command add_verify_command(CLI::App& root) {
   app->add_flag("--json", options->json, "print only the report JSON on stdout");
   app->add_flag("--list", options->list,
                 "list the selected claims (id, source, statement) and exit without running them");
-  return {app, [options] { return run_verify(*options); }};
+  return {app, [options, app] {
+            options->samples_given = app->count("--samples") > 0;
+            return run_verify(*options);
+          }};
 }
 
 }  // namespace ppfxt::app
