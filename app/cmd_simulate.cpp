@@ -3,13 +3,25 @@
 // the scenario's figures DIR/<figure>.png. A bad scenario (unknown key, out-of-range value: the
 // message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
 // on stdout instead of the table.
+// Before any simulation: --out is checked (app/output_dir.hpp: the folder is written as a whole
+// through a staging folder, so an error or a signal leaves the previous output whole), and a
+// scenario whose CSVs would exceed kMaxOutputBytes is refused with the estimate unless
+// --allow-large-output is given. On a terminal, the simulated time of all runs is shown on stderr.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/output_dir.hpp"
+#include "app/progress.hpp"
 #include "numeric/closed_loop.hpp"
 #include "numeric/gnuplot.hpp"
 #include "numeric/scenario.hpp"
@@ -18,11 +30,74 @@ namespace ppfxt::app {
 
 namespace {
 
+/// Largest --threads: far above any machine's core count (a run uses at most one thread per
+/// [[run]] anyway); a larger value is a typo.
+constexpr std::uint64_t kMaxThreads = 4096;
+
+/// Largest output written without --allow-large-output: about 75 times the CSVs of Sim I or Sim II
+/// (3 runs of 10^4 rows, 13 MB), and still well within a laptop's free disk and memory (the
+/// samples are held in memory until written, about a third of the CSV size).
+constexpr std::uint64_t kMaxOutputBytes = 1'000'000'000;
+
+/// Characters of one CSV row: 19 columns of at most 24 characters each ("-1.2345678901234567e-100"
+/// with 17 significant digits), the commas and the newline. An upper bound per row, so the
+/// estimate does not understate the output.
+constexpr std::uint64_t kCsvBytesPerRow = 19 * 24 + 19;
+
 struct SimulateOptions {
   std::string scenario;
   std::string out;
-  unsigned threads = 0;
+  std::string threads = "0";
   bool json = false;
+  bool allow_large_output = false;
+};
+
+/// The CSV bytes the scenario writes, estimated from its horizon, step and output_every (for
+/// dopri5, whose step is a maximum, the rows are at least this many).
+std::uint64_t estimated_csv_bytes(const numeric::Scenario& sc) {
+  const double steps = std::floor(sc.sim.horizon / sc.sim.step) + 1;
+  const double rows = std::ceil(steps / sc.sim.output_every);
+  return static_cast<std::uint64_t>(rows * static_cast<double>(kCsvBytesPerRow)) * sc.runs.size();
+}
+
+/// Draws the simulated time of all runs on stderr while the scenario runs (terminal only).
+class SimulationProgress {
+ public:
+  SimulationProgress(const numeric::Scenario& sc, std::vector<std::atomic<double>>& reached)
+      : sc_(sc), reached_(reached), thread_([this] { loop(); }) {}
+  ~SimulationProgress() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+    fmt::print(stderr, "\r\033[K");
+    std::fflush(stderr);
+  }
+
+ private:
+  void loop() {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::unique_lock lock(mutex_);
+    while (!wake_.wait_for(lock, TerminalProgress::kRedrawInterval, [this] { return done_; })) {
+      double done = 0;
+      for (const auto& r : reached_) done += r.load(std::memory_order_relaxed);
+      const double total = sc_.sim.horizon * static_cast<double>(sc_.runs.size());
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      fmt::print(stderr, "\r\033[K{}",
+                 TerminalProgress::simulation_line(sc_.name, done, total, elapsed));
+      std::fflush(stderr);
+    }
+  }
+
+  const numeric::Scenario& sc_;
+  std::vector<std::atomic<double>>& reached_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread thread_;  ///< last: started once the members above exist
 };
 
 std::string opt_number(const nlohmann::json& j, const char* fmtstr) {
@@ -30,6 +105,10 @@ std::string opt_number(const nlohmann::json& j, const char* fmtstr) {
 }
 
 int run_simulate(const SimulateOptions& o) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.scenario, ec)) {
+    throw UsageError("scenario: '" + o.scenario + "' is a folder, not a file (scenarios/*.toml)");
+  }
   numeric::Scenario sc;
   try {
     sc = numeric::load_scenario(o.scenario);
@@ -37,9 +116,29 @@ int run_simulate(const SimulateOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const numeric::ScenarioResult res = numeric::run_scenario(sc, o.threads);
-  const std::filesystem::path dir(o.out);
-  std::filesystem::create_directories(dir);
+  const auto threads = static_cast<unsigned>(
+      parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
+  const std::uint64_t estimate = estimated_csv_bytes(sc);
+  if (estimate > kMaxOutputBytes && !o.allow_large_output) {
+    throw UsageError(fmt::format(
+        "{}: the CSVs would take about {:.3g} GB ({} runs, horizon {} s, step {} s, "
+        "output_every {}), above the limit of {:.3g} GB: raise simulation.output_every, shorten "
+        "simulation.horizon, or pass --allow-large-output",
+        o.scenario, static_cast<double>(estimate) / 1e9, sc.runs.size(), sc.sim.horizon,
+        sc.sim.step, sc.sim.output_every, static_cast<double>(kMaxOutputBytes) / 1e9));
+  }
+  // The output location is checked before the simulation; everything is written into a staging
+  // folder that replaces --out as a whole (app/output_dir.hpp).
+  StagedOutput output("out", o.out, simulate_output_owned);
+  const std::filesystem::path& dir = output.staging();
+
+  std::vector<std::atomic<double>> reached(sc.runs.size());
+  numeric::ScenarioResult res;
+  {
+    std::unique_ptr<SimulationProgress> progress;
+    if (stderr_is_terminal()) progress = std::make_unique<SimulationProgress>(sc, reached);
+    res = numeric::run_scenario(sc, threads, reached.data());
+  }
   for (const auto& r : res.runs) numeric::write_run_csv(dir / (r.spec->name + ".csv"), r.result);
   std::vector<std::filesystem::path> figures;
   if (numeric::gnuplot_available()) {
@@ -49,13 +148,15 @@ int run_simulate(const SimulateOptions& o) {
   }
   nlohmann::json summary = numeric::scenario_summary_json(sc, res);
   nlohmann::json files = nlohmann::json::array();
-  for (const auto& f : figures) files.push_back(f.string());
+  for (const auto& f : figures) files.push_back(output.final_path(f).string());
   summary["figures"] = files;
   {
     std::ofstream out(dir / "summary.json");
     out << dump_json(summary) << "\n";
+    out.close();
     if (!out) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
   }
+  output.commit();
   if (o.json) {
     print_json(summary);
     return kDone;
@@ -72,8 +173,8 @@ int run_simulate(const SimulateOptions& o) {
                r["integral_u1_sq"].get<double>(), r["peak_abs_u1"].get<double>(),
                opt_number(r["t_enter_residual"], "{:.4f}"), r["seconds"].get<double>());
   }
-  fmt::print("summary: {}\n", (dir / "summary.json").string());
-  for (const auto& f : figures) fmt::print("figure: {}\n", f.string());
+  fmt::print("summary: {}\n", (output.target() / "summary.json").string());
+  for (const auto& f : figures) fmt::print("figure: {}\n", output.final_path(f).string());
   fmt::print("wall time: {:.2f} s\n", res.seconds);
   return kDone;
 }
@@ -89,6 +190,10 @@ Command add_simulate_command(CLI::App& root) {
   app->add_option("--threads", options->threads, "worker threads (0 = all cores)")
       ->capture_default_str();
   app->add_flag("--json", options->json, "print the summary JSON on stdout");
+  app->add_flag(
+      "--allow-large-output", options->allow_large_output,
+      fmt::format("write CSVs larger than {:.3g} GB (refused otherwise, with the estimate)",
+                  static_cast<double>(kMaxOutputBytes) / 1e9));
   return {app, [options] { return run_simulate(*options); }};
 }
 

@@ -42,6 +42,18 @@ std::string TerminalProgress::bar_line(std::string_view claim_id, std::uint64_t 
   return fmt::format("  {}  [{}] {:>12}/{:<12} {:.2g}/s", claim_id, bar, done, total, rate);
 }
 
+std::string TerminalProgress::simulation_line(std::string_view scenario, double done_s,
+                                              double total_s, double elapsed_seconds) {
+  const double fraction = total_s > 0 ? std::clamp(done_s / total_s, 0.0, 1.0) : 1.0;
+  const int filled = static_cast<int>(fraction * kBarWidth + 0.5);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.append(static_cast<std::size_t>(kBarWidth - filled), '-');
+  std::string left = "?";
+  if (fraction > 0) left = fmt::format("~{:.0f} s", elapsed_seconds * (1 - fraction) / fraction);
+  return fmt::format("  {}  [{}] {:>9.1f}/{:.1f} s simulated   elapsed {:.0f} s, {} left", scenario,
+                     bar, done_s, total_s, elapsed_seconds, left);
+}
+
 void TerminalProgress::finish(std::string_view claim_id, std::string_view verdict, double seconds) {
   std::lock_guard lock(mutex_);
   fmt::print(stderr, "{}  {:<40} {:<10} {:8.2f} s\n", kClearLine, claim_id, verdict, seconds);

@@ -32,6 +32,12 @@ class TerminalProgress final : public numeric::Progress {
   static std::string bar_line(std::string_view claim_id, std::uint64_t done, std::uint64_t total,
                               double elapsed_seconds);
 
+  /// The line of `ppfxt simulate`: `done_s` of `total_s` simulated seconds (all runs together)
+  /// after `elapsed_seconds` of wall time, with the wall time left at the rate so far, e.g.
+  ///   "  sim2  [######------------------]    15.0/60.0 s simulated   elapsed 3 s, ~9 s left"
+  static std::string simulation_line(std::string_view scenario, double done_s, double total_s,
+                                     double elapsed_seconds);
+
  private:
   std::mutex mutex_;
   std::string current_;

@@ -50,7 +50,8 @@ std::vector<double> column(const RunResult& r, F f) {
 
 }  // namespace
 
-ScenarioResult run_scenario(const Scenario& sc, unsigned threads) {
+ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
+                            std::atomic<double>* time_reached) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioResult out;
   out.runs.resize(sc.runs.size());
@@ -67,8 +68,10 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads) {
       for (std::size_t i = next++; i < sc.runs.size(); i = next++) {
         const auto t1 = std::chrono::steady_clock::now();
         out.runs[i].spec = &sc.runs[i];
+        SimOptions options = sc.sim;
+        if (time_reached) options.time_reached = &time_reached[i];
         out.runs[i].result =
-            simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, sc.sim);
+            simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
         out.runs[i].seconds = seconds_since(t1);
       }
     } catch (...) {

@@ -9,6 +9,7 @@
 // file cannot be written or gnuplot fails.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -31,8 +32,11 @@ struct ScenarioResult {
   double seconds = 0;             ///< wall time of the whole scenario
 };
 
-/// Simulates every run; threads = 0 uses the hardware concurrency.
-ScenarioResult run_scenario(const Scenario& sc, unsigned threads = 0);
+/// Simulates every run; threads = 0 uses the hardware concurrency. If `time_reached` is given
+/// (an array of sc.runs.size() atomics), run i stores its simulated time in time_reached[i] as it
+/// goes (SimOptions::time_reached), for a progress display.
+ScenarioResult run_scenario(const Scenario& sc, unsigned threads = 0,
+                            std::atomic<double>* time_reached = nullptr);
 
 /// The metrics of one run (keys documented in README.md, "ppfxt simulate").
 nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, double seconds);

@@ -248,6 +248,7 @@ class Runner {
     m.max_abs_x2f = std::max(m.max_abs_x2f, std::fabs(row.x2f));
     m.integral_u1_sq = x[kCost];
     m.t_end = t;
+    if (o_.time_reached) o_.time_reached->store(t, std::memory_order_relaxed);
     if (steps_ % o_.output_every == 0) res_.samples.push_back(row);
     ++steps_;
     return inside || !law_has_funnel();

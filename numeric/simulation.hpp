@@ -18,6 +18,7 @@
 // Throws std::invalid_argument on bad options (step <= 0, horizon <= 0, ...).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,6 +42,9 @@ struct SimOptions {
   double abs_tol = 1e-8;       ///< Dormand-Prince absolute tolerance, > 0
   double rel_tol = 1e-8;       ///< Dormand-Prince relative tolerance, > 0
   unsigned max_halvings = 12;  ///< retries of a step whose stage leaves the funnel
+  /// If set, the time of every accepted step point is stored here (relaxed), so that another
+  /// thread can show the progress of a long run. Not read from scenario files.
+  std::atomic<double>* time_reached = nullptr;
 };
 void validate(const SimOptions& o);
 

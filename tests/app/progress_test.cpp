@@ -20,5 +20,16 @@ TEST(TerminalProgress, BarLineShowsCountsAndRate) {
   EXPECT_NE(over.find(std::string(TerminalProgress::kBarWidth, '#') + "]"), std::string::npos);
 }
 
+TEST(TerminalProgress, SimulationLineShowsSimulatedTimeAndTimeLeft) {
+  // A quarter of 3 runs x 20 s simulated after 3 s: 9 s left at that rate.
+  const std::string line = TerminalProgress::simulation_line("sim2", 15.0, 60.0, 3.0);
+  EXPECT_NE(line.find("sim2"), std::string::npos) << line;
+  EXPECT_NE(line.find("[######------------------]"), std::string::npos) << line;
+  EXPECT_NE(line.find("15.0/60.0 s simulated"), std::string::npos) << line;
+  EXPECT_NE(line.find("elapsed 3 s, ~9 s left"), std::string::npos) << line;
+  // Nothing simulated yet: no estimate.
+  EXPECT_NE(TerminalProgress::simulation_line("s", 0, 60, 1).find("? left"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ppfxt::app
