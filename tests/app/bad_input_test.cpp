@@ -1,0 +1,300 @@
+// The bad inputs of every subcommand, table-driven, on the real executable: each is refused with
+// exit code 2, a message on stderr that names the parameter (and, for a scenario file, the file
+// and the line), nothing on stdout, and nothing written: the working directory (with its
+// fixtures: a regular file, a folder holding a foreign file, an earlier output folder, the
+// scenario files) is byte for byte what it was.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/app/run_exe.hpp"
+
+namespace ppfxt::app {
+namespace {
+
+namespace fs = std::filesystem;
+using exe_test::run_ppfxt;
+using exe_test::slurp;
+using exe_test::TempDir;
+
+/// One bad command line. `expect`: substrings that must all be in stderr. `scenario_edit`:
+/// replaces `from` by `to` in the short Sim II scenario written as bad.toml; the message must
+/// then name bad.toml and the line of the edit.
+struct BadInput {
+  std::vector<std::string> args;
+  std::vector<std::string> expect;
+  std::string from, to;
+};
+
+const std::vector<std::string> kSettle{"settle", "--p", "3/5",   "--q", "7/5",   "--mu1", "1",
+                                       "--mu2",  "1",   "--mu3", "0.1", "--tau", "0.5"};
+const std::vector<std::string> kEta{"eta",  "--ubf",     "29",   "--pf",     "sech",    "--t",
+                                    "0.5",  "--e1",      "-0.1", "--e0",     "-0.2443", "--delta-l",
+                                    "0.05", "--delta-u", "0.05", "--einf-l", "0.03",    "--einf-u",
+                                    "0.03", "--Ts",      "1.2",  "--c1",     "1",       "--c2",
+                                    "1",    "--m",       "1/3",  "--n",      "1/5"};
+const std::vector<std::string> kVerify{"verify", "--only", "lemma1*", "--samples",
+                                       "100",    "--out",  "rep"};
+const std::vector<std::string> kSimulate{"simulate", "short.toml", "--out", "sim"};
+
+/// `base` with the value of `flag` replaced (or the flag appended with `value`).
+std::vector<std::string> with(std::vector<std::string> base, const std::string& flag,
+                              const std::string& value) {
+  for (std::size_t i = 0; i + 1 < base.size(); ++i) {
+    if (base[i] == flag) {
+      base[i + 1] = value;
+      return base;
+    }
+  }
+  base.push_back(flag);
+  base.push_back(value);
+  return base;
+}
+
+/// `base` without `flag` and its value.
+std::vector<std::string> without(std::vector<std::string> base, const std::string& flag) {
+  for (std::size_t i = 0; i + 1 < base.size(); ++i) {
+    if (base[i] == flag) {
+      base.erase(base.begin() + static_cast<long>(i), base.begin() + static_cast<long>(i) + 2);
+      break;
+    }
+  }
+  return base;
+}
+
+std::vector<std::string> plus(std::vector<std::string> base, const std::vector<std::string>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+std::vector<BadInput> cases() {
+  std::vector<BadInput> c;
+  const auto add = [&](std::vector<std::string> args, std::vector<std::string> expect) {
+    c.push_back({std::move(args), std::move(expect), "", ""});
+  };
+  const auto add_scenario = [&](std::string from, std::string to, std::vector<std::string> expect) {
+    c.push_back({{"simulate", "bad.toml", "--out", "sim"},
+                 std::move(expect),
+                 std::move(from),
+                 std::move(to)});
+  };
+
+  // The command line itself.
+  add({"frobnicate"}, {"'frobnicate' is not a subcommand", "verify", "simulate", "certify"});
+  add({"frobnicate", "--out", "x"}, {"'frobnicate'"});
+  add({"--bogus"}, {"--bogus"});
+  add({}, {"subcommand"});
+
+  // verify: integer flags, shard, glob, output location.
+  for (const char* bad : {"-1", "0", "1.5", "1e20", "abc", "0x10", "", "+-1", "10000000001",
+                          "18446744073709551616", "1e-3"}) {
+    add(with(kVerify, "--samples", bad), {"--samples", "1..10000000000"});
+  }
+  for (const char* bad : {"-1", "18446744073709551616", "1.5", "x", "-0", "1e30"}) {
+    add(with(kVerify, "--seed", bad), {"--seed", "0..18446744073709551615"});
+  }
+  for (const char* bad : {"2/2", "1", "-1/2", "0/0", "a/b", "1/99999999999999999999999"}) {
+    add(with(kVerify, "--shard", bad), {"--shard", "0 <= K < N"});
+  }
+  for (const char* bad : {"no.such.claim*", "lemma[", "[!a-z]*", "LEMMA1*"}) {
+    add(with(kVerify, "--only", bad), {"--only", "matches no claim"});
+  }
+  add(plus(kVerify, {"--bogus"}), {"--bogus"});
+  add(plus(kVerify, {"extra"}), {"extra"});
+  add(with(kVerify, "--out", "a_file"), {"--out", "a_file", "is a file"});
+  add(with(kVerify, "--out", "a_file/sub"), {"--out", "a_file/sub", "is a file"});
+  add(with(kVerify, "--out", "a_file/sub/deeper"), {"--out", "is a file"});
+  add(with(kVerify, "--out", "/proc/ppfxt_bad_input"), {"--out", "/proc/ppfxt_bad_input"});
+  add(with(kVerify, "--out", "/proc/1/ppfxt"), {"--out", "/proc/1/ppfxt"});
+  add(with(kVerify, "--out", "/proc"), {"--out", "'/proc'"});
+  add(with(kVerify, "--out", "foreign"), {"--out", "notes.txt", "would delete it"});
+  add(with(kVerify, "--out", "old_sim"), {"--out", "summary.json", "would delete it"});
+  add(with(kVerify, "--out", "."), {"--out", "current folder"});
+  add(with(kVerify, "--out", ".."), {"--out", "current folder"});
+  add(with(kVerify, "--out", "/"), {"--out", "root folder"});
+  add(with(kVerify, "--out", ""), {"--out"});
+
+  // settle (the cases with a range another fix is still settling are not in this table).
+  add(with(kSettle, "--p", "0"), {"--p"});
+  add(with(kSettle, "--p", "1"), {"--p"});
+  add(with(kSettle, "--p", "-0.5"), {"--p"});
+  add(with(kSettle, "--p", "abc"), {"--p", "is not a number"});
+  add(with(kSettle, "--p", "3/0"), {"--p", "zero denominator"});
+  add(with(kSettle, "--p", "nan"), {"--p"});
+  add(with(kSettle, "--p", "1e999"), {"--p"});
+  add(with(kSettle, "--q", "1"), {"--q"});
+  add(with(kSettle, "--q", "0.5"), {"--q"});
+  add(with(kSettle, "--q", "-2"), {"--q"});
+  add(with(kSettle, "--mu1", "0"), {"--mu1"});
+  add(with(kSettle, "--mu1", "-1"), {"--mu1"});
+  add(with(kSettle, "--mu2", "0"), {"--mu2"});
+  add(with(kSettle, "--mu3", "0"), {"--mu3"});
+  add(with(kSettle, "--mu3", "-0.1"), {"--mu3"});
+  add(with(kSettle, "--tau", "0"), {"--tau"});
+  add(with(kSettle, "--tau", "1"), {"--tau"});
+  add(with(kSettle, "--tau", "1.5"), {"--tau"});
+  add(with(kSettle, "--tau", "pi/0"), {"--tau"});
+  add(with(kSettle, "--V0", "-1"), {"--V0"});
+  add(with(kSettle, "--V0", "abc"), {"--V0"});
+  add(with(kSettle, "--require", "lemma9"), {"--require", "lemma9"});
+  add(with(with(kSettle, "--q", "5/3"), "--require", "lemma2"), {"--require lemma2"});
+  add(without(kSettle, "--p"), {"--p"});
+  add(without(kSettle, "--tau"), {"--tau"});
+  add(plus(kSettle, {"--bogus"}), {"--bogus"});
+
+  // eta.
+  add(with(kEta, "--ubf", "31"), {"--ubf"});
+  add(with(kEta, "--pf", "gauss"), {"--pf"});
+  add(with(kEta, "--t", "-1"), {"--t"});
+  add(with(kEta, "--t", "abc"), {"--t"});
+  add(with(kEta, "--Ts", "0"), {"--Ts"});
+  add(with(kEta, "--Ts", "-1"), {"--Ts"});
+  add(with(kEta, "--delta-l", "0"), {"--delta-l"});
+  add(with(kEta, "--delta-u", "-0.05"), {"--delta-u"});
+  add(with(kEta, "--einf-l", "0"), {"--einf-l"});
+  add(with(kEta, "--einf-u", "-1"), {"--einf-u"});
+  add(with(kEta, "--c1", "0"), {"--c1"});
+  add(with(kEta, "--c2", "-1"), {"--c2"});
+  add(with(kEta, "--m", "2/3"), {"--m", "odd"});
+  add(with(kEta, "--n", "1/2"), {"--n", "odd"});
+  add(with(kEta, "--m", "0.3"), {"--m"});
+  add(with(kEta, "--e1", "10"), {"--e1", "outside the funnel"});
+  add(with(kEta, "--e0", "abc"), {"--e0"});
+  add(with(kEta, "--a-l", "0"), {"--a-l"});
+  add(with(kEta, "--b-u", "-1"), {"--b-u"});
+  add(without(kEta, "--ubf"), {"--ubf"});
+  add(without(kEta, "--Ts"), {"--Ts"});
+
+  // codegen.
+  add({"codegen", "--out", "cg", "--lang", "f77"}, {"--lang", "f77"});
+  add({"codegen", "--out", "a_file"}, {"--out", "a_file", "is a file"});
+  add({"codegen", "--out", "a_file/sub"}, {"--out", "a_file/sub"});
+  add({"codegen", "--out", "/proc/ppfxt_bad_input"}, {"--out", "/proc/ppfxt_bad_input"});
+  add({"codegen"}, {"--out"});
+  add({"codegen", "--out", "cg", "--bogus"}, {"--bogus"});
+
+  // certify.
+  add({"certify", "--only", "no.such*"}, {"--only", "matches no certified claim"});
+  add({"certify", "--only", "lemma[9]*"}, {"--only", "matches no certified claim"});
+  add({"certify", "--bogus"}, {"--bogus"});
+  add({"certify", "extra"}, {"extra"});
+
+  // simulate: command line and output location.
+  add({"simulate", "--out", "sim"}, {"scenario"});
+  add({"simulate", "short.toml"}, {"--out"});
+  add({"simulate", "missing.toml", "--out", "sim"}, {"missing.toml"});
+  add({"simulate", "foreign", "--out", "sim"}, {"foreign", "not a file"});
+  for (const char* bad : {"-1", "1.5", "99999", "x", ""}) {
+    add(with(kSimulate, "--threads", bad), {"--threads", "0..4096"});
+  }
+  add(with(kSimulate, "--out", "a_file"), {"--out", "a_file", "is a file"});
+  add(with(kSimulate, "--out", "a_file/sub"), {"--out", "a_file/sub", "is a file"});
+  add(with(kSimulate, "--out", "/proc/ppfxt_bad_input"), {"--out", "/proc/ppfxt_bad_input"});
+  add(with(kSimulate, "--out", "foreign"), {"--out", "notes.txt", "would delete it"});
+  add(with(kSimulate, "--out", "old_rep"), {"--out", "verification.json", "would delete it"});
+  add(with(kSimulate, "--out", "."), {"--out", "current folder"});
+  add(plus(kSimulate, {"--bogus"}), {"--bogus"});
+
+  // simulate: bad scenario files (file and line are checked for each).
+  add_scenario("[scenario]", "[scenario", {"bad.toml"});
+  add_scenario("name = \"sim2\"", "name = \"sim2\"\nbogus_key = 1",
+               {"scenario.bogus_key", "unknown key"});
+  add_scenario("horizon = 1.5", "horizon = \"long\"", {"simulation.horizon", "must be a number"});
+  add_scenario("horizon = 1.5", "horizon = 0.0", {"simulation.horizon"});
+  add_scenario("horizon = 1.5", "horizon = -1.0", {"simulation.horizon"});
+  add_scenario("horizon = 1.5", "horizon = 1e5", {"simulation.horizon"});
+  add_scenario("step = 1e-4", "step = 0.0", {"simulation.step"});
+  add_scenario("output_every = 20", "output_every = 0", {"simulation.output_every"});
+  add_scenario("output_every = 20", "output_every = 1.5", {"simulation.output_every"});
+  add_scenario("integrator = \"rk4\"", "integrator = \"euler\"", {"simulation.integrator"});
+  add_scenario("Ts = 1.2", "Ts = 0.0", {"funnel.Ts"});
+  add_scenario("pf = \"exp\"", "pf = \"gauss\"", {"funnel.pf"});
+  add_scenario("einf_l = 0.01", "einf_l = -0.01", {"funnel.einf_l"});
+  add_scenario("ubf = \"ubf29\"", "ubf = \"ubf31\"", {"law.ubf"});
+  add_scenario("lambda2 = 0.1", "lambda2 = 0.0", {"law.lambda2"});
+  add_scenario("m = \"1/7\"", "m = \"2/7\"", {"law.m"});
+  add_scenario("m = \"1/7\"", "m = 0.142857", {"law.m"});
+  add_scenario("p = \"3/5\"", "p = \"7/5\"", {"law.p"});
+  add_scenario("k11 = 1.0", "k11 = -1.0", {"law.k11"});
+  add_scenario("J_alpha = 0.91", "J_alpha = 0.0", {"plant.J_alpha"});
+  add_scenario("controller = \"cfb\"", "controller = \"pid\"", {"controller"});
+  add_scenario("runs = [\"proposed\"]", "runs = [\"nobody\"]", {"runs", "nobody"});
+  add_scenario("kind = \"u1\"", "kind = \"u9\"", {"kind"});
+  add_scenario("omega_c = 50.0", "omega_c = 0.0", {"cfb.omega_c"});
+  // The output size limit (about 3 x 10^8 rows of CSV), refused before any simulation.
+  add_scenario("horizon = 1.5", "horizon = 10000.0",
+               {"GB", "simulation.output_every", "--allow-large-output"});
+  return c;
+}
+
+/// sim2.toml with a 1.5 s horizon.
+std::string short_scenario_text() {
+  std::string text = slurp(fs::path(PPFXT_SOURCE_DIR) / "scenarios" / "sim2.toml");
+  const auto pos = text.find("horizon = 20.0");
+  EXPECT_NE(pos, std::string::npos);
+  text.replace(pos, 14, "horizon = 1.5");
+  return text;
+}
+
+/// Every file below `dir` with its content (folders as "<dir>").
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    files[rel] = e.is_directory() ? std::string("<dir>") : slurp(e.path());
+  }
+  return files;
+}
+
+TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
+  const std::vector<BadInput> all = cases();
+  EXPECT_GE(all.size(), 100u);
+  const std::string scenario = short_scenario_text();
+  for (const auto& bad : all) {
+    std::string line;
+    for (const auto& a : bad.args) line += " '" + a + "'";
+    SCOPED_TRACE("ppfxt" + line + (bad.from.empty() ? "" : " with " + bad.to));
+    TempDir dir;
+    std::ofstream(dir.path / "a_file") << "not a folder\n";
+    fs::create_directories(dir.path / "foreign");
+    std::ofstream(dir.path / "foreign" / "notes.txt") << "the user's own file\n";
+    fs::create_directories(dir.path / "old_sim");
+    std::ofstream(dir.path / "old_sim" / "summary.json") << "{}\n";
+    fs::create_directories(dir.path / "old_rep" / "figures");
+    std::ofstream(dir.path / "old_rep" / "verification.json") << "{}\n";
+    std::ofstream(dir.path / "short.toml") << scenario;
+    std::string expect_line;
+    if (!bad.from.empty()) {
+      std::string text = scenario;
+      const auto pos = text.find(bad.from);
+      ASSERT_NE(pos, std::string::npos) << bad.from;
+      text.replace(pos, bad.from.size(), bad.to);
+      // The line of the edit's last line (an inserted key is on the line after its anchor).
+      const std::size_t last_nl = bad.to.rfind('\n');
+      const std::size_t last = pos + (last_nl == std::string::npos ? 0 : last_nl + 1);
+      const long line_no =
+          1 + std::count(text.begin(), text.begin() + static_cast<long>(last), '\n');
+      std::ofstream(dir.path / "bad.toml") << text;
+      expect_line = "bad.toml:" + std::to_string(line_no);
+    }
+    const auto before = snapshot(dir.path);
+    const auto res = run_ppfxt(bad.args, dir.path);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    EXPECT_TRUE(res.out.empty()) << res.out;
+    for (const auto& e : bad.expect) EXPECT_NE(res.err.find(e), std::string::npos) << res.err;
+    // The size limit is not a line's fault: no line is asked of it.
+    if (!expect_line.empty() && bad.to != "horizon = 10000.0") {
+      EXPECT_NE(res.err.find(expect_line), std::string::npos) << res.err;
+    }
+    EXPECT_EQ(snapshot(dir.path), before);
+  }
+}
+
+}  // namespace
+}  // namespace ppfxt::app
