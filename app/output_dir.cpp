@@ -1,6 +1,7 @@
 #include "app/output_dir.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -51,6 +52,28 @@ fs::path first_foreign(const fs::path& dir, const fs::path& rel_dir,
     }
   }
   return {};
+}
+
+/// Removes the staging folders of `target` that a process no longer alive left (killed with
+/// SIGKILL, power loss: no handler ran), so that they do not pile up.
+void remove_stale_staging(const fs::path& target) {
+  const std::string prefix = fmt::format(".{}.ppfxt-", target.filename().string());
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    for (const char* kind : {"staging-", "old-"}) {
+      const std::string head = prefix + kind;
+      if (name.rfind(head, 0) != 0) continue;
+      const std::string digits = name.substr(head.size());
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+      const long pid = std::stol(digits);
+      if (pid != static_cast<long>(::getpid()) && ::kill(static_cast<pid_t>(pid), 0) != 0 &&
+          errno == ESRCH) {
+        remove_tree_signal_safe(e.path().c_str());
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -137,10 +160,27 @@ StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owne
         target_.parent_path() / fmt::format(".{}.ppfxt-staging-{}", target_.filename().string(),
                                             static_cast<long>(::getpid()));
     fs::remove_all(staging_, ec);  // a staging folder of an earlier process with the same pid
+    remove_stale_staging(target_);
     cleanups_.push_back(std::make_unique<InterruptCleanup>(staging_, CleanupKind::tree));
     if (::mkdir(staging_.c_str(), 0777) != 0) {
       refuse(fmt::format("cannot be written: creating '{}' beside it: {}", staging_.string(),
                          std::strerror(errno)));
+    }
+    if (missing.empty()) {
+      // Whether commit() will be able to replace DIR (an immutable folder cannot be renamed):
+      // swapped and swapped back, with no signal in between (the handler would remove the
+      // staging name, then holding the old content).
+      const BlockInterrupts block;
+      if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) ==
+          0) {
+        if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) !=
+            0) {
+          throw std::logic_error(
+              fmt::format("cannot swap {} back: {}", target_.string(), std::strerror(errno)));
+        }
+      } else if (errno != EINVAL && errno != ENOSYS) {
+        refuse(fmt::format("cannot be replaced: {}", std::strerror(errno)));
+      }
     }
   } catch (...) {
     staging_.clear();

@@ -11,10 +11,12 @@
 //   - DIR or a folder to create on the way cannot be created (read-only file system, /proc,
 //     no permission), or the staging folder cannot be created beside it;
 //   - DIR exists and holds an entry the command does not write (`owned` says which it writes):
-//     replacing the folder would delete it;
+//     replacing the folder would delete it; or DIR cannot be renamed (an immutable folder: the
+//     check swaps it with the empty staging folder and back, signals blocked);
 //   - DIR is the current directory or one of its parents, or a mount point (a rename cannot
 //     replace it).
-// Folders created on the way to DIR are removed again if the command does not commit.
+// Folders created on the way to DIR are removed again if the command does not commit. Staging
+// folders of DIR left by processes that no longer exist (SIGKILL: no handler ran) are removed.
 #pragma once
 
 #include <filesystem>

@@ -77,6 +77,21 @@ TEST(StagedOutput, LocationChecksNameTheFlag) {
   EXPECT_EQ(dir.entries(), 2u);
 }
 
+TEST(StagedOutput, StagingFoldersOfDeadProcessesAreRemoved) {
+  TempDir dir;
+  // pid_max of Linux is at most 2^22: no process has this pid.
+  const fs::path stale = dir.path / ".sim.ppfxt-staging-99999999";
+  fs::create_directories(stale);
+  std::ofstream(stale / "proposed.csv") << "half";
+  const fs::path other = dir.path / ".other.ppfxt-staging-99999999";  // another folder's
+  fs::create_directories(other);
+  {
+    StagedOutput staged("out", dir.path / "sim", simulate_output_owned);
+    EXPECT_FALSE(fs::exists(stale));
+    EXPECT_TRUE(fs::exists(other));
+  }
+}
+
 TEST(StagedOutput, OwnedRules) {
   EXPECT_TRUE(verify_output_owned("verification.json", false));
   EXPECT_TRUE(verify_output_owned("figures", true));
