@@ -3,7 +3,10 @@
 // and the line), nothing on stdout, and nothing written: the working directory (with its
 // fixtures: a regular file, a folder holding a foreign file, an earlier output folder, the
 // scenario files) is byte for byte what it was.
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -294,6 +297,77 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
     }
     EXPECT_EQ(snapshot(dir.path), before);
   }
+}
+
+/// Runs `ppfxt args... <redirect>` in `cwd` through the shell; returns the exit code, and
+/// stderr in `err`.
+int run_with_stdout(const std::vector<std::string>& args, const std::string& redirect,
+                    const fs::path& cwd, std::string& err) {
+  const fs::path err_file = cwd / "stderr.txt";
+  std::string cmd = "cd " + exe_test::shell_quote(cwd.string()) + " && ";
+  cmd += exe_test::shell_quote(PPFXT_EXE);
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += exe_test::shell_quote(a);
+  }
+  cmd += ' ';
+  cmd += redirect;
+  cmd += " 2>" + exe_test::shell_quote(err_file.string()) + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  err = slurp(err_file);
+  fs::remove(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(BadInput, LostStandardOutputIsNotExitZero) {
+  // A full disk (/dev/full) and a closed stdout: the result is lost, so the exit code says so.
+  TempDir dir;
+  const std::vector<std::vector<std::string>> commands{kSettle,
+                                                       plus(kSettle, {"--json"}),
+                                                       with(with(kEta, "--t", "2"), "--e1", "0.01"),
+                                                       {"verify", "--list", "--only", "lemma1*"},
+                                                       {"--help"},
+                                                       {"settle", "--help"}};
+  for (const auto& args : commands) {
+    for (const char* redirect : {">/dev/full", ">&-"}) {
+      std::string line;
+      for (const auto& a : args) line += " " + a;
+      SCOPED_TRACE("ppfxt" + line + " " + redirect);
+      std::string err;
+      EXPECT_EQ(run_with_stdout(args, redirect, dir.path, err), 2) << err;
+      EXPECT_NE(err.find("cannot write the output to standard output"), std::string::npos) << err;
+    }
+  }
+  EXPECT_EQ(dir.entries(), 0u);
+}
+
+TEST(BadInput, ReadOnlyFolderIsRefusedBeforeAnyWork) {
+  // Tests run as root, for whom permission bits do not stop a write: an immutable folder
+  // (chattr +i) does.
+  TempDir dir;
+  const fs::path ro = dir.path / "readonly";
+  fs::create_directories(ro);
+  if (std::system(("chattr +i " + exe_test::shell_quote(ro.string()) + " 2>/dev/null").c_str()) !=
+      0) {
+    GTEST_SKIP() << "chattr +i not available here";
+  }
+  std::ofstream(dir.path / "short.toml") << short_scenario_text();
+  const std::vector<std::vector<std::string>> commands{with(kVerify, "--out", "readonly/rep"),
+                                                       with(kVerify, "--out", "readonly/a/b"),
+                                                       with(kSimulate, "--out", "readonly/sim"),
+                                                       {"codegen", "--out", "readonly/cg"},
+                                                       {"codegen", "--out", "readonly"}};
+  for (const auto& args : commands) {
+    SCOPED_TRACE(args.at(0) + " " + args.back());
+    const auto before = snapshot(dir.path);
+    const auto res = run_ppfxt(args, dir.path);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    EXPECT_NE(res.err.find("--out: "), std::string::npos) << res.err;
+    EXPECT_NE(res.err.find("readonly"), std::string::npos) << res.err;
+    EXPECT_NE(res.err.find("Operation not permitted"), std::string::npos) << res.err;
+    EXPECT_EQ(snapshot(dir.path), before);
+  }
+  EXPECT_EQ(std::system(("chattr -i " + exe_test::shell_quote(ro.string())).c_str()), 0);
 }
 
 }  // namespace
