@@ -139,10 +139,12 @@ int run_simulate(const SimulateOptions& o) {
     if (stderr_is_terminal()) progress = std::make_unique<SimulationProgress>(sc, reached);
     res = numeric::run_scenario(sc, threads, reached.data());
   }
-  for (const auto& r : res.runs) numeric::write_run_csv(dir / (r.spec->name + ".csv"), r.result);
+  output.write([&] {
+    for (const auto& r : res.runs) numeric::write_run_csv(dir / (r.spec->name + ".csv"), r.result);
+  });
   std::vector<std::filesystem::path> figures;
   if (numeric::gnuplot_available()) {
-    figures = numeric::draw_scenario_figures(sc, res, dir);
+    output.write([&] { figures = numeric::draw_scenario_figures(sc, res, dir); });
   } else {
     fmt::print(stderr, "ppfxt simulate: gnuplot not available, figures skipped\n");
   }
@@ -150,12 +152,12 @@ int run_simulate(const SimulateOptions& o) {
   nlohmann::json files = nlohmann::json::array();
   for (const auto& f : figures) files.push_back(output.final_path(f).string());
   summary["figures"] = files;
-  {
+  output.write([&] {
     std::ofstream out(dir / "summary.json");
     out << dump_json(summary) << "\n";
     out.close();
-    if (!out) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
-  }
+    if (!out) throw std::runtime_error("cannot write summary.json (disk full?)");
+  });
   output.commit();
   if (o.json) {
     print_json(summary);

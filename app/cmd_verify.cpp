@@ -126,7 +126,7 @@ int run_verify(const VerifyOptions& o) {
 
   std::vector<fs::path> figures;
   if (numeric::gnuplot_available()) {
-    figures = draw_verify_figures(output.staging() / "figures");
+    output.write([&] { figures = draw_verify_figures(output.staging() / "figures"); });
   } else {
     fmt::print(stderr, "ppfxt verify: no gnuplot found at configure time, figures skipped\n");
   }
@@ -138,7 +138,8 @@ int run_verify(const VerifyOptions& o) {
   run.shard = ctx.shard;
   run.only = o.only;
   run.wall_seconds = check_seconds;
-  const numeric::ReportFiles staged = numeric::write_report(output.staging(), records, run);
+  numeric::ReportFiles staged;
+  output.write([&] { staged = numeric::write_report(output.staging(), records, run); });
   output.commit();
   const numeric::ReportFiles files{output.final_path(staged.json),
                                    output.final_path(staged.markdown)};

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -96,7 +97,8 @@ bool simulate_output_owned(const fs::path& relative, bool is_dir) {
          has_extension(relative, ".png");
 }
 
-StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owned owned) {
+StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owned owned)
+    : flag_(flag) {
   const auto refuse = [&](const std::string& why) {
     throw UsageError(fmt::format("--{}: '{}' {}", flag, target.string(), why));
   };
@@ -199,6 +201,26 @@ StagedOutput::~StagedOutput() {
 
 fs::path StagedOutput::final_path(const fs::path& p) const {
   return target_ / p.lexically_relative(staging_);
+}
+
+bool StagedOutput::location_at_fault(const std::string& message) const {
+  for (int err : {ENOSPC, EDQUOT, EIO, EROFS, EFBIG}) {
+    if (message.find(std::strerror(err)) != std::string::npos) return true;
+  }
+  struct statvfs fs {};
+  return ::statvfs(staging_.c_str(), &fs) == 0 && fs.f_bavail == 0;
+}
+
+void StagedOutput::write(const std::function<void()>& write) const {
+  try {
+    write();
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // std::system_error is one too
+    if (!location_at_fault(e.what())) throw;
+    throw UsageError(
+        fmt::format("--{}: cannot write into '{}': {}", flag_, target_.string(), e.what()));
+  }
 }
 
 void StagedOutput::commit() {

@@ -49,11 +49,20 @@ class StagedOutput {
   /// The path `p` inside staging() as it will be once committed (for messages and JSON).
   std::filesystem::path final_path(const std::filesystem::path& p) const;
 
+  /// Runs `write` (writing into staging()). A std::runtime_error (std::system_error included)
+  /// that the location caused -- its message names ENOSPC, EDQUOT, EIO, EROFS or EFBIG, or the
+  /// file system has no block left -- becomes UsageError "--out: cannot write into 'DIR': ..."
+  /// (exit code 2: the location, not ppfxt, is at fault); others pass unchanged.
+  void write(const std::function<void()>& write) const;
+
   /// Puts the staging folder in place of DIR (see the header comment). Throws
   /// std::runtime_error if the rename fails (DIR then stays as it was).
   void commit();
 
  private:
+  bool location_at_fault(const std::string& message) const;
+
+  std::string flag_;
   std::filesystem::path target_, staging_;
   std::vector<std::filesystem::path> created_;  ///< folders made on the way, outermost first
   std::vector<std::unique_ptr<InterruptCleanup>> cleanups_;

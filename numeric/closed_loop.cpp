@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include <fmt/core.h>
@@ -148,21 +151,32 @@ nlohmann::json scenario_summary_json(const Scenario& sc, const ScenarioResult& r
 
 void write_run_csv(const std::filesystem::path& path, const RunResult& result) {
   std::FILE* f = std::fopen(path.string().c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  const auto& cols = sample_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    fmt::print(f, "{}{}", i ? "," : "", cols[i]);
+  if (!f) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  const auto fail = [&](int err) {
+    std::fclose(f);
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             (err ? std::strerror(err) : "write error"));
+  };
+  try {
+    const auto& cols = sample_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      fmt::print(f, "{}{}", i ? "," : "", cols[i]);
+    }
+    fmt::print(f, "\n");
+    for (const auto& s : result.samples) {
+      fmt::print(f,
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                 s.t, s.x1, s.x2, s.x1d, s.e1, s.Kl, s.Ku, s.z1, s.u1, s.omega_hat, s.zeta1,
+                 s.zeta2, s.x1f, s.x2f, s.alpha1, s.w1, s.w2, s.eta1, s.eta2);
+    }
+  } catch (const std::system_error& e) {  // fmt::print: a write failed (full disk)
+    fail(e.code().value());
   }
-  fmt::print(f, "\n");
-  for (const auto& s : result.samples) {
-    fmt::print(f,
-               "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-               "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-               s.t, s.x1, s.x2, s.x1d, s.e1, s.Kl, s.Ku, s.z1, s.u1, s.omega_hat, s.zeta1, s.zeta2,
-               s.x1f, s.x2f, s.alpha1, s.w1, s.w2, s.eta1, s.eta2);
+  if (std::fflush(f) != 0 || std::ferror(f)) fail(errno);
+  if (std::fclose(f) != 0) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
   }
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error writing " + path.string());
 }
 
 std::vector<std::filesystem::path> draw_scenario_figures(const Scenario& sc,

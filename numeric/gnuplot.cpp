@@ -235,7 +235,10 @@ void render_png(const Figure& figure, const fs::path& png) {
   {
     std::ofstream out(data);
     out << dat.str();
-    if (!out) throw std::runtime_error("figure " + figure.name + ": cannot write " + data.string());
+    if (!out) {
+      throw std::runtime_error("figure " + figure.name + ": cannot write " + data.string() + ": " +
+                               std::strerror(errno));
+    }
   }
 
   std::ostringstream gp;
@@ -260,7 +263,8 @@ void render_png(const Figure& figure, const fs::path& png) {
     std::ofstream out(script);
     out << gp.str();
     if (!out) {
-      throw std::runtime_error("figure " + figure.name + ": cannot write " + script.string());
+      throw std::runtime_error("figure " + figure.name + ": cannot write " + script.string() +
+                               ": " + std::strerror(errno));
     }
   }
 

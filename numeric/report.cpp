@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -49,13 +51,16 @@ fs::path temp_name(const fs::path& path) {
 /// Writes `text` completely to a temporary file next to `path`; returns its name.
 fs::path write_temp(const fs::path& path, const std::string& text) {
   const fs::path tmp = temp_name(path);
+  errno = 0;
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
   if (!out) {
+    const int err = errno;
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string());
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             (err ? std::strerror(err) : "write error"));
   }
   return tmp;
 }

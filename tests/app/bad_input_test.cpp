@@ -370,5 +370,35 @@ TEST(BadInput, ReadOnlyFolderIsRefusedBeforeAnyWork) {
   EXPECT_EQ(std::system(("chattr -i " + exe_test::shell_quote(ro.string())).c_str()), 0);
 }
 
+TEST(BadInput, FullDiskIsExitTwoAndLeavesTheOldOutput) {
+  // A small tmpfs is a full disk; mounting one needs privileges the test may not have.
+  TempDir dir;
+  const fs::path tiny = dir.path / "tiny";
+  fs::create_directories(tiny);
+  const std::string mount =
+      "mount -t tmpfs -o size=64k tmpfs " + exe_test::shell_quote(tiny.string());
+  if (std::system((mount + " 2>/dev/null").c_str()) != 0) GTEST_SKIP() << "cannot mount a tmpfs";
+  std::ofstream(dir.path / "short.toml") << short_scenario_text();
+  fs::create_directories(tiny / "sim");
+  std::ofstream(tiny / "sim" / "summary.json") << "{\"earlier\": true}\n";
+  {  // fill it up: every later write fails with ENOSPC
+    std::ofstream filler(tiny / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), static_cast<std::streamsize>(block.size()))) {
+    }
+  }
+  const auto before = snapshot(tiny);
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"simulate", "../short.toml", "--out", "sim"},
+           {"verify", "--only", "lemma1*", "--samples", "100", "--out", "rep"}}) {
+    SCOPED_TRACE(args.at(0));
+    const auto res = run_ppfxt(args, tiny);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    EXPECT_NE(res.err.find("No space left on device"), std::string::npos) << res.err;
+    EXPECT_EQ(snapshot(tiny), before);
+  }
+  EXPECT_EQ(std::system(("umount " + exe_test::shell_quote(tiny.string())).c_str()), 0);
+}
+
 }  // namespace
 }  // namespace ppfxt::app
