@@ -189,7 +189,9 @@ Command add_simulate_command(CLI::App& root) {
       "simulate", "Run a Section IV scenario: per-run CSV, summary.json and figures");
   app->add_option("scenario", options->scenario, "scenario file (scenarios/*.toml)")->required();
   app->add_option("--out", options->out, "output directory")->required();
-  app->add_option("--threads", options->threads, "worker threads (0 = all cores)")
+  app->add_option("--threads", options->threads,
+                  fmt::format("worker threads, 0..{} (0 = all cores)", kMaxThreads))
+      ->type_name("N")
       ->capture_default_str();
   app->add_flag("--json", options->json, "print the summary JSON on stdout");
   app->add_flag(

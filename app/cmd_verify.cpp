@@ -173,8 +173,11 @@ Command add_verify_command(CLI::App& root) {
   app->add_option("--samples", options->samples,
                   fmt::format("samples per sampled claim, 1..{} (default: each claim's own, e.g. "
                               "1e7 for Remark 1)",
-                              kMaxSamples));
-  app->add_option("--seed", options->seed, "seed of every sample stream")->capture_default_str();
+                              kMaxSamples))
+      ->type_name("N");
+  app->add_option("--seed", options->seed, "seed of every sample stream, 0..2^64-1")
+      ->type_name("N")
+      ->capture_default_str();
   app->add_option("--out", options->out, "report directory")->capture_default_str();
   app->add_option("--only", options->only,
                   "run only the claims whose id matches this shell glob: * ? [abc] [a-z] [!x] "
