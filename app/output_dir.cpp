@@ -185,6 +185,7 @@ StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owne
       }
     }
   } catch (...) {
+    if (!staging_.empty()) remove_tree_signal_safe(staging_.c_str());
     staging_.clear();
     for (auto it = created_.rbegin(); it != created_.rend(); ++it) ::rmdir(it->c_str());
     created_.clear();

@@ -352,11 +352,11 @@ TEST(BadInput, ReadOnlyFolderIsRefusedBeforeAnyWork) {
     GTEST_SKIP() << "chattr +i not available here";
   }
   std::ofstream(dir.path / "short.toml") << short_scenario_text();
-  const std::vector<std::vector<std::string>> commands{with(kVerify, "--out", "readonly/rep"),
-                                                       with(kVerify, "--out", "readonly/a/b"),
-                                                       with(kSimulate, "--out", "readonly/sim"),
-                                                       {"codegen", "--out", "readonly/cg"},
-                                                       {"codegen", "--out", "readonly"}};
+  const std::vector<std::vector<std::string>> commands{
+      with(kVerify, "--out", "readonly/rep"),   with(kVerify, "--out", "readonly/a/b"),
+      with(kSimulate, "--out", "readonly/sim"), {"codegen", "--out", "readonly/cg"},
+      {"codegen", "--out", "readonly"},         with(kVerify, "--out", "readonly"),
+      with(kSimulate, "--out", "readonly")};
   for (const auto& args : commands) {
     SCOPED_TRACE(args.at(0) + " " + args.back());
     const auto before = snapshot(dir.path);
