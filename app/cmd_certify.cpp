@@ -22,9 +22,12 @@ namespace ppfxt::app {
 
 namespace {
 
+/// Largest --max-boxes: 1e10, days of the slowest certificate (Remark 1, about 50 us a box).
+constexpr std::uint64_t kMaxBoxes = 10'000'000'000;
+
 struct CertifyOptions {
   std::string only = "*";
-  std::uint64_t max_boxes = 0;
+  std::string max_boxes_text;  ///< --max-boxes as given (empty: each certificate's own)
   double max_seconds = 0;
   bool strict = false;
   bool strict_undecided = false;
@@ -65,7 +68,10 @@ int run_certify(const CertifyOptions& o) {
         fmt::format("--only: '{}' matches no certified claim (claims: {})", o.only, ids));
   }
   numeric::RunContext ctx;
-  ctx.max_boxes = o.max_boxes;
+  ctx.max_boxes = o.max_boxes_text.empty()
+                      ? 0
+                      : parse_count("max-boxes", o.max_boxes_text, 1, kMaxBoxes,
+                                    "boxes each interval search may evaluate");
   ctx.max_seconds = o.max_seconds;
   const std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
   if (o.json) {
@@ -96,10 +102,12 @@ Command add_certify_command(CLI::App& root) {
   auto options = std::make_shared<CertifyOptions>();
   CLI::App* app = root.add_subcommand(
       "certify", "Interval (Arb ball) proofs of Lemma 7, Lemma 8 and Remark 1 on stated domains");
-  app->add_option("--only", options->only, "run only the claims whose id matches this glob");
-  app->add_option("--max-boxes", options->max_boxes,
-                  "box budget of each search (0 = each certificate's own); a budget too small "
-                  "to decide gives `undecided`");
+  app->add_option("--only", options->only,
+                  "run only the claims whose id matches this shell glob: * ? [abc] [a-z] [!x] "
+                  "\\c (numeric/glob.hpp)");
+  app->add_option("--max-boxes", options->max_boxes_text,
+                  "box budget of each search, N in 1..1e10 (default: each certificate's own); a "
+                  "budget too small to decide gives `undecided`");
   app->add_option("--max-seconds", options->max_seconds,
                   "time budget of each search in seconds (0 = none)");
   app->add_flag("--strict", options->strict, "exit 1 if any claim fails");

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include <fmt/core.h>
@@ -50,7 +53,8 @@ std::vector<double> column(const RunResult& r, F f) {
 
 }  // namespace
 
-ScenarioResult run_scenario(const Scenario& sc, unsigned threads) {
+ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
+                            std::atomic<double>* time_reached) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioResult out;
   out.runs.resize(sc.runs.size());
@@ -67,8 +71,10 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads) {
       for (std::size_t i = next++; i < sc.runs.size(); i = next++) {
         const auto t1 = std::chrono::steady_clock::now();
         out.runs[i].spec = &sc.runs[i];
+        SimOptions options = sc.sim;
+        if (time_reached) options.time_reached = &time_reached[i];
         out.runs[i].result =
-            simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, sc.sim);
+            simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
         out.runs[i].seconds = seconds_since(t1);
       }
     } catch (...) {
@@ -145,21 +151,32 @@ nlohmann::json scenario_summary_json(const Scenario& sc, const ScenarioResult& r
 
 void write_run_csv(const std::filesystem::path& path, const RunResult& result) {
   std::FILE* f = std::fopen(path.string().c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  const auto& cols = sample_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    fmt::print(f, "{}{}", i ? "," : "", cols[i]);
+  if (!f) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  const auto fail = [&](int err) {
+    std::fclose(f);
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             (err ? std::strerror(err) : "write error"));
+  };
+  try {
+    const auto& cols = sample_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      fmt::print(f, "{}{}", i ? "," : "", cols[i]);
+    }
+    fmt::print(f, "\n");
+    for (const auto& s : result.samples) {
+      fmt::print(f,
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                 s.t, s.x1, s.x2, s.x1d, s.e1, s.Kl, s.Ku, s.z1, s.u1, s.omega_hat, s.zeta1,
+                 s.zeta2, s.x1f, s.x2f, s.alpha1, s.w1, s.w2, s.eta1, s.eta2);
+    }
+  } catch (const std::system_error& e) {  // fmt::print: a write failed (full disk)
+    fail(e.code().value());
   }
-  fmt::print(f, "\n");
-  for (const auto& s : result.samples) {
-    fmt::print(f,
-               "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-               "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-               s.t, s.x1, s.x2, s.x1d, s.e1, s.Kl, s.Ku, s.z1, s.u1, s.omega_hat, s.zeta1, s.zeta2,
-               s.x1f, s.x2f, s.alpha1, s.w1, s.w2, s.eta1, s.eta2);
+  if (std::fflush(f) != 0 || std::ferror(f)) fail(errno);
+  if (std::fclose(f) != 0) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
   }
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error writing " + path.string());
 }
 
 std::vector<std::filesystem::path> draw_scenario_figures(const Scenario& sc,

@@ -129,6 +129,27 @@ TEST(Verify, StrictExitCodeFollowsTheVerdicts) {
             0);
 }
 
+/// The report without its timings (the only fields allowed to differ between two runs).
+nlohmann::json without_timings(nlohmann::json j) {
+  j["run"].erase("wall_seconds");
+  for (auto& c : j["claims"]) c.erase("seconds");
+  return j;
+}
+
+TEST(Verify, SameSeedSameReportByteForByte) {
+  // Two processes (different address layouts): the Lemma 3 claims include the symbolic
+  // lemma3.Ia_derivative, whose 60-digit residual's trailing digits follow GiNaC's term order.
+  TempDir dir;
+  const std::vector<std::string> args{"verify",    "--only", "lemma3.*", "--samples",
+                                      kFewSamples, "--json", "--out",    "rep"};
+  const auto a = run_ppfxt(args, dir.path);
+  const auto b = run_ppfxt(args, dir.path);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(without_timings(nlohmann::json::parse(a.out)).dump(),
+            without_timings(nlohmann::json::parse(b.out)).dump());
+}
+
 TEST(Verify, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
       {{"--samples", "abc"}, "--samples"},      {{"--seed", "x"}, "--seed"},
