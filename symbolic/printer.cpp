@@ -33,8 +33,12 @@ double to_double(const numeric& v, const ex& where) {
 }
 }  // namespace
 
-CsePrinter::CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix)
-    : symbol_text_(std::move(symbol_text)), math_prefix_(std::move(math_prefix)) {}
+CsePrinter::CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix,
+                       std::string real_type, std::string math_suffix)
+    : symbol_text_(std::move(symbol_text)),
+      math_prefix_(std::move(math_prefix)),
+      real_type_(std::move(real_type)),
+      math_suffix_(std::move(math_suffix)) {}
 
 void CsePrinter::set_outer_factors(const std::vector<std::string>& names) {
   outer_texts_.clear();
@@ -303,13 +307,14 @@ std::string CsePrinter::node_expr(int id, const std::vector<int>& temp) const {
         }
         return s;
       }
-      return math_prefix_ + "pow(" + kid(0) + ", " + std::to_string(n.k) + ".0)";
+      return math_prefix_ + "pow" + math_suffix_ + "(" + kid(0) + ", " + std::to_string(n.k) +
+             ".0)";
     case Kind::pow_real:
-      return math_prefix_ + "pow(" + kid(0) + ", " + kid(1) + ")";
+      return math_prefix_ + "pow" + math_suffix_ + "(" + kid(0) + ", " + kid(1) + ")";
     case Kind::sqrt:
-      return math_prefix_ + "sqrt(" + kid(0) + ")";
+      return math_prefix_ + "sqrt" + math_suffix_ + "(" + kid(0) + ")";
     case Kind::func:
-      return math_prefix_ + n.text + "(" + kid(0) + ")";
+      return math_prefix_ + n.text + math_suffix_ + "(" + kid(0) + ")";
   }
   return s;
 }
@@ -348,7 +353,7 @@ std::string CsePrinter::str(const std::string& indent) const {
   std::string s;
   int next_temp = 0;
   auto emit = [&](const std::string& rhs) {
-    s += indent + "const double v" + std::to_string(next_temp) + " = " + rhs + ";\n";
+    s += indent + "const " + real_type_ + " v" + std::to_string(next_temp) + " = " + rhs + ";\n";
     return next_temp++;
   };
   for (int id : order) {

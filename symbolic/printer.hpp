@@ -35,8 +35,11 @@ std::string c_double_literal(double x);
 class CsePrinter {
  public:
   /// `symbol_text` maps each GiNaC symbol name to its C expression ("pf->Ts", "e1");
-  /// `math_prefix` is prepended to math functions ("std::" for C++, "" for C).
-  CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix);
+  /// `math_prefix` is prepended to math functions ("std::" for C++, "" for C), `math_suffix`
+  /// appended ("l" for the C long double functions expl, powl); `real_type` is the type of the
+  /// temporaries ("double", "long double").
+  CsePrinter(std::map<std::string, std::string> symbol_text, std::string math_prefix,
+             std::string real_type = "double", std::string math_suffix = "");
 
   /// Symbols (GiNaC names) that multiply the rest of any product they appear in, e.g. dK_l in
   /// eta2 = -dK_l dz1/ds_l: dK_l * (c1 m s_l^-m / s_l) reuses the eta1 term. Call before
@@ -46,7 +49,7 @@ class CsePrinter {
   /// Adds an output `lhs = e;` (outputs are printed in the order added).
   void add_output(std::string lhs, const GiNaC::ex& e);
 
-  /// The body: one `const double vN = ...;` per shared inner node, then the outputs.
+  /// The body: one `const <real_type> vN = ...;` per shared inner node, then the outputs.
   std::string str(const std::string& indent) const;
 
   /// Number of inner (non-leaf) nodes of the DAG.
@@ -74,6 +77,8 @@ class CsePrinter {
 
   std::map<std::string, std::string> symbol_text_;
   std::string math_prefix_;
+  std::string real_type_;
+  std::string math_suffix_;
   std::vector<std::string> outer_texts_;  // symbol texts of the outer factors
   std::vector<Node> nodes_;
   std::map<std::string, int> by_key_;

@@ -35,6 +35,19 @@ TEST(Printer, SharedSubexpressionIsComputedOnce) {
             "b = v3;\n");
 }
 
+TEST(Printer, LongDoubleFlavourTypesTemporariesAndSuffixesFunctions) {
+  GiNaC::realsymbol x{"x"}, y{"y"};
+  CsePrinter p{{{"x", "((long double)x)"}, {"y", "y"}}, "", "long double", "l"};
+  p.add_output("a", GiNaC::exp(x) * pow(x, y) + GiNaC::sqrt(y));
+  EXPECT_EQ(p.str(""),
+            "const long double v0 = powl(((long double)x), y);\n"
+            "const long double v1 = expl(((long double)x));\n"
+            "const long double v2 = v0 * v1;\n"
+            "const long double v3 = sqrtl(y);\n"
+            "const long double v4 = v2 + v3;\n"
+            "a = v4;\n");
+}
+
 TEST(Printer, PowersDivisionAndSubtraction) {
   Fixture f;
   f.printer.add_output("a", pow(f.x, 3) / pow(f.y, 2) - f.x);
