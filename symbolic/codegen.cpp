@@ -20,22 +20,34 @@ const char* const kPfFields[] = {"e0", "delta_l", "delta_u", "einf_l", "einf_u",
                                  "Ts", "a_l",     "b_l",     "a_u",    "b_u"};
 const char* const kUbfFields[] = {"c1", "c2", "m", "n"};
 
+// The generated code is printed in four flavours: C or C++, and the double hot path or the
+// long double slow path ("wide") of the same expressions.
 struct Style {
   Lang lang;
+  bool wide = false;
   std::string pf, ubf;  // "pf->" or "pf."
   std::string math;     // "" or "std::"
+  std::string suffix;   // "" or "l" (C long double functions)
+  std::string real;     // "double" or "long double"
+  std::string fabs() const { return math + "fabs" + suffix; }
 };
 
-Style style(Lang lang) {
-  if (lang == Lang::c) return {lang, "pf->", "ubf->", ""};
-  return {lang, "pf.", "ubf.", "std::"};
+Style style(Lang lang, bool wide = false) {
+  Style st{lang, wide, "pf->", "ubf->", "", "", "double"};
+  if (lang == Lang::cpp) st.pf = "pf.", st.ubf = "ubf.", st.math = "std::";
+  if (wide) st.real = "long double", st.suffix = lang == Lang::c ? "l" : "";
+  return st;
 }
 
 std::map<std::string, std::string> symbol_text(const Style& st) {
   std::map<std::string, std::string> m;
-  for (const char* f : kPfFields) m[f] = st.pf + f;
-  for (const char* f : kUbfFields) m[f] = st.ubf + f;
-  for (const char* f : {"t", "tau", "e1", "sl", "su", "Kl", "Ku", "dKl", "dKu"}) m[f] = f;
+  // The wide flavour lifts every parameter to long double before any arithmetic on it.
+  auto lift = [&](const std::string& x) { return st.wide ? "((long double)" + x + ")" : x; };
+  for (const char* f : kPfFields) m[f] = lift(st.pf + f);
+  for (const char* f : kUbfFields) m[f] = lift(st.ubf + f);
+  m["t"] = lift("t");
+  m["e1"] = lift("e1");
+  for (const char* f : {"tau", "sl", "su", "Kl", "Ku", "dKl", "dKu"}) m[f] = f;
   return m;
 }
 
@@ -43,9 +55,74 @@ std::string pf_suffix(PfVariant v, bool as_printed) {
   return std::string(lemmas::pf_name(v)) + (as_printed ? "_as_printed" : "");
 }
 
+// The fields of ppfxt_pf_params a PF reads, with the paper's constraint and equation.
+struct Field {
+  const char* name;
+  const char* constraint;  // "any" (finite) or "> 0"
+};
+std::vector<Field> pf_fields(PfVariant v, bool as_printed) {
+  std::vector<Field> f{{"e0", "any"},     {"delta_l", "> 0"}, {"delta_u", "> 0"},
+                       {"einf_l", "> 0"}, {"einf_u", "> 0"},  {"Ts", "> 0"}};
+  if (v == PfVariant::exp) return f;
+  f.push_back({"a_l", "> 0"});
+  f.push_back({"b_l", "> 0"});
+  if (!as_printed) f.push_back({"a_u", "> 0"});  // the printed (28) reads a_l, b_l instead
+  f.push_back({"b_u", "> 0"});
+  return f;
+}
+std::vector<Field> ubf_fields(UbfVariant u) {
+  if (u == UbfVariant::ppc) return {};
+  return {{"c1", "> 0"}, {"c2", "> 0"}, {"m", "> 0"}, {"n", "> 0"}};
+}
+
+// "first invalid field" and "inside the box" functions of one PF or UBF.
+std::string check_functions(const Style& st, const std::string& name, const std::string& kind,
+                            const std::vector<Field>& fields) {
+  const bool c = st.lang == Lang::c;
+  const std::string arg = kind == "pf"
+                              ? (c ? "const ppfxt_pf_params *pf" : "const ppfxt_pf_params& pf")
+                              : (c ? "const ppfxt_ubf_params *ubf" : "const ppfxt_ubf_params& ubf");
+  const std::string acc = kind == "pf" ? st.pf : st.ubf;
+  const std::string pre = c ? "static inline " : "inline ";
+  const std::string fn = c ? "ppfxt_" + kind + "_" + name : kind + "_" + name;
+  const std::string nx = c ? "" : " noexcept";
+  std::ostringstream os;
+  os << "/* The first field " << fn << " reads that is outside its domain, or 0. */\n"
+     << pre << "const char *" << fn << "_invalid(" << arg << ")" << nx << " {\n";
+  if (fields.empty()) os << "  (void)" << kind << ";\n";
+  for (const Field& f : fields) {
+    const std::string x = acc + f.name;
+    if (std::string(f.constraint) == "any") {
+      os << "  if (!ppfxt_finite(" << x << ")) return \"" << f.name << "\";\n";
+    } else {
+      os << "  if (!(" << x << " > 0.0 && ppfxt_finite(" << x << "))) return \"" << f.name
+         << "\";\n";
+    }
+  }
+  os << "  return 0;\n}\n";
+  os << "/* 1 when every field " << fn << " reads is inside the box of the double evaluation. */\n"
+     << pre << "int " << fn << "_in_box(" << arg << ")" << nx << " {\n";
+  if (fields.empty()) {
+    os << "  (void)" << kind << ";\n  return 1;\n}\n\n";
+    return os.str();
+  }
+  os << "  return ";
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::string x = acc + fields[i].name;
+    os << (i ? " &&\n         " : "");
+    if (std::string(fields[i].constraint) == "any") {
+      os << "ppfxt_in_box_abs(" << x << ")";
+    } else {
+      os << "ppfxt_in_box(" << x << ")";
+    }
+  }
+  os << ";\n}\n\n";
+  return os.str();
+}
+
 // PF layer: K_l, dK_l/dt, K_u, dK_u/dt with CSE across the four.
 std::string pf_function(const Style& st, PfVariant v, bool as_printed) {
-  CsePrinter p(symbol_text(st), st.math);
+  CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
   const bool c = st.lang == Lang::c;
   const std::string deref = c ? "*" : "";
   p.add_output(deref + "Kl", pf_stable(v, PfSide::lower, as_printed));
@@ -53,35 +130,118 @@ std::string pf_function(const Style& st, PfVariant v, bool as_printed) {
   p.add_output(deref + "Ku", pf_stable(v, PfSide::upper, as_printed));
   p.add_output(deref + "dKu", pf_stable_dt(v, PfSide::upper, as_printed));
   std::ostringstream os;
-  const std::string name = pf_suffix(v, as_printed);
+  const std::string name = pf_suffix(v, as_printed) + (st.wide ? "_wide" : "");
+  const std::string r = st.real;
   if (c) {
-    os << "static inline void ppfxt_pf_" << name
-       << "(const ppfxt_pf_params *pf, double t, double *Kl, double *dKl, double *Ku,\n"
-       << "    double *dKu) {\n";
+    os << "static inline void ppfxt_pf_" << name << "(const ppfxt_pf_params *pf, double t, " << r
+       << " *Kl, " << r << " *dKl,\n    " << r << " *Ku, " << r << " *dKu) {\n";
   } else {
-    os << "inline void pf_" << name
-       << "(const ppfxt_pf_params& pf, double t, double& Kl, double& dKl, double& Ku,\n"
-       << "    double& dKu) noexcept {\n";
+    os << "inline void pf_" << name << "(const ppfxt_pf_params& pf, double t, " << r << "& Kl, "
+       << r << "& dKl,\n    " << r << "& Ku, " << r << "& dKu) noexcept {\n";
   }
   os << "  if (!(t < " << st.pf << "Ts)) { /* t >= Ts: K = K_inf exactly, dK/dt = 0 */\n"
      << "    " << deref << "Kl = -" << st.pf << "einf_l;\n"
      << "    " << deref << "dKl = 0.0;\n"
      << "    " << deref << "Ku = " << st.pf << "einf_u;\n"
      << "    " << deref << "dKu = 0.0;\n"
-     << "    return;\n  }\n"
-     << "  const double tau = " << st.pf << "Ts - t;\n"
-     << p.str("  ") << "}\n\n";
+     << "    return;\n  }\n";
+  if (st.wide) {
+    os << "  const long double tau = (long double)" << st.pf << "Ts - (long double)t;\n";
+  } else {
+    os << "  const double tau = " << st.pf << "Ts - t;\n";
+  }
+  os << p.str("  ") << "}\n\n";
   return os.str();
 }
 
-// UBF layer composed with a PF function: the kernel of one pair.
-std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_printed) {
+// The UBF layer of one pair printed into `p` (outputs z1, eta1, eta2 and the guards).
+void ubf_outputs(CsePrinter& p, UbfVariant u) {
+  const auto& s = syms();
   const UbfLayer layer = ubf_layer(u);
-  CsePrinter p(symbol_text(st), st.math);
+  p.set_outer_factors({"dKl", "dKu"});
+  p.add_output("z1", layer.z1);
+  p.add_output("eta1", layer.eta1);
+  p.add_output("eta2", layer.eta2);
+  if (u == UbfVariant::ppc) {
+    p.add_output("gl", s.sl / s.su);
+  } else {
+    p.add_output("gl", GiNaC::pow(s.sl, -s.m));
+    p.add_output("gu", GiNaC::pow(s.su, -s.n));
+  }
+}
+
+// UBF layer composed with a PF function: the kernel of one pair (hot path, slow path, checks).
+std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_printed) {
   const bool c = st.lang == Lang::c;
+  const Style wst = style(st.lang, true);
+  const std::string ubfn(lemmas::ubf_name(u));
+  const std::string pfn = pf_suffix(v, as_printed);
+  const std::string name = ubfn + "_" + pfn;
+  const std::string kpre = c ? "ppfxt_eta_" : "eta_";
+  const std::string ppre = c ? "ppfxt_pf_" : "pf_";
+  const std::string upre = c ? "ppfxt_ubf_" : "ubf_";
+  const std::string amp = c ? "&" : "";
+  const std::string pfa = c ? "const ppfxt_pf_params *pf" : "const ppfxt_pf_params& pf";
+  const std::string ubfa = c ? "const ppfxt_ubf_params *ubf" : "const ppfxt_ubf_params& ubf";
+  const std::string outa = c ? "ppfxt_eta *out" : "EtaOut& out";
   const std::string out = c ? "out->" : "out.";
+  const std::string nx = c ? "" : " noexcept";
+  const std::string pre = c ? "static inline " : "inline ";
   std::ostringstream os;
-  const std::string name = std::string(lemmas::ubf_name(u)) + "_" + pf_suffix(v, as_printed);
+
+  // Domain check.
+  os << "/* The first input of " << kpre << name << " outside its domain (a field name, \"t\" or "
+     << "\"e1\"), or 0. */\n"
+     << pre << "const char *" << kpre << name << "_invalid(" << pfa << ", " << ubfa
+     << ", double t,\n    double e1)" << nx << " {\n"
+     << "  const char *w = " << ppre << pfn << "_invalid(pf);\n"
+     << "  if (w) return w;\n"
+     << "  w = " << upre << ubfn << "_invalid(ubf);\n"
+     << "  if (w) return w;\n"
+     << "  if (!(t >= 0.0 && ppfxt_finite(t))) return \"t\";\n"
+     << "  if (!ppfxt_finite(e1)) return \"e1\";\n"
+     << "  return 0;\n}\n\n";
+
+  // Slow path: the same expressions in long double.
+  {
+    CsePrinter p(symbol_text(wst), wst.math, wst.real, wst.suffix);
+    ubf_outputs(p, u);
+    const std::string ld = "long double";
+    os << "/* " << kpre << name << " in long double (used when the double evaluation leaves its "
+       << "box). keep: z1, eta1 (and K) are the double ones. */\n"
+       << (c ? "static inline int " : "inline int ") << kpre << name << "_slow(" << pfa << ", "
+       << ubfa << ", double t,\n    double e1, int keep, double z1d, double eta1d, " << outa << ")"
+       << nx << " {\n"
+       << "  " << ld << " Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu;\n"
+       << "  " << ppre << pfn << "_wide(pf, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, "
+       << amp << "dKu);\n"
+       << "  const " << ld << " sl = (long double)e1 - Kl;\n"
+       << "  const " << ld << " su = Ku - (long double)e1;\n"
+       << "  if (!(sl > 0.0L) || !(su > 0.0L)) return PPFXT_OUTSIDE_FUNNEL;\n";
+    if (u == UbfVariant::ppc) os << "  (void)ubf;\n";
+    os << p.str("  ");
+    os << "  (void)gl;\n  (void)gu;\n"
+       << "  (void)dKl;\n  (void)dKu;\n";
+    // The C++ kernel also returns K and dK/dt (EtaOut): they must fit as well.
+    os << (c ? "  if (!ppfxt_fits(eta2)) return PPFXT_NOT_REPRESENTABLE;\n"
+             : "  if (!ppfxt_fits(eta2) || !ppfxt_fits(dKl) || !ppfxt_fits(dKu))\n"
+               "    return PPFXT_NOT_REPRESENTABLE;\n")
+       << "  if (!keep && (!ppfxt_fits(z1) || !ppfxt_fits(eta1)"
+       << (c ? "" : " || !ppfxt_fits(Kl) || !ppfxt_fits(Ku)") << "))\n"
+       << "    return PPFXT_NOT_REPRESENTABLE;\n"
+       << "  " << out << "z1 = keep ? z1d : (double)z1;\n"
+       << "  " << out << "eta1 = keep ? eta1d : (double)eta1;\n"
+       << "  " << out << "eta2 = (double)eta2;\n";
+    if (!c) {
+      os << "  if (!keep) {\n    out.Kl = (double)Kl;\n    out.Ku = (double)Ku;\n  }\n"
+         << "  out.dKl = (double)dKl;\n  out.dKu = (double)dKu;\n";
+    }
+    os << "  return PPFXT_OK;\n}\n\n";
+  }
+
+  // Hot path.
+  CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
+  ubf_outputs(p, u);
   if (c) {
     os << "static inline int ppfxt_eta_" << name
        << "(const ppfxt_pf_params *pf, const ppfxt_ubf_params *ubf,\n"
@@ -91,45 +251,113 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
        << "(const ppfxt_pf_params& pf, const ppfxt_ubf_params& ubf, double t,\n"
        << "    double e1, EtaOut& out) noexcept {\n";
   }
-  os << "  double Kl, dKl, Ku, dKu;\n";
-  if (c) {
-    os << "  ppfxt_pf_" << pf_suffix(v, as_printed) << "(pf, t, &Kl, &dKl, &Ku, &dKu);\n";
-  } else {
-    os << "  pf_" << pf_suffix(v, as_printed) << "(pf, t, Kl, dKl, Ku, dKu);\n";
+  os << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu = 1.0;\n"
+     << "  if (" << kpre << name << "_invalid(pf, ubf, t, e1)) return PPFXT_INVALID_PARAMETER;\n"
+     << "  /* t = 0: K_l(0) = e0 - delta_l" << (as_printed ? "" : ", K_u(0) = e0 + delta_u")
+     << " exactly; the sign of the distance is exact. */\n"
+     << "  if (t == 0.0 && !(ppfxt_sum3(e1, -" << st.pf << "e0, " << st.pf
+     << "delta_l) > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
+  if (!as_printed) {
+    os << "  if (t == 0.0 && !(ppfxt_sum3(" << st.pf << "e0, -e1, " << st.pf
+       << "delta_u) > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
   }
-  os << "  const double sl = e1 - Kl;\n"
-     << "  const double su = Ku - e1;\n"
-     << "  if (!(sl > 0.0) || !(su > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
-  if (u == UbfVariant::ppc) os << "  (void)ubf;\n";
-  p.set_outer_factors({"dKl", "dKu"});
-  p.add_output(out + "z1", layer.z1);
-  p.add_output(out + "eta1", layer.eta1);
-  p.add_output(out + "eta2", layer.eta2);
-  os << p.str("  ");
+  os << "  /* Outside the box the double K may overflow or underflow: all in long double. */\n"
+     << "  if (!(" << ppre << pfn << "_in_box(pf) && " << upre << ubfn << "_in_box(ubf)))\n"
+     << "    return " << kpre << name << "_slow(pf, ubf, t, e1, 0, 0.0, 0.0, out);\n"
+     << "  " << ppre << pfn << "(pf, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, " << amp
+     << "dKu);\n"
+     << "  {\n"
+     << "    const double sl = e1 - Kl;\n"
+     << "    const double su = Ku - e1;\n"
+     << "    if (!(sl > 0.0) || !(su > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
+  if (u == UbfVariant::ppc) os << "    (void)ubf;\n";
+  os << p.str("    ") << "  }\n";
+  const std::string guard_g = u == UbfVariant::ppc ? "gl >= PPFXT_TINY && gl <= PPFXT_HUGE"
+                                                   : "gl >= PPFXT_TINY && gu >= PPFXT_TINY";
+  os << "  {\n"
+     << "    const int keep = ppfxt_finite(z1) && ppfxt_finite(eta1) && " << guard_g << ";\n"
+     << "    const int dk = !(t < " << st.pf << "Ts) || (" << st.fabs() << "(dKl) >= PPFXT_TINY && "
+     << st.fabs() << "(dKu) >= PPFXT_TINY);\n"
+     << "    if (!(keep && dk && ppfxt_finite(eta2))) {\n"
+     << "      const int rc = " << kpre << name << "_slow(pf, ubf, t, e1, keep, z1, eta1, out);\n";
+  if (!c)
+    os << "      if (rc == PPFXT_OK && keep) {\n        out.Kl = Kl;\n        out.Ku = Ku;\n      "
+          "}\n";
+  os << "      return rc;\n    }\n"
+     << "  }\n"
+     << "  (void)gu;\n"
+     << "  " << out << "z1 = z1;\n  " << out << "eta1 = eta1;\n  " << out << "eta2 = eta2;\n";
   if (!c) {
     os << "  out.Kl = Kl;\n  out.Ku = Ku;\n  out.dKl = dKl;\n  out.dKu = dKu;\n";
   }
-  os << "  return 0;\n}\n\n";
+  os << "  return PPFXT_OK;\n}\n\n";
   return os.str();
 }
 
+// clang-format off
 const char* const kTypes =
     "#ifndef PPFXT_ETA_TYPES_DEFINED\n"
     "#define PPFXT_ETA_TYPES_DEFINED\n"
-    "/* Parameters of the performance functions (21)-(28); a_l, b_l, a_u, b_u are ignored by exp. "
-    "*/\n"
+    "/* Parameters of the performance functions (21)-(28); a_l, b_l, a_u, b_u are ignored by exp. */\n"
     "typedef struct { double e0, delta_l, delta_u, einf_l, einf_u, Ts, a_l, b_l, a_u, b_u; } "
     "ppfxt_pf_params;\n"
     "/* Parameters of the barrier functions (29), (30) (ignored by ppc). */\n"
     "typedef struct { double c1, c2, m, n; } ppfxt_ubf_params;\n"
     "typedef struct { double z1, eta1, eta2; } ppfxt_eta;\n"
-    "#define PPFXT_OUTSIDE_FUNNEL 1\n"
+    "\n"
+    "/* Return codes of every kernel (out is written only with PPFXT_OK). */\n"
+    "#define PPFXT_OK 0                /* inside the funnel: z1, eta1, eta2 finite */\n"
+    "#define PPFXT_OUTSIDE_FUNNEL 1    /* e1 not strictly inside (K_l(t), K_u(t)) */\n"
+    "#define PPFXT_INVALID_PARAMETER 2 /* an input outside the domain (the _invalid function names it) */\n"
+    "#define PPFXT_NOT_REPRESENTABLE 3 /* inside, but an output is beyond +-DBL_MAX */\n"
+    "\n"
+    "/* The box of the double evaluation: every positive field a kernel reads in\n"
+    " * [PPFXT_BOX_MIN, PPFXT_BOX_MAX] = [2^-16, 2^16] and |e0| <= PPFXT_BOX_MAX. There, and when\n"
+    " * s_l^-m, s_u^-n (s_l/s_u for ppc) and, for t < Ts, |dK_l/dt|, |dK_u/dt| are at least\n"
+    " * PPFXT_TINY = 2^-900 (and s_l/s_u at most PPFXT_HUGE = 2^900), and z1, eta1, eta2 are\n"
+    " * finite, the double evaluation is returned; otherwise the kernel recomputes in long double\n"
+    " * (the _slow function; z1, eta1 are kept from double when only dK/dt was tiny). */\n"
+    "#define PPFXT_BOX_MIN 1.52587890625e-05\n"
+    "#define PPFXT_BOX_MAX 65536.0\n"
+    "#define PPFXT_TINY 1.1830521861667747e-271\n"
+    "#define PPFXT_HUGE 8.4527124981706439e+270\n"
+    "/* DBL_MAX, the largest finite double (spelled out: this header needs only <math.h>). */\n"
+    "#define PPFXT_DBL_MAX 1.7976931348623157e+308\n"
+    "\n"
+    "static inline int ppfxt_finite(double x) { return x > -HUGE_VAL && x < HUGE_VAL; }\n"
+    "static inline int ppfxt_fits(long double x) {\n"
+    "  return x >= -(long double)PPFXT_DBL_MAX && x <= (long double)PPFXT_DBL_MAX;\n"
+    "}\n"
+    "static inline int ppfxt_in_box(double x) { return x >= PPFXT_BOX_MIN && x <= PPFXT_BOX_MAX; }\n"
+    "static inline int ppfxt_in_box_abs(double x) {\n"
+    "  return x >= -PPFXT_BOX_MAX && x <= PPFXT_BOX_MAX;\n"
+    "}\n"
+    "/* a + b + c, with the sign of the exact sum (two error-free sums; NaN if a partial sum\n"
+    " * overflows). */\n"
+    "static inline double ppfxt_sum3(double a, double b, double c) {\n"
+    "  const double s = a + b, bs = s - a, es = (a - (s - bs)) + (b - bs);\n"
+    "  const double r = s + c, br = r - s, er = (s - (r - br)) + (c - br);\n"
+    "  return r + (er + es);\n"
+    "}\n"
     "#endif\n\n";
+// clang-format on
 
 std::string all_kernels(const Style& st) {
   std::string s;
-  for (PfVariant v : all_pf_variants()) s += pf_function(st, v, false);
+  const Style wst = style(st.lang, true);
+  for (PfVariant v : all_pf_variants()) {
+    s += check_functions(st, std::string(lemmas::pf_name(v)), "pf", pf_fields(v, false));
+  }
+  s += check_functions(st, "coth_as_printed", "pf", pf_fields(PfVariant::coth, true));
+  for (UbfVariant u : all_ubf_variants()) {
+    s += check_functions(st, std::string(lemmas::ubf_name(u)), "ubf", ubf_fields(u));
+  }
+  for (PfVariant v : all_pf_variants()) {
+    s += pf_function(st, v, false);
+    s += pf_function(wst, v, false);
+  }
   s += pf_function(st, PfVariant::coth, true);
+  s += pf_function(wst, PfVariant::coth, true);
   for (UbfVariant u : all_ubf_variants()) {
     for (PfVariant v : all_pf_variants()) s += eta_function(st, u, v, false);
     s += eta_function(st, u, PfVariant::coth, true);
@@ -154,16 +382,42 @@ std::string generate_eta_header(Lang lang) {
        << " * eta1 = dz1/de1 and eta2 = dz1/dt of (31) for the UBFs (29), (30), ppc and the\n"
        << " * performance functions (21)-(28). Self-contained C99 (also valid C++).\n"
        << " * int ppfxt_eta_<UBF>_<PF>(pf, ubf, t, e1, out), UBF in {ubf29, ubf30, ppc},\n"
-       << " * PF in {exp, sech, csch, coth, coth_as_printed}: returns 0 inside the funnel\n"
-       << " * K_l(t) < e1 < K_u(t), PPFXT_OUTSIDE_FUNNEL (1) otherwise (out untouched).\n"
-       << " * coth is the corrected (28) (a_u, b_u); coth_as_printed uses a_l, b_l as printed.\n"
-       << " * Outputs are finite for every t >= 0 and every e1 inside the funnel. */\n"
+       << " * PF in {exp, sech, csch, coth, coth_as_printed}. coth is the corrected (28) (a_u, "
+          "b_u);\n"
+       << " * coth_as_printed uses a_l, b_l as printed.\n"
+       << " *\n"
+       << " * Domain (else PPFXT_INVALID_PARAMETER; ppfxt_eta_<UBF>_<PF>_invalid names the "
+          "input):\n"
+       << " *   t >= 0 and e1 finite; pf->e0 finite; pf->delta_l, delta_u, einf_l, einf_u, Ts\n"
+       << " *   finite and > 0; a_l, b_l, a_u, b_u finite and > 0 where the PF reads them (sech,\n"
+       << " *   csch, coth; coth_as_printed reads a_l, b_l, b_u; exp none); ubf->c1, c2, m, n\n"
+       << " *   finite and > 0 for ubf29, ubf30 (ppc reads none: ubf may be any).\n"
+       << " * Inside the domain the kernel returns\n"
+       << " *   PPFXT_OUTSIDE_FUNNEL  unless K_l(t) < e1 < K_u(t) (computed; exact at t = 0, "
+          "where\n"
+       << " *                         K = e0 - delta_l, e0 + delta_u, and at t >= Ts, where\n"
+       << " *                         K = -einf_l, einf_u; elsewhere within rounding of K),\n"
+       << " *   PPFXT_NOT_REPRESENTABLE when z1, eta1 or eta2 (evaluated in long double) is "
+          "beyond\n"
+       << " *                         +-DBL_MAX (the C++ header: also K_l, K_u, dK_l/dt, "
+          "dK_u/dt),\n"
+       << " *   PPFXT_OK              otherwise, with z1, eta1, eta2 finite (never NaN or Inf).\n"
+       << " * *out is written only with PPFXT_OK. Accuracy: the double expressions in the box\n"
+       << " * (PPFXT_BOX_MIN below), long double rounded to double outside it; relative 1e-12, or\n"
+       << " * 256 eps times the size of the terms that cancel (tests/symbolic/codegen*_test.cpp,\n"
+       << " * against GiNaC at 60 digits). The long double\n"
+       << " * evaluation needs the x87/quad range (LDBL_MAX_EXP 16384); where long double is\n"
+       << " * double it adds no range. -ffinite-math-only (in -ffast-math) lets the compiler drop\n"
+       << " * the NaN/Inf checks: the domain check then holds for finite inputs only. */\n"
        << "#ifndef PPFXT_ETA_H\n#define PPFXT_ETA_H\n\n#include <math.h>\n\n"
        << kTypes << all_kernels(st) << "#endif /* PPFXT_ETA_H */\n";
     return os.str();
   }
   os << "// ppfxt/generated/eta_kernels.hpp: generated by ppfxt-codegen; do not edit.\n"
      << "// eta1 = dz1/de1, eta2 = dz1/dt of (31) for every UBF x PF pair (symbolic/codegen.hpp).\n"
+     << "// Domain, return codes and accuracy: as ppfxt_eta.h (the comment above PPFXT_OK); "
+        "EtaOut\n"
+     << "// also carries K_l, K_u, dK_l/dt, dK_u/dt (written only with kOk).\n"
      << "#pragma once\n\n#include <cmath>\n\n"
      << "#include \"lemmas/barrier_function.hpp\"\n#include \"lemmas/performance_function.hpp\"\n\n"
      << "extern \"C++\" {\n"
@@ -171,7 +425,11 @@ std::string generate_eta_header(Lang lang) {
      << "namespace ppfxt::generated {\n\n"
      << "/// z1 (29)/(30)/ppc, eta1, eta2 (31), and the funnel K_l, K_u with dK/dt.\n"
      << "struct EtaOut {\n  double z1, eta1, eta2, Kl, Ku, dKl, dKu;\n};\n\n"
-     << "inline constexpr int kOutsideFunnel = PPFXT_OUTSIDE_FUNNEL;\n\n"
+     << "/// Return codes (ppfxt_eta.h): 0, outside the funnel, invalid input, not representable.\n"
+     << "inline constexpr int kOk = PPFXT_OK;\n"
+     << "inline constexpr int kOutsideFunnel = PPFXT_OUTSIDE_FUNNEL;\n"
+     << "inline constexpr int kInvalidParameter = PPFXT_INVALID_PARAMETER;\n"
+     << "inline constexpr int kNotRepresentable = PPFXT_NOT_REPRESENTABLE;\n\n"
      << all_kernels(st)
      << "using EtaKernel = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, double, "
         "double,\n"
@@ -194,13 +452,39 @@ std::string generate_eta_header(Lang lang) {
     os << "  }\n";
   }
   os << "  return nullptr;\n}\n\n"
-     << "/// Evaluates one pair: 0 inside the funnel, kOutsideFunnel otherwise (out untouched).\n"
+     << "/// Evaluates one pair: kOk, kOutsideFunnel, kInvalidParameter or kNotRepresentable\n"
+     << "/// (out written only with kOk).\n"
      << "inline int eta(lemmas::UbfVariant u, lemmas::PfVariant v, const ppfxt_pf_params& pf,\n"
      << "               const ppfxt_ubf_params& ubf, double t, double e1, EtaOut& out,\n"
      << "               bool as_printed = false) noexcept {\n"
      << "  const EtaKernel k = eta_kernel(u, v, as_printed);\n"
-     << "  return k ? k(pf, ubf, t, e1, out) : kOutsideFunnel;\n}\n\n"
-     << "/// K_l, dK_l/dt, K_u, dK_u/dt of one PF variant (t >= Ts: K_inf, 0).\n"
+     << "  return k ? k(pf, ubf, t, e1, out) : kInvalidParameter;\n}\n\n"
+     << "/// The first input of the pair's kernel outside its domain (\"Ts\", \"c1\", \"t\", ...), "
+        "or\n"
+     << "/// nullptr: the input a kInvalidParameter is about.\n"
+     << "inline const char* eta_invalid_parameter(lemmas::UbfVariant u, lemmas::PfVariant v,\n"
+     << "                                         const ppfxt_pf_params& pf,\n"
+     << "                                         const ppfxt_ubf_params& ubf, double t, double "
+        "e1,\n"
+     << "                                         bool as_printed = false) noexcept {\n";
+  for (UbfVariant u : all_ubf_variants()) {
+    os << "  if (u == " << enum_name(u) << ") {\n";
+    for (PfVariant v : all_pf_variants()) {
+      const std::string base =
+          "eta_" + std::string(lemmas::ubf_name(u)) + "_" + std::string(lemmas::pf_name(v));
+      if (v == PfVariant::coth) {
+        os << "    if (v == " << enum_name(v) << ") return as_printed ? " << base
+           << "_as_printed_invalid(pf, ubf, t, e1) : " << base << "_invalid(pf, ubf, t, e1);\n";
+      } else {
+        os << "    if (v == " << enum_name(v) << ") return " << base
+           << "_invalid(pf, ubf, t, e1);\n";
+      }
+    }
+    os << "  }\n";
+  }
+  os << "  return \"ubf\";\n}\n\n"
+     << "/// K_l, dK_l/dt, K_u, dK_u/dt of one PF variant (t >= Ts: K_inf, 0), the double\n"
+     << "/// evaluation only: inside its box (PPFXT_BOX_MIN) and the domain of the kernels.\n"
      << "struct PfOut {\n  double Kl, dKl, Ku, dKu;\n};\n"
      << "inline void pf_eval(lemmas::PfVariant v, const ppfxt_pf_params& pf, double t, PfOut& o,\n"
      << "                    bool as_printed = false) noexcept {\n"

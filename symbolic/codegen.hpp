@@ -1,11 +1,17 @@
 // The code generator of (31): eta1 = dz1/de1 and eta2 = dz1/dt for every UBF x PF pair, as
 //   - the C++ header numeric/ includes (ppfxt/generated/eta_kernels.hpp, namespace
-//     ppfxt::generated: EtaOut, eta_<ubf>_<pf>, eta_<ubf>_coth_as_printed, eta(), eta_kernel()),
+//     ppfxt::generated: EtaOut, eta_<ubf>_<pf>, eta_<ubf>_coth_as_printed, eta(), eta_kernel(),
+//     eta_invalid_parameter(), the codes kOk .. kNotRepresentable),
 //   - the self-contained C99/C++ header ppfxt_eta.h of DESIGN.md section 5,
 //   - the naive header (GiNaC's own C printer, no CSE) the benchmark compares against.
-// Kernels: t >= Ts takes the branch K = K_inf, dK/dt = 0 exactly; t < Ts uses the overflow-free
-// PF form of symbolic/derivation.hpp; outside the funnel K_l < e1 < K_u they return
-// PPFXT_OUTSIDE_FUNNEL and leave the output untouched. Output is byte-identical run to run.
+// Every kernel: checks its domain first (PPFXT_INVALID_PARAMETER, and <kernel>_invalid names the
+// input); t >= Ts takes the branch K = K_inf, dK/dt = 0 exactly; t < Ts uses the overflow-free PF
+// form of symbolic/derivation.hpp; outside the funnel K_l < e1 < K_u (exact at t = 0) it returns
+// PPFXT_OUTSIDE_FUNNEL; the double evaluation is used inside its box (parameters in
+// [2^-16, 2^16], no subnormal or non-finite intermediate among those listed in the header),
+// else the same expressions are evaluated in long double (<kernel>_slow), and a result beyond
+// +-DBL_MAX is PPFXT_NOT_REPRESENTABLE. The output is written only with PPFXT_OK. The header's
+// comment states the domain and the codes. Output is byte-identical run to run.
 #pragma once
 
 #include <string>

@@ -12,8 +12,19 @@ using lemmas::PfVariant;
 using lemmas::UbfVariant;
 
 static ex expm1_evalf(const ex& x) {
-  if (GiNaC::is_a<numeric>(x)) return GiNaC::exp(GiNaC::ex_to<numeric>(x)) - 1;
-  return expm1_fn(x).hold();
+  if (!GiNaC::is_a<numeric>(x)) return expm1_fn(x).hold();
+  const numeric v = GiNaC::ex_to<numeric>(x);
+  // exp(x) - 1 cancels every digit once |x| < 10^-Digits: below 1/2 sum the series
+  // x + x^2/2! + ..., whose terms fall by at least half each (stop under 10^-(Digits + 5) |x|).
+  if (!(GiNaC::abs(v) < numeric(1, 2))) return GiNaC::exp(v) - 1;
+  const numeric stop =
+      GiNaC::abs(v) * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -(GiNaC::Digits + 5)).evalf());
+  numeric term = GiNaC::ex_to<numeric>(v.evalf()), sum = term;
+  for (long k = 2; GiNaC::abs(term) > stop; ++k) {
+    term = term * v / k;
+    sum += term;
+  }
+  return sum;
 }
 static ex expm1_eval(const ex& x) {
   if (x.is_zero()) return 0;
