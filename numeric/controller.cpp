@@ -58,6 +58,12 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
       need_positive(p_.ubf_params.m, "m", "(29)");
       need_positive(p_.ubf_params.n, "n", "(29)");
     }
+    // The generated kernel's own domain (finite fields among them), at a valid (t, e1).
+    if (const char* f = generated::eta_invalid_parameter(p_.ubf, p_.pf, p_.pf_params, p_.ubf_params,
+                                                         0.0, 0.0)) {
+      throw std::invalid_argument(std::string(f) +
+                                  " must be finite and > 0 (finite for e0) per (21)-(29)");
+    }
   }
   step_ = select_step(p_.ubf, p_.pf, p_.funnel);
   pow_p_ = make_signed_power(p_.p, "p");
@@ -83,10 +89,14 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
   double z1 = e1, eta1 = 1, eta2 = 0, Kl = -HUGE_VAL, Ku = HUGE_VAL;
   if constexpr (K != nullptr) {
     generated::EtaOut k;
-    if (K(p_.pf_params, p_.ubf_params, t, e1, k) != 0) {
+    const int rc = K(p_.pf_params, p_.ubf_params, t, e1, k);
+    if (rc != generated::kOk) {
+      // kOutsideFunnel: e1 left the funnel. kInvalidParameter (the parameters are checked by
+      // the constructor, so: a NaN/Inf e1 or t) and kNotRepresentable (z1, eta1 or eta2 beyond
+      // the range of double): no finite law at this state.
       out = ProposedEval{};
       out.e1 = e1;
-      return StepStatus::outside_funnel;
+      return rc == generated::kOutsideFunnel ? StepStatus::outside_funnel : StepStatus::non_finite;
     }
     z1 = k.z1, eta1 = k.eta1, eta2 = k.eta2, Kl = k.Kl, Ku = k.Ku;
   }

@@ -24,8 +24,10 @@
 // Sim II: z1 = e1, eta1 = 1, eta2 = 0 (no transformation at all).
 //
 // Hot path: evaluate() is noexcept, allocates nothing, and returns StepStatus::outside_funnel when
-// K_l(t) < e1 < K_u(t) fails and StepStatus::non_finite when an output would be inf or NaN; in
-// both cases the outputs are zero, never NaN. The constructor validates every parameter against
+// K_l(t) < e1 < K_u(t) fails (kernel code kOutsideFunnel) and StepStatus::non_finite when an
+// output would be inf or NaN (a kernel result beyond the range of double, kNotRepresentable; a
+// NaN/Inf state or time, kInvalidParameter; or an inf/NaN in the law itself); in both cases the
+// outputs are zero, never NaN. The constructor validates every parameter against
 // the paper's constraint and throws std::invalid_argument naming it.
 #pragma once
 

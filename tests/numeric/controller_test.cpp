@@ -139,8 +139,32 @@ TEST(Controller, NonFiniteInputIsAStatus) {
             StepStatus::non_finite);
   EXPECT_EQ(ev.u1, 0.0);
   EXPECT_FALSE(std::isnan(ev.dot.x1f));
-  EXPECT_NE(c.evaluate(0.5, nan, 0.0, ProposedState{}, ev), StepStatus::ok);
+  // A NaN e1 is no point of the funnel's plane: the kernel's invalid input, not "outside".
+  EXPECT_EQ(c.evaluate(0.5, nan, 0.0, ProposedState{}, ev), StepStatus::non_finite);
   EXPECT_FALSE(std::isnan(ev.u1));
+}
+
+TEST(Controller, KernelResultBeyondDoubleIsNonFinite) {
+  // e_inf = 1e-200 at t >= Ts with m = n = 3 (odd ratio 3/1): eta1 = 3 s^-4 + ... > 1e800.
+  ProposedLawParams p = sim2_law();
+  p.pf_params.einf_l = p.pf_params.einf_u = 1e-200;
+  p.ubf_params.m = p.ubf_params.n = 3;
+  const ProposedController c(p);
+  ProposedEval ev;
+  EXPECT_EQ(c.evaluate(5.0, p.reference.value(5.0), 0.0, ProposedState{}, ev),
+            StepStatus::non_finite);
+  EXPECT_EQ(ev.u1, 0.0);
+}
+
+TEST(Controller, ConstructorRefusesANonFiniteFunnelParameter) {
+  ProposedLawParams p = sim2_law();
+  p.pf_params.Ts = HUGE_VAL;
+  try {
+    ProposedController c(p);
+    ADD_FAILURE() << "Ts = inf accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("Ts"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Controller, ConstructorNamesTheBadParameter) {
