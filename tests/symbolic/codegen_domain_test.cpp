@@ -89,6 +89,11 @@ struct Point {
 
 bool finite(double x) { return std::isfinite(x); }
 
+ppfxt_ubf_params ubf_params_mn(ppfxt_ubf_params u, double mn) {
+  u.m = u.n = mn;
+  return u;
+}
+
 /// The documented domain, read independently of the generated code: the first field outside
 /// it (in the order the kernel checks: PF fields, UBF fields, t, e1), or -1.
 int first_invalid(const Point& p, const PfCase& c, UbfVariant u) {
@@ -265,6 +270,80 @@ struct Counts {
   long calls = 0, ok = 0, outside = 0, invalid = 0, too_big = 0, edge_band = 0, no_ref = 0;
   long values_checked = 0, values_skipped = 0, overflow_confirmed = 0, slow_fields = 0;
 };
+
+bool all_finite(const generated::EtaOut& o) {
+  return std::isfinite(o.z1) && std::isfinite(o.eta1) && std::isfinite(o.eta2) &&
+         std::isfinite(o.Kl) && std::isfinite(o.Ku) && std::isfinite(o.dKl) && std::isfinite(o.dKu);
+}
+
+// Points of the edge probe, the examples and the sweep's findings, one by one.
+TEST(GeneratedKernelDomain, KnownEdgeCases) {
+  const ppfxt_pf_params base{-0.2443, 0.05, 0.05, 0.03, 0.03, 1.2, 1, 1, 1, 1};
+  const ppfxt_ubf_params ubf{1, 1, 1.0 / 3, 1.0 / 5};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  using U = UbfVariant;
+  using V = PfVariant;
+  generated::EtaOut o{};
+  // Ts = 1e-300, t = 0 (sech): eta2 was -inf with code 0.
+  ppfxt_pf_params pf = base;
+  pf.Ts = 1e-300;
+  ASSERT_EQ(generated::eta(U::ubf29, V::sech, pf, ubf, 0.0, -0.23, o), generated::kOk);
+  EXPECT_TRUE(all_finite(o));
+  EXPECT_NEAR(o.dKl, -(base.e0 - base.delta_l + base.einf_l) * std::tanh(1.0) / 1e-300,
+              1e-13 * std::fabs(o.dKl));
+  // e_inf = 1e-110, m = n = 3, t >= Ts: z1 was NaN with code 0; eta1 = 6e440 does not fit.
+  pf = base;
+  pf.einf_l = pf.einf_u = 1e-110;
+  ppfxt_ubf_params big = ubf;
+  big.m = big.n = 3;
+  EXPECT_EQ(generated::eta(U::ubf29, V::sech, pf, big, 2.0, 0.0, o), generated::kNotRepresentable);
+  // ... and with m = n = 1/3 the exact z1 = 0 and eta1 = 2/3 (1e-110)^(-4/3) fit.
+  ASSERT_EQ(generated::eta(U::ubf29, V::sech, pf, ubf_params_mn(ubf, 1.0 / 3), 2.0, 0.0, o),
+            generated::kOk);
+  EXPECT_EQ(o.z1, 0.0);
+  // NaN t was taken as t >= Ts; Ts = NaN or -1 gave the settled funnel.
+  EXPECT_EQ(generated::eta(U::ubf29, V::exp, base, ubf, nan, 0.0, o), generated::kInvalidParameter);
+  EXPECT_STREQ(generated::eta_invalid_parameter(U::ubf29, V::exp, base, ubf, nan, 0.0), "t");
+  for (double Ts : {nan, -1.0, 0.0, HUGE_VAL}) {
+    pf = base;
+    pf.Ts = Ts;
+    EXPECT_EQ(generated::eta(U::ppc, V::coth, pf, ubf, 0.5, 0.0, o), generated::kInvalidParameter);
+    EXPECT_STREQ(generated::eta_invalid_parameter(U::ppc, V::coth, pf, ubf, 0.5, 0.0), "Ts");
+  }
+  // t = 0, e1 = e0 + Delta_bar (the open upper edge) was accepted; e0 - Delta likewise.
+  for (V v : {V::exp, V::sech, V::csch, V::coth}) {
+    EXPECT_EQ(generated::eta(U::ubf29, v, base, ubf, 0.0, base.e0 + base.delta_u, o),
+              generated::kOutsideFunnel);
+    EXPECT_EQ(generated::eta(U::ubf29, v, base, ubf, 0.0, base.e0 - base.delta_l, o),
+              generated::kOutsideFunnel);
+  }
+  // The sweep's finding: |e0| = 6e242, Ts = 6e178 (exp, t = 0) overflowed A tau in double and
+  // the double funnel test said "outside"; the long double path says inside.
+  pf = {-5.9937908708877341e+242,
+        0.027072461400250759,
+        9.8072110105442275e+239,
+        0.33893894489635412,
+        0.10144660418719427,
+        5.6428535115305635e+178,
+        1,
+        1,
+        1,
+        1};
+  ASSERT_EQ(generated::eta(U::ppc, V::exp, pf, ubf, 0.0, -5.9848350672170921e+242, o),
+            generated::kOk);
+  EXPECT_TRUE(all_finite(o));
+  // An unused field may hold anything: exp ignores a_l..b_u, ppc ignores c1..n.
+  generated::PfOut po{};
+  generated::pf_eval(V::exp, base, 0.5, po);
+  const double mid = 0.5 * (po.Kl + po.Ku);
+  pf = base;
+  pf.a_l = nan;
+  pf.b_u = -1;
+  EXPECT_EQ(generated::eta(U::ppc, V::exp, pf, ppfxt_ubf_params{nan, -1, 0, HUGE_VAL}, 0.5, mid, o),
+            generated::kOk);
+  EXPECT_EQ(generated::eta(U::ppc, V::sech, pf, ubf, 0.5, -0.1, o), generated::kInvalidParameter);
+  EXPECT_STREQ(generated::eta_invalid_parameter(U::ppc, V::sech, pf, ubf, 0.5, -0.1), "a_l");
+}
 
 TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
   GiNaC::Digits = kDigits;
