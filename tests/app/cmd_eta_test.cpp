@@ -1,6 +1,8 @@
 // Tests of app/cmd_eta.cpp and app/cmd_codegen.cpp, in process: known values at t >= Ts (K = K_inf
-// exactly, dK/dt = 0, z1 of (29) in closed form), bad input and points outside the funnel are
-// UsageError (exit 2, no output), codegen writes the generated header.
+// exactly, dK/dt = 0, z1 of (29) in closed form) and at t = 0 (K = e0 -+ Delta, dK/dt of sech in
+// closed form, at Ts = 1e-300), bad input, points outside the funnel (also on the exact
+// rationals at the edge) and results beyond double are UsageError (exit 2, no output) naming the
+// parameter; exp ignores a_l..b_u; --ubf ubf29 is 29; codegen writes the generated header.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +63,109 @@ TEST(CmdEta, EvenExponentNumeratorIsBadInput) {
   for (std::size_t i = 0; i + 1 < a.size(); ++i)
     if (a[i] == "--m") a[i + 1] = "2/3";
   EXPECT_THROW(run_cmd(add_eta_command, "eta", a), UsageError);
+}
+
+std::vector<std::string> with(std::vector<std::string> a, const std::string& flag,
+                              const std::string& value) {
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    if (a[i] == flag) {
+      a[i + 1] = value;
+      return a;
+    }
+  }
+  a.push_back(flag);
+  a.push_back(value);
+  return a;
+}
+
+nlohmann::json eta_json(const std::vector<std::string>& args) {
+  testing::internal::CaptureStdout();
+  const int rc = run_cmd(add_eta_command, "eta", args);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(rc, kDone);
+  return nlohmann::json::parse(out);
+}
+
+/// The UsageError message of a refused run (and that it printed nothing).
+std::string refusal(const std::vector<std::string>& args) {
+  testing::internal::CaptureStdout();
+  std::string msg = "(accepted)";
+  try {
+    run_cmd(add_eta_command, "eta", args);
+  } catch (const UsageError& e) {
+    msg = e.what();
+  } catch (const std::exception& e) {
+    msg = std::string("(not a UsageError) ") + e.what();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  return msg;
+}
+
+TEST(CmdEta, TinyTsAtTimeZeroGivesTheClosedFormNotInfinity) {
+  // t = 0: K_l = e0 - Delta, K_u = e0 + Delta_bar; sech (23): dK/dt(0) = -A tanh(b) a / Ts.
+  const double e0 = -0.25, dl = 0.0625, du = 0.0625, einf = 0.03125, Ts = 1e-300, e1 = -0.2;
+  auto a = with(with(with(base_args("0", "-0.2"), "--e0", "-0.25"), "--delta-l", "0.0625"),
+                "--delta-u", "0.0625");
+  a = with(with(with(a, "--einf-l", "0.03125"), "--einf-u", "0.03125"), "--Ts", "1e-300");
+  const auto j = eta_json(a);
+  const double Al = e0 - dl + einf, Au = e0 + du - einf, tb = std::tanh(1.0);
+  const double dKl = -Al * tb / Ts, dKu = -Au * tb / Ts;
+  EXPECT_NEAR(j["dKl"].get<double>(), dKl, 1e-13 * std::fabs(dKl));
+  EXPECT_NEAR(j["dKu"].get<double>(), dKu, 1e-13 * std::fabs(dKu));
+  const double sl = e1 - (e0 - dl), su = e0 + du - e1, m = 1.0 / 3, n = 1.0 / 5;
+  const double gl = m * std::pow(sl, -m - 1), gu = n * std::pow(su, -n - 1);
+  const double eta2 = -gl * dKl - gu * dKu;
+  ASSERT_TRUE(j["eta2"].is_number()) << j.dump();
+  EXPECT_NEAR(j["eta2"].get<double>(), eta2, 1e-12 * std::fabs(eta2));
+  EXPECT_NEAR(j["eta1"].get<double>(), gl + gu, 1e-13 * (gl + gu));
+}
+
+TEST(CmdEta, TinyEinfWithLargeExponentsIsRefusedOrExact) {
+  // t >= Ts, e1 = 0, e_inf = 1e-110: (29) z1 = -s^-m + s^-m = 0 exactly, eta1 = 2 m s^(-m-1).
+  auto a = with(with(base_args("2", "0"), "--einf-l", "1e-110"), "--einf-u", "1e-110");
+  a = with(with(a, "--m", "3"), "--n", "3");
+  // m = n = 3: eta1 = 6e440 does not fit a double.
+  EXPECT_NE(refusal(a).find("does not fit a double"), std::string::npos) << refusal(a);
+  a = with(with(a, "--m", "1/3"), "--n", "1/3");
+  const auto j = eta_json(a);
+  ASSERT_TRUE(j["z1"].is_number()) << j.dump();
+  EXPECT_EQ(j["z1"].get<double>(), 0.0);
+  const double eta1 = 2.0 / 3 * std::pow(1e-110, -4.0 / 3);
+  EXPECT_NEAR(j["eta1"].get<double>(), eta1, 1e-13 * eta1);
+}
+
+TEST(CmdEta, ExpIgnoresTheShapeParametersAndUbf29IsAnAlias) {
+  const auto plain = eta_json(base_args("0.3", "-0.2"));
+  auto a = with(with(base_args("2", "0.01"), "--pf", "exp"), "--a-l", "-1");
+  const auto exp_neg = eta_json(a);
+  const auto exp_ok = eta_json(with(a, "--a-l", "1"));
+  EXPECT_EQ(exp_neg.dump(), exp_ok.dump());
+  EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--a-l", "-1")).find("--a-l"),
+            std::string::npos);
+  EXPECT_EQ(eta_json(with(base_args("0.3", "-0.2"), "--ubf", "ubf29")).dump(), plain.dump());
+  const auto u30 = eta_json(with(base_args("0.3", "-0.2"), "--ubf", "30"));
+  EXPECT_EQ(eta_json(with(base_args("0.3", "-0.2"), "--ubf", "ubf30")).dump(), u30.dump());
+  EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--ubf", "ubf31")).find("--ubf"),
+            std::string::npos);
+}
+
+TEST(CmdEta, TheUpperEdgeAtTimeZeroIsRefusedOnTheExactValues) {
+  // e1 = e0 + Delta_bar exactly (-0.2443 + 0.05 = -0.1943); in doubles the sum is 2^-56 above.
+  auto a = with(base_args("0", "-0.1943"), "--pf", "exp");
+  EXPECT_NE(refusal(a).find("outside the funnel"), std::string::npos) << refusal(a);
+  EXPECT_NE(refusal(with(a, "--e1", "-0.2943")).find("outside the funnel"), std::string::npos);
+  // One part in 10^4 inside is accepted.
+  EXPECT_TRUE(eta_json(with(a, "--e1", "-0.19432")).contains("z1"));
+  // At t >= Ts the edges are -e_inf and ebar_inf.
+  EXPECT_NE(refusal(base_args("1.2", "0.03")).find("outside the funnel"), std::string::npos);
+}
+
+TEST(CmdEta, AnInvalidParameterIsNamed) {
+  EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--Ts", "1e400")).find("--Ts"),
+            std::string::npos);
+  EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--c1", "1e400")).find("--c1"),
+            std::string::npos);
+  EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--t", "-1")).find("--t"), std::string::npos);
 }
 
 TEST(CmdCodegen, WritesTheGeneratedCHeader) {
