@@ -236,7 +236,9 @@ Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::string_view id, std::uint6
       [&](std::uint64_t i, SampleStream& rng, Remark1Acc& a) {
         bool tight = false;
         const Params s = sample_remark1(rng, &tight);
-        const auto [margin, scale] = model.margin_and_scale(s);
+        // Not a structured binding: clang 14 (the asan preset) cannot capture one in a lambda.
+        const auto margin_scale = model.margin_and_scale(s);
+        const double margin = margin_scale.first, scale = margin_scale.second;
         auto point = [&] {
           auto j = params_json(s);
           j.erase("mu3");
