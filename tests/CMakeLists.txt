@@ -26,3 +26,8 @@ if(TARGET ppfxt_app_tests)
   add_dependencies(ppfxt_app_tests ppfxt)
   target_compile_definitions(ppfxt_app_tests PRIVATE PPFXT_EXE="$<TARGET_FILE:ppfxt>")
 endif()
+# libFuzzer targets (fuzz/, clang only): the asan preset turns them on.
+option(PPFXT_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(PPFXT_BUILD_FUZZERS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_BINARY_DIR}/fuzz)
+endif()
