@@ -23,12 +23,12 @@ const CKernel kC[3][5] = {{ppfxt_eta_ubf29_exp, ppfxt_eta_ubf29_sech, ppfxt_eta_
                           {ppfxt_eta_ppc_exp, ppfxt_eta_ppc_sech, ppfxt_eta_ppc_csch,
                            ppfxt_eta_ppc_coth, ppfxt_eta_ppc_coth_as_printed}};
 
-bool finite(double x) { return std::isfinite(x); }
-bool pos(double x) { return finite(x) && x > 0; }
+bool is_finite(double x) { return std::isfinite(x); }
+bool pos(double x) { return is_finite(x) && x > 0; }
 
 /// The documented domain, read from the header comment (not from the generated checks).
 bool in_domain(const double* f, int u, int v) {
-  if (!finite(f[0])) return false;
+  if (!is_finite(f[0])) return false;
   for (int i = 1; i <= 5; ++i)
     if (!pos(f[i])) return false;
   if (v != 0) {
@@ -39,7 +39,7 @@ bool in_domain(const double* f, int u, int v) {
     for (int i = 10; i <= 13; ++i)
       if (!pos(f[i])) return false;
   }
-  return f[14] >= 0 && finite(f[14]) && finite(f[15]);
+  return f[14] >= 0 && is_finite(f[14]) && is_finite(f[15]);
 }
 
 }  // namespace
@@ -72,10 +72,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if ((rc == PPFXT_INVALID_PARAMETER) != !in_domain(f, u, v)) std::abort();
   if (rc == PPFXT_OK) {
     for (double y : {c.z1, c.eta1, c.eta2})
-      if (!finite(y)) std::abort();
+      if (!is_finite(y)) std::abort();
     if (rcpp == PPFXT_OK) {
       for (double y : {o.Kl, o.Ku, o.dKl, o.dKu})
-        if (!finite(y)) std::abort();
+        if (!is_finite(y)) std::abort();
       if (c.z1 != o.z1 || c.eta1 != o.eta1 || c.eta2 != o.eta2) std::abort();
     }
   }
