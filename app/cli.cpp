@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <regex>
 
 #include <fmt/core.h>
@@ -57,6 +58,8 @@ std::optional<cpp_rational> parse_unsigned_rational(const std::string& name,
   }
   if (std::regex_match(text, m, decimal) && (m[1].length() + m[2].length()) > 0) {
     const std::string digits = m[1].str() + m[2].str();
+    // An exponent longer than a long holds is beyond kMaxDecimalExponent too (std::stol threw).
+    if (m[3].length() > std::numeric_limits<long>::digits10) return std::nullopt;
     long exponent = m[3].matched ? std::stol(m[3].str()) : 0;
     exponent -= static_cast<long>(m[2].length());
     if (std::labs(exponent) > kMaxDecimalExponent) return std::nullopt;

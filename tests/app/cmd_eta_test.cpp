@@ -168,6 +168,14 @@ TEST(CmdEta, AnInvalidParameterIsNamed) {
   EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--t", "-1")).find("--t"), std::string::npos);
 }
 
+TEST(CmdEta, AnExponentLongerThanALongIsBadInputNotACrash) {
+  // Found by ppfxt_fuzz_parse_number: std::stol threw std::out_of_range (exit 3).
+  for (const char* text : {"-e*0e11111111112211111111112444244", "1e99999999999999999999"}) {
+    const std::string r = refusal(with(base_args("0.3", "-0.2"), "--e0", text));
+    EXPECT_NE(r.find("--e0"), std::string::npos) << text << ": " << r;
+  }
+}
+
 TEST(CmdCodegen, WritesTheGeneratedCHeader) {
   const auto dir = std::filesystem::path(PPFXT_BINARY_DIR) / "test-scratch" / "app-codegen";
   std::filesystem::remove_all(dir);
