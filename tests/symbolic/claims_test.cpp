@@ -22,31 +22,35 @@ using lemmas::UbfVariant;
 using ppfxt::numeric::ClaimResult;
 using ppfxt::numeric::Verdict;
 
-std::map<std::string, ppfxt::numeric::ClaimRecord> run_all() {
-  static ppfxt::numeric::Registry reg;
-  static bool once = false;
-  if (!once) {
-    register_symbolic_claims(reg);
-    once = true;
+const ppfxt::numeric::Registry& registry() {
+  static const ppfxt::numeric::Registry reg = [] {
+    ppfxt::numeric::Registry r;
+    register_symbolic_claims(r);
+    return r;
+  }();
+  return reg;
+}
+
+/// The record of one claim, run once per test process (ctest runs each test in a process of its
+/// own: running only the claims a test asks for keeps each process short).
+const ppfxt::numeric::ClaimRecord& result(const std::string& id) {
+  static std::map<std::string, ppfxt::numeric::ClaimRecord> cache;
+  const auto it = cache.find(id);
+  if (it != cache.end()) return it->second;
+  for (const auto& spec : registry().specs()) {
+    if (spec.id == id) {
+      return cache.emplace(id, ppfxt::numeric::Registry::run_one(spec, {})).first->second;
+    }
   }
-  std::map<std::string, ppfxt::numeric::ClaimRecord> out;
-  for (auto& r : reg.run(ppfxt::numeric::RunContext{})) out[r.spec->id] = r;
-  return out;
+  throw std::invalid_argument("no symbolic claim " + id);
 }
 
-const std::map<std::string, ppfxt::numeric::ClaimRecord>& results() {
-  static const auto r = run_all();
-  return r;
-}
-
-Verdict verdict(const std::string& id) {
-  const auto it = results().find(id);
-  EXPECT_NE(it, results().end()) << id;
-  return it == results().end() ? Verdict::fails : it->second.verdict();
-}
+Verdict verdict(const std::string& id) { return result(id).verdict(); }
 
 TEST(SymbolicClaims, EveryClaimNamesAnExistingTestAndPrintsItsEvidence) {
-  for (const auto& [id, rec] : results()) {
+  for (const auto& spec : registry().specs()) {
+    const auto& id = spec.id;
+    const auto& rec = result(id);
     EXPECT_EQ(rec.spec->test.rfind("tests/symbolic/claims_test.cpp:", 0), 0u) << id;
     std::printf("%-32s %-10s %s\n", id.c_str(),
                 std::string(ppfxt::numeric::verdict_name(rec.verdict())).c_str(),
@@ -88,7 +92,7 @@ TEST(SymbolicClaims, PfBoundaryAndContinuity) {
       EXPECT_EQ(verdict(id), misprint ? Verdict::misprint : Verdict::certified) << id;
     }
   }
-  const auto& rec = results().at("pf.coth.upper.boundary");
+  const auto& rec = result("pf.coth.upper.boundary");
   ASSERT_EQ(rec.result.findings.size(), 1u);
   EXPECT_EQ(rec.result.findings[0].source, "(28)");
   // The correct form is continuous up to the stated order (no failing order: -1) ...
@@ -187,7 +191,7 @@ TEST(SymbolicClaims, Lemma3WithA2IsLemma2) {
 
 TEST(SymbolicClaims, Remark1Proof) {
   EXPECT_EQ(verdict("remark1.t1_lt_t2.proof"), Verdict::certified)
-      << results().at("remark1.t1_lt_t2.proof").result.evidence;
+      << result("remark1.t1_lt_t2.proof").result.evidence;
   // (8) with tau mu2 (q - 1) replaced by tau mu2 q: step A fails.
   const SettlingSplitFn wrong = [](const lemmas::SettlingParams<ex>& s) {
     return 1 / (s.tau * s.mu1 * (1 - s.p)) + 1 / (s.tau * s.mu2 * s.q);
@@ -199,7 +203,7 @@ TEST(SymbolicClaims, Remark1Proof) {
 TEST(SymbolicClaims, StableFormsEqualPrinted) {
   for (const char* id :
        {"lemma7.stable_form", "lemma8.sqrt_stable_form", "lemma8.atan_stable_form"}) {
-    EXPECT_EQ(verdict(id), Verdict::certified) << results().at(id).result.evidence;
+    EXPECT_EQ(verdict(id), Verdict::certified) << result(id).result.evidence;
   }
   // A cancellation-free form with a wrong denominator (2 + sqrt(1 - x)) fails, for each lemma.
   const GapFn3 printed7 = [](const ex& w, const ex& d, const ex& e) {
@@ -244,7 +248,7 @@ TEST(SymbolicClaims, ControlLawZ2Reading) {
   // The other readings leave a residual: eta1 w2 zeta1 for z2 := w1, eta1 w2 w1 for zeta1.
   EXPECT_TRUE((control_cross_terms(c.w1) - c.w2 * c.zeta1).expand().is_zero());
   EXPECT_TRUE((control_cross_terms(c.zeta1) - c.w2 * c.w1).expand().is_zero());
-  const auto& rec = results().at("control.z2_reading");
+  const auto& rec = result("control.z2_reading");
   ASSERT_EQ(rec.result.findings.size(), 1u);
   EXPECT_EQ(rec.result.findings[0].source, "(36)");
   // The finding names the reading the computation found, not a fixed text.
