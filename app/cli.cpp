@@ -142,13 +142,16 @@ Number parse_number(const std::string& name, const std::string& text) {
     } else {
       out.irrational = true;
       out.negative = negative && irrational->value != 0;
-      out.value = static_cast<double>(irrational->value) * (out.negative ? -1.0 : 1.0);
+      out.value50 = out.negative ? mp50(-irrational->value) : irrational->value;
+      out.value = static_cast<double>(out.value50);
       if (!std::isfinite(out.value)) not_a_number(name, text);
       return out;
     }
   }
   const cpp_int num = numerator(*rational), den = denominator(*rational);
   out.negative = negative && num != 0;
+  out.rational = out.negative ? cpp_rational(-*rational) : *rational;
+  out.value50 = mp50(num) / mp50(den) * (out.negative ? -1 : 1);
   out.value = static_cast<double>(*rational) * (out.negative ? -1.0 : 1.0);
   if (!std::isfinite(out.value)) not_a_number(name, text);
   const cpp_int limit = cpp_int(std::numeric_limits<std::int64_t>::max());

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <boost/multiprecision/cpp_int.hpp>
 #include <nlohmann/json.hpp>
 
 #include "lemmas/rational.hpp"
+#include "lemmas/scalar.hpp"
 
 namespace ppfxt::app {
 
@@ -38,6 +40,10 @@ struct Number {
   std::optional<lemmas::Ratio> exact;
   bool negative = false;
   bool irrational = false;  ///< written with sqrt(K) (K not a square), pi or e
+  /// The exact rational, sign included, whatever its size (empty when irrational): ranges are
+  /// decided on it, and complements such as 1 - p and q - 1 are taken from it.
+  std::optional<boost::multiprecision::cpp_rational> rational;
+  mp50 value50 = 0;  ///< the value at 50 digits (the exact rational or the irrational form)
 };
 
 /// Parses `text` for the parameter `name`; throws UsageError ("--p: '0.6x' is not a number").

@@ -7,11 +7,18 @@
 //   Lemma 4 (14)-(15) as printed, needs p = p2/p1, q = q2/q1 with naturals;
 //   lemma4_tight, each split of (6)/(7) integrated down to its residual level (any real p, q);
 //   T_exact, the time of the comparison system to reach V_res (numeric/settling_truth.hpp).
-// Exactness: a precondition is decided on the exact rationals of the command line (app::Number);
-// a number written with sqrt, pi or e, or with more digits than a 63-bit ratio holds, is not
-// exact and fails the preconditions of Lemmas 2-4.
-// Throws std::invalid_argument (via lemmas::validate) naming the parameter and the paper's
-// constraint when p, q, mu1, mu2, tau are out of range, and when mu3 <= 0 or V0 <= 0.
+// Exactness: a precondition and every range is decided on the exact rationals of the command
+// line (app::Number::rational); a number written with sqrt, pi or e is not exact and fails the
+// preconditions of Lemmas 2-4.
+// Numbers: every bound is evaluated at 50 digits from the exact rationals and held as its natural
+// logarithm (SettleBounds::precise): the complements 1 - p, q - 1, 1 - tau are taken exactly from
+// the rationals, the integrals of Lemma 1 and 4 in the log-space Beta form of
+// lemmas/power_integral.hpp, the residual level R6 = (.)^(1/p) as a logarithm (it leaves even the
+// 50-digit range for p -> 0), T_exact at 50 digits with its error estimate. The double fields
+// are the nearest doubles (+inf or 0 outside the double range; the figures use them).
+// Throws std::invalid_argument naming the parameter and the paper's constraint when p, q, mu1,
+// mu2, tau are out of range or mu3 <= 0 or V0 <= 0, and naming the range ppfxt computes
+// (kSettleMin .. kSettleMax below) when a parameter is inside the paper's domain but outside it.
 #pragma once
 
 #include <limits>
@@ -20,6 +27,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "lemmas/scalar.hpp"
 #include "lemmas/settling_params.hpp"
 
 namespace ppfxt::app {
@@ -28,21 +36,41 @@ namespace ppfxt::app {
 /// beyond this the bound is reported as not evaluated rather than computed slowly.
 inline constexpr long kMaxLemma3A = 100000;
 
+/// The range `settle` computes, beyond the paper's open constraints 0 < p < 1 < q, mu > 0,
+/// 0 < tau < 1 (each checked on the exact rational): p, 1 - p, q - 1, tau, 1 - tau and every mu
+/// and V0 at least kSettleMin, q and every mu and V0 at most kSettleMax. The limits are those of
+/// the 50-digit evaluation with every margin tested (tests/app/settle_test.cpp, the corner table
+/// tests/app/data/settle_corners.inc): beyond them ln R6 = ln(.)/p, the Beta-form exponents and
+/// the quadrature of T_exact leave the range where 50 digits carry 17 correct ones.
+inline constexpr double kSettleMin = 1e-300;
+inline constexpr double kSettleMax = 1e300;
+
 /// A bound may fall below the ground truth T_exact only by the error of the two evaluations:
-/// T_exact is good to kSettlingTruthRelTol = 1e-10 relative, the closed forms to a few hundred
-/// ulps; ten times the former is the margin. A bound further below T_exact is not a valid bound
-/// (a bug or a false lemma) and is never named `tightest`.
-inline constexpr double kBoundBelowTruthRelTol = 1e-9;
+/// T_exact's own error estimate plus this relative margin for the 50-digit closed forms and
+/// Beta-form integrals (good to 1e-40 relative; 1e-30 leaves room for the cancellation checks
+/// of kSettleMaxDigitsLost). A bound further below T_exact is not a valid bound (a bug or a false
+/// lemma) and is never named `tightest`.
+inline constexpr double kBoundBelowTruthRelTol = 1e-30;
+
+/// In the kPlot evaluation (doubles): T_exact is good to kSettlingTruthRelTol = 1e-10 relative,
+/// the closed forms to a few hundred ulps; ten times the former is the margin.
+inline constexpr double kPlotBelowTruthRelTol = 1e-9;
 
 /// Bounds that agree to this relative difference are equal up to the rounding of their different
-/// evaluations (closed form against quadrature: a few 1e-16 measured, e.g. Lemma 3 and the tight
-/// bound, which are the same integral for (a-1)p + q = a); the first in the order T1, T2,
-/// lemma2, lemma3, lemma4, lemma4_tight is then named `tightest`, so a printed lemma wins a tie.
+/// evaluations (closed form against quadrature, e.g. Lemma 3 and the tight bound, which are the
+/// same integral for (a-1)p + q = a); the first in the order T1, T2, lemma2, lemma3, lemma4,
+/// lemma4_tight is then named `tightest`, so a printed lemma wins a tie.
 inline constexpr double kBoundTieRelTol = 1e-12;
 
+/// A difference evaluated at 50 digits may lose at most this many decimal digits to
+/// cancellation (Lemma 4 as printed: full integral minus head; Lemma 3's I_a difference) and
+/// still carry the 17 printed ones with a margin: 50 - 17 - 3.
+inline constexpr double kSettleMaxDigitsLost = 30;
+
 struct SettleInput {
-  Number p, q, mu1, mu2, mu3, tau;  ///< as parsed; the double values are used for the formulas
-  double V0 = std::numeric_limits<double>::infinity();  ///< initial V, > 0 (default: worst case)
+  Number p, q, mu1, mu2, mu3, tau;  ///< as parsed (exact rationals where written so)
+  /// Initial V, > 0; empty: infinity (the worst case over all initial conditions).
+  std::optional<Number> V0;
 };
 
 /// Whether a lemma's precondition holds, and the sentence saying why not.
@@ -56,6 +84,15 @@ struct Lemma3Bound {
   double bound = 0;
 };
 
+/// The bounds at 50 digits, each as its natural logarithm (a bound may lie outside the double
+/// range; residual_V even outside the 50-digit one, so it is never exponentiated here).
+struct PreciseBounds {
+  mp50 T1, T2, lemma4_tight, residual_V;
+  std::optional<mp50> lemma2, lemma3, lemma4;
+  /// T_exact and its error estimate, linear (T_exact = 0 only when V0 <= V_res).
+  mp50 T_exact, T_exact_error;
+};
+
 struct SettleBounds {
   double T1 = 0;
   double T2 = 0;
@@ -65,8 +102,10 @@ struct SettleBounds {
   double lemma4_tight = 0;
   double residual_V = 0;
   double T_exact = 0;
+  double T_exact_error = 0;
+  PreciseBounds precise;
   std::string tightest;              ///< name of the smallest valid bound
-  std::vector<std::string> invalid;  ///< bounds below T_exact (beyond kBoundBelowTruthRelTol)
+  std::vector<std::string> invalid;  ///< bounds below T_exact (beyond its error, see above)
   Precondition lemma2_pre, lemma3_pre, lemma4_pre;
 };
 
@@ -79,12 +118,31 @@ Precondition lemma4_precondition(const Number& p, const Number& q);
 /// Checks the domain of every parameter (throws as described above).
 void validate_settle_input(const SettleInput& in);
 
-/// Computes every bound; validates first.
-SettleBounds compute_settle_bounds(const SettleInput& in);
+/// kPrinted: every bound at 50 digits as described in the header comment (what `settle` prints;
+/// about a second). kPlot: the double templates of lemmas/ and the double T_exact, good to
+/// kSettlingTruthRelTol (1e-10) relative for the moderate parameter sets of the figures, where
+/// 99 evaluations per curve are needed; `precise` is left empty.
+enum class SettlePrecision { kPlot, kPrinted };
+
+/// Computes every bound; validates first. The default is the figures' kPlot (the only caller
+/// that does not print its numbers as such); `settle` asks for kPrinted.
+SettleBounds compute_settle_bounds(const SettleInput& in,
+                                   SettlePrecision precision = SettlePrecision::kPlot);
 
 /// A Number for a rational known in the code (figure parameter sets).
 Number exact_number(lemmas::Ratio r);
 /// A Number for a double known in the code (no exact form is claimed).
 Number double_number(double v);
+
+/// A value given by its natural logarithm as text: {:.17g} of the double when it lies in the
+/// normal double range, else 17 significant digits with a decimal exponent from the 50-digit
+/// value ("1.2345678901234567e+310"), or "exp(L)" when even the decimal exponent is beyond the
+/// 50-digit range (residual levels like 0.2^(1e300)).
+std::string log_value_text(const mp50& log_value);
+/// The same as JSON: a number when it fits a double, else the string of log_value_text.
+nlohmann::json log_value_json(const mp50& log_value);
+/// A linear 50-digit value (T_exact, its error): a JSON number, or the decimal string.
+std::string linear_value_text(const mp50& v);
+nlohmann::json linear_value_json(const mp50& v);
 
 }  // namespace ppfxt::app

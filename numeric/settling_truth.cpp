@@ -34,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include "lemmas/power_integral.hpp"
+
 namespace ppfxt::numeric {
 namespace {
 
@@ -318,7 +320,7 @@ void integrate_segment(const LogSystem<T>& sys, const Segment<T>& seg, Accumulat
 }
 
 template <class T>
-T settling_time_exact_impl(const lemmas::SettlingParams<T>& s, const T& V0) {
+Accumulator<T> settling_time_exact_impl(const lemmas::SettlingParams<T>& s, const T& V0) {
   lemmas::validate(s);
   if (!(s.mu3 > T(0))) {
     throw std::invalid_argument("mu3 must satisfy 0 < mu3 < inf per (3) for T_exact");
@@ -327,7 +329,7 @@ T settling_time_exact_impl(const lemmas::SettlingParams<T>& s, const T& V0) {
   const LogSystem<T> sys = make_log_system(s);
   const T X0 = isfinite(static_cast<double>(V0)) ? T(log(V0) - sys.log_vres)
                                                  : T(std::numeric_limits<T>::infinity());
-  if (!(X0 > T(0))) return T(0);
+  if (!(X0 > T(0))) return Accumulator<T>{};
   const LogSystem<double> d{static_cast<double>(sys.p),        static_cast<double>(sys.q),
                             static_cast<double>(sys.log_vres), static_cast<double>(sys.la),
                             static_cast<double>(sys.lb),       static_cast<double>(sys.lg),
@@ -341,7 +343,7 @@ T settling_time_exact_impl(const lemmas::SettlingParams<T>& s, const T& V0) {
                             ", q=" + std::to_string(static_cast<double>(s.q)) +
                             ", tau=" + std::to_string(static_cast<double>(s.tau)) + ")");
   }
-  return acc.sum;
+  return acc;
 }
 
 /// Largest magnitude of the logarithms whose differences form the integrand. The integrand's
@@ -365,13 +367,218 @@ double log_magnitude(const lemmas::SettlingParams<double>& s) {
 double settling_time_exact(const lemmas::SettlingParams<double>& s, double V0) {
   lemmas::validate(s);
   if (s.mu3 > 0 && V0 > 0 && log_magnitude(s) > kMaxLogMagnitudeDouble) {
-    return static_cast<double>(settling_time_exact_impl<mp50>(lemmas::convert<mp50>(s), mp50(V0)));
+    return static_cast<double>(
+        settling_time_exact_impl<mp50>(lemmas::convert<mp50>(s), mp50(V0)).sum);
   }
-  return settling_time_exact_impl<double>(s, V0);
+  return settling_time_exact_impl<double>(s, V0).sum;
 }
 
 mp50 settling_time_exact(const lemmas::SettlingParams<mp50>& s, const mp50& V0) {
-  return settling_time_exact_impl<mp50>(s, V0);
+  return settling_time_exact_impl<mp50>(s, V0).sum;
+}
+
+namespace {
+
+/// The Beta tail is taken in closed form from this far above max(s_res, 0): there
+/// rho <= 2 e^{-kTailOffset} and the rest falls at rate >= 1.
+constexpr double kTailOffset = 8;
+/// Ratio of the end points of the logarithmic pieces (e^8: a piece spans 8 units of ln t).
+constexpr double kStretchRatio = 2980.9579870417283;
+/// Safety stop on the pieces of one stretch: ratio e^8 spans 1e600 in about 175 pieces.
+constexpr int kMaxStretchPieces = 400;
+/// Below this exponent e^x is beneath epsilon squared of mp50 (dropped next to 1).
+constexpr double kNegligibleExp = -240;
+
+using boost::math::expm1;
+using boost::math::log1p;
+
+/// Below this exponent e^x is negligible next to the absolute precision any logarithm here
+/// needs (e^-140 < 1e-60), and is not formed: exp of a huge negative argument is slow at 50
+/// digits.
+constexpr double kDropExp = -140;
+/// Below this logarithm the integrand is dropped (values from V >= 1e-300 have logarithms above
+/// -2000; this far below them nothing can contribute at 50 digits).
+constexpr double kDropLead = -1e4;
+
+/// ln(1 + e^x) without overflow.
+mp50 softplus(const mp50& x) {
+  if (x > 0) return x + (-x < kDropExp ? mp50(0) : mp50(log1p(mp50(exp(-x)))));
+  return x < kDropExp ? mp50(0) : mp50(log1p(mp50(exp(x))));
+}
+
+/// e^{-x} for x >= 0, 0 where negligible.
+mp50 exp_neg(const mp50& x) { return -x < kDropExp ? mp50(0) : mp50(exp(-x)); }
+
+/// 1 - e^{-x} for x >= 0 without cancellation.
+mp50 one_minus_exp_neg(const mp50& x) { return x < 1 ? mp50(-expm1(mp50(-x))) : 1 - exp_neg(x); }
+
+struct BetaSystem {
+  mp50 l, m, kappa;
+  mp50 s_res;
+  mp50 log_rho_r, one_minus_rho_r, rho_r;
+  mp50 log_sigma_r, softplus_res;
+
+  /// psi at s = s_res + d (d >= 0): kappa d + ln((1 + e^s)/(1 + e^{s_res})), the second term
+  /// as log1p(expm1(d) sigma_r) near s_res and as a difference of softplus beyond (s_res may be
+  /// ~1e600: s_res + d would lose s there).
+  mp50 psi(const mp50& s, const mp50& d) const {
+    const mp50 grow =
+        d > 1 ? mp50(softplus(s) - softplus_res) : mp50(log1p(mp50(expm1(d) * exp(log_sigma_r))));
+    return kappa * d + grow;
+  }
+  /// The integrand at s = s_res + d (both given: each is exact where it matters).
+  mp50 h(const mp50& s, const mp50& d) const {
+    const mp50 lead = s > 0 ? mp50(-m * s - softplus(mp50(-s))) : mp50(l * s - softplus(s));
+    if (lead < kDropLead) return mp50(0);
+    const mp50 one_minus_rho = one_minus_rho_r + rho_r * one_minus_exp_neg(psi(s, d));
+    return exp(lead) / one_minus_rho;
+  }
+  /// rho(s) / (1 - rho(s)) times the Beta integrand: the part beyond the closed-form tail.
+  mp50 h_rest(const mp50& s, const mp50& d) const {
+    const mp50 ps = psi(s, d);
+    const mp50 lead = -m * s - softplus(mp50(-s));
+    if (lead - ps < kDropLead) return mp50(0);
+    const mp50 rho = rho_r * exp_neg(ps);
+    const mp50 one_minus_rho = one_minus_rho_r + rho_r * one_minus_exp_neg(ps);
+    return exp(lead) * rho / one_minus_rho;
+  }
+};
+
+struct Sum50 {
+  mp50 sum = 0, err = 0, l1 = 0;
+};
+
+template <class F>
+void tanh_sinh50(const F& f, Sum50& acc) {
+  thread_local boost::math::quadrature::tanh_sinh<mp50> integrator;
+  mp50 err(0), l1(0);
+  const mp50 v = integrator.integrate(f, mp50(0), mp50(1), quad_tolerance<mp50>(), &err, &l1);
+  acc.sum += v;
+  acc.err += err;
+  acc.l1 += l1;
+}
+
+/// Integrates g(t), t in [0, length]: the first piece [0, first] linearly, then pieces
+/// [t, kStretchRatio t] in the logarithmic variable v = ln t (g varies on the scale of t there:
+/// the layer, e^{l s}, rho's e^{-kappa d} and the 1/(1+e^s) crossover all do), each mapped onto
+/// [0, 1] for tanh-sinh.
+template <class G>
+void stretch(const G& g, const mp50& length, const mp50& first, Sum50& acc) {
+  if (!(length > 0)) return;
+  const mp50 t_first = first > 0 && first < length ? first : length;
+  tanh_sinh50([&](const mp50& u) { return t_first * g(mp50(t_first * u)); }, acc);
+  mp50 t0 = t_first;
+  const mp50 log_ratio = log(mp50(kStretchRatio));
+  for (int piece = 0; piece < kMaxStretchPieces; ++piece) {
+    if (!(t0 < length)) return;
+    const mp50 span = t0 * kStretchRatio < length ? log_ratio : mp50(log(length / t0));
+    const mp50 base = t0;
+    tanh_sinh50(
+        [&](const mp50& u) {
+          const mp50 t = base * exp(span * u);
+          return span * t * g(t);
+        },
+        acc);
+    t0 = t0 * kStretchRatio < length ? mp50(t0 * kStretchRatio) : length;
+  }
+  throw std::domain_error("settling_time_exact_log: too many quadrature pieces");
+}
+
+}  // namespace
+
+SettlingTimeEstimate settling_time_exact_log(const SettlingLogParams& s,
+                                             const std::optional<mp50>& log_V0) {
+  const mp50 q_minus_p = s.one_minus_p + s.q_minus_1;
+  const mp50 q = 1 + s.q_minus_1;
+  BetaSystem b;
+  b.l = s.one_minus_p / q_minus_p;
+  b.m = s.q_minus_1 / q_minus_p;
+  b.kappa = s.p / q_minus_p;
+  // Residual level (4) and g(V_res)/f(V_res) from the exact form of the branch that is the min.
+  const mp50 lpert = s.log_mu3 + s.log_tau - s.log_one_minus_tau;  // ln(mu3 tau/(1-tau))
+  const mp50 lsat = s.log_mu3 - s.log_one_minus_tau;               // ln(mu3/(1-tau))
+  const mp50 l6 = (lsat - s.log_mu1) / s.p;
+  const mp50 l7 = (lsat - s.log_mu2) / q;
+  mp50 log_vres, log_f, log_g;
+  if (!(l7 < l6)) {  // V_res = R6: mu1 R6^p = mu3/(1-tau)
+    log_vres = l6;
+    const mp50 lq = s.log_mu2 + q * l6;
+    log_f = log_add_exp(lsat, lq);
+    log_g = log_add_exp(lpert, lq);
+  } else {  // V_res = R7: mu2 R7^q = mu3/(1-tau)
+    log_vres = l7;
+    const mp50 lp = s.log_mu1 + s.p * l7;
+    log_f = log_add_exp(lp, lsat);
+    log_g = log_add_exp(lp, lpert);
+  }
+  const mp50 log_C = b.l * (s.log_mu1 - s.log_mu2) - s.log_mu1 - log(q_minus_p);
+  auto s_of = [&](const mp50& log_V) { return s.log_mu2 - s.log_mu1 + q_minus_p * log_V; };
+  b.s_res = s_of(log_vres);
+  b.log_rho_r = s.log_mu3 - log_f;
+  b.rho_r = exp(b.log_rho_r);
+  b.one_minus_rho_r = exp(mp50(log_g - log_f));
+  b.log_sigma_r = -softplus(mp50(-b.s_res));
+  b.softplus_res = softplus(b.s_res);
+
+  const mp50 inf = std::numeric_limits<mp50>::infinity();
+  const mp50 s_end = log_V0 ? s_of(*log_V0) : inf;
+  SettlingTimeEstimate out;
+  if (!(s_end > b.s_res)) return out;
+  const mp50 s_tail = (b.s_res > 0 ? b.s_res : mp50(0)) + kTailOffset;
+  const mp50 s_fin = s_end < s_tail ? s_end : s_tail;
+
+  Sum50 acc;
+  // Layer at s_res: 1 - rho = (1 - rho_r) + rho_r psi'(0) d + ...
+  const mp50 slope = b.kappa + exp(b.log_sigma_r);
+  const mp50 layer = b.one_minus_rho_r / (b.rho_r * slope);
+  const mp50 one(1);
+  const mp50 first_res = layer < one ? layer : one;
+  if (b.s_res < 0) {
+    const mp50 mid = b.s_res / 2;
+    const mp50 mid_c = mid < s_fin ? mid : s_fin;
+    stretch([&](const mp50& t) { return b.h(mp50(b.s_res + t), t); }, mp50(mid_c - b.s_res),
+            first_res, acc);
+    if (s_fin > mid) {
+      const mp50 zero_c = s_fin < 0 ? s_fin : mp50(0);
+      // from s = zero_c backwards to mid
+      stretch([&](const mp50& t) { return b.h(mp50(zero_c - t), mp50(zero_c - t - b.s_res)); },
+              mp50(zero_c - mid), one, acc);
+    }
+    if (s_fin > 0) {
+      stretch([&](const mp50& t) { return b.h(t, mp50(t - b.s_res)); }, s_fin, one, acc);
+    }
+  } else {
+    stretch([&](const mp50& t) { return b.h(mp50(b.s_res + t), t); }, mp50(s_fin - b.s_res),
+            first_res, acc);
+  }
+  if (!log_V0 || s_end > s_tail) {
+    if (log_V0) {
+      // Finite V0 beyond the tail start: the rest is smooth and falls at rate m >= 0 with
+      // rho negligible after a few units; integrate it directly.
+      stretch([&](const mp50& t) { return b.h(mp50(s_tail + t), mp50(s_tail + t - b.s_res)); },
+              mp50(s_end - s_tail), one, acc);
+    } else {
+      const mp50 beta_tail = exp(lemmas::power_integral_log_J(b.m, b.l, mp50(-s_tail)));
+      acc.sum += beta_tail;
+      acc.l1 += beta_tail;
+      acc.err += beta_tail * std::numeric_limits<mp50>::epsilon() * 16;
+      thread_local boost::math::quadrature::exp_sinh<mp50> tail_integrator;
+      mp50 err(0), l1(0);
+      const mp50 v = tail_integrator.integrate(
+          [&](const mp50& u) { return b.h_rest(mp50(s_tail + u), mp50(s_tail + u - b.s_res)); },
+          mp50(0), inf, quad_tolerance<mp50>(), &err, &l1);
+      acc.sum += v;
+      acc.err += err;
+      acc.l1 += l1;
+    }
+  }
+  if (!(acc.err <= mp50(kQuadErrorSlack) * quad_tolerance<mp50>() * acc.l1) || !(acc.sum > 0)) {
+    throw std::domain_error("settling_time_exact_log: quadrature did not reach its tolerance");
+  }
+  const mp50 C = exp(log_C);
+  out.value = C * acc.sum;
+  out.error = C * acc.err;
+  return out;
 }
 
 }  // namespace ppfxt::numeric

@@ -121,7 +121,8 @@ TEST(Settle, JsonIsPureWithSeventeenDigits) {
     ++checked;
   }
   EXPECT_GE(checked, 10u);
-  EXPECT_NE(res.out.find("0.068399037867067872"), std::string::npos) << res.out;  // 17 digits
+  // residual_V = 0.2^(5/3) = 0.068399037867067879574... (mpmath): its nearest double, 17 digits.
+  EXPECT_NE(res.out.find("0.068399037867067886"), std::string::npos) << res.out;
 }
 
 TEST(Settle, HumanTableNamesTheTightestBound) {
