@@ -141,6 +141,31 @@ mp50 log_difference(const mp50& la, const mp50& lb, const char* what) {
   return la + log(rest);
 }
 
+/// ln max{a1 - b1, a2 - b2} from the logarithms. A difference that cancels beyond
+/// kSettleMaxDigitsLost digits is known only to lie below a 10^-kSettleMaxDigitsLost; it may be
+/// left out when the other is larger than that (e.g. T6 of Lemma 4 for q -> inf, where full and
+/// head agree to 1/q). Throws std::domain_error otherwise.
+mp50 log_max_of_differences(const mp50& la1, const mp50& lb1, const mp50& la2, const mp50& lb2,
+                            const char* what) {
+  const mp50 lost = -kSettleMaxDigitsLost * log(mp50(10));
+  std::optional<mp50> best;
+  mp50 ceiling = -std::numeric_limits<mp50>::infinity();
+  for (const auto& [la, lb] : {std::pair{la1, lb1}, std::pair{la2, lb2}}) {
+    const mp50 rest = -boost::math::expm1(mp50(lb - la));  // 1 - b/a
+    if (rest > 0 && log(rest) >= lost) {
+      const mp50 v = la + log(rest);
+      if (!best || *best < v) best = v;
+    } else if (ceiling < la + lost) {
+      ceiling = la + lost;
+    }
+  }
+  if (!best || !(*best > ceiling)) {
+    throw std::domain_error(fmt::format(
+        "{}: the difference loses more than {} of its 50 digits here", what, kSettleMaxDigitsLost));
+  }
+  return *best;
+}
+
 /// ln of the bracket of (11)-(12): pi/(a sin(pi/a)) - I_a(x) + I_a(0) = int_x^inf ds/(1+s^a),
 /// from ln x. For x <= 1 the printed I_a (13) is evaluated; for x > 1 the same integral in the
 /// Beta form, (1/a) J((a-1)/a, -a ln x) (lemmas/power_integral.hpp).
@@ -392,8 +417,7 @@ SettleBounds compute_settle_bounds(const SettleInput& in, SettlePrecision precis
     // [I_ef(x6) - I_ef(0)], I_ef with mu1, mu2; the heads run up to R6 and R7 (lemmas/lemma4.hpp).
     const mp50 head6 = lemmas::power_integral_log_head(P.lmu1, P.lmu2, e, log_r6);
     const mp50 head7 = lemmas::power_integral_log_head(P.lmu1, P.lmu2, e, log_r7);
-    x.lemma4 = max50(log_difference(full6, head6, "Lemma 4 (14), T5"),
-                     log_difference(full7, head7, "Lemma 4 (14), T6"));
+    x.lemma4 = log_max_of_differences(full6, head6, full7, head7, "Lemma 4 (14)");
   }
 
   const numeric::SettlingLogParams lp{P.p,    P.one_minus_p, P.q_minus_1, P.lmu1,
