@@ -380,6 +380,20 @@ void apply_budget(MaxSearchOptions& opt, const CertifyBudget& b) {
 /// Grid of the 50-digit stable-vs-printed check: x = 10^(k/4), k = -32..32 (1e-8 .. 1e8).
 constexpr int kFormGridQuarterDecades = 32;
 
+/// A Lemma 8 form against its printed expression at 50 digits on that grid (dv = 1, v > 0; the
+/// scale of the printed difference is |v|).
+template <class Stable, class Printed>
+FormAgreement lemma8_form_check(const Stable& stable, const Printed& printed) {
+  FormAgreement forms;
+  for (int k = -kFormGridQuarterDecades; k <= kFormGridQuarterDecades; ++k) {
+    const mp50 v = pow(mp50(10), mp50(k) / 4);
+    forms.add(stable(v), printed(v), v, [&] {
+      return nlohmann::json{{"v", static_cast<double>(v)}, {"delta_v", 1}};
+    });
+  }
+  return forms;
+}
+
 }  // namespace
 
 ClaimResult certify_lemma8_sqrt_bound(long num, long den, double v_max,
@@ -421,14 +435,9 @@ ClaimResult certify_lemma8_sqrt_bound(long num, long den, double v_max,
   if (!(tail < bound && tail.upper() < s.sup_lower)) {
     c.left.push_back({"tail v > V: 1/V^3 not below the bound", {{"tail_bound", tail.upper()}}});
   }
-  FormAgreement forms;
-  for (int k = -kFormGridQuarterDecades; k <= kFormGridQuarterDecades; ++k) {
-    const mp50 v = pow(mp50(10), mp50(k) / 4);
-    forms.add(lemmas::lemma8_sqrt_gap(v, mp50(1)), lemmas::lemma8_sqrt_gap_as_printed(v, mp50(1)),
-              v, [&] {
-                return nlohmann::json{{"v", static_cast<double>(v)}, {"delta_v", 1}};
-              });
-  }
+  const FormAgreement forms = lemma8_form_check(
+      [](const mp50& v) { return lemmas::lemma8_sqrt_gap(v, mp50(1)); },
+      [](const mp50& v) { return lemmas::lemma8_sqrt_gap_as_printed(v, mp50(1)); });
   c.add_form_check(forms);
   c.enclosure = nlohmann::json::array({s.sup_lower, s.sup_upper});
   ClaimResult r;
@@ -508,14 +517,9 @@ ClaimResult certify_lemma8_atan_bound(const std::string& factor, double v_max,
   // sup = 2/pi exactly: the gap stays below 2/pi and gap(v) >= (2/pi)(1 - 1/(3 v^2)).
   const Ball far(1e6);
   const Ball approach = two_over_pi * (Ball(1) - Ball(1) / (3 * far * far));
-  FormAgreement forms;
-  for (int k = -kFormGridQuarterDecades; k <= kFormGridQuarterDecades; ++k) {
-    const mp50 v = pow(mp50(10), mp50(k) / 4);
-    forms.add(lemmas::lemma8_atan_gap(v, mp50(1)), lemmas::lemma8_atan_gap_as_printed(v, mp50(1)),
-              v, [&] {
-                return nlohmann::json{{"v", static_cast<double>(v)}, {"delta_v", 1}};
-              });
-  }
+  const FormAgreement forms = lemma8_form_check(
+      [](const mp50& v) { return lemmas::lemma8_atan_gap(v, mp50(1)); },
+      [](const mp50& v) { return lemmas::lemma8_atan_gap_as_printed(v, mp50(1)); });
   c.add_form_check(forms);
   c.enclosure = nlohmann::json::array({approach.lower(), two_over_pi.upper()});
   ClaimResult r;
@@ -563,7 +567,9 @@ ClaimResult certify_lemma7_bound(const std::string& factor, double rho_split,
     const Ball w = eps * x[0];
     return lemmas::lemma7_gap(w, Ball(1), eps) / lemmas::lemma7_bound(Ball(1), eps);
   };
-  const std::vector<Range> domain{{0.0, kTMax}, {std::log10(rho_split), 0.0}};
+  // The 2-D search starts at or below rho_split (log10 rounded outward in Arb), so that with the
+  // rho < rho_split bound below no rho in (0, 1] is left out.
+  const std::vector<Range> domain{{0.0, kTMax}, {(log(Ball(rho_split)) / ln10).lower(), 0.0}};
   const MaxSearchResult s = maximize_below(g, domain, opt);
   CertificateBuilder c;
   c.domain = {{"w", range_json(-HUGE_VAL, HUGE_VAL)},
@@ -597,7 +603,7 @@ ClaimResult certify_lemma7_bound(const std::string& factor, double rho_split,
   // argument does not close rho < rho_split (undecided), so the search stops there.
   opt0.threshold = threshold0.lower();
   opt0.refute_threshold = threshold0.lower();
-  opt0.sup_tolerance = 0;
+  opt0.sup_tolerance = opt.sup_tolerance;  // so the claim's enclosure is as narrow as the 2-D one
   const BoxFunction g0 = [](std::span<const Ball> x) {
     const Ball& t = x[0];
     const Ball one_t2 = Ball(1) + t * t;

@@ -1,7 +1,6 @@
 // The control law's symbolic claim, (36)-(39): dV/dt of (38) along (32)-(37) with the
 // undefined z2 of (36) as a symbol, and which readings of z2 make the eta1 cross terms vanish.
 #include <iterator>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,11 +15,6 @@ using GiNaC::ex;
 using ppfxt::numeric::ClaimResult;
 using ppfxt::numeric::Finding;
 using ppfxt::numeric::Verdict;
-
-namespace {
-/// Evidence text of an expression: the same in every run (symbolic/canonical_text.hpp).
-std::string str(const ex& e) { return canonical_text(e); }
-}  // namespace
 
 const ControlSymbols& control_symbols() {
   static const ControlSymbols c;
@@ -80,7 +74,7 @@ ClaimResult check_z2_reading(const ex& vdot) {
   std::vector<std::string> cancelling;
   for (const auto& [name, e] : readings) {
     const ex cross = vdot.subs(c.z2 == e).expand().coeff(c.eta1, 1);
-    res[name] = str(cross);
+    res[name] = canonical_text(cross);
     if (cross.is_zero()) cancelling.push_back(name);
   }
   r.witness = res;
