@@ -1,4 +1,4 @@
-// Benchmarks of the closed loop (issue 4):
+// Benchmarks of the closed loop:
 //   BM_ControllerStep/generated   one evaluation of (32)-(37) as the closed loop does per RHS call
 //                                 (PFs, UBF, eta1, eta2 from the generated kernel; alpha1,
 //                                 differentiator, compensators, adaptive law, u1)

@@ -167,7 +167,7 @@ MarginTally check_bound_vs_truth(const RunContext& ctx, std::string_view id, std
   });
 }
 
-/// Remark 1 sampling ranges (issue 2: q up to 1e6, mu over 1e-12..1e12, edges of p and tau).
+/// Remark 1 sampling ranges: q up to 1e6, mu over 1e-12..1e12, the edges of p and tau.
 constexpr double kRemark1MuMin = 1e-12, kRemark1MuMax = 1e12;
 constexpr double kRemark1Qm1Min = 1e-15, kRemark1Qm1Max = 1e6 - 1;
 constexpr double kRemark1Gap = 1e-15;

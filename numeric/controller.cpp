@@ -100,7 +100,7 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
     }
     z1 = k.z1, eta1 = k.eta1, eta2 = k.eta2, Kl = k.Kl, Ku = k.Ku;
   }
-  // Order of evaluation (issue 4, timing only; every value is the same expression as before, so
+  // Order of evaluation (timing only; the order changes no value, so
   // the results are bit-identical): the libm calls that do not depend on the kernel (Omega_hat^q,
   // the zeta1 and zeta2 powers) sit between the dependent ones of the chain
   // eta -> w1 powers -> alpha1 (sqrt, division) -> sigma, so that the processor overlaps them with

@@ -19,7 +19,7 @@
 // dV/dt along (32)-(37) are eta1 w2 (z1 - z2), zero only for z2 := z1). Z2Reading::w1 is the
 // other plausible reading, which leaves eta1 zeta1 w2.
 //
-// K_l, K_u, z1, eta1 and eta2 come from the generated kernels (ppfxt::generated, issue 3), never
+// K_l, K_u, z1, eta1 and eta2 come from the generated kernels (ppfxt::generated), never
 // from a re-typed formula. Controller::funnel == false is the "without PF" comparison law of
 // Sim II: z1 = e1, eta1 = 1, eta2 = 0 (no transformation at all).
 //

@@ -86,7 +86,7 @@ TEST(Certify, Lemma7Bound) {
   EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
   const double hi = r.tight["sup_ratio_upper"];
   EXPECT_LT(hi, 1.0);
-  EXPECT_GT(hi, 0.3);  // phi^(-5/2) = 0.30028 is approached as rho -> 0
+  EXPECT_GT(hi, 0.3);   // phi^(-5/2) = 0.30028 is approached as rho -> 0
   EXPECT_LT(hi, 0.32);  // both searches narrow the supremum to 1e-2
   EXPECT_GT(r.certificate["enclosure"][0].get<double>(), 0.3);
   EXPECT_EQ(r.certificate["domain"]["eps"], nlohmann::json::array({0.0, nullptr}));

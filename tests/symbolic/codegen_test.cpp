@@ -37,13 +37,13 @@ using lemmas::PfSide;
 using lemmas::PfVariant;
 using lemmas::UbfVariant;
 
-/// The accuracy target of issue 3.
+/// The accuracy target of the generated kernels.
 constexpr double kMaxRelError = 1e-12;
 /// Near-cancellation: error against the magnitude of the cancelling terms, in units of eps.
 constexpr double kTermUlps = 256;
 /// Below this magnitude values are compared absolutely (flush-to-zero range).
 constexpr double kTiny = 1e-290;
-/// Points per pair (issue 3: at least 1e4).
+/// Points per pair (at least 1e4).
 constexpr int kPoints = PPFXT_ACCURACY_POINTS;
 /// Decimal digits of the GiNaC reference.
 constexpr int kDigits = 60;
