@@ -35,6 +35,7 @@ struct Synthetic {
   std::vector<ClaimRecord> records;
   Synthetic() {
     ClaimResult ra;
+    ra.verdict = Verdict::holds;
     ra.samples = 1000;
     ra.worst = {{"relative_margin", 0.1}, {"point", {{"p", 1.0 / 3.0}}}};
     ra.evidence = "worst relative margin 0.1 | fine";
@@ -75,6 +76,11 @@ TEST(Report, JsonHasTheDesignSchema) {
     EXPECT_TRUE(j["claims"][0].contains(key)) << key;
   }
   EXPECT_EQ(j["claims"][1]["verdict"], "misprint");
+  // Every verdict is counted, zeros included.
+  EXPECT_EQ(j["verdict_counts"]["holds"], 1);
+  EXPECT_EQ(j["verdict_counts"]["misprint"], 1);
+  EXPECT_EQ(j["verdict_counts"]["undecided"], 0);
+  EXPECT_EQ(j["verdict_counts"].size(), 6u);
   EXPECT_TRUE(j["claims"][0]["witness"].is_null());
   ASSERT_EQ(j.at("findings").size(), 2u);
   EXPECT_EQ(j["findings"][1]["source"], "Lemma 4");
