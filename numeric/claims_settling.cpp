@@ -278,10 +278,6 @@ Remark1Decomposition remark1_decomposition() {
           [](const ParamsMp& m) { return remark1_log_ratio(m); }};
 }
 
-/// Rounding bound of the double term1 = ln(1 + m(r-1)) - m ln r relative to the magnitude of
-/// its two terms: a few ulps each (log1p, log, one product, one difference).
-constexpr double kTerm1RoundingRel = 16 * kEps;
-
 Remark1DecompositionAcc check_remark1_decomposition(const RunContext& ctx, std::string_view id,
                                                     std::uint64_t n,
                                                     const Remark1Decomposition& d) {
@@ -301,8 +297,9 @@ Remark1DecompositionAcc check_remark1_decomposition(const RunContext& ctx, std::
           return j;
         };
         const auto mp = [&] { return d.value_mp(lemmas::convert<mp50>(s)); };
-        // term1 is a difference: relative margin against the size of its terms, so rounding
-        // (kTerm1RoundingRel) stays a near miss and only a 50-digit term1 < 0 is a witness.
+        // term1 is a difference: its relative margin is taken against the size of its terms, so
+        // its rounding (a few ulps of them: log1p, log, a product, a difference) stays far below
+        // the near-miss threshold and only a 50-digit term1 < 0 is a witness.
         a.term1.add(
             r.term1, std::max(r.term1_terms, std::numeric_limits<double>::min()),
             [&] { return mp().term1; }, point, i);
