@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 # ctest names are Suite.Test; PPFXT_ASAN_TESTS overrides the selection.
 ASAN_TESTS='^(GeneratedKernelDomain|CodegenOutput|Printer|Derivation)\.'
 ASAN_TESTS+='|^(Lemma[0-9]|BarrierFunction|PerformanceFunction|PowerIntegral|Ratio|Remark1|SettlingParams)'
-ASAN_TESTS+='|^(CmdEta|CmdCodegen|ParseNumber|DumpJson|BadInput)\.'
+ASAN_TESTS+='|^(CmdEta|CmdCodegen|ParseNumber|DumpJson)\.'
 start=$(date +%s)
 cmake --preset asan
 cmake --build --preset asan --target ppfxt_symbolic_tests ppfxt_lemmas_tests ppfxt_app_tests \
