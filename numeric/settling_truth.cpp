@@ -386,8 +386,6 @@ constexpr double kTailOffset = 8;
 constexpr double kStretchRatio = 2980.9579870417283;
 /// Safety stop on the pieces of one stretch: ratio e^8 spans 1e600 in about 175 pieces.
 constexpr int kMaxStretchPieces = 400;
-/// Below this exponent e^x is beneath epsilon squared of mp50 (dropped next to 1).
-constexpr double kNegligibleExp = -240;
 
 using boost::math::expm1;
 using boost::math::log1p;
