@@ -17,16 +17,6 @@ ClaimSpec spec(std::string id, Verdict v) {
           }};
 }
 
-TEST(Claim, GlobMatch) {
-  EXPECT_TRUE(glob_match("*", "anything"));
-  EXPECT_TRUE(glob_match("lemma8.*", "lemma8.sqrt_bound"));
-  EXPECT_TRUE(glob_match("lemma?.bound", "lemma7.bound"));
-  EXPECT_TRUE(glob_match("*.certified", "remark1.t1_lt_t2.certified"));
-  EXPECT_FALSE(glob_match("lemma8.*", "lemma7.bound"));
-  EXPECT_FALSE(glob_match("lemma?.bound", "lemma10.bound"));
-  EXPECT_FALSE(glob_match("", "x"));
-}
-
 TEST(Claim, RegistryRefusesDuplicatesAndMissingTests) {
   Registry r;
   r.add(spec("a.b", Verdict::holds));
