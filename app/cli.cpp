@@ -12,7 +12,7 @@
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include "lemmas/scalar.hpp"
-#include "numeric/json_text.hpp"
+#include "numeric/report/json_text.hpp"
 
 namespace ppfxt::app {
 

@@ -1,6 +1,6 @@
 // ppfxt certify [--only GLOB] [--max-boxes N] [--max-seconds S] [--strict] [--strict-undecided]
 // [--json] (DESIGN.md section 4): runs the interval (Arb ball) certificates of
-// numeric/certify.hpp and prints a table claim | source | verdict | boxes | seconds | evidence,
+// numeric/proof/certify.hpp and prints a table claim | source | verdict | boxes | seconds | evidence,
 // or with --json one object {"tool": "ppfxt", "version", "claims": [...]} with, per claim, id,
 // source, verdict (certified | fails | undecided), domain, boxes, max_depth, precision_bits,
 // seconds, enclosure, witness, left and evidence. Budgets too small to decide give `undecided`.
@@ -15,8 +15,8 @@
 
 #include "app/cli.hpp"
 #include "app/verify_outcome.hpp"
-#include "numeric/claim.hpp"
-#include "numeric/claims.hpp"
+#include "numeric/engine/claim.hpp"
+#include "numeric/claims/all_claims.hpp"
 
 namespace ppfxt::app {
 
@@ -104,7 +104,7 @@ Command add_certify_command(CLI::App& root) {
       "certify", "Interval (Arb ball) proofs of Lemma 7, Lemma 8 and Remark 1 on stated domains");
   app->add_option("--only", options->only,
                   "run only the claims whose id matches this shell glob: * ? [abc] [a-z] [!x] "
-                  "\\c (numeric/glob.hpp)");
+                  "\\c (numeric/engine/glob.hpp)");
   app->add_option("--max-boxes", options->max_boxes_text,
                   "box budget of each search, N in 1..1e10 (default: each certificate's own); a "
                   "budget too small to decide gives `undecided`");

@@ -1,5 +1,5 @@
 // ppfxt simulate SCENARIO.toml --out DIR [--json] [--threads N] (DESIGN.md section 4): runs every
-// [[run]] of the scenario (numeric/closed_loop.hpp) and writes DIR/<run>.csv, DIR/summary.json and
+// [[run]] of the scenario (numeric/control/section4.hpp) and writes DIR/<run>.csv, DIR/summary.json and
 // the scenario's figures DIR/<figure>.png. A bad scenario (unknown key, out-of-range value: the
 // message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
 // on stdout instead of the table.
@@ -22,9 +22,9 @@
 #include "app/cli.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
-#include "numeric/closed_loop.hpp"
-#include "numeric/gnuplot.hpp"
-#include "numeric/scenario.hpp"
+#include "numeric/control/section4.hpp"
+#include "numeric/report/gnuplot.hpp"
+#include "numeric/control/scenario.hpp"
 
 namespace ppfxt::app {
 

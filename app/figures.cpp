@@ -7,7 +7,7 @@
 #include <fmt/core.h>
 
 #include "app/settle_bounds.hpp"
-#include "numeric/gnuplot.hpp"
+#include "numeric/report/gnuplot.hpp"
 
 namespace ppfxt::app {
 

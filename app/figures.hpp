@@ -1,5 +1,5 @@
 // The figures of `ppfxt verify` (DESIGN.md section 4), drawn into <out>/figures/ with
-// numeric/gnuplot.hpp from the lemmas/ templates and numeric::settling_time_exact through
+// numeric/report/gnuplot.hpp from the lemmas/ templates and numeric::settling_time_exact through
 // app/settle_bounds.hpp (no formula is re-typed here):
 //   settling_bounds_vs_tau.png  T1 (5), T2 (8), Lemma 2 (10), Lemma 3 (11) with a = 2, Lemma 4
 //                               (14) as printed and tight, and T_exact, against tau in (0, 1);

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "numeric/gnuplot.hpp"
+#include "numeric/report/gnuplot.hpp"
 
 namespace ppfxt::app {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "numeric/claim.hpp"
+#include "numeric/engine/claim.hpp"
 
 namespace ppfxt::app {
 

@@ -15,7 +15,7 @@
 #include "lemmas/lemma4.hpp"
 #include "lemmas/power_integral.hpp"
 #include "lemmas/remark1.hpp"
-#include "numeric/settling_truth.hpp"
+#include "numeric/proof/settling_truth.hpp"
 
 namespace ppfxt::app {
 
@@ -261,7 +261,7 @@ Precondition lemma4_precondition(const Number& p, const Number& q) {
 
 void validate_settle_input(const SettleInput& in) {
   // The paper's constraints (3)-(4), on the exact values. Lemma 1 states 0 < mu3 < inf; T_exact
-  // (numeric/settling_truth.hpp) needs mu3 > 0 as well.
+  // (numeric/proof/settling_truth.hpp) needs mu3 > 0 as well.
   const cpp_rational zero(0), one(1);
   if (!(compare(in.p, zero) > 0 && compare(in.p, one) < 0))
     paper_range("p", "0 < p < 1 per (3)", in.p);

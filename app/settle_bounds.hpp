@@ -6,7 +6,7 @@
 //   Lemma 3 (11)-(13), needs (a - 1) p + q = a for an integer a >= 2, i.e. a = (q - p)/(1 - p);
 //   Lemma 4 (14)-(15) as printed, needs p = p2/p1, q = q2/q1 with naturals;
 //   lemma4_tight, each split of (6)/(7) integrated down to its residual level (any real p, q);
-//   T_exact, the time of the comparison system to reach V_res (numeric/settling_truth.hpp).
+//   T_exact, the time of the comparison system to reach V_res (numeric/proof/settling_truth.hpp).
 // Exactness: a precondition and every range is decided on the exact rationals of the command
 // line (app::Number::rational); a number written with sqrt, pi or e is not exact and fails the
 // preconditions of Lemmas 2-4.

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "numeric/claim.hpp"
+#include "numeric/engine/claim.hpp"
 
 namespace ppfxt::app {
 

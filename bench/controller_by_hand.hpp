@@ -1,6 +1,6 @@
 // The benchmark's hand-written controller step: (32)-(37) typed by hand, with z1, eta1, eta2
 // from bench/eta_by_hand.hpp inlined (no generated code). Everything but the eta part is written
-// the way numeric/controller.cpp writes it (same shared-logarithm powers), so the comparison
+// the way numeric/control/controller.cpp writes it (same shared-logarithm powers), so the comparison
 // isolates the generated kernels against hand-typed derivatives. It computes the same numbers as
 // ProposedController::evaluate (checked at start-up by controller_bench.cpp).
 #pragma once
@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "bench/eta_by_hand.hpp"
-#include "numeric/controller.hpp"
-#include "numeric/signed_power.hpp"
+#include "numeric/control/controller.hpp"
+#include "numeric/control/signed_power.hpp"
 
 namespace ppfxt::bench_baseline {
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-#include "numeric/sampler.hpp"
+#include "numeric/engine/sampler.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
 #include "ppfxt/generated/naive_eta_kernels.hpp"
 

@@ -5,8 +5,8 @@
 
 #include <limits>
 
-#include "numeric/claims_settling.hpp"
-#include "numeric/settling_truth.hpp"
+#include "numeric/claims/settling.hpp"
+#include "numeric/proof/settling_truth.hpp"
 
 namespace {
 

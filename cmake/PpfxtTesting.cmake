@@ -2,7 +2,7 @@
 # made of every *_test.cpp in it (the files mirror the sources: numeric/x.cpp <-> x_test.cpp).
 function(ppfxt_add_test_suite name)
   cmake_parse_arguments(ARG "" "DIR" "LIBS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${ARG_DIR}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARG_DIR}/*_test.cpp)
   if(NOT sources)
     return()
   endif()

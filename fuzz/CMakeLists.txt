@@ -2,7 +2,7 @@
 # per input format, each run by scripts/fuzz.sh from its committed corpus fuzz/corpus/<name>/.
 #   ppfxt_fuzz_parse_number  app/cli.hpp parse_number on arbitrary text
 #   ppfxt_fuzz_cli           the ppfxt command line (CLI11 setup of app/main.cpp), eta run in process
-#   ppfxt_fuzz_scenario      numeric/scenario.hpp parse_scenario on arbitrary TOML
+#   ppfxt_fuzz_scenario      numeric/control/scenario.hpp parse_scenario on arbitrary TOML
 #   ppfxt_fuzz_eta_kernels   the generated kernels (C and C++ headers) on arbitrary doubles
 foreach(name parse_number cli scenario eta_kernels)
   add_executable(ppfxt_fuzz_${name} ${name}_fuzz.cpp)

@@ -4,9 +4,9 @@
 // Formulas in lemmas/ are function templates over a scalar type T and call elementary functions
 // unqualified (sqrt, pow, exp, log, sin, cos, atan, sinh, cosh, tanh, abs): the using-declarations
 // below make std:: visible for double, and argument-dependent lookup finds the overloads of
-// boost::multiprecision (mp50), of ppfxt::Ball (numeric/ball.hpp) and of GiNaC::ex (symbolic/).
+// boost::multiprecision (mp50), of ppfxt::Ball (numeric/proof/ball.hpp) and of GiNaC::ex (symbolic/).
 // What ADL cannot give (pi, Gamma, max/min of a type without a total order) goes through
-// ScalarOps<T>, which numeric/ball.hpp specialises for Ball.
+// ScalarOps<T>, which numeric/proof/ball.hpp specialises for Ball.
 #pragma once
 
 #include <algorithm>
@@ -22,7 +22,7 @@ namespace ppfxt {
 using mp50 = boost::multiprecision::cpp_bin_float_50;
 
 /// Operations the formulas need that argument-dependent lookup cannot supply uniformly.
-/// Specialise for a new scalar type (numeric/ball.hpp does so for ppfxt::Ball).
+/// Specialise for a new scalar type (numeric/proof/ball.hpp does so for ppfxt::Ball).
 template <class T>
 struct ScalarOps {
   static T pi() { return boost::math::constants::pi<T>(); }

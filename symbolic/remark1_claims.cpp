@@ -1,5 +1,5 @@
 // Remark 1 on its whole domain, 0 < p < 1 < q, 0 < tau < 1, mu1, mu2 > 0: T1 < T2, proven with
-// GiNaC in the three steps of numeric/remark1_margin.hpp, each a machine-checked identity:
+// GiNaC in the three steps of numeric/proof/remark1_margin.hpp, each a machine-checked identity:
 //   A  for each entry E of (5), T2/E = (1 + l(rho-1)) rho^(-l) sin(pi l)/(pi l (1-l)) tau^(-k),
 //      k = l for the split (6) entry and 1 - l for the split (7) entry (l = (1-p)/(q-p),
 //      rho = mu1/mu2), from the lemmas/ templates of (5) and (8) with the one stated axiom

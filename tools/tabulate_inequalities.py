@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Tabulate the constants of Lemmas 7 and 8 (equations (18)-(20)) at 60 significant digits with
 mpmath, independently of the C++ code (Newton on the analytic-free numerical derivative of the
-gap in ln v, not Brent), for tests/numeric/claims_inequalities_test.cpp.
+gap in ln v, not Brent), for tests/numeric/claims/inequalities_test.cpp.
 
-Output: tests/numeric/data/inequalities_mp60.txt, lines `key value` (value with 60 digits).
+Output: tests/numeric/claims/data/inequalities_mp60.txt, lines `key value` (value with 60 digits).
   lemma8_sup, lemma8_argmax        sup over v of the (19) gap for delta_v = 1, and its maximiser
   lemma7_C_rho_<r>, lemma7_w_rho_<r>  C(rho) = sup_w gap / (eps delta/sqrt(eps^2+delta^2)),
                                    delta = 1, eps = rho, and the maximising w
@@ -36,7 +36,7 @@ def argmax_log(f, s0):
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "tests/numeric/data/inequalities_mp60.txt"
+    out = sys.argv[1] if len(sys.argv) > 1 else "tests/numeric/claims/data/inequalities_mp60.txt"
     lines = [f"# made by tools/tabulate_inequalities.py, mpmath {DIGITS} digits (dps {mp.dps})"]
     v, s = argmax_log(gap8, mpf("-0.6"))
     lines.append(f"lemma8_sup {nstr(s, DIGITS)}")

@@ -42,7 +42,7 @@ const Reference kReference[] = {
 /// cases tabulated).
 constexpr double kClosedFormRelTol = 1e-13;
 /// Quadratures (Lemma 4, the tight bound, T_exact): T_exact is specified to 1e-10 relative
-/// (numeric/settling_truth.hpp); the Lemma 4 quadratures are tighter. Ten times that.
+/// (numeric/proof/settling_truth.hpp); the Lemma 4 quadratures are tighter. Ten times that.
 constexpr double kQuadratureRelTol = 1e-9;
 
 std::vector<std::string> settle_args(const Reference& r) {

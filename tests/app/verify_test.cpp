@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "numeric/gnuplot.hpp"
+#include "numeric/report/gnuplot.hpp"
 #include "tests/app/run_exe.hpp"
 
 namespace ppfxt::app {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "numeric/sampler.hpp"
+#include "numeric/engine/sampler.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
 #include "symbolic/derivation.hpp"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "numeric/sampler.hpp"
+#include "numeric/engine/sampler.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
 
 int main() {

@@ -1,0 +1,26 @@
+// Where every claim of the registry comes from. Each function adds the claims of one part of the
+// paper; build_registry() (numeric/claims/all_claims.cpp) calls them in the paper's order. symbolic/ adds its
+// identity claims through ppfxt::symbolic::register_symbolic_claims (symbolic/claims.hpp), which
+// the app calls when it links symbolic.
+#pragma once
+
+#include "numeric/engine/claim.hpp"
+
+namespace ppfxt::numeric {
+
+/// Lemma 1, Remarks 1-2, Lemmas 2-4 (numeric/claims/settling.cpp).
+void register_settling_claims(Registry& r);
+/// Lemmas 5-8 (numeric/claims/inequalities.cpp).
+void register_inequality_claims(Registry& r);
+/// Theorem 1, Remark 3 / Fig. 2 and the settling bounds on the Section IV runs
+/// (numeric/claims/closed_loop.cpp).
+void register_closed_loop_claims(Registry& r);
+/// Interval (Arb) certificates, verdict `certified` (numeric/proof/certify.cpp).
+void register_certified_claims(Registry& r);
+
+/// Every numeric claim, in the paper's order: settling (Lemma 1 - Lemma 4), inequalities
+/// (Lemmas 5-8), then the interval certificates (numeric/claims/all_claims.cpp). Throws
+/// std::invalid_argument if two claims share an id (Registry::add).
+Registry build_registry();
+
+}  // namespace ppfxt::numeric

@@ -1,0 +1,425 @@
+#include "numeric/control/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+namespace ppfxt::numeric {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// An admissible interval for a number, with the reason (equation) it comes from.
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+  const char* why = "";
+  bool contains(double v) const {
+    if (!std::isfinite(v)) return false;
+    const bool lo_ok = lo_open ? v > lo : v >= lo;
+    const bool hi_ok = hi_open ? v < hi : v <= hi;
+    return lo_ok && hi_ok;
+  }
+  std::string str() const {
+    if (hi == kInf) return fmt::format("{} {}", lo_open ? ">" : ">=", lo);
+    if (lo == -kInf) return fmt::format("{} {}", hi_open ? "<" : "<=", hi);
+    return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+  }
+};
+const Range kAny{-kInf, kInf, false, false, "finite"};
+Range positive(const char* why) { return Range{0, kInf, true, false, why}; }
+Range nonneg(const char* why) { return Range{0, kInf, false, false, why}; }
+
+/// Reads the keys of one TOML table, remembering which were used; finish() rejects the rest.
+class Section {
+ public:
+  Section(const toml::table* t, std::string name, const std::string& src, bool required,
+          long line_of_table)
+      : t_(t), name_(std::move(name)), src_(src), required_(required), line_(line_of_table) {}
+
+  [[noreturn]] void fail(long line, const std::string& key, const std::string& what) const {
+    throw std::invalid_argument(
+        fmt::format("{}:{}: {}{}{}: {}", src_, line, name_, key.empty() ? "" : ".", key, what));
+  }
+
+  const toml::node* get(const char* key) {
+    const toml::node* n = get_optional(key);
+    if (n == nullptr && required_) fail(line_, key, "is missing");
+    return n;
+  }
+  const toml::node* get_optional(const char* key) {
+    used_.insert(key);
+    return t_ == nullptr ? nullptr : t_->get(key);
+  }
+  static long line_of(const toml::node* n) { return static_cast<long>(n->source().begin.line); }
+
+  void num(const char* key, double& dst, const Range& r) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    double v;
+    if (auto i = n->value_exact<int64_t>()) {
+      v = static_cast<double>(*i);
+    } else if (auto d = n->value_exact<double>()) {
+      v = *d;
+    } else {
+      fail(line_of(n), key, "must be a number");
+    }
+    if (!r.contains(v)) fail(line_of(n), key, fmt::format("{} must be {} ({})", v, r.str(), r.why));
+    dst = v;
+  }
+  void count(const char* key, unsigned& dst, long lo, long hi) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    auto i = n->value_exact<int64_t>();
+    if (!i) fail(line_of(n), key, "must be an integer");
+    if (*i < lo || *i > hi)
+      fail(line_of(n), key, fmt::format("= {} must be in [{}, {}]", *i, lo, hi));
+    dst = static_cast<unsigned>(*i);
+  }
+  void boolean(const char* key, bool& dst) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    auto b = n->value_exact<bool>();
+    if (!b) fail(line_of(n), key, "must be true or false");
+    dst = *b;
+  }
+  void text(const char* key, std::string& dst) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    auto s = n->value_exact<std::string>();
+    if (!s) fail(line_of(n), key, "must be a string");
+    dst = *s;
+  }
+  template <class E>
+  void choice(const char* key, E& dst, std::initializer_list<std::pair<const char*, E>> options) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    auto s = n->value_exact<std::string>();
+    std::string allowed;
+    for (const auto& [k, v] : options) {
+      if (s && *s == k) {
+        dst = v;
+        return;
+      }
+      allowed += std::string(allowed.empty() ? "" : ", ") + "\"" + k + "\"";
+    }
+    fail(line_of(n), key, "must be one of " + allowed);
+  }
+  /// An exact positive ratio "a/b" or an integer; `odd` demands odd a and b.
+  void ratio(const char* key, lemmas::Ratio& dst, bool odd, const Range& r) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    lemmas::Ratio v;
+    if (auto i = n->value_exact<int64_t>()) {
+      if (*i <= 0) fail(line_of(n), key, "must be > 0");
+      v = lemmas::Ratio::make(*i, 1);
+    } else if (auto s = n->value_exact<std::string>()) {
+      static const std::regex re(R"(^\s*(\d+)\s*/\s*(\d+)\s*$|^\s*(\d+)\s*$)");
+      std::smatch m;
+      if (!std::regex_match(*s, m, re)) {
+        fail(line_of(n), key, "'" + *s + "' is not an exact ratio like \"3/5\"");
+      }
+      const std::int64_t a = std::stoll(m[1].matched ? m[1].str() : m[3].str());
+      const std::int64_t b = m[2].matched ? std::stoll(m[2].str()) : 1;
+      if (a <= 0 || b <= 0) fail(line_of(n), key, "needs a numerator and denominator > 0");
+      v = lemmas::Ratio::make(a, b);
+    } else {
+      fail(line_of(n), key, "must be an exact ratio string like \"3/5\" (decimals are not exact)");
+    }
+    if (odd && !v.is_odd_ratio()) {
+      fail(line_of(n), key, "= " + v.str() + " must be a ratio of odd integers (" + r.why + ")");
+    }
+    if (!r.contains(v.value<double>())) {
+      fail(line_of(n), key, fmt::format("{} must be {} ({})", v.str(), r.str(), r.why));
+    }
+    dst = v;
+  }
+  /// Rejects every key that was not read.
+  void finish() const {
+    if (t_ == nullptr) return;
+    for (const auto& [k, v] : *t_) {
+      if (!used_.count(std::string(k.str()))) {
+        fail(static_cast<long>(k.source().begin.line), std::string(k.str()), "unknown key");
+      }
+    }
+  }
+  long line() const { return line_; }
+
+ private:
+  const toml::table* t_;
+  std::string name_;
+  const std::string& src_;
+  bool required_;
+  long line_;
+  std::set<std::string> used_;
+};
+
+void read_funnel(Section& s, FunnelSpec& f) {
+  s.choice("pf", f.pf,
+           {{"exp", lemmas::PfVariant::exp},
+            {"sech", lemmas::PfVariant::sech},
+            {"csch", lemmas::PfVariant::csch},
+            {"coth", lemmas::PfVariant::coth}});
+  auto& p = f.params;
+  s.num("Ts", p.Ts, positive("Ts > 0 per (21)"));
+  s.num("delta_l", p.delta_l, positive("Delta > 0 per (21)"));
+  s.num("delta_u", p.delta_u, positive("Delta_bar > 0 per (22)"));
+  s.num("einf_l", p.einf_l, positive("e_inf > 0 per (21)"));
+  s.num("einf_u", p.einf_u, positive("ebar_inf > 0 per (22)"));
+  s.num("a_l", p.a_l, positive("a_l > 0 per (23)"));
+  s.num("b_l", p.b_l, positive("b_l > 0 per (23)"));
+  s.num("a_u", p.a_u, positive("a_u > 0 per (24)"));
+  s.num("b_u", p.b_u, positive("b_u > 0 per (24)"));
+}
+
+struct LawKeys {
+  ProposedLawParams law;
+  lemmas::Ratio m{1, 1}, n{1, 1};
+};
+
+void read_law(Section& s, LawKeys& k) {
+  auto& l = k.law;
+  s.choice("ubf", l.ubf,
+           {{"ubf29", lemmas::UbfVariant::ubf29},
+            {"ubf30", lemmas::UbfVariant::ubf30},
+            {"ppc", lemmas::UbfVariant::ppc}});
+  s.num("c1", l.ubf_params.c1, positive("c1 > 0 per (29)"));
+  s.num("c2", l.ubf_params.c2, positive("c2 > 0 per (29)"));
+  s.ratio("m", k.m, true, positive("m = m2/m1, m1, m2 positive odd per (29)"));
+  s.ratio("n", k.n, true, positive("n = n2/n1, n1, n2 positive odd per (29)"));
+  s.ratio("p", l.p, true, Range{0.5, 1, true, true, "1/2 < p = p2/p1 < 1, odd per (35)"});
+  s.ratio("q", l.q, true, Range{1, kInf, true, false, "q = q2/q1 > 1, odd per (35)"});
+  s.num("k11", l.k11, positive("k11 > 0 per (35)"));
+  s.num("k12", l.k12, positive("k12 > 0 per (35)"));
+  s.num("k21", l.k21, positive("k21 > 0 per (35)"));
+  s.num("k22", l.k22, positive("k22 > 0 per (35)"));
+  s.num("delta1", l.delta1, positive("delta1 > 0 per (36)"));
+  s.num("epsilon1", l.epsilon1, positive("epsilon1 > 0 per (36)"));
+  s.num("delta2", l.delta2, positive("delta2 > 0 per (36)"));
+  s.num("epsilon2", l.epsilon2, positive("epsilon2 > 0 per (36)"));
+  s.num("lambda1", l.lambda1, positive("lambda1 > 0 per (37)"));
+  s.num("lambda2", l.lambda2, positive("lambda2 > 0 per (37)"));
+  s.num("lambda3", l.lambda3, positive("lambda3 > 0 per (37)"));
+  s.num("omega_hat_0", l.omega_hat_0, kAny);
+  s.num("k1f", l.k1f, positive("k1f > 0 per (33)"));
+  s.num("k2f", l.k2f, positive("k2f > 0 per (33)"));
+  s.num("mu_f", l.mu_f, positive("mu_f > 0 per (34)"));
+  s.num("zeta1_0", l.zeta1_0, kAny);
+  s.num("zeta2_0", l.zeta2_0, kAny);
+  s.choice("z2_reading", l.z2, {{"z1", Z2Reading::z1}, {"w1", Z2Reading::w1}});
+}
+
+void read_cfb(Section& s, CfbParams& c) {
+  s.num("k1", c.k1, positive("CFB virtual gain k1 > 0"));
+  s.num("k2", c.k2, positive("CFB control gain k2 > 0"));
+  s.num("omega_c", c.omega_c, positive("command-filter bandwidth > 0"));
+  s.num("zeta_c", c.zeta_c, positive("command-filter damping > 0"));
+}
+
+const toml::table* subtable(const char* key, Section& parent) {
+  const toml::node* n = parent.get_optional(key);
+  if (n == nullptr) return nullptr;
+  const toml::table* tt = n->as_table();
+  if (tt == nullptr) parent.fail(Section::line_of(n), key, "must be a table");
+  return tt;
+}
+
+long line_of_table(const toml::table* t) {
+  return t ? static_cast<long>(t->source().begin.line) : 1;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(
+        fmt::format("{}:{}: {}", source, e.source().begin.line, std::string(e.description())));
+  }
+  Scenario sc;
+  sc.source = source;
+  Section top(&root, "", source, true, 1);
+  auto table = [&](const char* key) {
+    const toml::node* n = top.get(key);
+    const toml::table* t = n ? n->as_table() : nullptr;
+    if (n && !t) top.fail(Section::line_of(n), key, "must be a table");
+    return t;
+  };
+  // Every top-level table is read the same way: its keys, then a check that none is unknown.
+  auto read_section = [&](const char* key, auto&& read) {
+    const toml::table* t = table(key);
+    Section s(t, key, source, true, line_of_table(t));
+    read(s);
+    s.finish();
+  };
+  read_section("scenario", [&](Section& s) {
+    s.text("name", sc.name);
+    s.text("description", sc.description);
+  });
+  read_section("plant", [&](Section& s) {
+    auto& p = sc.plant;
+    s.num("J_alpha", p.J_alpha, positive("J_alpha > 0 in (1)"));
+    s.num("L_a", p.L_a, positive("L_a > 0 in (1)"));
+    s.num("L_w", sc.masses.L_w, nonneg("arm length >= 0"));
+    s.num("m_body", sc.masses.m_body, positive("mass > 0"));
+    s.num("m_counterweight", sc.masses.m_counterweight, nonneg("mass >= 0"));
+    s.num("g", p.g, positive("g > 0 in (1)"));
+    s.num("d_amp", p.d_amp, nonneg("amplitude of d1 >= 0 (Section IV)"));
+    s.num("d_freq", p.d_freq, nonneg("frequency of d1 >= 0 (Section IV)"));
+    s.boolean("saturate", p.saturate);
+    s.num("K_f", p.K_f, positive("thrust constant > 0"));
+    s.num("V_max", p.V_max, positive("voltage limit > 0"));
+  });
+  sc.plant.m_e = derive_effective_mass(sc.masses, sc.plant.L_a);
+  read_section("initial", [&](Section& s) {
+    s.num("x1", sc.x1_0, Range{-1.6, 1.6, false, false, "|x1(0)| <= pi/2 (elevation)"});
+    s.num("x2", sc.x2_0, kAny);
+  });
+  read_section("reference", [&](Section& s) {
+    s.num("amplitude", sc.reference.amplitude, kAny);
+    s.num("omega", sc.reference.omega, kAny);
+    s.num("phase", sc.reference.phase, kAny);
+  });
+  read_section("simulation", [&](Section& s) {
+    auto& o = sc.sim;
+    s.choice("integrator", o.integrator,
+             {{"rk4", Integrator::rk4}, {"dopri5", Integrator::dopri5}});
+    s.num("step", o.step, Range{0, 0.1, true, false, "0 < step <= 0.1 s"});
+    s.num("horizon", o.horizon, Range{0, 1e4, true, false, "0 < horizon <= 1e4 s"});
+    s.count("output_every", o.output_every, 1, 1000000);
+    s.num("abs_tol", o.abs_tol, positive("tolerance > 0"));
+    s.num("rel_tol", o.rel_tol, positive("tolerance > 0"));
+    s.count("max_halvings", o.max_halvings, 0, 40);
+  });
+  FunnelSpec base_funnel;
+  read_section("funnel", [&](Section& s) { read_funnel(s, base_funnel); });
+  LawKeys base_law;
+  read_section("law", [&](Section& s) { read_law(s, base_law); });
+  CfbParams base_cfb;
+  read_section("cfb", [&](Section& s) { read_cfb(s, base_cfb); });
+  const double e0 = sc.x1_0 - sc.reference.value(0.0);
+  std::set<std::string> run_names;
+  {
+    const toml::node* n = top.get("run");
+    const toml::array* arr = n ? n->as_array() : nullptr;
+    if (!arr || arr->empty())
+      top.fail(n ? Section::line_of(n) : 1, "run", "needs at least one [[run]]");
+    for (const auto& item : *arr) {
+      const toml::table* rt = item.as_table();
+      if (!rt) top.fail(Section::line_of(&item), "run", "must be an array of tables [[run]]");
+      Section s(rt, "run", source, true, line_of_table(rt));
+      RunSpec run;
+      s.text("name", run.name);
+      static const std::regex safe(R"(^[A-Za-z0-9_.-]+$)");
+      if (!std::regex_match(run.name, safe) || !run_names.insert(run.name).second) {
+        s.fail(Section::line_of(rt->get("name")), "name",
+               "'" + run.name + "' must be unique and use only letters, digits, '_', '-', '.'");
+      }
+      s.text("label", run.label);
+      s.choice("controller", run.kind,
+               {{"proposed", LawKind::proposed},
+                {"proposed_no_pf", LawKind::proposed_no_pf},
+                {"cfb", LawKind::cfb}});
+      run.funnel = base_funnel;
+      LawKeys law = base_law;
+      run.cfb = base_cfb;
+      if (const toml::table* ft = subtable("funnel", s)) {
+        Section f(ft, "run." + run.name + ".funnel", source, false, line_of_table(ft));
+        read_funnel(f, run.funnel);
+        f.finish();
+      }
+      if (const toml::table* lt = subtable("law", s)) {
+        Section f(lt, "run." + run.name + ".law", source, false, line_of_table(lt));
+        read_law(f, law);
+        f.finish();
+      }
+      if (const toml::table* ct = subtable("cfb", s)) {
+        Section f(ct, "run." + run.name + ".cfb", source, false, line_of_table(ct));
+        read_cfb(f, run.cfb);
+        f.finish();
+      }
+      s.finish();
+      run.funnel.params.e0 = e0;
+      const auto& fp = run.funnel.params;
+      run.proposed = law.law;
+      run.proposed.funnel = run.kind == LawKind::proposed;
+      run.proposed.pf = run.funnel.pf;
+      run.proposed.pf_params = ppfxt_pf_params{fp.e0, fp.delta_l, fp.delta_u, fp.einf_l, fp.einf_u,
+                                               fp.Ts, fp.a_l,     fp.b_l,     fp.a_u,    fp.b_u};
+      run.proposed.ubf_params.m = law.m.value<double>();
+      run.proposed.ubf_params.n = law.n.value<double>();
+      run.m = law.m, run.n = law.n;
+      run.proposed.reference = sc.reference;
+      run.proposed.model = sc.plant;
+      run.cfb.reference = sc.reference;
+      run.cfb.model = sc.plant;
+      // The controller's model is the nominal plant: no actuator limit inside the law.
+      run.proposed.model.saturate = false;
+      run.cfb.model.saturate = false;
+      sc.runs.push_back(std::move(run));
+    }
+  }
+  {
+    const toml::node* n = top.get_optional("figure");
+    const toml::array* arr = n ? n->as_array() : nullptr;
+    if (n && !arr) top.fail(Section::line_of(n), "figure", "must be an array of tables [[figure]]");
+    if (arr) {
+      for (const auto& item : *arr) {
+        const toml::table* ft = item.as_table();
+        if (!ft) top.fail(Section::line_of(&item), "figure", "must be [[figure]] tables");
+        Section s(ft, "figure", source, true, line_of_table(ft));
+        FigureSpec fig;
+        s.text("name", fig.name);
+        s.text("kind", fig.kind);
+        if (fig.kind != "u1" && fig.kind != "e1_funnel" && fig.kind != "adaptive") {
+          s.fail(Section::line_of(ft->get("kind")), "kind",
+                 "must be one of \"u1\", \"e1_funnel\", \"adaptive\"");
+        }
+        s.text("title", fig.title);
+        if (s.get_optional("t_max")) {
+          s.num("t_max", fig.t_max, positive("t_max > 0 s"));
+        }
+        const toml::node* rn = s.get("runs");
+        const toml::array* ra = rn->as_array();
+        if (!ra || ra->empty()) s.fail(Section::line_of(rn), "runs", "must be a non-empty array");
+        for (const auto& r : *ra) {
+          auto name = r.value_exact<std::string>();
+          if (!name || !run_names.count(*name)) {
+            s.fail(Section::line_of(&r), "runs",
+                   "'" + (name ? *name : std::string("?")) + "' is not the name of a [[run]]");
+          }
+          fig.runs.push_back(*name);
+        }
+        s.finish();
+        sc.figures.push_back(std::move(fig));
+      }
+    }
+  }
+  top.finish();
+  return sc;
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read scenario file " + path.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path.string());
+}
+
+Law make_law(const RunSpec& run) {
+  if (run.kind == LawKind::cfb) return Law{std::in_place_type<CfbController>, run.cfb};
+  return Law{std::in_place_type<ProposedController>, run.proposed};
+}
+
+}  // namespace ppfxt::numeric

@@ -1,0 +1,228 @@
+#include "numeric/control/section4.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
+
+#include <fmt/core.h>
+
+#include "numeric/report/gnuplot.hpp"
+
+namespace ppfxt::numeric {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json exit_json(const std::optional<FunnelExit>& f) {
+  if (!f) return nullptr;
+  return nlohmann::json{{"t", f->t},    {"x1", f->x1},  {"x2", f->x2},      {"e1", f->e1},
+                        {"K_l", f->Kl}, {"K_u", f->Ku}, {"cause", f->cause}};
+}
+
+const char* controller_name(LawKind k) {
+  switch (k) {
+    case LawKind::proposed:
+      return "proposed";
+    case LawKind::proposed_no_pf:
+      return "proposed_no_pf";
+    case LawKind::cfb:
+      return "cfb";
+  }
+  return "?";
+}
+
+template <class F>
+std::vector<double> column(const RunResult& r, F f) {
+  std::vector<double> v;
+  v.reserve(r.samples.size());
+  for (const auto& s : r.samples) v.push_back(f(s));
+  return v;
+}
+
+}  // namespace
+
+ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
+                            std::atomic<double>* time_reached) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ScenarioResult out;
+  out.runs.resize(sc.runs.size());
+  // Laws are built (and validated) up front so bad parameters throw before any thread starts.
+  std::vector<Law> laws;
+  laws.reserve(sc.runs.size());
+  for (const auto& r : sc.runs) laws.push_back(make_law(r));
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(sc.runs.size()));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(threads);
+  auto worker = [&](unsigned w) {
+    try {
+      for (std::size_t i = next++; i < sc.runs.size(); i = next++) {
+        const auto t1 = std::chrono::steady_clock::now();
+        out.runs[i].spec = &sc.runs[i];
+        SimOptions options = sc.sim;
+        if (time_reached) options.time_reached = &time_reached[i];
+        out.runs[i].result =
+            simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
+        out.runs[i].seconds = seconds_since(t1);
+      }
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < threads; ++w) pool.emplace_back(worker, w);
+  worker(0);
+  for (auto& th : pool) th.join();
+  for (auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, double seconds) {
+  const auto& m = result.metrics;
+  nlohmann::json j{{"name", spec.name},
+                   {"label", spec.label},
+                   {"controller", controller_name(spec.kind)},
+                   {"pf", std::string(lemmas::pf_name(spec.funnel.pf))},
+                   {"Ts", spec.funnel.params.Ts},
+                   {"e_inf", spec.funnel.params.einf_l},
+                   {"ebar_inf", spec.funnel.params.einf_u},
+                   {"completed", m.completed},
+                   {"t_end", m.t_end},
+                   {"funnel_left", m.funnel_exit.has_value()},
+                   {"funnel_exit", exit_json(m.funnel_exit)},
+                   {"law_failure", exit_json(m.law_failure)},
+                   {"max_abs_e1_after_Ts", m.max_abs_e1_after_Ts},
+                   {"min_e1_after_Ts", m.min_e1_after_Ts},
+                   {"max_e1_after_Ts", m.max_e1_after_Ts},
+                   {"max_e1", m.max_e1},
+                   {"overshoot", m.overshoot},
+                   {"integral_u1_sq", m.integral_u1_sq},
+                   {"peak_abs_u1", m.peak_abs_u1},
+                   {"t_enter_residual", m.t_enter_residual ? nlohmann::json(*m.t_enter_residual)
+                                                           : nlohmann::json(nullptr)},
+                   {"bounded",
+                    {{"max_abs_x2", m.max_abs_x2},
+                     {"max_abs_z1", m.max_abs_z1},
+                     {"max_abs_omega_hat", m.max_abs_omega_hat},
+                     {"max_abs_zeta1", m.max_abs_zeta1},
+                     {"max_abs_zeta2", m.max_abs_zeta2},
+                     {"max_abs_x2f", m.max_abs_x2f}}},
+                   {"steps", m.steps},
+                   {"rhs_calls", m.rhs_calls},
+                   {"halvings", m.halvings},
+                   {"seconds", seconds}};
+  if (spec.kind != LawKind::cfb) {
+    j["ubf"] = spec.kind == LawKind::proposed ? std::string(lemmas::ubf_name(spec.proposed.ubf))
+                                              : std::string("none");
+    j["m"] = ratio_text(spec.m);
+    j["n"] = ratio_text(spec.n);
+    j["c1"] = spec.proposed.ubf_params.c1;
+    j["c2"] = spec.proposed.ubf_params.c2;
+    j["z2_reading"] = spec.proposed.z2 == Z2Reading::z1 ? "z1" : "w1";
+  }
+  return j;
+}
+
+nlohmann::json scenario_summary_json(const Scenario& sc, const ScenarioResult& res) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : res.runs) runs.push_back(run_summary_json(*r.spec, r.result, r.seconds));
+  const char* integrator = sc.sim.integrator == Integrator::rk4 ? "rk4" : "dopri5";
+  return nlohmann::json{{"scenario", sc.name},   {"description", sc.description},
+                        {"source", sc.source},   {"integrator", integrator},
+                        {"step", sc.sim.step},   {"horizon", sc.sim.horizon},
+                        {"m_e", sc.plant.m_e},   {"runs", runs},
+                        {"seconds", res.seconds}};
+}
+
+void write_run_csv(const std::filesystem::path& path, const RunResult& result) {
+  std::FILE* f = std::fopen(path.string().c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  const auto fail = [&](int err) {
+    std::fclose(f);
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             (err ? std::strerror(err) : "write error"));
+  };
+  try {
+    const auto& cols = sample_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      fmt::print(f, "{}{}", i ? "," : "", cols[i]);
+    }
+    fmt::print(f, "\n");
+    for (const auto& s : result.samples) {
+      fmt::print(f,
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                 s.t, s.x1, s.x2, s.x1d, s.e1, s.Kl, s.Ku, s.z1, s.u1, s.omega_hat, s.zeta1,
+                 s.zeta2, s.x1f, s.x2f, s.alpha1, s.w1, s.w2, s.eta1, s.eta2);
+    }
+  } catch (const std::system_error& e) {  // fmt::print: a write failed (full disk)
+    fail(e.code().value());
+  }
+  if (std::fflush(f) != 0 || std::ferror(f)) fail(errno);
+  if (std::fclose(f) != 0) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  }
+}
+
+std::vector<std::filesystem::path> draw_scenario_figures(const Scenario& sc,
+                                                         const ScenarioResult& res,
+                                                         const std::filesystem::path& dir) {
+  std::map<std::string, const ScenarioRun*> by_name;
+  for (const auto& r : res.runs) by_name[r.spec->name] = &r;
+  std::vector<std::filesystem::path> written;
+  for (const auto& fs : sc.figures) {
+    Figure fig;
+    fig.name = fs.name;
+    fig.title = fs.title;
+    fig.x.label = "t [s]";
+    if (fs.t_max > 0) fig.x.max = fs.t_max;
+    for (const auto& name : fs.runs) {
+      const ScenarioRun& r = *by_name.at(name);
+      const auto t = column(r.result, [](const Sample& s) { return s.t; });
+      const std::string& label = r.spec->label;
+      if (fs.kind == "u1") {
+        fig.y.label = "u1 [N]";
+        fig.series.push_back({label, t, column(r.result, [](const Sample& s) { return s.u1; })});
+      } else if (fs.kind == "e1_funnel") {
+        fig.y.label = "e1 [rad]";
+        fig.key_position = "bottom right";
+        if (fig.bands.empty()) {
+          fig.bands.push_back({"funnel K_l(t) < e1 < K_u(t)", t,
+                               column(r.result, [](const Sample& s) { return s.Kl; }),
+                               column(r.result, [](const Sample& s) { return s.Ku; })});
+        }
+        fig.series.push_back({label, t, column(r.result, [](const Sample& s) { return s.e1; })});
+      } else {
+        fig.y.label = "signal";
+        const std::string suffix = fs.runs.size() > 1 ? " (" + name + ")" : "";
+        fig.series.push_back({"Omega_hat" + suffix, t,
+                              column(r.result, [](const Sample& s) { return s.omega_hat; })});
+        fig.series.push_back(
+            {"zeta1" + suffix, t, column(r.result, [](const Sample& s) { return s.zeta1; })});
+        fig.series.push_back(
+            {"zeta2" + suffix, t, column(r.result, [](const Sample& s) { return s.zeta2; })});
+      }
+    }
+    const auto png = dir / (fs.name + ".png");
+    render_png(fig, png);
+    written.push_back(png);
+  }
+  return written;
+}
+
+}  // namespace ppfxt::numeric

@@ -1,0 +1,99 @@
+// Closed-loop simulation of the elevation channel (1) under one control law, integrated with
+// Boost.Odeint: the classical fixed-step RK4 (default) or the adaptive Dormand-Prince 5(4)
+// (controlled, error per step below abs_tol + rel_tol |x|).
+//
+// Step and why (scenarios/*.toml, [simulation]): RK4 with h = 1e-4 s. The differentiator (33)-(34)
+// has a discontinuous sgn term, so no method is high-order across its switching; the step is
+// chosen by the step-size study (tests/numeric/control/simulation_test.cpp, StepStudy.*): the reported
+// metrics (max |e1| after Ts, overshoot, integral of u1^2, peak |u1|, entry time) change by less
+// than the tolerances stated there when h is halved from 1e-4 to 5e-5 s.
+//
+// A right-hand-side evaluation at which the law reports "outside the funnel" or a non-finite
+// value invalidates the step; the step is retried with halved steps up to max_halvings times
+// (so a numerical stage overshoot is not mistaken for the closed loop leaving the funnel). If it
+// still fails, the run stops and FunnelExit records the time, the state and the cause.
+// Independently of the law, every accepted step point is checked against the scenario's funnel
+// K_l(t) < e1 < K_u(t) (lemmas/performance_function.hpp), so the laws without a funnel are
+// measured against the same funnel.
+// Throws std::invalid_argument on bad options (step <= 0, horizon <= 0, ...).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "lemmas/performance_function.hpp"
+#include "numeric/control/cfb_controller.hpp"
+#include "numeric/control/controller.hpp"
+#include "numeric/control/plant.hpp"
+
+namespace ppfxt::numeric {
+
+enum class Integrator { rk4, dopri5 };
+
+struct SimOptions {
+  Integrator integrator = Integrator::rk4;
+  double step = 1e-4;          ///< RK4 step; Dormand-Prince maximum step [s], > 0
+  double horizon = 20;         ///< final time [s], > 0
+  unsigned output_every = 10;  ///< keep every k-th accepted step in the samples, >= 1
+  double abs_tol = 1e-8;       ///< Dormand-Prince absolute tolerance, > 0
+  double rel_tol = 1e-8;       ///< Dormand-Prince relative tolerance, > 0
+  unsigned max_halvings = 12;  ///< retries of a step whose stage leaves the funnel
+  /// If set, the time of every accepted step point is stored here (relaxed), so that another
+  /// thread can show the progress of a long run. Not read from scenario files.
+  std::atomic<double>* time_reached = nullptr;
+};
+void validate(const SimOptions& o);
+
+/// The funnel every run is measured against (the scenario's PF, also for the no-PF laws).
+struct FunnelSpec {
+  lemmas::PfVariant pf = lemmas::PfVariant::exp;
+  lemmas::PfParams<double> params{};
+};
+
+using Law = std::variant<ProposedController, CfbController>;
+
+/// One stored time point (the CSV row).
+struct Sample {
+  double t, x1, x2, x1d, e1, Kl, Ku, z1, u1, omega_hat, zeta1, zeta2, x1f, x2f, alpha1, w1, w2,
+      eta1, eta2;
+};
+/// Column names of Sample, in order.
+const std::vector<std::string>& sample_columns();
+
+struct FunnelExit {
+  double t = 0, x1 = 0, x2 = 0, e1 = 0, Kl = 0, Ku = 0;
+  std::string cause;  ///< "outside_funnel" (step point), "stage_outside_funnel", "non_finite"
+};
+
+struct RunMetrics {
+  bool completed = true;                   ///< reached the horizon
+  std::optional<FunnelExit> funnel_exit;   ///< first time e1 left (K_l, K_u) (any law)
+  std::optional<FunnelExit> law_failure;   ///< the run stopped: the law could not be evaluated
+  double max_abs_e1_after_Ts = 0;          ///< max |e1| over t >= Ts [rad]
+  double min_e1_after_Ts = 0;              ///< min e1 over t >= Ts [rad]
+  double max_e1_after_Ts = 0;              ///< max e1 over t >= Ts [rad]
+  double max_e1 = 0;                       ///< max e1 over the run [rad]
+  double overshoot = 0;                    ///< max(0, max e1 - ebar_inf) [rad]
+  double integral_u1_sq = 0;               ///< int_0^T u1^2 dt [N^2 s]
+  double peak_abs_u1 = 0;                  ///< max |u1| at the step points [N]
+  std::optional<double> t_enter_residual;  ///< time e1 enters [-e_inf, ebar_inf] for good [s]
+  double max_abs_x2 = 0, max_abs_z1 = 0, max_abs_omega_hat = 0, max_abs_zeta1 = 0,
+         max_abs_zeta2 = 0, max_abs_x2f = 0;  ///< boundedness of the signals
+  double t_end = 0;
+  std::uint64_t steps = 0, rhs_calls = 0, halvings = 0;
+};
+
+struct RunResult {
+  std::vector<Sample> samples;
+  RunMetrics metrics;
+};
+
+/// Simulates the closed loop from (x1_0, x2_0) at t = 0.
+RunResult simulate(const Law& law, const PlantParams& plant, const FunnelSpec& funnel, double x1_0,
+                   double x2_0, const SimOptions& options);
+
+}  // namespace ppfxt::numeric

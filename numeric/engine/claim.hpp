@@ -1,0 +1,183 @@
+// The claim registry (DESIGN.md section 3): one entry per checkable statement of the paper.
+// A claim has an id (e.g. "lemma8.sqrt_bound"), the paper's source ("Lemma 8", "(19)"), the
+// statement as printed, the GoogleTest that exercises its checker, and a check that returns a
+// ClaimResult with a verdict computed from evidence (never typed in).
+// Header-only so that symbolic/ can register its identity claims without linking numeric/.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "numeric/engine/glob.hpp"
+
+namespace ppfxt::numeric {
+
+/// The verdicts of DESIGN.md section 3. `undecided`: a proof was attempted and did not finish
+/// (budget, tail); what is left is reported. Interval certification answers only `certified`,
+/// `fails` or `undecided`.
+enum class Verdict { holds, certified, fails, misprint, loose, undecided };
+
+inline std::string_view verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::holds:
+      return "holds";
+    case Verdict::certified:
+      return "certified";
+    case Verdict::fails:
+      return "fails";
+    case Verdict::misprint:
+      return "misprint";
+    case Verdict::loose:
+      return "loose";
+    case Verdict::undecided:
+      return "undecided";
+  }
+  return "?";
+}
+
+/// Every verdict, in the order of DESIGN.md section 3 (for counts and documentation).
+inline constexpr Verdict kAllVerdicts[] = {Verdict::holds, Verdict::certified,
+                                           Verdict::fails, Verdict::misprint,
+                                           Verdict::loose, Verdict::undecided};
+
+/// A claim's verdict once its checker has run: a checker that ends without deciding is an
+/// internal error (std::logic_error naming the claim), never a default pass.
+inline Verdict decided(const std::optional<Verdict>& v, std::string_view claim_id) {
+  if (!v) {
+    throw std::logic_error("claim " + std::string(claim_id) + ": the checker set no verdict");
+  }
+  return *v;
+}
+
+/// A misprint, undefined symbol or loose spot the suite shows, with the paper's number.
+struct Finding {
+  std::string source;    ///< "(28)", "Lemma 4", ...
+  std::string what;      ///< one sentence
+  std::string evidence;  ///< the computation that shows it (numbers, residual expression)
+};
+
+/// Which part of a sampled campaign this process runs: samples with index i, i % count == index.
+/// Every sample is a pure function of (seed, claim id, i), so shards merge exactly.
+struct Shard {
+  std::uint64_t index = 0;  ///< K in --shard K/N, 0 <= K < N
+  std::uint64_t count = 1;  ///< N in --shard K/N, N >= 1
+  bool owns(std::uint64_t i) const { return i % count == index; }
+};
+
+/// Receives progress of long checks (the CLI draws it on a terminal; tests ignore it).
+struct Progress {
+  virtual ~Progress() = default;
+  virtual void update(std::string_view claim_id, std::uint64_t done, std::uint64_t total) = 0;
+};
+
+struct RunContext {
+  std::uint64_t seed = 20261212;  ///< --seed
+  std::uint64_t samples = 0;      ///< --samples: 0 = each claim's own default
+  Shard shard{};                  ///< --shard
+  Progress* progress = nullptr;   ///< may be null
+  unsigned threads = 0;           ///< 0 = hardware concurrency
+  std::uint64_t max_boxes = 0;    ///< interval certificates: box budget (0 = each one's own)
+  double max_seconds = 0;         ///< interval certificates: time budget in s (0 = none)
+  /// The sample count a claim with default `d` uses in this run.
+  std::uint64_t samples_or(std::uint64_t d) const { return samples ? samples : d; }
+  void report(std::string_view id, std::uint64_t done, std::uint64_t total) const {
+    if (progress) progress->update(id, done, total);
+  }
+};
+
+struct ClaimResult {
+  /// Set by the checker from its evidence; empty (no default) until it decides.
+  std::optional<Verdict> verdict;
+  std::uint64_t samples = 0;                        ///< points evaluated (this shard)
+  std::uint64_t rechecks = 0;                       ///< near misses re-evaluated at >= 50 digits
+  nlohmann::json worst = nlohmann::json::object();  ///< smallest margin found and where
+  nlohmann::json witness = nullptr;  ///< counterexample (fails / misprint), rechecked
+  nlohmann::json tight = nullptr;    ///< the tight constant or bound (loose)
+  std::string evidence;              ///< one line for the Markdown table
+  std::vector<Finding> findings;     ///< findings this claim shows
+  /// Interval certificates only: {"domain", "boxes", "max_depth", "precision_bits",
+  /// "enclosure", "left"} as `ppfxt certify --json` prints them (null for other claims).
+  nlohmann::json certificate = nullptr;
+};
+
+struct ClaimSpec {
+  std::string id;         ///< dotted id, e.g. "remark1.t1_lt_t2"
+  std::string source;     ///< "Remark 1", "(8)", ...
+  std::string statement;  ///< the claim as printed
+  std::string test;       ///< the GoogleTest (file:Suite.Name) that checks this checker
+  std::function<ClaimResult(const RunContext&)> check;
+};
+
+/// A ClaimResult together with its spec and timing, as written to verification.json. Records
+/// come from Registry::run, which refuses a result without a verdict, so `verdict()` is set.
+struct ClaimRecord {
+  const ClaimSpec* spec = nullptr;
+  ClaimResult result;
+  double seconds = 0;
+  Verdict verdict() const { return decided(result.verdict, spec ? spec->id : "?"); }
+};
+
+/// The JSON of one claim in verification.json (DESIGN.md section 3), plus the recheck count,
+/// the evidence line and the name of the test that checks the checker.
+inline nlohmann::json to_json(const ClaimRecord& r) {
+  return nlohmann::json{{"id", r.spec->id},
+                        {"source", r.spec->source},
+                        {"statement", r.spec->statement},
+                        {"verdict", std::string(verdict_name(r.verdict()))},
+                        {"samples", r.result.samples},
+                        {"rechecks", r.result.rechecks},
+                        {"worst", r.result.worst},
+                        {"witness", r.result.witness},
+                        {"tight", r.result.tight},
+                        {"evidence", r.result.evidence},
+                        {"test", r.spec->test},
+                        {"certificate", r.result.certificate},
+                        {"seconds", r.seconds}};
+}
+
+inline nlohmann::json to_json(const Finding& f) {
+  return nlohmann::json{{"source", f.source}, {"what", f.what}, {"evidence", f.evidence}};
+}
+
+class Registry {
+ public:
+  /// Adds a claim; throws std::invalid_argument on a duplicate id or a missing test name.
+  void add(ClaimSpec spec) {
+    if (spec.test.empty()) throw std::invalid_argument("claim " + spec.id + " names no test");
+    for (const auto& s : specs_) {
+      if (s.id == spec.id) throw std::invalid_argument("duplicate claim id " + spec.id);
+    }
+    specs_.push_back(std::move(spec));
+  }
+  const std::vector<ClaimSpec>& specs() const { return specs_; }
+  /// Runs one claim, timed. Throws std::logic_error when its checker decided no verdict.
+  static ClaimRecord run_one(const ClaimSpec& s, const RunContext& ctx) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ClaimRecord rec{&s, s.check(ctx), 0};
+    rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    decided(rec.result.verdict, s.id);
+    return rec;
+  }
+  /// Runs every claim whose id matches `only` (a glob; "*" = all), in registration order.
+  std::vector<ClaimRecord> run(const RunContext& ctx, std::string_view only = "*") const {
+    std::vector<ClaimRecord> out;
+    for (const auto& s : specs_) {
+      if (glob_match(only, s.id)) out.push_back(run_one(s, ctx));
+    }
+    return out;
+  }
+
+ private:
+  std::vector<ClaimSpec> specs_;
+};
+
+}  // namespace ppfxt::numeric

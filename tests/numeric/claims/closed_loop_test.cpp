@@ -1,0 +1,123 @@
+// Tests of numeric/claims/closed_loop.hpp: each checker on runs where it must hold and on runs
+// where it must fail, the (40) rates for the Sim I gains, and the registered claims.
+#include "numeric/claims/closed_loop.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "numeric/claims/all_claims.hpp"
+
+namespace ppfxt::numeric {
+namespace {
+
+Scenario load(const char* name) {
+  return load_scenario(std::string(PPFXT_SOURCE_DIR) + "/scenarios/" + name);
+}
+
+RunResult run(const Scenario& sc, const RunSpec& r, double horizon) {
+  SimOptions o = sc.sim;
+  o.horizon = horizon;
+  return simulate(make_law(r), sc.plant, r.funnel, sc.x1_0, sc.x2_0, o);
+}
+
+TEST(ClosedLoopClaims, FunnelCheckerCatchesExit) {
+  const Scenario sc = load("sim2.toml");
+  const RunSpec& good = sc.runs.at(0);
+  const RunResult ok = run(sc, good, 5.0);
+  EXPECT_EQ(check_funnel_runs({{"sim2", &good, &ok}}).verdict, Verdict::holds);
+
+  RunSpec bad = good;
+  bad.name = "bad_gains";
+  bad.proposed.k1f = bad.proposed.k2f = bad.proposed.mu_f = 0.01;
+  bad.proposed.k21 = bad.proposed.k22 = 0.05;
+  const RunResult left = run(sc, bad, 5.0);
+  const ClaimResult r = check_funnel_runs({{"sim2", &good, &ok}, {"sim2", &bad, &left}});
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  EXPECT_EQ(r.witness["run"], "sim2/bad_gains");
+  ASSERT_TRUE(r.witness.contains("exit"));
+  EXPECT_GT(r.witness["exit"]["t"].get<double>(), 0.0);
+  EXPECT_TRUE(r.witness["exit"].contains("x1"));
+}
+
+TEST(ClosedLoopClaims, FunnelCheckerCatchesResidualViolation) {
+  // The law without PF stays finite but does not meet [-e_inf, ebar_inf] after Ts.
+  const Scenario sc = load("sim2.toml");
+  const RunSpec& nopf = sc.runs.at(1);
+  const RunResult res = run(sc, nopf, 5.0);
+  EXPECT_EQ(check_funnel_runs({{"sim2", &nopf, &res}}).verdict, Verdict::fails);
+}
+
+TEST(ClosedLoopClaims, EffortCheckerFailsWithoutGain) {
+  const Scenario sc = load("sim1.toml");
+  const RunSpec& m1 = sc.runs.at(0);  // m = n = 1
+  const RunSpec& m7 = sc.runs.at(3);  // m = n = 1/7
+  const RunSpec& classical = sc.runs.at(4);
+  ASSERT_EQ(classical.proposed.ubf, lemmas::UbfVariant::ppc);
+  const RunResult r1 = run(sc, m1, 5.0), r7 = run(sc, m7, 5.0), rc = run(sc, classical, 5.0);
+  const RunEvidence c{"sim1", &classical, &rc};
+  // m = n = 1 alone costs more than the classical barrier: the claim cannot be shown with it.
+  const ClaimResult bad = check_control_effort({{"sim1", &m1, &r1}}, c);
+  EXPECT_EQ(bad.verdict, Verdict::fails);
+  const ClaimResult good = check_control_effort({{"sim1", &m1, &r1}, {"sim1", &m7, &r7}}, c);
+  EXPECT_EQ(good.verdict, Verdict::holds);
+  EXPECT_EQ(good.tight["m"], "1/7");
+  EXPECT_LT(good.tight["energy_ratio_to_classical"].get<double>(), 1.0);
+}
+
+TEST(ClosedLoopClaims, LyapunovRatesForSimIGains) {
+  const Scenario sc = load("sim1.toml");
+  const auto s = lyapunov_rates(sc.runs.at(0).proposed, 0.5);
+  // c(p) = {1/1.6 - 1/2, 2/1.6, 0.6/1.6, 1.2/1.6, 0.1/2} -> 0.05;  mu1 = 2^0.8 * 0.05
+  // c(q) = {1.5/(8/3) - 1/2, 6/(8/3), 2.5/(8/3), 10/(8/3), (5/3)/(8/3)} -> 0.0625;
+  // mu2 = 5^(-1/3) 2^(4/3) 0.0625 (python3: 2**0.8*0.05, 5**(-1/3)*2**(4/3)*0.0625)
+  EXPECT_NEAR(s.mu1, 0.08705505632961241, 1e-15);
+  EXPECT_NEAR(s.mu2, 0.09210078746600968, 1e-15);
+  EXPECT_DOUBLE_EQ(s.p, 0.8);
+  EXPECT_NEAR(s.q, 4.0 / 3, 1e-15);
+  ProposedLawParams weak = sc.runs.at(0).proposed;
+  weak.k11 = 0.7;  // k11/(1+p) - 1/2 < 0: (39) has no negative zeta1 term
+  EXPECT_THROW(lyapunov_rates(weak, 0.5), std::domain_error);
+}
+
+TEST(ClosedLoopClaims, SettlingCheckerCatchesLateRun) {
+  const Scenario sc = load("sim1.toml");
+  const RunSpec& spec = sc.runs.at(3);
+  // A synthetic run whose V stays high until t = 900 s, far beyond T1 (~1e2 s): must fail.
+  RunResult late;
+  for (int i = 0; i <= 1000; ++i) {
+    Sample s{};
+    s.t = i;
+    s.omega_hat = sc.plant.d_amp;
+    s.w1 = i < 900 ? 1.0 : 0.01;
+    late.samples.push_back(s);
+  }
+  EXPECT_NEAR(simulated_settling_time(late, 1.0, sc.plant.d_amp, 0.05), 899.0, 1e-12);
+  const ClaimResult r = check_settling_bound({{"sim1", &spec, &late}}, sc.plant.d_amp, 0.5, 0.05);
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  EXPECT_GT(r.witness["T_sim"].get<double>(), r.witness["T1"].get<double>());
+  // The real run settles long before T1: verdict loose, with the simulated time as tight value.
+  const RunResult real = run(sc, spec, 20.0);
+  const ClaimResult ok = check_settling_bound({{"sim1", &spec, &real}}, sc.plant.d_amp, 0.5, 0.25);
+  EXPECT_EQ(ok.verdict, Verdict::loose);
+  EXPECT_LT(ok.tight["T_sim"].get<double>(), ok.tight["T1"].get<double>());
+}
+
+TEST(ClosedLoopClaims, RegisteredClaimsRunOnTheShippedScenarios) {
+  Registry reg;
+  register_closed_loop_claims(reg);
+  const auto records = reg.run(RunContext{});
+  ASSERT_EQ(records.size(), 3u);
+  for (const auto& rec : records) {
+    SCOPED_TRACE(rec.spec->id);
+    EXPECT_FALSE(rec.result.evidence.empty());
+    EXPECT_GT(rec.result.samples, 0u);
+  }
+  EXPECT_EQ(records[0].spec->id, "theorem1.funnel");
+  EXPECT_EQ(records[0].result.verdict, Verdict::holds) << records[0].result.evidence;
+  EXPECT_EQ(records[1].result.verdict, Verdict::holds) << records[1].result.evidence;
+}
+
+}  // namespace
+}  // namespace ppfxt::numeric

@@ -1,0 +1,131 @@
+// Tests of numeric/control/scenario.hpp: the shipped scenarios parse; errors name file, line and key.
+#include "numeric/control/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace ppfxt::numeric {
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string sim1_text() {
+  return read_text(std::string(PPFXT_SOURCE_DIR) + "/scenarios/sim1.toml");
+}
+
+/// The message of the invalid_argument that parsing `text` throws ("" if none).
+std::string parse_error(const std::string& text) {
+  try {
+    parse_scenario(text, "test.toml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// The 1-based line of the first line of `text` that starts with `prefix`.
+int line_of(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.rfind(prefix, 0) == 0) return n;
+  }
+  return -1;
+}
+
+std::string replace_line(std::string text, const std::string& prefix, const std::string& with) {
+  const auto pos = text.find("\n" + prefix);
+  EXPECT_NE(pos, std::string::npos) << prefix;
+  const auto end = text.find('\n', pos + 1);
+  return text.replace(pos + 1, end - pos - 1, with);
+}
+
+TEST(Scenario, ShippedScenariosParse) {
+  const Scenario s1 = load_scenario(std::string(PPFXT_SOURCE_DIR) + "/scenarios/sim1.toml");
+  ASSERT_EQ(s1.runs.size(), 5u);
+  EXPECT_EQ(s1.runs[3].m, lemmas::Ratio::make(1, 7));
+  EXPECT_DOUBLE_EQ(s1.runs[3].proposed.ubf_params.n, 1.0 / 7);
+  EXPECT_EQ(s1.runs[4].proposed.ubf, lemmas::UbfVariant::ppc);
+  // e1(0) = -2 pi/15 + pi/18 = -7 pi/90 (PAPER.md)
+  EXPECT_NEAR(s1.runs[0].funnel.params.e0, -7 * std::acos(-1.0) / 90, 1e-15);
+  EXPECT_NEAR(s1.plant.m_e, -0.18057692307692308, 1e-15);
+  const Scenario s2 = load_scenario(std::string(PPFXT_SOURCE_DIR) + "/scenarios/sim2.toml");
+  ASSERT_EQ(s2.runs.size(), 3u);
+  EXPECT_EQ(s2.runs[1].kind, LawKind::proposed_no_pf);
+  EXPECT_FALSE(s2.runs[1].proposed.funnel);
+  EXPECT_EQ(s2.runs[2].kind, LawKind::cfb);
+  EXPECT_DOUBLE_EQ(s2.runs[0].funnel.params.einf_l, 0.01);
+  EXPECT_DOUBLE_EQ(s2.runs[0].proposed.ubf_params.c1, 0.2);
+}
+
+TEST(Scenario, UnknownKeyNamesKeyAndLine) {
+  std::string text = sim1_text();
+  text = replace_line(text, "k12 = 1.5", "k12 = 1.5\nk13 = 2.0");
+  const int line = line_of(text, "k13");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find("test.toml:" + std::to_string(line) + ":"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("law.k13"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key"), std::string::npos) << msg;
+}
+
+TEST(Scenario, OutOfRangeValueNamesKeyLineAndEquation) {
+  std::string text = replace_line(sim1_text(), "k21 = 2.0", "k21 = -2.0");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find("test.toml:" + std::to_string(line_of(text, "k21")) + ":"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("law.k21"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(35)"), std::string::npos) << msg;
+}
+
+TEST(Scenario, ExponentMustBeAnOddRatio) {
+  std::string text = replace_line(sim1_text(), "p = \"3/5\"", "p = \"2/3\"");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find("law.p"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("odd"), std::string::npos) << msg;
+  text = replace_line(sim1_text(), "q = \"5/3\"", "q = 1.6667");
+  EXPECT_NE(parse_error(text).find("exact ratio"), std::string::npos);
+}
+
+TEST(Scenario, RunOverrideErrorsNameTheRun) {
+  std::string text = sim1_text();
+  const auto pos = text.find("m = \"1/5\"");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 9, "mm = \"1/5\"");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find("run.ubf_m1_5.law.mm"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key"), std::string::npos) << msg;
+}
+
+TEST(Scenario, MissingKeyIsAnError) {
+  std::string text = replace_line(sim1_text(), "lambda3 = 0.1", "");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find("law.lambda3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("missing"), std::string::npos) << msg;
+}
+
+TEST(Scenario, FigureMustNameExistingRuns) {
+  std::string text = sim1_text();
+  const auto pos = text.find("runs = [\"ubf_m1_7\"]");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 19, "runs = [\"nope\"]");
+  EXPECT_NE(parse_error(text).find("'nope' is not the name of a [[run]]"), std::string::npos);
+}
+
+TEST(Scenario, TomlSyntaxErrorHasLine) {
+  const std::string msg = parse_error("[plant\nJ_alpha = 1\n");
+  EXPECT_NE(msg.find("test.toml:1:"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace ppfxt::numeric

@@ -1,0 +1,87 @@
+// numeric/engine/recheck.hpp: a near miss is decided by its 50-digit margin, never by the double one;
+// worst cases and witnesses merge across tallies.
+#include "numeric/engine/recheck.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ppfxt::numeric {
+namespace {
+
+auto point(int k) {
+  return [k] { return nlohmann::json{{"k", k}}; };
+}
+
+TEST(MarginTally, ComfortableMarginsAreNotRechecked) {
+  MarginTally t;
+  int rechecks = 0;
+  t.add(
+      1.0, 1.0, [&] { return ++rechecks, mp50(1); }, point(0));
+  t.add(
+      0.5, 1.0, [&] { return ++rechecks, mp50(0.5); }, point(1));
+  EXPECT_EQ(rechecks, 0);
+  EXPECT_EQ(t.samples(), 2u);
+  EXPECT_EQ(t.violations(), 0u);
+  EXPECT_DOUBLE_EQ(t.worst_relative_margin(), 0.5);
+  EXPECT_EQ(t.worst()["point"]["k"], 1);
+  EXPECT_TRUE(t.witness().is_null());
+}
+
+TEST(MarginTally, FalseAlarmInDoubleIsSettledByTheRecheck) {
+  // The double margin says "violated", the 50-digit one says "holds by 1e-30": not a witness.
+  MarginTally t;
+  t.add(
+      -1e-17, 1.0, [] { return mp50("1e-30"); }, point(7));
+  EXPECT_EQ(t.rechecks(), 1u);
+  EXPECT_EQ(t.violations(), 0u);
+  EXPECT_TRUE(t.witness().is_null());
+  EXPECT_NEAR(t.worst()["margin_mp50"].get<double>(), 1e-30, 1e-45);
+}
+
+TEST(MarginTally, ConfirmedViolationBecomesTheWitness) {
+  MarginTally t;
+  t.add(
+      -1e-3, 1.0, [] { return mp50("-1e-3"); }, point(3));
+  EXPECT_EQ(t.violations(), 1u);
+  ASSERT_FALSE(t.witness().is_null());
+  EXPECT_EQ(t.witness()["point"]["k"], 3);
+  EXPECT_LT(t.witness()["margin_mp50"].get<double>(), 0);
+}
+
+TEST(MarginTally, StrictClaimRejectsAnExactZero) {
+  MarginTally non_strict(Strictness::non_strict), strict(Strictness::strict);
+  non_strict.add(
+      0.0, 1.0, [] { return mp50(0); }, point(0));
+  strict.add(
+      0.0, 1.0, [] { return mp50(0); }, point(0));
+  EXPECT_EQ(non_strict.violations(), 0u);
+  EXPECT_EQ(strict.violations(), 1u);
+}
+
+TEST(MarginTally, NanMarginIsRechecked) {
+  MarginTally t;
+  int rechecks = 0;
+  t.add(
+      std::nan(""), 1.0, [&] { return ++rechecks, mp50(1); }, point(0));
+  EXPECT_EQ(rechecks, 1);
+  EXPECT_EQ(t.violations(), 0u);
+}
+
+TEST(MarginTally, MergeKeepsTheSmallestMarginAndAddsCounts) {
+  MarginTally a, b;
+  a.add(
+      0.5, 1.0, [] { return mp50(0.5); }, point(1), 1);
+  b.add(
+      0.25, 1.0, [] { return mp50(0.25); }, point(2), 2);
+  b.add(
+      -1.0, 1.0, [] { return mp50(-1); }, point(3), 3);
+  a.merge(b);
+  EXPECT_EQ(a.samples(), 3u);
+  EXPECT_EQ(a.violations(), 1u);
+  EXPECT_EQ(a.worst()["point"]["k"], 3);
+  EXPECT_EQ(a.witness()["point"]["k"], 3);
+}
+
+}  // namespace
+}  // namespace ppfxt::numeric
