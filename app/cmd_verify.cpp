@@ -22,9 +22,9 @@
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "app/verify_outcome.hpp"
-#include "numeric/claims.hpp"
-#include "numeric/gnuplot.hpp"
-#include "numeric/report.hpp"
+#include "numeric/claims/all_claims.hpp"
+#include "numeric/report/gnuplot.hpp"
+#include "numeric/report/report.hpp"
 
 #if defined(PPFXT_HAVE_SYMBOLIC) && __has_include("symbolic/claims.hpp")
 #include "symbolic/claims.hpp"
@@ -97,7 +97,10 @@ int run_verify(const VerifyOptions& o) {
   if (o.list) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto* spec : selected) {
-      list.push_back({{"id", spec->id}, {"source", spec->source}, {"statement", spec->statement}});
+      list.push_back({{"id", spec->id},
+                      {"source", spec->source},
+                      {"statement", spec->statement},
+                      {"test", spec->test}});
       if (!o.json) fmt::print("{:<40} {:<14} {}\n", spec->id, spec->source, spec->statement);
     }
     if (o.json) print_json(list);
@@ -178,7 +181,7 @@ Command add_verify_command(CLI::App& root) {
   app->add_option("--out", options->out, "report directory")->capture_default_str();
   app->add_option("--only", options->only,
                   "run only the claims whose id matches this shell glob: * ? [abc] [a-z] [!x] "
-                  "\\c (numeric/glob.hpp)")
+                  "\\c (numeric/engine/glob.hpp)")
       ->capture_default_str();
   app->add_option("--shard", options->shard, "run shard K of N (K/N, 0 <= K < N)")
       ->capture_default_str();
@@ -186,8 +189,9 @@ Command add_verify_command(CLI::App& root) {
   app->add_flag("--strict-undecided", options->strict_undecided,
                 "exit 1 if any claim fails or is undecided (a proof that did not finish)");
   app->add_flag("--json", options->json, "print only the report JSON on stdout");
-  app->add_flag("--list", options->list,
-                "list the selected claims (id, source, statement) and exit without running them");
+  app->add_flag(
+      "--list", options->list,
+      "list the selected claims (id, source, statement, test) and exit without running them");
   return {app, [options, app] {
             options->samples_given = app->count("--samples") > 0;
             return run_verify(*options);
