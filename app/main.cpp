@@ -13,6 +13,7 @@
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/exit_status.hpp"
 #include "app/interrupt.hpp"
 
 namespace {
@@ -124,13 +125,11 @@ int main(int argc, char** argv) {
       if (c.app && c.app->parsed()) return finish_stdout(c.run());
     }
     return kBadInput;
-  } catch (const UsageError& e) {
-    fmt::print(stderr, "ppfxt: {}\n", e.what());
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "ppfxt: {}\n", e.what());
-    return kBadInput;
   } catch (const std::exception& e) {
+    if (exit_code_of(e) == kBadInput) {
+      fmt::print(stderr, "ppfxt: {}\n", e.what());
+      return kBadInput;
+    }
     // fmt::print throws when a write to stdout fails (the buffer filled on a full disk).
     if (std::ferror(stdout)) return finish_stdout(kDone);
     fmt::print(stderr, "ppfxt: internal error: {}\n", e.what());
