@@ -15,7 +15,7 @@ void register_inequality_claims(Registry& r);
 /// Theorem 1, Remark 3 / Fig. 2 and the settling bounds on the Section IV runs
 /// (numeric/claims/closed_loop.cpp).
 void register_closed_loop_claims(Registry& r);
-/// Interval (Arb) certificates, verdict `certified` (numeric/proof/certify.cpp).
+/// Interval (Arb) certificates, verdict `certified` (numeric/claims/certified.cpp).
 void register_certified_claims(Registry& r);
 
 /// Every numeric claim, in the paper's order: settling (Lemma 1 - Lemma 4), inequalities

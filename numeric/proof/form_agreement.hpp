@@ -6,7 +6,7 @@
 // witness that the claim's computation is not about the printed statement.
 //
 // Used by the Lemma 7 and Lemma 8 claims (sampled, numeric/claims/inequalities.cpp, and
-// certified, numeric/proof/certify.cpp). Agreements of threads and shards merge.
+// certified, numeric/claims/certified.cpp). Agreements of threads and shards merge.
 #pragma once
 
 #include <cmath>

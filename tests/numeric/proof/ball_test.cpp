@@ -1,5 +1,5 @@
-// Tests of numeric/proof/ball.hpp: known values enclosed, outward-rounded bounds, certainly-predicates,
-// the precision scope, and lemmas/ templates instantiated with Ball.
+// Tests of numeric/proof/ball.hpp: known values enclosed, outward-rounded bounds,
+// certainly-predicates, the precision scope, and lemmas/ templates instantiated with Ball.
 #include "numeric/proof/ball.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// Tests of numeric/certify: each certificate proves its printed claim, reports the supremum
-// enclosure, and a deliberately wrong constant is not certified (with a witness where the
-// wrong claim is false).
-#include "numeric/proof/certify.hpp"
+// Tests of numeric/claims/certified (the interval certificates of Lemmas 7-8 and Remark 1): each
+// certificate proves its printed claim, reports the supremum enclosure, and a deliberately wrong
+// constant is not certified (with a witness where the wrong claim is false).
+#include "numeric/claims/certified.hpp"
 
 #include <fmt/core.h>
 #include <gtest/gtest.h>
@@ -164,29 +164,13 @@ TEST(Certify, Remark1BoxEndsAreExactDecimals) {
   EXPECT_THROW(certify_remark1(bad), std::invalid_argument);
 }
 
-TEST(Certify, MaximizeBelowOnAKnownFunction) {
-  // g(x) = x (1 - x) on [0, 1]: sup 1/4 at 1/2.
-  const BoxFunction g = [](std::span<const Ball> x) { return x[0] * (1 - x[0]); };
-  const std::vector<Range> dom{{0.0, 1.0}};
-  MaxSearchOptions opt;
-  opt.threshold = 0.2500001;
-  opt.sup_tolerance = 1e-9;
-  const MaxSearchResult s = maximize_below(g, dom, opt);
-  EXPECT_EQ(s.outcome, SearchOutcome::certified);
-  EXPECT_LE(s.sup_lower, 0.25);
-  EXPECT_GE(s.sup_upper, 0.25);
-  opt.threshold = 0.2499;
-  EXPECT_EQ(maximize_below(g, dom, opt).outcome, SearchOutcome::refuted);
-  const std::vector<Range> bad{{1.0, 0.0}};
-  EXPECT_THROW(maximize_below(g, bad, opt), std::invalid_argument);
-}
-
 TEST(Certify, RegistryNamesTests) {
   Registry reg;
   register_certified_claims(reg);
   ASSERT_EQ(reg.specs().size(), 4u);
   for (const auto& s : reg.specs()) {
-    EXPECT_NE(s.test.find("tests/numeric/proof/certify_test.cpp:Certify."), std::string::npos) << s.id;
+    EXPECT_NE(s.test.find("tests/numeric/claims/certified_test.cpp:Certify."), std::string::npos)
+        << s.id;
   }
 }
 

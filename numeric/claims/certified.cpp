@@ -1,4 +1,4 @@
-#include "numeric/proof/certify.hpp"
+#include "numeric/claims/certified.hpp"
 
 #include <fmt/core.h>
 
@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -17,365 +16,14 @@
 #include "lemmas/lemma8.hpp"
 #include "lemmas/remark1.hpp"
 #include "numeric/claims/all_claims.hpp"
+#include "numeric/proof/certificate.hpp"
+#include "numeric/proof/dual_ball.hpp"
 #include "numeric/proof/form_agreement.hpp"
-
-namespace ppfxt::numeric::detail {
-
-/// Forward-mode derivative over balls: value and derivative enclosures, enough of the scalar
-/// interface for the lemmas/ gap templates (+ - * /, abs, sqrt, construction from numbers). Used
-/// for the mean-value form g(X) in g(m) + g'(X)(X - m), whose overestimate near a maximum is
-/// second order in the box width (the plain ball evaluation's is first order): the Lemma 8
-/// supremum is narrowed to 1e-11 with a few hundred boxes, and Remark 1 on q <= 20 (where T1/T2
-/// comes within 0.003 of 1) is decided in ~1e5 boxes instead of not at all in 1e6.
-struct DualBall {
-  Ball v, d;
-  DualBall() = default;
-  DualBall(int x) : v(x), d(0) {}     // NOLINT(google-explicit-constructor)
-  DualBall(double x) : v(x), d(0) {}  // NOLINT(google-explicit-constructor)
-  explicit DualBall(const Ball& constant) : v(constant), d(0) {}
-  DualBall(Ball value, Ball deriv) : v(std::move(value)), d(std::move(deriv)) {}
-  friend DualBall operator+(const DualBall& a, const DualBall& b) { return {a.v + b.v, a.d + b.d}; }
-  friend DualBall operator-(const DualBall& a, const DualBall& b) { return {a.v - b.v, a.d - b.d}; }
-  friend DualBall operator-(const DualBall& a) { return {-a.v, -a.d}; }
-  friend DualBall operator*(const DualBall& a, const DualBall& b) {
-    return {a.v * b.v, a.d * b.v + a.v * b.d};
-  }
-  friend DualBall operator/(const DualBall& a, const DualBall& b) {
-    const Ball q = a.v / b.v;
-    return {q, (a.d - q * b.d) / b.v};
-  }
-  friend DualBall abs(const DualBall& a) {
-    if (a.v.certainly_nonnegative()) return a;
-    if (a.v.certainly_negative()) return -a;
-    return {abs(a.v), a.d * Ball::interval(-1, 1)};  // |x|' in [-1, 1]
-  }
-  friend DualBall sqrt(const DualBall& a) {
-    const Ball s = sqrt(a.v);
-    return {s, a.d / (2 * s)};
-  }
-  friend DualBall exp(const DualBall& a) {
-    const Ball e = exp(a.v);
-    return {e, e * a.d};
-  }
-  friend DualBall log(const DualBall& a) { return {log(a.v), a.d / a.v}; }
-  friend DualBall pow(const DualBall& a, const DualBall& b) {
-    const Ball v = pow(a.v, b.v);
-    return {v, v * (b.d * log(a.v) + b.v * a.d / a.v)};
-  }
-};
-
-/// Gamma with derivative Gamma(x) psi(x) x' (arb_digamma).
-inline DualBall dual_gamma(const DualBall& a) {
-  const Ball g = ScalarOps<Ball>::tgamma(a.v);
-  Ball psi;
-  arb_digamma(psi.get(), a.v.get(), ball_precision());
-  return {g, g * psi * a.d};
-}
-/// max of two functions: where the order is not certain, the slope of max(f, g) between two
-/// points lies in the hull of the two slopes (Lebourg's mean value theorem for the Clarke
-/// gradient), so the hull of the derivative enclosures is a valid slope enclosure.
-inline DualBall dual_max(const DualBall& a, const DualBall& b) {
-  if (a.v > b.v) return a;
-  if (b.v > a.v) return b;
-  return {ScalarOps<Ball>::max(a.v, b.v), Ball::hull(a.d, b.d)};
-}
-inline DualBall dual_min(const DualBall& a, const DualBall& b) {
-  if (a.v < b.v) return a;
-  if (b.v < a.v) return b;
-  return {ScalarOps<Ball>::min(a.v, b.v), Ball::hull(a.d, b.d)};
-}
-
-}  // namespace ppfxt::numeric::detail
-
-namespace ppfxt {
-template <>
-struct ScalarOps<numeric::detail::DualBall> {
-  using D = numeric::detail::DualBall;
-  static D pi() { return {Ball::pi(), Ball(0)}; }
-  static D tgamma(const D& x) { return numeric::detail::dual_gamma(x); }
-  static D max(const D& a, const D& b) { return numeric::detail::dual_max(a, b); }
-  static D min(const D& a, const D& b) { return numeric::detail::dual_min(a, b); }
-};
-}  // namespace ppfxt
 
 namespace ppfxt::numeric {
 
 namespace {
 using detail::DualBall;
-
-struct Box {
-  std::vector<double> lo, hi;
-  double upper = 0;  // upper end of g on the box
-  int depth = 0;
-};
-struct ByUpper {
-  bool operator()(const Box& a, const Box& b) const { return a.upper < b.upper; }
-};
-
-std::vector<Ball> balls_of(const std::vector<double>& lo, const std::vector<double>& hi) {
-  std::vector<Ball> out;
-  out.reserve(lo.size());
-  for (std::size_t i = 0; i < lo.size(); ++i) out.push_back(Ball::interval(lo[i], hi[i]));
-  return out;
-}
-
-/// Upper end of g on a box; +inf for a non-finite ball (a division by a ball containing 0).
-double upper_of(const Ball& b) {
-  return b.is_finite() ? b.upper() : std::numeric_limits<double>::infinity();
-}
-
-nlohmann::json point_json(const std::vector<double>& x, const std::vector<std::string>& names) {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < x.size() && i < names.size(); ++i) j[names[i]] = x[i];
-  return j;
-}
-
-std::string fmt_range(double lo, double hi) { return fmt::format("[{:.12g}, {:.12g}]", lo, hi); }
-
-/// The tighter of the plain ball evaluation and the mean-value form of f on the ball x.
-template <class F>
-Ball mean_value_enclosure(const F& f, const Ball& x) {
-  const Ball plain = f(x);
-  if (x.is_exact()) return plain;
-  const Ball mid(x.midpoint());
-  const Ball slope = f(DualBall(x, Ball(1))).d;
-  const Ball mvf = f(DualBall(mid, Ball(0))).v + slope * (x - mid);
-  return mvf.is_finite() && mvf.upper() < plain.upper() ? mvf : plain;
-}
-
-}  // namespace
-
-MaxSearchResult maximize_below(const BoxFunction& g, std::span<const Range> domain,
-                               const MaxSearchOptions& opt) {
-  if (domain.empty()) throw std::invalid_argument("maximize_below: empty domain");
-  for (const auto& [lo, hi] : domain) {
-    if (!(lo <= hi)) throw std::invalid_argument("maximize_below: inverted range");
-  }
-  BallPrecision precision(opt.precision_bits);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double refute_at = std::isnan(opt.refute_threshold) ? opt.threshold : opt.refute_threshold;
-  const std::size_t n = domain.size();
-  MaxSearchResult res;
-  res.sup_lower = -std::numeric_limits<double>::infinity();
-  std::priority_queue<Box, std::vector<Box>, ByUpper> queue;
-  std::vector<Box> stuck;  // boxes at the minimal width, not below the threshold
-  double stuck_upper = -std::numeric_limits<double>::infinity();
-
-  auto probe_midpoint = [&](const Box& b) {
-    std::vector<double> mid(n);
-    for (std::size_t i = 0; i < n; ++i) mid[i] = 0.5 * (b.lo[i] + b.hi[i]);
-    std::vector<Ball> pt;
-    for (double m : mid) pt.emplace_back(m);
-    const Ball v = g(pt);
-    ++res.boxes;
-    if (v.is_finite() && v.lower() > res.sup_lower) {
-      res.sup_lower = v.lower();
-      res.argmax = mid;
-    }
-  };
-  auto push = [&](Box b) {
-    b.upper = upper_of(g(balls_of(b.lo, b.hi)));
-    ++res.boxes;
-    res.max_depth = std::max(res.max_depth, b.depth);
-    probe_midpoint(b);
-    queue.push(std::move(b));
-  };
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-
-  Box root;
-  for (const auto& [lo, hi] : domain) {
-    root.lo.push_back(lo);
-    root.hi.push_back(hi);
-  }
-  push(root);
-
-  while (true) {
-    const double top = queue.empty() ? -std::numeric_limits<double>::infinity() : queue.top().upper;
-    res.sup_upper = std::max(top, stuck_upper);
-    if (res.sup_lower >= refute_at) {
-      res.outcome = SearchOutcome::refuted;  // a point ball lies certainly at or above threshold
-      break;
-    }
-    if (res.sup_upper < opt.threshold &&
-        (opt.sup_tolerance <= 0 || res.sup_upper - res.sup_lower <= opt.sup_tolerance ||
-         queue.empty())) {
-      res.outcome = SearchOutcome::certified;
-      break;
-    }
-    const bool out_of_boxes = res.boxes >= opt.max_boxes;
-    const bool out_of_time = elapsed() >= opt.max_seconds;
-    if (queue.empty() || out_of_boxes || out_of_time) {
-      // Every box below the threshold proves the claim (only the width of the supremum
-      // enclosure was not reached); otherwise what is left is reported.
-      if (res.sup_upper < opt.threshold) {
-        res.outcome = SearchOutcome::certified;
-      } else {
-        res.outcome = SearchOutcome::undecided;
-        res.stop_reason = queue.empty()  ? "minimal box width reached"
-                          : out_of_boxes ? "box budget"
-                                         : "time budget";
-      }
-      break;
-    }
-    Box b = queue.top();
-    queue.pop();
-    // Split the widest coordinate, measured in units of its domain width.
-    std::size_t k = 0;
-    double widest = -1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double span = domain[i].second - domain[i].first;
-      const double w = span > 0 ? (b.hi[i] - b.lo[i]) / span : 0;
-      if (w > widest) widest = w, k = i;
-    }
-    if (widest < opt.min_width) {
-      stuck_upper = std::max(stuck_upper, b.upper);
-      if (!(b.upper < opt.threshold)) stuck.push_back(std::move(b));
-      continue;
-    }
-    const double mid = 0.5 * (b.lo[k] + b.hi[k]);
-    Box left = b, right = b;
-    left.hi[k] = mid;
-    right.lo[k] = mid;
-    left.depth = right.depth = b.depth + 1;
-    push(std::move(left));
-    push(std::move(right));
-  }
-  if (res.outcome == SearchOutcome::undecided) {
-    auto add_left = [&](const Box& b) {
-      if (b.upper < opt.threshold) return;
-      if (res.left_hull.empty()) {
-        for (std::size_t i = 0; i < n; ++i) res.left_hull.emplace_back(b.lo[i], b.hi[i]);
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        res.left_hull[i].first = std::min(res.left_hull[i].first, b.lo[i]);
-        res.left_hull[i].second = std::max(res.left_hull[i].second, b.hi[i]);
-      }
-      ++res.left_boxes;
-    };
-    for (const auto& b : stuck) add_left(b);
-    while (!queue.empty()) {
-      add_left(queue.top());
-      queue.pop();
-    }
-  }
-  return res;
-}
-
-namespace {
-
-/// `[lo, hi]` of a domain coordinate; an infinite end is JSON null.
-nlohmann::json range_json(double lo, double hi) {
-  auto end = [](double x) {
-    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-  };
-  return nlohmann::json::array({end(lo), end(hi)});
-}
-
-/// The part of a claim's domain a certificate could not close (a tail, or boxes of a search).
-struct Left {
-  std::string reason;
-  nlohmann::json detail = nlohmann::json::object();
-};
-
-/// What a certificate computed, turned into the verdict and the `certificate` JSON of
-/// DESIGN.md section 4: `certified` only when every search certified, every tail closed and the
-/// stable form agreed with the printed one; `fails` on a rigorous witness; else `undecided`.
-struct CertificateBuilder {
-  nlohmann::json domain = nlohmann::json::object();  ///< the claim's domain, with "open"
-  long precision_bits = 0;
-  std::uint64_t boxes = 0;
-  int max_depth = 0;
-  nlohmann::json enclosure = nullptr;
-  std::vector<Left> left;
-  nlohmann::json witness = nullptr;
-  bool form_ok = true;
-
-  void add_search(const std::string& name, const MaxSearchResult& s,
-                  const std::vector<std::string>& vars) {
-    boxes += s.boxes;
-    max_depth = std::max(max_depth, s.max_depth);
-    if (s.outcome == SearchOutcome::undecided) {
-      nlohmann::json hull = nlohmann::json::object();
-      for (std::size_t i = 0; i < s.left_hull.size() && i < vars.size(); ++i) {
-        hull[vars[i]] = range_json(s.left_hull[i].first, s.left_hull[i].second);
-      }
-      left.push_back({name + ": " + s.stop_reason,
-                      {{"boxes", s.left_boxes},
-                       {"union", hull},
-                       {"sup_upper", s.sup_upper},
-                       {"sup_lower", s.sup_lower}}});
-    }
-  }
-  void add_form_check(const FormAgreement& f) {
-    if (!f.ok()) {
-      form_ok = false;
-      if (witness.is_null()) {
-        witness = f.json();
-        witness["note"] =
-            "the cancellation-free form certified differs from the printed formula at 50 digits";
-      }
-    }
-  }
-  ClaimResult finish(ClaimResult r) const {
-    if (!witness.is_null()) {
-      r.verdict = Verdict::fails;
-      r.witness = witness;
-    } else if (left.empty() && form_ok) {
-      r.verdict = Verdict::certified;
-    } else {
-      r.verdict = Verdict::undecided;
-    }
-    nlohmann::json left_json = nullptr;
-    if (r.verdict == Verdict::undecided) {
-      left_json = nlohmann::json::array();
-      for (const auto& l : left) {
-        nlohmann::json j = l.detail;
-        j["reason"] = l.reason;
-        left_json.push_back(j);
-      }
-    }
-    r.samples = boxes;
-    r.certificate = {{"domain", domain},       {"boxes", boxes},
-                     {"max_depth", max_depth}, {"precision_bits", precision_bits},
-                     {"enclosure", enclosure}, {"left", left_json}};
-    return r;
-  }
-};
-
-void fill_search(ClaimResult& r, const MaxSearchResult& s, const std::vector<std::string>& names) {
-  r.worst = nlohmann::json{{"sup_lower", s.sup_lower},
-                           {"sup_upper", s.sup_upper},
-                           {"argmax", point_json(s.argmax, names)},
-                           {"boxes", s.boxes},
-                           {"max_depth", s.max_depth}};
-}
-
-/// A point ball lying entirely at or above `bound`: the rigorous counterexample of a search.
-nlohmann::json witness_of(const MaxSearchResult& s, const std::vector<std::string>& names,
-                          const std::string& what) {
-  return nlohmann::json{{"point", point_json(s.argmax, names)},
-                        {"value_lower_bound", s.sup_lower},
-                        {"note", "Arb ball at the point lies certainly above " + what}};
-}
-
-const char* outcome_name(SearchOutcome o) {
-  switch (o) {
-    case SearchOutcome::certified:
-      return "certified";
-    case SearchOutcome::refuted:
-      return "refuted";
-    case SearchOutcome::undecided:
-      return "undecided";
-  }
-  return "?";
-}
-
-void apply_budget(MaxSearchOptions& opt, const CertifyBudget& b) {
-  if (b.max_boxes > 0) opt.max_boxes = b.max_boxes;
-  if (b.max_seconds > 0) opt.max_seconds = b.max_seconds;
-}
 
 /// Grid of the 50-digit stable-vs-printed check: x = 10^(k/4), k = -32..32 (1e-8 .. 1e8).
 constexpr int kFormGridQuarterDecades = 32;
@@ -392,6 +40,19 @@ FormAgreement lemma8_form_check(const Stable& stable, const Printed& printed) {
     });
   }
   return forms;
+}
+
+/// The certificate of a Lemma 8 bound: the domain (v real, dv > 0, open), the search on v in
+/// [0, V] and, if it refuted, its witness (a point ball above `bound_text`).
+CertificateBuilder lemma8_certificate(const MaxSearchResult& s, long precision_bits,
+                                      const std::string& bound_text) {
+  CertificateBuilder c;
+  c.domain = {
+      {"v", range_json(-HUGE_VAL, HUGE_VAL)}, {"delta_v", range_json(0, HUGE_VAL)}, {"open", true}};
+  c.precision_bits = precision_bits;
+  c.add_search("v in [0, V]", s, {"v"});
+  if (s.outcome == SearchOutcome::refuted) c.witness = witness_of(s, {"v"}, bound_text);
+  return c;
 }
 
 }  // namespace
@@ -423,12 +84,7 @@ ClaimResult certify_lemma8_sqrt_bound(long num, long den, double v_max,
   const BoxFunction g = [&](std::span<const Ball> x) { return mean_value_enclosure(gap, x[0]); };
   const std::vector<Range> domain{{0.0, v_max}};
   const MaxSearchResult s = maximize_below(g, domain, opt);
-  CertificateBuilder c;
-  c.domain = {
-      {"v", range_json(-HUGE_VAL, HUGE_VAL)}, {"delta_v", range_json(0, HUGE_VAL)}, {"open", true}};
-  c.precision_bits = kPrecisionBits;
-  c.add_search("v in [0, V]", s, {"v"});
-  if (s.outcome == SearchOutcome::refuted) c.witness = witness_of(s, {"v"}, "num/den");
+  CertificateBuilder c = lemma8_certificate(s, kPrecisionBits, "num/den");
   // Tail v >= V: x = 1/(v^4 + v^2 + 1) <= 1/v^4 and 1 + sqrt(1 - x) >= 1, so
   // gap(v) <= v x <= 1/v^3 <= 1/V^3, below the bound and below what the search reached.
   const Ball tail = Ball(1) / pow(Ball(v_max), 3);
@@ -486,12 +142,7 @@ ClaimResult certify_lemma8_atan_bound(const std::string& factor, double v_max,
   };
   const std::vector<Range> domain{{0.0, v_max}};
   const MaxSearchResult s = maximize_below(g, domain, opt);
-  CertificateBuilder c;
-  c.domain = {
-      {"v", range_json(-HUGE_VAL, HUGE_VAL)}, {"delta_v", range_json(0, HUGE_VAL)}, {"open", true}};
-  c.precision_bits = kPrecisionBits;
-  c.add_search("v in [0, V]", s, {"v"});
-  if (s.outcome == SearchOutcome::refuted) c.witness = witness_of(s, {"v"}, "factor (2/pi)");
+  CertificateBuilder c = lemma8_certificate(s, kPrecisionBits, "factor (2/pi)");
   // Tail v >= V: atan(y) <= y - y^3/3 + y^5/5 for y = 1/v > 0, so
   //   gap(v) = (2/pi) v atan(1/v) <= (2/pi) (1 - 1/(3 v^2) + 1/(5 v^4)) < (2/pi)
   // whenever 5 v^2 > 3; it is below factor (2/pi) for every v >= V when factor >= 1.
@@ -807,27 +458,27 @@ void register_certified_claims(Registry& reg) {
   };
   reg.add({"lemma8.sqrt_bound.certified", "Lemma 8, (19)",
            "0 <= |v| - v^2 sqrt((v^2 + dv^2)/(v^4 + v^2 dv^2 + dv^4)) < 0.2576 dv for all real v",
-           "tests/numeric/proof/certify_test.cpp:Certify.Lemma8SqrtBound",
+           "tests/numeric/claims/certified_test.cpp:Certify.Lemma8SqrtBound",
            [budget](const RunContext& ctx) {
              return certify_lemma8_sqrt_bound(lemmas::kLemma8PrintedConstantNum,
                                               lemmas::kLemma8PrintedConstantDen, 4, budget(ctx));
            }});
   reg.add({"lemma8.atan_bound.certified", "Lemma 8, (20)",
            "0 <= |v| - (2/pi) v atan(v/dv) < (2/pi) dv for all real v",
-           "tests/numeric/proof/certify_test.cpp:Certify.Lemma8AtanBound",
+           "tests/numeric/claims/certified_test.cpp:Certify.Lemma8AtanBound",
            [budget](const RunContext& ctx) {
              return certify_lemma8_atan_bound("1", 10, budget(ctx));
            }});
-  reg.add({"lemma7.bound.certified", "Lemma 7, (18)",
-           "0 <= |w| - w^2 sqrt((w^2+delta^2+eps^2)/((w^2+eps^2)(w^2+delta^2))) < eps delta / "
-           "sqrt(eps^2+delta^2) for all real w and delta, eps > 0",
-           "tests/numeric/proof/certify_test.cpp:Certify.Lemma7Bound", [budget](const RunContext& ctx) {
-             return certify_lemma7_bound("1", 1e-3, budget(ctx));
-           }});
+  reg.add(
+      {"lemma7.bound.certified", "Lemma 7, (18)",
+       "0 <= |w| - w^2 sqrt((w^2+delta^2+eps^2)/((w^2+eps^2)(w^2+delta^2))) < eps delta / "
+       "sqrt(eps^2+delta^2) for all real w and delta, eps > 0",
+       "tests/numeric/claims/certified_test.cpp:Certify.Lemma7Bound",
+       [budget](const RunContext& ctx) { return certify_lemma7_bound("1", 1e-3, budget(ctx)); }});
   reg.add({"remark1.t1_lt_t2.certified", "Remark 1, (8)",
            "T1 < T2, here on p in [0.05, 0.95], q in [1.05, 20], tau in [0.05, 0.95], mu1/mu2 in "
            "[1e-3, 1e3]",
-           "tests/numeric/proof/certify_test.cpp:Certify.Remark1T1BelowT2",
+           "tests/numeric/claims/certified_test.cpp:Certify.Remark1T1BelowT2",
            [budget](const RunContext& ctx) { return certify_remark1({}, "1", budget(ctx)); }});
 }
 
