@@ -17,12 +17,8 @@
 namespace ppfxt::symbolic {
 
 using GiNaC::ex;
-using lemmas::PfSide;
-using lemmas::PfVariant;
-using lemmas::UbfVariant;
-using ppfxt::numeric::ClaimResult;
-using ppfxt::numeric::Finding;
-using ppfxt::numeric::Verdict;
+using lemmas::PfSide, lemmas::PfVariant, lemmas::UbfVariant;
+using ppfxt::numeric::ClaimResult, ppfxt::numeric::Finding, ppfxt::numeric::Verdict;
 
 namespace {
 

@@ -10,10 +10,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance, relative to the size of the terms c1 s_l^-m + c2 s_u^-n (+|e1| for (30)):
 /// 2^-46 (64 ulp). The distances s = e1 - K are exact or 1-ulp roundings of the inputs, and

@@ -7,10 +7,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance for T1, (9) and R6/R7: 2^-44 (~5.7e-14, 256 ulp). The formulas chain two
 /// Gamma calls (std::tgamma, a few ulp), a pow whose exponent l times ln(c1/c2) (up to ~20 in the
@@ -35,15 +32,9 @@ double reflection_rel(double l) { return kLemma1Rel * std::max(1.0, 1.0 / (1.0 -
   return near_rel(got, want, rel);
 }
 
-template <class T>
-SettlingParams<T> row_params(const nlohmann::json& r) {
-  return {param<T>(r, "p"),   param<T>(r, "q"),   param<T>(r, "mu1"),
-          param<T>(r, "mu2"), param<T>(r, "mu3"), param<T>(r, "tau")};
-}
-
 TEST(Lemma1Table, DoubleMatchesTable) {
   for (const auto& r : table().at("lemma1")) {
-    const auto s = row_params<double>(r);
+    const auto s = settling_row<double>(r);
     SCOPED_TRACE(r.at("params").dump());
     EXPECT_TRUE(near_rel(reflection_l(s.p, s.q), r["l"], kLemma1Rel));
     EXPECT_TRUE(near_rel(settling_time_lemma1_split7(s), r["T1_split7"], kLemma1Rel));
@@ -60,7 +51,7 @@ TEST(Lemma1Table, DoubleMatchesTable) {
 
 TEST(Lemma1Table, Mp50AgreesTo45Digits) {
   for (const auto& r : table().at("lemma1")) {
-    const auto s = row_params<mp50>(r);
+    const auto s = settling_row<mp50>(r);
     SCOPED_TRACE(r.at("params").dump());
     EXPECT_TRUE(agrees_digits(settling_time_lemma1_split7(s), r["T1_split7"]));
     EXPECT_TRUE(agrees_digits(settling_time_lemma1_split6(s), r["T1_split6"]));

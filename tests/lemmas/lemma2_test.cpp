@@ -9,10 +9,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance for (10), measured against the size of its terms Tbar pi/2: 2^-44 (256 ulp).
 /// (10) is Tbar (pi/2 - atan x); for large x the difference is ~1/x while atan(x) carries about
@@ -24,12 +21,6 @@ inline constexpr double kLemma2Rel = 0x1.0p-44;
 /// the condition of the integrand's evaluation (pow with exponents up to (q-p)/(q-1) ~ 2).
 inline constexpr double kTightQuadratureRel = 0x1.0p-40;
 
-template <class T>
-SettlingParams<T> row_params(const nlohmann::json& r) {
-  return {param<T>(r, "p"),   param<T>(r, "q"),   param<T>(r, "mu1"),
-          param<T>(r, "mu2"), param<T>(r, "mu3"), param<T>(r, "tau")};
-}
-
 /// The size of the terms (10) is a difference of: Tbar pi/2.
 mp50 terms(const nlohmann::json& r) {
   return test::ref(r["Tbar"]) * boost::math::constants::pi<mp50>() / 2;
@@ -37,7 +28,7 @@ mp50 terms(const nlohmann::json& r) {
 
 TEST(Lemma2Table, DoubleMatchesTable) {
   for (const auto& r : table().at("lemma2")) {
-    const auto s = row_params<double>(r);
+    const auto s = settling_row<double>(r);
     SCOPED_TRACE(r.at("params").dump());
     const mp50 scale = terms(r);
     EXPECT_TRUE(near_rel(lemma2_tbar(s), r["Tbar"], kLemma2Rel));
@@ -49,7 +40,7 @@ TEST(Lemma2Table, DoubleMatchesTable) {
 
 TEST(Lemma2Table, Mp50AgreesTo45Digits) {
   for (const auto& r : table().at("lemma2")) {
-    const auto s = row_params<mp50>(r);
+    const auto s = settling_row<mp50>(r);
     SCOPED_TRACE(r.at("params").dump());
     const mp50 scale = terms(r);
     EXPECT_TRUE(agrees_digits(lemma2_tbar(s), r["Tbar"]));
@@ -62,7 +53,7 @@ TEST(Lemma2Table, Mp50AgreesTo45Digits) {
 
 TEST(Lemma2Properties, EqualsLemma3WithAEquals2) {
   for (const auto& r : table().at("lemma2")) {
-    const auto s = row_params<mp50>(r);
+    const auto s = settling_row<mp50>(r);
     const mp50 l2 = settling_time_lemma2(s), l3 = settling_time_lemma3(2, s);
     EXPECT_LT(static_cast<double>(abs(l2 - l3) / terms(r)), 1e-45) << r.at("params").dump();
   }
@@ -74,15 +65,15 @@ TEST(Lemma2Properties, EqualsTightLemma4WhenPPlusQIsTwo) {
   // (the double arctan form cancels for large arguments, the quadrature does not).
   for (const auto& r : table().at("lemma2")) {
     SCOPED_TRACE(r.at("params").dump());
-    EXPECT_TRUE(near_rel(settling_time_lemma4_tight(row_params<double>(r)), r["bound"],
+    EXPECT_TRUE(near_rel(settling_time_lemma4_tight(settling_row<double>(r)), r["bound"],
                          kTightQuadratureRel));
-    EXPECT_TRUE(agrees_digits(settling_time_lemma4_tight(row_params<mp50>(r)), r["bound"]));
+    EXPECT_TRUE(agrees_digits(settling_time_lemma4_tight(settling_row<mp50>(r)), r["bound"]));
   }
 }
 
 TEST(Lemma2Properties, BelowT1WhenMu3IsPositiveAndEqualAtMu3Zero) {
   for (const auto& r : table().at("lemma2")) {
-    auto s = row_params<double>(r);
+    auto s = settling_row<double>(r);
     EXPECT_LT(settling_time_lemma2(s), settling_time_lemma1(s) * (1 + 1e-12));
     s.mu3 = 0;  // arctan(0): (10) becomes Tbar pi/2, which is T1 of (5) for p + q = 2
     EXPECT_NEAR(settling_time_lemma2(s) / settling_time_lemma1(s), 1.0, 1e-13);

@@ -10,10 +10,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance of I_a(x), relative to the size of its terms: 2^-46 (64 ulp). (13) sums up
 /// to 8 atan and 8 log terms of size up to ln(x^2) ~ 28 (x = 1e6) that cancel to O(1), so its
@@ -36,12 +33,6 @@ T ia_terms(int a, const T& x) {
     sum += abs(cos(phi) * log(x * x - T(2) * x * cos(phi) + T(1))) / T(a);
   }
   return sum;
-}
-
-template <class T>
-SettlingParams<T> row_params(const nlohmann::json& r) {
-  return {param<T>(r, "p"),   param<T>(r, "q"),   param<T>(r, "mu1"),
-          param<T>(r, "mu2"), param<T>(r, "mu3"), param<T>(r, "tau")};
 }
 
 TEST(Lemma3Table, IaMatchesTableForAFrom2To16) {
@@ -71,8 +62,8 @@ TEST(Lemma3Table, T3T4MatchTable) {
   for (const auto& r : table().at("lemma3")) {
     const int a = r["a"].get<int>();
     SCOPED_TRACE("a=" + std::to_string(a) + " " + r.at("params").dump());
-    const auto sd = row_params<double>(r);
-    const auto sm = row_params<mp50>(r);
+    const auto sd = settling_row<double>(r);
+    const auto sm = settling_row<mp50>(r);
     const mp50 s3 = test::ref(r["T3_terms"]), s4 = test::ref(r["T4_terms"]);
     EXPECT_TRUE(near_rel(lemma3_x3(a, sd), r["x3"], kLemma3Rel));
     EXPECT_TRUE(near_rel(lemma3_x4(a, sd), r["x4"], kLemma3Rel));
@@ -117,7 +108,7 @@ TEST(Lemma3Properties, IaApproachesTheFullIntegral) {
 TEST(Lemma3Properties, EqualsTightLemma4) {
   for (const auto& r : table().at("lemma3")) {
     const int a = r["a"].get<int>();
-    const auto s = row_params<double>(r);
+    const auto s = settling_row<double>(r);
     EXPECT_NEAR(settling_time_lemma3(a, s) / settling_time_lemma4_tight(s), 1.0, 1e-11)
         << "a=" << a;
   }

@@ -9,11 +9,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::ref;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance of the quadrature-based values (I_ef, T5, T6 and the tight bound): 2^-40
 /// (~9e-13), relative to the size of the terms. tanh-sinh stops at sqrt(eps) on its error
@@ -30,20 +26,14 @@ Ratio ratio_of(const std::string& s) {
   return Ratio::make(std::stoll(s.substr(0, slash)), std::stoll(s.substr(slash + 1)));
 }
 
-template <class T>
-SettlingParams<T> row_params(const nlohmann::json& r) {
-  return {param<T>(r, "p"),   param<T>(r, "q"),   param<T>(r, "mu1"),
-          param<T>(r, "mu2"), param<T>(r, "mu3"), param<T>(r, "tau")};
-}
-
 double tolerance_for(Ratio p, Ratio q) { return p.den * q.den >= 1000 ? kIefArgRel : kLemma4Rel; }
 
 TEST(Lemma4Table, AsPrintedMatchesTable) {
   for (const auto& r : table().at("lemma4")) {
     SCOPED_TRACE(r.at("params").dump());
     const Ratio p = ratio_of(r["params"]["p"]), q = ratio_of(r["params"]["q"]);
-    const auto sd = row_params<double>(r);
-    const auto sm = row_params<mp50>(r);
+    const auto sd = settling_row<double>(r);
+    const auto sm = settling_row<mp50>(r);
     const double tol = tolerance_for(p, q);
     // T5 = full - I_ef: the terms are |T5 + Ief5| + |Ief5|.
     const mp50 s5 = abs(ref(r["T5"]) + ref(r["Ief5"])) + abs(ref(r["Ief5"]));
@@ -64,8 +54,8 @@ TEST(Lemma4Table, AsPrintedMatchesTable) {
 TEST(Lemma4Table, TightMatchesTable) {
   for (const auto& r : table().at("lemma4")) {
     SCOPED_TRACE(r.at("params").dump());
-    const auto sd = row_params<double>(r);
-    const auto sm = row_params<mp50>(r);
+    const auto sd = settling_row<double>(r);
+    const auto sm = settling_row<mp50>(r);
     EXPECT_TRUE(near_rel(settling_time_lemma4_tight_split6(sd), r["tight_split6"], kLemma4Rel));
     EXPECT_TRUE(near_rel(settling_time_lemma4_tight_split7(sd), r["tight_split7"], kLemma4Rel));
     EXPECT_TRUE(near_rel(settling_time_lemma4_tight(sd), r["tight"], kLemma4Rel));
@@ -86,7 +76,7 @@ TEST(Lemma4Properties, PrintedIsNeverBelowTight) {
 
 TEST(Lemma4Properties, AtMu3ZeroBothAreTheEntriesOfT1) {
   for (const auto& r : table().at("lemma4")) {
-    auto s = row_params<double>(r);
+    auto s = settling_row<double>(r);
     s.mu3 = 0;
     const Ratio p = ratio_of(r["params"]["p"]), q = ratio_of(r["params"]["q"]);
     EXPECT_NEAR(settling_time_lemma4_tight(s) / settling_time_lemma1(s), 1.0, 1e-12);

@@ -7,11 +7,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::ref;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance of (16): 2^-46 (64 ulp). pow(|psi|, g) has relative error ~ eps (1 + g ln|psi|)
 /// from the rounding of g ln|psi| (up to 20 * ln 1.5 and 2 * ln 1e8 = 37 in the table).

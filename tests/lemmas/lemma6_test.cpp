@@ -9,10 +9,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::ref;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance of (17): 2^-46 (64 ulp): a sum of at most 5 positive terms and one pow
 /// whose exponent times log of the base is at most ~20.

@@ -8,11 +8,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::ref;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// Cancellation-free gap and the bound in double: 2^-48 (16 ulp): a handful of products and
 /// quotients, one sqrt, no cancellation (x and 1 + sqrt(1 - x) are sums of positives).

@@ -9,11 +9,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::ref;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// Cancellation-free gaps in double: 2^-48 (16 ulp): products, one quotient, sqrt or atan, no
 /// cancellation.

@@ -12,10 +12,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance of K(t), relative to the size of its terms |A| + |K_inf| (K = A g(t) + K_inf
 /// cancels where A g(t) ~ -K_inf): 2^-46 (64 ulp). Near Ts the argument a t/(Ts - t) is ~1e3

@@ -8,10 +8,7 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// double tolerance of the tanh-sinh integrals: 2^-40 (~9e-13). The quadrature stops at
 /// sqrt(eps) on its error estimate (the error left is a few eps), and the prefactor

@@ -8,26 +8,17 @@
 
 namespace ppfxt::lemmas {
 namespace {
-using test::agrees_digits;
-using test::near_rel;
-using test::param;
-using test::table;
+using namespace test;  // tests/lemmas/table.hpp
 
 /// T2 is two divisions and a sum of positive terms: 8 ulp (2^-49) covers the rounding of the
 /// products, quotients and the sum (each <= 0.5 ulp; the inputs are exact).
 inline constexpr double kT2Rel = 0x1.0p-49;
 
-template <class T>
-SettlingParams<T> row_params(const nlohmann::json& r) {
-  return {param<T>(r, "p"),   param<T>(r, "q"),   param<T>(r, "mu1"),
-          param<T>(r, "mu2"), param<T>(r, "mu3"), param<T>(r, "tau")};
-}
-
 TEST(Remark1Table, T2MatchesTable) {
   for (const auto& r : table().at("lemma1")) {
     SCOPED_TRACE(r.at("params").dump());
-    EXPECT_TRUE(near_rel(settling_time_classical(row_params<double>(r)), r["T2"], kT2Rel));
-    EXPECT_TRUE(agrees_digits(settling_time_classical(row_params<mp50>(r)), r["T2"]));
+    EXPECT_TRUE(near_rel(settling_time_classical(settling_row<double>(r)), r["T2"], kT2Rel));
+    EXPECT_TRUE(agrees_digits(settling_time_classical(settling_row<mp50>(r)), r["T2"]));
   }
 }
 

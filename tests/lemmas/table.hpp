@@ -17,6 +17,7 @@
 #include <string>
 
 #include "lemmas/scalar.hpp"
+#include "lemmas/settling_params.hpp"
 
 namespace ppfxt::test {
 
@@ -83,6 +84,13 @@ inline ::testing::AssertionResult agrees_digits(const mp50& got, const nlohmann:
   return ::testing::AssertionFailure()
          << "mp50 " << got.str(50) << " vs table " << want.get<std::string>() << ": relative error "
          << e << " > 1e-" << digits;
+}
+
+/// The settling parameters (p, q, mu1, mu2, mu3, tau) of a table row in the scalar type T.
+template <class T>
+lemmas::SettlingParams<T> settling_row(const nlohmann::json& r) {
+  return {param<T>(r, "p"),   param<T>(r, "q"),   param<T>(r, "mu1"),
+          param<T>(r, "mu2"), param<T>(r, "mu3"), param<T>(r, "tau")};
 }
 
 }  // namespace ppfxt::test

@@ -16,11 +16,8 @@ namespace ppfxt::symbolic {
 namespace {
 
 using GiNaC::ex;
-using lemmas::PfSide;
-using lemmas::PfVariant;
-using lemmas::UbfVariant;
-using ppfxt::numeric::ClaimResult;
-using ppfxt::numeric::Verdict;
+using lemmas::PfSide, lemmas::PfVariant, lemmas::UbfVariant;
+using ppfxt::numeric::ClaimResult, ppfxt::numeric::Verdict;
 
 const ppfxt::numeric::Registry& registry() {
   static const ppfxt::numeric::Registry reg = [] {

@@ -9,9 +9,7 @@ namespace ppfxt::symbolic {
 namespace {
 
 using GiNaC::ex;
-using lemmas::PfSide;
-using lemmas::PfVariant;
-using lemmas::UbfVariant;
+using lemmas::PfSide, lemmas::PfVariant, lemmas::UbfVariant;
 
 TEST(Derivation, StableFormEqualsTemplateForEveryPf) {
   for (PfVariant v : all_pf_variants()) {
