@@ -196,4 +196,18 @@ void print_json(const nlohmann::json& j) { fmt::print("{}\n", dump_json(j, 2)); 
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
+numeric::Shard parse_shard(const std::string& text) {
+  static const std::regex form(R"(^\s*(\d+)\s*/\s*(\d+)\s*$)");
+  std::smatch m;
+  if (std::regex_match(text, m, form)) {
+    try {
+      const numeric::Shard s{std::stoull(m[1].str()), std::stoull(m[2].str())};
+      if (s.count >= 1 && s.index < s.count) return s;
+    } catch (const std::out_of_range&) {
+    }
+  }
+  throw UsageError(
+      fmt::format("--shard: '{}' must be K/N with 0 <= K < N (DESIGN.md section 6)", text));
+}
+
 }  // namespace ppfxt::app

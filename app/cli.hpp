@@ -15,6 +15,7 @@
 
 #include "lemmas/rational.hpp"
 #include "lemmas/scalar.hpp"
+#include "numeric/engine/claim.hpp"
 
 namespace ppfxt::app {
 
@@ -58,6 +59,9 @@ std::uint64_t parse_count(const std::string& name, const std::string& text, std:
                           std::uint64_t max, const std::string& what);
 
 /// A subcommand: registered on the CLI11 app, run after parsing if it was selected.
+/// `--shard K/N` (DESIGN.md section 6): 0 <= K < N, N >= 1; throws UsageError otherwise.
+numeric::Shard parse_shard(const std::string& text);
+
 struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;
@@ -78,5 +82,6 @@ Command add_simulate_command(CLI::App& root);
 Command add_eta_command(CLI::App& root);
 Command add_codegen_command(CLI::App& root);
 Command add_certify_command(CLI::App& root);
+Command add_montecarlo_command(CLI::App& root);
 
 }  // namespace ppfxt::app

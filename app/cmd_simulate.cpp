@@ -1,6 +1,6 @@
 // ppfxt simulate SCENARIO.toml --out DIR [--json] [--threads N] (DESIGN.md section 4): runs every
-// [[run]] of the scenario (numeric/control/section4.hpp) and writes DIR/<run>.csv, DIR/summary.json and
-// the scenario's figures DIR/<figure>.png. A bad scenario (unknown key, out-of-range value: the
+// [[run]] of the scenario (numeric/control/section4.hpp) and writes DIR/<run>.csv, DIR/summary.json
+// and the scenario's figures DIR/<figure>.png. A bad scenario (unknown key, out-of-range value: the
 // message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
 // on stdout instead of the table.
 // Before any simulation: --out is checked (app/output_dir.hpp: the folder is written as a whole
@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -22,9 +23,10 @@
 #include "app/cli.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
+#include "numeric/control/montecarlo.hpp"
+#include "numeric/control/scenario.hpp"
 #include "numeric/control/section4.hpp"
 #include "numeric/report/gnuplot.hpp"
-#include "numeric/control/scenario.hpp"
 
 namespace ppfxt::app {
 
@@ -48,6 +50,8 @@ struct SimulateOptions {
   std::string scenario;
   std::string out;
   std::string threads = "0";
+  std::string montecarlo_run;  ///< empty: the scenario itself; else run I of its campaign
+  std::string seed = std::to_string(numeric::MonteCarloOptions{}.seed);
   bool json = false;
   bool allow_large_output = false;
 };
@@ -115,6 +119,18 @@ int run_simulate(const SimulateOptions& o) {
     for (const auto& r : sc.runs) (void)numeric::make_law(r);  // validate every law first
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
+  }
+  if (!o.montecarlo_run.empty()) {
+    if (!sc.montecarlo) {
+      throw UsageError("--montecarlo-run: " + o.scenario + " has no [montecarlo] section");
+    }
+    const std::uint64_t index =
+        parse_count("montecarlo-run", o.montecarlo_run, 0,
+                    std::numeric_limits<std::uint64_t>::max(), "index of a Monte Carlo run");
+    const std::uint64_t seed =
+        parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                    "seed of the Monte Carlo campaign");
+    sc = numeric::montecarlo_scenario(sc, seed, index);
   }
   const auto threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
@@ -192,6 +208,11 @@ Command add_simulate_command(CLI::App& root) {
   app->add_option("--threads", options->threads,
                   fmt::format("worker threads, 0..{} (0 = all cores)", kMaxThreads))
       ->type_name("N")
+      ->capture_default_str();
+  app->add_option("--montecarlo-run", options->montecarlo_run,
+                  "simulate run I of the scenario's Monte Carlo campaign instead (with --seed)")
+      ->type_name("I");
+  app->add_option("--seed", options->seed, "seed of the Monte Carlo campaign (--montecarlo-run)")
       ->capture_default_str();
   app->add_flag("--json", options->json, "print the summary JSON on stdout");
   app->add_flag(

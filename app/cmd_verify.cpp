@@ -54,20 +54,6 @@ struct VerifyOptions {
   bool list = false;
 };
 
-numeric::Shard parse_shard(const std::string& text) {
-  static const std::regex form(R"(^\s*(\d+)\s*/\s*(\d+)\s*$)");
-  std::smatch m;
-  if (std::regex_match(text, m, form)) {
-    try {
-      const numeric::Shard s{std::stoull(m[1].str()), std::stoull(m[2].str())};
-      if (s.count >= 1 && s.index < s.count) return s;
-    } catch (const std::out_of_range&) {
-    }
-  }
-  throw UsageError(
-      fmt::format("--shard: '{}' must be K/N with 0 <= K < N (DESIGN.md section 6)", text));
-}
-
 numeric::Registry full_registry() {
   numeric::Registry r = numeric::build_registry();
 #ifdef PPFXT_VERIFY_WITH_SYMBOLIC

@@ -97,6 +97,13 @@ bool simulate_output_owned(const fs::path& relative, bool is_dir) {
          has_extension(relative, ".png");
 }
 
+bool montecarlo_output_owned(const fs::path& relative, bool is_dir) {
+  const std::string name = relative.filename().string();
+  if (is_dir || !relative.parent_path().empty()) return false;
+  return leftover_temporary(name) || name == "montecarlo.json" || has_extension(relative, ".csv") ||
+         has_extension(relative, ".png");
+}
+
 StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owned owned)
     : flag_(flag) {
   const auto refuse = [&](const std::string& why) {

@@ -73,5 +73,7 @@ class StagedOutput {
 bool verify_output_owned(const std::filesystem::path& relative, bool is_dir);
 /// The Owned rule of `ppfxt simulate`: <run>.csv, summary.json, <figure>.png.
 bool simulate_output_owned(const std::filesystem::path& relative, bool is_dir);
+/// What `ppfxt montecarlo` writes: montecarlo.json, runs.csv, worst-run CSVs, *.png.
+bool montecarlo_output_owned(const std::filesystem::path& relative, bool is_dir);
 
 }  // namespace ppfxt::app

@@ -26,6 +26,7 @@ void validate(const PlantParams& p) {
   need(std::isfinite(p.m_e), "plant.m_e must be finite");
   need(p.d_amp >= 0 && std::isfinite(p.d_amp), "plant.d_amp must be >= 0 (d1 of Section IV)");
   need(p.d_freq >= 0 && std::isfinite(p.d_freq), "plant.d_freq must be >= 0 (d1 of Section IV)");
+  need(std::isfinite(p.d_phase), "plant.d_phase must be finite (d1 of Section IV)");
   if (p.saturate) {
     need(p.K_f > 0 && std::isfinite(p.K_f), "plant.K_f must be > 0 when saturation is on");
     need(p.V_max > 0 && std::isfinite(p.V_max), "plant.V_max must be > 0 when saturation is on");

@@ -1,7 +1,7 @@
 // The elevation channel of the helicopter model (1) with the disturbance of Section IV:
 //   dx1/dt = x2,
 //   dx2/dt = (L_a / J_alpha) u1_bar - (g / J_alpha) m_e L_a cos(x1) + d1(t),
-//   d1(t)  = d_amp sin(d_freq t)                     (Section IV: 0.3 sin(2t) rad/s^2).
+//   d1(t)  = d_amp sin(d_freq t + d_phase)           (Section IV: 0.3 sin(2t) rad/s^2).
 // x1 is the elevation [rad], x2 its rate [rad/s], u1_bar the collective thrust [N].
 // The paper defers the constants to another paper; ppfxt takes them from the Quanser 3-DOF
 // helicopter data (PAPER.md; unit and source of each in scenarios/*.toml). m_e is derived from
@@ -24,6 +24,7 @@ struct PlantParams {
   double g = 0;           ///< gravitational acceleration [m/s^2], > 0 (1)
   double d_amp = 0;       ///< disturbance amplitude [rad/s^2], >= 0 (Section IV: 0.3)
   double d_freq = 0;      ///< disturbance angular frequency [rad/s], >= 0 (Section IV: 2)
+  double d_phase = 0;     ///< disturbance phase [rad], finite (Section IV: 0; Monte Carlo draws it)
   bool saturate = false;  ///< apply the thrust limit 2 K_f V_max (off: the paper's model)
   double K_f = 0;         ///< thrust constant of one motor/propeller [N/V], > 0 if saturate
   double V_max = 0;       ///< amplifier voltage limit per motor [V], > 0 if saturate
@@ -54,7 +55,7 @@ inline double applied_thrust(const PlantParams& p, double u1) noexcept {
 
 /// d1(t) of Section IV [rad/s^2].
 inline double disturbance(const PlantParams& p, double t) noexcept {
-  return p.d_amp * std::sin(p.d_freq * t);
+  return p.d_amp * std::sin(p.d_freq * t + p.d_phase);
 }
 
 /// dx1/dt, dx2/dt of (1) for the commanded thrust u1 (saturated if p.saturate).

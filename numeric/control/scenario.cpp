@@ -236,6 +236,72 @@ long line_of_table(const toml::table* t) {
   return t ? static_cast<long>(t->source().begin.line) : 1;
 }
 
+/// One drawn quantity of [montecarlo]: key = { dist = "uniform" | "log_uniform" | "normal",
+/// lo, hi [, mean, sd] }; lo and hi must each satisfy the parameter's own constraint `allowed`.
+void read_range(Section& mc, const std::string& source, const char* key, const Range& allowed,
+                std::optional<ParamRange>& dst) {
+  const toml::table* t = subtable(key, mc);
+  if (t == nullptr) return;
+  Section s(t, std::string("montecarlo.") + key, source, true, line_of_table(t));
+  ParamRange r;
+  s.choice("dist", r.dist,
+           {{"uniform", Distribution::uniform},
+            {"log_uniform", Distribution::log_uniform},
+            {"normal", Distribution::normal}});
+  s.num("lo", r.lo, allowed);
+  s.num("hi", r.hi, allowed);
+  if (!(r.lo < r.hi))
+    s.fail(line_of_table(t), "hi", fmt::format("{} must be > lo = {}", r.hi, r.lo));
+  if (r.dist == Distribution::log_uniform && !(r.lo > 0)) {
+    s.fail(line_of_table(t), "lo", "must be > 0 for a log_uniform draw");
+  }
+  if (r.dist == Distribution::normal) {
+    s.num("mean", r.mean, kAny);
+    s.num("sd", r.sd, positive("standard deviation > 0"));
+  }
+  s.finish();
+  dst = r;
+}
+
+/// The optional [montecarlo] section (numeric/control/montecarlo_spec.hpp).
+std::optional<MonteCarloSpec> read_montecarlo(Section& top, const std::string& source,
+                                              const std::set<std::string>& run_names) {
+  const toml::table* t = subtable("montecarlo", top);
+  if (t == nullptr) return std::nullopt;
+  Section s(t, "montecarlo", source, false, line_of_table(t));
+  MonteCarloSpec m;
+  if (const toml::node* n = s.get_optional("runs")) {
+    const toml::array* ra = n->as_array();
+    if (!ra || ra->empty())
+      s.fail(Section::line_of(n), "runs", "must be a non-empty list of [[run]] names");
+    for (const auto& r : *ra) {
+      auto name = r.value_exact<std::string>();
+      if (!name || !run_names.count(*name)) {
+        std::string what = "'";  // appended: GCC 12's -Wrestrict misfires on "literal" + string
+        what += name ? *name : std::string("?");
+        what += "' is not the name of a [[run]]";
+        s.fail(Section::line_of(&r), "runs", what);
+      }
+      m.runs.push_back(*name);
+    }
+  }
+  read_range(s, source, "J_alpha", positive("J_alpha > 0 in (1)"), m.J_alpha);
+  read_range(s, source, "L_a", positive("L_a > 0 in (1)"), m.L_a);
+  read_range(s, source, "m_body", positive("mass > 0"), m.m_body);
+  read_range(s, source, "m_counterweight", nonneg("mass >= 0"), m.m_counterweight);
+  read_range(s, source, "d_amp", nonneg("amplitude of d1 >= 0 (Section IV)"), m.d_amp);
+  read_range(s, source, "d_freq", nonneg("frequency of d1 >= 0 (Section IV)"), m.d_freq);
+  read_range(s, source, "d_phase", kAny, m.d_phase);
+  read_range(s, source, "x1", Range{-1.6, 1.6, false, false, "|x1(0)| <= pi/2 (elevation)"}, m.x1);
+  read_range(s, source, "x2", kAny, m.x2);
+  // Optional numbers (the section is not `required`, so a missing key keeps its default).
+  s.num("noise_x1", m.noise_x1, nonneg("noise sd >= 0"));
+  s.num("noise_x2", m.noise_x2, nonneg("noise sd >= 0"));
+  s.num("noise_period", m.noise_period, positive("noise hold interval > 0"));
+  s.finish();
+  return m;
+}
+
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::string& source) {
@@ -405,6 +471,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       }
     }
   }
+  sc.montecarlo = read_montecarlo(top, source, run_names);
   top.finish();
   return sc;
 }

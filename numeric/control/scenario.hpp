@@ -17,6 +17,8 @@
 //   [[run]]     name, label, controller ("proposed" | "proposed_no_pf" | "cfb"), and optional
 //               [run.funnel], [run.law], [run.cfb] tables overriding any key of the sections.
 //   [[figure]]  name, kind ("u1" | "e1_funnel" | "adaptive"), title, runs = [names], optional t_max
+//   [montecarlo] optional: the ranges of a robustness campaign
+//   (numeric/control/montecarlo_spec.hpp)
 // Every key of [plant] ... [cfb] is required (the paper leaves most of them open; the file says
 // why each value was chosen). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
 // The plant's m_e is derived from the masses (numeric/control/plant.hpp, derive_effective_mass).
@@ -25,12 +27,14 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "numeric/control/cfb_controller.hpp"
 #include "numeric/control/controller.hpp"
+#include "numeric/control/montecarlo_spec.hpp"
 #include "numeric/control/plant.hpp"
 #include "numeric/control/reference.hpp"
 #include "numeric/control/simulation.hpp"
@@ -66,6 +70,7 @@ struct Scenario {
   SimOptions sim;
   std::vector<RunSpec> runs;
   std::vector<FigureSpec> figures;
+  std::optional<MonteCarloSpec> montecarlo;  ///< [montecarlo], for `ppfxt montecarlo`
 };
 
 /// Parses scenario text; `source` names it in error messages.

@@ -22,6 +22,7 @@ constexpr std::size_t kCost = 7;
 /// Law-specific packing of the controller state into State[2..6] and one evaluation.
 struct ProposedAdapter {
   const ProposedController& law;
+  const MeasurementNoise& noise;
   void init(State& x) const {
     const ProposedState s = law.initial_state(x[0], x[1]);
     x[2] = s.x1f, x[3] = s.x2f, x[4] = s.zeta1, x[5] = s.zeta2, x[6] = s.omega_hat;
@@ -29,7 +30,9 @@ struct ProposedAdapter {
   StepStatus eval(double t, const State& x, State& dx, Sample* row) const noexcept {
     const ProposedState s{x[2], x[3], x[4], x[5], x[6]};
     ProposedEval ev;
-    const StepStatus st = law.evaluate(t, x[0], x[1], s, ev);
+    double n1, n2;
+    noise.at(t, n1, n2);
+    const StepStatus st = law.evaluate(t, x[0] + n1, x[1] + n2, s, ev);
     dx[2] = ev.dot.x1f, dx[3] = ev.dot.x2f, dx[4] = ev.dot.zeta1, dx[5] = ev.dot.zeta2,
     dx[6] = ev.dot.omega_hat;
     dx[kCost] = ev.u1 * ev.u1;
@@ -46,6 +49,7 @@ struct ProposedAdapter {
 
 struct CfbAdapter {
   const CfbController& law;
+  const MeasurementNoise& noise;
   void init(State& x) const {
     const CfbState s = law.initial_state(x[0], x[1]);
     x[2] = s.x1c, x[3] = s.x2c, x[4] = s.xi1, x[5] = 0, x[6] = 0;
@@ -53,7 +57,9 @@ struct CfbAdapter {
   StepStatus eval(double t, const State& x, State& dx, Sample* row) const noexcept {
     const CfbState s{x[2], x[3], x[4]};
     CfbEval ev;
-    const StepStatus st = law.evaluate(t, x[0], x[1], s, ev);
+    double n1, n2;
+    noise.at(t, n1, n2);
+    const StepStatus st = law.evaluate(t, x[0] + n1, x[1] + n2, s, ev);
     dx[2] = ev.dot.x1c, dx[3] = ev.dot.x2c, dx[4] = ev.dot.xi1, dx[5] = 0, dx[6] = 0;
     dx[kCost] = ev.u1 * ev.u1;
     dx[0] = 0, dx[1] = 0;
@@ -296,6 +302,11 @@ void validate(const SimOptions& o) {
   need(o.output_every >= 1, "simulation.output_every must be >= 1");
   need(o.abs_tol > 0 && o.rel_tol > 0, "simulation.abs_tol and rel_tol must be > 0");
   need(o.max_halvings <= 40, "simulation.max_halvings must be <= 40");
+  const auto& n = o.noise;
+  need(n.sd_x1 >= 0 && std::isfinite(n.sd_x1) && n.sd_x2 >= 0 && std::isfinite(n.sd_x2),
+       "montecarlo.noise_x1 and noise_x2 must be >= 0 and finite");
+  need(!n.active() || (n.period > 0 && std::isfinite(n.period)),
+       "montecarlo.noise_period must be > 0 when there is measurement noise");
 }
 
 const std::vector<std::string>& sample_columns() {
@@ -313,10 +324,10 @@ RunResult simulate(const Law& law, const PlantParams& plant, const FunnelSpec& f
       [&](const auto& l) -> RunResult {
         using L = std::decay_t<decltype(l)>;
         if constexpr (std::is_same_v<L, ProposedController>) {
-          Runner<ProposedAdapter> r(ProposedAdapter{l}, plant, funnel, options);
+          Runner<ProposedAdapter> r(ProposedAdapter{l, options.noise}, plant, funnel, options);
           return r.run(x1_0, x2_0);
         } else {
-          Runner<CfbAdapter> r(CfbAdapter{l}, plant, funnel, options);
+          Runner<CfbAdapter> r(CfbAdapter{l, options.noise}, plant, funnel, options);
           return r.run(x1_0, x2_0);
         }
       },

@@ -4,9 +4,9 @@
 //
 // Step and why (scenarios/*.toml, [simulation]): RK4 with h = 1e-4 s. The differentiator (33)-(34)
 // has a discontinuous sgn term, so no method is high-order across its switching; the step is
-// chosen by the step-size study (tests/numeric/control/simulation_test.cpp, StepStudy.*): the reported
-// metrics (max |e1| after Ts, overshoot, integral of u1^2, peak |u1|, entry time) change by less
-// than the tolerances stated there when h is halved from 1e-4 to 5e-5 s.
+// chosen by the step-size study (tests/numeric/control/simulation_test.cpp, StepStudy.*): the
+// reported metrics (max |e1| after Ts, overshoot, integral of u1^2, peak |u1|, entry time) change
+// by less than the tolerances stated there when h is halved from 1e-4 to 5e-5 s.
 //
 // A right-hand-side evaluation at which the law reports "outside the funnel" or a non-finite
 // value invalidates the step; the step is retried with halved steps up to max_halvings times
@@ -28,6 +28,7 @@
 #include "lemmas/performance_function.hpp"
 #include "numeric/control/cfb_controller.hpp"
 #include "numeric/control/controller.hpp"
+#include "numeric/control/measurement_noise.hpp"
 #include "numeric/control/plant.hpp"
 
 namespace ppfxt::numeric {
@@ -45,6 +46,8 @@ struct SimOptions {
   /// If set, the time of every accepted step point is stored here (relaxed), so that another
   /// thread can show the progress of a long run. Not read from scenario files.
   std::atomic<double>* time_reached = nullptr;
+  /// Measurement noise on the states the law sees (Monte Carlo campaigns; off by default).
+  MeasurementNoise noise{};
 };
 void validate(const SimOptions& o);
 

@@ -1,0 +1,238 @@
+// ppfxt montecarlo SCENARIO.toml --runs N [--seed S] [--shard K/N] [--threads T] --out DIR [--json]
+// (DESIGN.md section 4): the robustness campaign of the scenario's [montecarlo] section
+// (numeric/control/montecarlo.hpp). Writes DIR/montecarlo.json (summary per law, every run's
+// record and the e1 envelopes; the shards' files merge exactly), DIR/runs.csv (one row per run
+// and law), DIR/worst_<law>.csv (the worst run of each law, re-simulated with its samples),
+// DIR/envelope_<law>.png (the band of e1 over all runs in the nominal funnel) and
+// DIR/hist_<metric>.png. Prints a table per law (or the JSON with --json).
+// Bad input (a scenario without [montecarlo], --runs 0, a bad --shard) is exit 2, nothing written.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+
+#include <fmt/core.h>
+
+#include "app/cli.hpp"
+#include "app/output_dir.hpp"
+#include "app/progress.hpp"
+#include "numeric/control/montecarlo.hpp"
+#include "numeric/control/scenario.hpp"
+#include "numeric/control/section4.hpp"
+#include "numeric/report/gnuplot.hpp"
+#include "numeric/report/json_text.hpp"
+
+namespace ppfxt::app {
+
+namespace {
+
+/// Largest --runs: 10^7 runs of a 20 s scenario take about a CPU-year; a larger value is a typo.
+constexpr std::uint64_t kMaxRuns = 10'000'000;
+/// Largest --threads (as `simulate`).
+constexpr std::uint64_t kMaxThreads = 4096;
+/// Bins of each histogram figure.
+constexpr int kHistogramBins = 30;
+
+struct MonteCarloCliOptions {
+  std::string scenario, out, runs, seed = std::to_string(numeric::MonteCarloOptions{}.seed),
+                                   shard = "0/1", threads = "0";
+  bool json = false;
+};
+
+/// The histogram of v as a step outline (x at bin edges), for gnuplot's lines style.
+numeric::PlotSeries histogram(const std::string& title, std::vector<double> v) {
+  numeric::PlotSeries s;
+  s.title = title;
+  if (v.empty()) return s;
+  const auto [lo_it, hi_it] = std::minmax_element(v.begin(), v.end());
+  const double lo = *lo_it, hi = *hi_it > *lo_it ? *hi_it : *lo_it + 1;
+  std::vector<double> count(kHistogramBins, 0);
+  for (double x : v) {
+    const int b =
+        std::min(kHistogramBins - 1, static_cast<int>((x - lo) / (hi - lo) * kHistogramBins));
+    count[b] += 1;
+  }
+  const double w = (hi - lo) / kHistogramBins;
+  s.x.push_back(lo);
+  s.y.push_back(0);
+  for (int b = 0; b < kHistogramBins; ++b) {
+    s.x.push_back(lo + b * w), s.y.push_back(count[b]);
+    s.x.push_back(lo + (b + 1) * w), s.y.push_back(count[b]);
+  }
+  s.x.push_back(hi);
+  s.y.push_back(0);
+  return s;
+}
+
+void draw_figures(const numeric::Scenario& sc, const numeric::MonteCarloResult& r,
+                  const std::filesystem::path& dir) {
+  struct Metric {
+    const char* key;
+    const char* label;
+    double numeric::MonteCarloRecord::*field;
+  };
+  const Metric metrics[] = {
+      {"integral_u1_sq", "int u1^2 dt [N^2 s]", &numeric::MonteCarloRecord::integral_u1_sq},
+      {"peak_abs_u1", "peak |u1| [N]", &numeric::MonteCarloRecord::peak_abs_u1},
+      {"max_abs_e1_after_Ts", "max |e1| after Ts [rad]",
+       &numeric::MonteCarloRecord::max_abs_e1_after_Ts}};
+  for (const auto& m : metrics) {
+    numeric::Figure f;
+    f.name = std::string("hist_") + m.key;
+    f.title = sc.name + ": " + m.label + " over the Monte Carlo runs";
+    f.x.label = m.label;
+    f.y.label = "runs";
+    for (const auto& law : r.laws) {
+      std::vector<double> v;
+      for (const auto& rec : r.records) {
+        if (rec.law == law) v.push_back(rec.*(m.field));
+      }
+      f.series.push_back(histogram(law, std::move(v)));
+    }
+    numeric::render_png(f, dir / (f.name + ".png"));
+  }
+  const auto laws = numeric::campaign_laws(sc);
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    const numeric::Envelope& e = r.envelopes[l];
+    numeric::Figure f;
+    f.name = "envelope_" + laws[l]->name;
+    f.title = sc.name + ": e1 of every run (" + laws[l]->label + ") in the nominal funnel";
+    f.x.label = "t [s]";
+    f.y.label = "e1 [rad]";
+    numeric::PlotBand runs{"e1 over all runs", {}, {}, {}, 0.5, true};
+    numeric::PlotSeries kl{"K_l (nominal)", {}, {}, numeric::PlotStyle::dashed_lines, 1.5};
+    numeric::PlotSeries ku{"K_u (nominal)", {}, {}, numeric::PlotStyle::dashed_lines, 1.5};
+    const auto& fp = laws[l]->funnel;
+    for (std::size_t k = 0; k < e.e1_min.size(); ++k) {
+      if (!std::isfinite(e.e1_min[k])) continue;
+      const double t = static_cast<double>(k) * e.dt;
+      runs.x.push_back(t), runs.lower.push_back(e.e1_min[k]), runs.upper.push_back(e.e1_max[k]);
+      kl.x.push_back(t), kl.y.push_back(lemmas::pf(fp.pf, lemmas::PfSide::lower, t, fp.params));
+      ku.x.push_back(t), ku.y.push_back(lemmas::pf(fp.pf, lemmas::PfSide::upper, t, fp.params));
+    }
+    f.bands.push_back(std::move(runs));
+    f.series.push_back(std::move(kl));
+    f.series.push_back(std::move(ku));
+    numeric::render_png(f, dir / (f.name + ".png"));
+  }
+}
+
+void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarloResult& r) {
+  std::ofstream out(path);
+  out << "index,law,in_funnel,exit_time,integral_u1_sq,peak_abs_u1,max_abs_e1_after_Ts,"
+         "t_enter_residual,J_alpha,L_a,m_e,d_amp,d_freq,d_phase,x1_0,x2_0\n";
+  const auto num = [](double x) { return fmt::format("{:.17g}", x); };
+  const auto opt = [&](const std::optional<double>& x) { return x ? num(*x) : std::string(); };
+  for (const auto& rec : r.records) {
+    const auto& d = rec.draw;
+    out << rec.index << ',' << rec.law << ',' << (rec.in_funnel ? 1 : 0) << ','
+        << opt(rec.exit_time) << ',' << num(rec.integral_u1_sq) << ',' << num(rec.peak_abs_u1)
+        << ',' << num(rec.max_abs_e1_after_Ts) << ',' << opt(rec.t_enter_residual) << ','
+        << num(d.plant.J_alpha) << ',' << num(d.plant.L_a) << ',' << num(d.plant.m_e) << ','
+        << num(d.plant.d_amp) << ',' << num(d.plant.d_freq) << ',' << num(d.plant.d_phase) << ','
+        << num(d.x1_0) << ',' << num(d.x2_0) << '\n';
+  }
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
+}
+
+int run_montecarlo_command(const MonteCarloCliOptions& o) {
+  numeric::Scenario sc;
+  try {
+    sc = numeric::load_scenario(o.scenario);
+    for (const auto& r : sc.runs) (void)numeric::make_law(r);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (!sc.montecarlo) {
+    throw UsageError(o.scenario +
+                     ": has no [montecarlo] section (the ranges of the campaign: README, "
+                     "\"ppfxt montecarlo\")");
+  }
+  numeric::MonteCarloOptions mo;
+  mo.runs = parse_count("runs", o.runs, 1, kMaxRuns, "Monte Carlo runs");
+  mo.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                        "seed of the campaign");
+  mo.shard = parse_shard(o.shard);
+  mo.threads = static_cast<unsigned>(
+      parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
+  StagedOutput output("out", o.out, montecarlo_output_owned);
+  const std::filesystem::path& dir = output.staging();
+  std::unique_ptr<TerminalProgress> bar;
+  if (stderr_is_terminal()) {
+    bar = std::make_unique<TerminalProgress>();
+    bar->start("montecarlo");
+  }
+  mo.progress = bar.get();
+  const numeric::MonteCarloResult res = numeric::run_montecarlo(sc, mo);
+  if (bar) bar->finish("montecarlo", "done", 0);
+  nlohmann::json j = numeric::to_json(res);
+  j["tool"] = "ppfxt";
+  j["scenario"] = sc.name;
+  j["source"] = sc.source;
+  j["seed"] = mo.seed;
+  j["runs"] = mo.runs;
+  j["shard"] = fmt::format("{}/{}", mo.shard.index, mo.shard.count);
+  const auto laws = numeric::campaign_laws(sc);
+  output.write([&] {
+    write_runs_csv(dir / "runs.csv", res);
+    for (const auto& s : j["summary"]) {
+      for (const numeric::RunSpec* l : laws) {
+        if (l->name != s["name"]) continue;
+        numeric::write_run_csv(
+            dir / ("worst_" + l->name + ".csv"),
+            numeric::resimulate(sc, *l, mo.seed, s["worst_run"].get<std::uint64_t>()));
+      }
+    }
+    if (numeric::gnuplot_available()) draw_figures(sc, res, dir);
+    std::ofstream out(dir / "montecarlo.json");
+    out << dump_json(j) << "\n";
+    out.close();
+    if (!out) throw std::runtime_error("cannot write montecarlo.json (disk full?)");
+  });
+  output.commit();
+  if (o.json) {
+    print_json(j["summary"]);
+    return kDone;
+  }
+  fmt::print("{}: {} runs (shard {}), seed {}\n", sc.name, mo.runs, j["shard"].get<std::string>(),
+             mo.seed);
+  fmt::print("{:<18} {:>6} {:>9} {:>19} {:>12} {:>12} {:>12} {:>6}\n", "law", "runs", "in funnel",
+             "95% Clopper-Pearson", "median cost", "p95 |u1|pk", "p95 |e1|>Ts", "worst");
+  for (const auto& s : j["summary"]) {
+    const auto& q = s["quantiles"];
+    fmt::print("{:<18} {:>6} {:>9.4f} {:>19} {:>12.5g} {:>12.5g} {:>12.4e} {:>6}\n",
+               s["name"].get<std::string>(), s["runs"].get<std::uint64_t>(),
+               s["fraction"].get<double>(),
+               fmt::format("[{:.4f}, {:.4f}]", s["clopper_pearson_95"][0].get<double>(),
+                           s["clopper_pearson_95"][1].get<double>()),
+               q["integral_u1_sq"]["median"].get<double>(), q["peak_abs_u1"]["p95"].get<double>(),
+               q["max_abs_e1_after_Ts"]["p95"].get<double>(), s["worst_run"].get<std::uint64_t>());
+  }
+  fmt::print("report: {}\n", (output.target() / "montecarlo.json").string());
+  return kDone;
+}
+
+}  // namespace
+
+Command add_montecarlo_command(CLI::App& root) {
+  auto options = std::make_shared<MonteCarloCliOptions>();
+  CLI::App* app = root.add_subcommand("montecarlo",
+                                      "Robustness campaign over a scenario's [montecarlo] ranges");
+  app->add_option("scenario", options->scenario, "scenario file with a [montecarlo] section")
+      ->required();
+  app->add_option("--runs", options->runs, fmt::format("campaign size N, 1..{}", kMaxRuns))
+      ->required();
+  app->add_option("--seed", options->seed, "seed: run i is a pure function of (seed, i)")
+      ->capture_default_str();
+  app->add_option("--shard", options->shard, "run the runs i with i mod N = K (K/N)")
+      ->capture_default_str();
+  app->add_option("--threads", options->threads, "worker threads (0 = all cores)")
+      ->capture_default_str();
+  app->add_option("--out", options->out, "output directory")->required();
+  app->add_flag("--json", options->json, "print the summary per law as JSON on stdout");
+  return {app, [options] { return run_montecarlo_command(*options); }};
+}
+
+}  // namespace ppfxt::app

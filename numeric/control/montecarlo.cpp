@@ -1,0 +1,392 @@
+#include "numeric/control/montecarlo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/core.h>
+
+#include <boost/math/special_functions/beta.hpp>
+#include <boost/math/special_functions/erf.hpp>
+
+namespace ppfxt::numeric {
+
+namespace {
+
+/// Standard normal CDF and its inverse.
+double phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+double phi_inv(double u) { return -std::sqrt(2.0) * boost::math::erfc_inv(2 * u); }
+
+/// Draws one quantity from its own stream, or keeps `nominal`.
+double drawn(const std::optional<ParamRange>& r, double nominal, std::uint64_t seed,
+             const char* key, std::uint64_t index) {
+  if (!r) return nominal;
+  SampleStream s(seed, std::string("montecarlo.") + key, index);
+  return draw_value(*r, s);
+}
+
+/// The (run, law) pairs the shard owns, in campaign order.
+struct Job {
+  std::uint64_t index;
+  std::size_t law;
+};
+
+nlohmann::json opt_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+std::optional<double> opt_of(const nlohmann::json& j) {
+  return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
+}
+
+}  // namespace
+
+double draw_value(const ParamRange& r, SampleStream& s) {
+  switch (r.dist) {
+    case Distribution::uniform:
+      return s.uniform(r.lo, r.hi);
+    case Distribution::log_uniform:
+      return std::exp(s.uniform(std::log(r.lo), std::log(r.hi)));
+    case Distribution::normal: {
+      const double a = phi((r.lo - r.mean) / r.sd), b = phi((r.hi - r.mean) / r.sd);
+      const double x = r.mean + r.sd * phi_inv(a + (b - a) * s.uniform01());
+      return std::clamp(x, r.lo, r.hi);  // the inverse CDF may round a hair past an end
+    }
+  }
+  throw std::logic_error("draw_value: unknown distribution");
+}
+
+MonteCarloDraw draw_run(const Scenario& sc, std::uint64_t seed, std::uint64_t index) {
+  if (!sc.montecarlo) throw std::invalid_argument(sc.source + ": no [montecarlo] section");
+  const MonteCarloSpec& m = *sc.montecarlo;
+  MonteCarloDraw d;
+  d.index = index;
+  d.plant = sc.plant;
+  d.masses = sc.masses;
+  d.plant.J_alpha = drawn(m.J_alpha, sc.plant.J_alpha, seed, "J_alpha", index);
+  d.plant.L_a = drawn(m.L_a, sc.plant.L_a, seed, "L_a", index);
+  d.masses.m_body = drawn(m.m_body, sc.masses.m_body, seed, "m_body", index);
+  d.masses.m_counterweight =
+      drawn(m.m_counterweight, sc.masses.m_counterweight, seed, "m_counterweight", index);
+  if (m.L_a || m.m_body || m.m_counterweight) {
+    d.plant.m_e = derive_effective_mass(d.masses, d.plant.L_a);
+  }
+  d.plant.d_amp = drawn(m.d_amp, sc.plant.d_amp, seed, "d_amp", index);
+  d.plant.d_freq = drawn(m.d_freq, sc.plant.d_freq, seed, "d_freq", index);
+  d.plant.d_phase = drawn(m.d_phase, sc.plant.d_phase, seed, "d_phase", index);
+  d.x1_0 = drawn(m.x1, sc.x1_0, seed, "x1", index);
+  d.x2_0 = drawn(m.x2, sc.x2_0, seed, "x2", index);
+  d.noise.sd_x1 = m.noise_x1;
+  d.noise.sd_x2 = m.noise_x2;
+  d.noise.period = m.noise_period > 0 ? m.noise_period : sc.sim.step;
+  d.noise.seed = seed;
+  d.noise.run = index;
+  return d;
+}
+
+RunSpec run_spec_for(const Scenario& sc, const RunSpec& law, const MonteCarloDraw& d) {
+  RunSpec r = law;
+  const double e0 = d.x1_0 - sc.reference.value(0.0);
+  r.funnel.params.e0 = e0;
+  r.proposed.pf_params.e0 = e0;
+  return r;
+}
+
+std::vector<const RunSpec*> campaign_laws(const Scenario& sc) {
+  std::vector<const RunSpec*> out;
+  for (const auto& r : sc.runs) {
+    const auto& names = sc.montecarlo ? sc.montecarlo->runs : std::vector<std::string>{};
+    if (names.empty() || std::find(names.begin(), names.end(), r.name) != names.end()) {
+      out.push_back(&r);
+    }
+  }
+  return out;
+}
+
+void Envelope::add(const RunResult& r) {
+  for (const auto& s : r.samples) {
+    const auto k = static_cast<std::size_t>(std::llround(s.t / dt));
+    if (k >= e1_min.size()) {
+      e1_min.resize(k + 1, std::numeric_limits<double>::infinity());
+      e1_max.resize(k + 1, -std::numeric_limits<double>::infinity());
+    }
+    e1_min[k] = std::min(e1_min[k], s.e1);
+    e1_max[k] = std::max(e1_max[k], s.e1);
+  }
+}
+
+void Envelope::merge(const Envelope& o) {
+  if (o.e1_min.size() > e1_min.size()) {
+    e1_min.resize(o.e1_min.size(), std::numeric_limits<double>::infinity());
+    e1_max.resize(o.e1_max.size(), -std::numeric_limits<double>::infinity());
+  }
+  for (std::size_t k = 0; k < o.e1_min.size(); ++k) {
+    e1_min[k] = std::min(e1_min[k], o.e1_min[k]);
+    e1_max[k] = std::max(e1_max[k], o.e1_max[k]);
+  }
+}
+
+Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64_t index) {
+  const MonteCarloDraw d = draw_run(sc, seed, index);
+  Scenario out = sc;
+  out.name = sc.name + "_montecarlo_" + std::to_string(index);
+  out.description =
+      fmt::format("run {} (seed {}) of the Monte Carlo campaign of {}", index, seed, sc.name);
+  out.plant = d.plant;
+  out.masses = d.masses;
+  out.x1_0 = d.x1_0;
+  out.x2_0 = d.x2_0;
+  out.sim.noise = d.noise;
+  out.runs.clear();
+  for (const RunSpec* l : campaign_laws(sc)) out.runs.push_back(run_spec_for(sc, *l, d));
+  out.figures.clear();
+  for (const auto& f : sc.figures) {
+    const bool all_present = std::all_of(f.runs.begin(), f.runs.end(), [&](const std::string& n) {
+      return std::any_of(out.runs.begin(), out.runs.end(),
+                         [&](const RunSpec& r) { return r.name == n; });
+    });
+    if (all_present) out.figures.push_back(f);
+  }
+  return out;
+}
+
+RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
+                     std::uint64_t index) {
+  const MonteCarloDraw d = draw_run(sc, seed, index);
+  const RunSpec spec = run_spec_for(sc, law, d);
+  SimOptions o = sc.sim;
+  o.noise = d.noise;
+  return simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, o);
+}
+
+MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) {
+  if (!sc.montecarlo) throw std::invalid_argument(sc.source + ": no [montecarlo] section");
+  if (o.runs < 1) throw std::invalid_argument("montecarlo: --runs must be >= 1");
+  const auto laws = campaign_laws(sc);
+  MonteCarloResult res;
+  for (const RunSpec* l : laws) res.laws.push_back(l->name);
+  std::vector<Job> jobs;
+  for (std::uint64_t i = 0; i < o.runs; ++i) {
+    if (!o.shard.owns(i)) continue;
+    for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
+  }
+  const double dt_out = sc.sim.step * sc.sim.output_every;
+  unsigned threads = o.threads ? o.threads : std::thread::hardware_concurrency();
+  threads = static_cast<unsigned>(
+      std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(1, jobs.size())));
+  std::vector<MonteCarloRecord> records(jobs.size());
+  std::vector<std::vector<Envelope>> env(
+      threads, std::vector<Envelope>(laws.size(), Envelope{dt_out, {}, {}}));
+  std::vector<std::exception_ptr> errors(threads);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> done{0};
+  auto work = [&](unsigned t) {
+    try {
+      for (std::size_t j = next++; j < jobs.size(); j = next++) {
+        const RunSpec& law = *laws[jobs[j].law];
+        const MonteCarloDraw d = draw_run(sc, o.seed, jobs[j].index);
+        const RunSpec spec = run_spec_for(sc, law, d);
+        SimOptions so = sc.sim;
+        so.noise = d.noise;
+        const RunResult r = simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so);
+        MonteCarloRecord& rec = records[j];
+        const RunMetrics& m = r.metrics;
+        rec.index = jobs[j].index;
+        rec.law = law.name;
+        rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
+        if (m.funnel_exit)
+          rec.exit_time = m.funnel_exit->t;
+        else if (m.law_failure)
+          rec.exit_time = m.law_failure->t;
+        rec.integral_u1_sq = m.integral_u1_sq;
+        rec.peak_abs_u1 = m.peak_abs_u1;
+        rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
+        rec.t_enter_residual = m.t_enter_residual;
+        rec.draw = d;
+        env[t][jobs[j].law].add(r);
+        const std::uint64_t finished = ++done;
+        if (o.progress) o.progress->update("montecarlo", finished, jobs.size());
+      }
+    } catch (...) {
+      errors[t] = std::current_exception();
+      next = jobs.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  res.records = std::move(records);
+  res.envelopes.assign(laws.size(), Envelope{dt_out, {}, {}});
+  for (const auto& per_thread : env) {
+    for (std::size_t l = 0; l < laws.size(); ++l) res.envelopes[l].merge(per_thread[l]);
+  }
+  return res;
+}
+
+std::pair<double, double> clopper_pearson_95(std::uint64_t k, std::uint64_t n) {
+  if (n == 0 || k > n) throw std::invalid_argument("clopper_pearson_95: needs 0 <= k <= n, n >= 1");
+  constexpr double kAlpha = 0.05;
+  const double kd = static_cast<double>(k), nd = static_cast<double>(n);
+  const double lo = k == 0 ? 0.0 : boost::math::ibeta_inv(kd, nd - kd + 1, kAlpha / 2);
+  const double hi = k == n ? 1.0 : boost::math::ibeta_inv(kd + 1, nd - kd, 1 - kAlpha / 2);
+  return {lo, hi};
+}
+
+double quantile(std::vector<double>& v, double q) {
+  if (v.empty()) throw std::invalid_argument("quantile of no values");
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) - 1) * q;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+nlohmann::json summary_json(const MonteCarloResult& r) {
+  static constexpr double kQuantiles[] = {0.0, 0.05, 0.5, 0.95, 1.0};
+  static constexpr const char* kQuantileNames[] = {"min", "p05", "median", "p95", "max"};
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& law : r.laws) {
+    std::vector<double> cost, peak, e1, entry;
+    std::uint64_t n = 0, inside = 0, never_entered = 0;
+    const MonteCarloRecord* worst = nullptr;
+    auto worse = [](const MonteCarloRecord& a, const MonteCarloRecord& b) {
+      if (a.exit_time.has_value() != b.exit_time.has_value()) return a.exit_time.has_value();
+      if (a.exit_time) return *a.exit_time < *b.exit_time;
+      return a.max_abs_e1_after_Ts > b.max_abs_e1_after_Ts;
+    };
+    for (const auto& rec : r.records) {
+      if (rec.law != law) continue;
+      ++n;
+      inside += rec.in_funnel ? 1 : 0;
+      cost.push_back(rec.integral_u1_sq);
+      peak.push_back(rec.peak_abs_u1);
+      e1.push_back(rec.max_abs_e1_after_Ts);
+      if (rec.t_enter_residual)
+        entry.push_back(*rec.t_enter_residual);
+      else
+        ++never_entered;
+      if (!worst || worse(rec, *worst)) worst = &rec;
+    }
+    if (n == 0) continue;
+    const auto [lo, hi] = clopper_pearson_95(inside, n);
+    nlohmann::json q = nlohmann::json::object();
+    auto add = [&](const char* name, std::vector<double>& v) {
+      nlohmann::json j = nlohmann::json::object();
+      for (std::size_t i = 0; i < std::size(kQuantiles); ++i) {
+        j[kQuantileNames[i]] =
+            v.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(v, kQuantiles[i]));
+      }
+      q[name] = j;
+    };
+    add("integral_u1_sq", cost);
+    add("peak_abs_u1", peak);
+    add("max_abs_e1_after_Ts", e1);
+    add("t_enter_residual", entry);
+    out.push_back({{"name", law},
+                   {"runs", n},
+                   {"in_funnel", inside},
+                   {"fraction", static_cast<double>(inside) / static_cast<double>(n)},
+                   {"clopper_pearson_95", {lo, hi}},
+                   {"never_entered_residual", never_entered},
+                   {"quantiles", q},
+                   {"worst_run", worst->index}});
+  }
+  return out;
+}
+
+nlohmann::json to_json(const MonteCarloResult& r) {
+  nlohmann::json recs = nlohmann::json::array();
+  for (const auto& rec : r.records) {
+    const auto& d = rec.draw;
+    recs.push_back({{"index", rec.index},
+                    {"law", rec.law},
+                    {"in_funnel", rec.in_funnel},
+                    {"exit_time", opt_json(rec.exit_time)},
+                    {"integral_u1_sq", rec.integral_u1_sq},
+                    {"peak_abs_u1", rec.peak_abs_u1},
+                    {"max_abs_e1_after_Ts", rec.max_abs_e1_after_Ts},
+                    {"t_enter_residual", opt_json(rec.t_enter_residual)},
+                    {"draw",
+                     {{"J_alpha", d.plant.J_alpha},
+                      {"L_a", d.plant.L_a},
+                      {"m_e", d.plant.m_e},
+                      {"d_amp", d.plant.d_amp},
+                      {"d_freq", d.plant.d_freq},
+                      {"d_phase", d.plant.d_phase},
+                      {"x1_0", d.x1_0},
+                      {"x2_0", d.x2_0}}}});
+  }
+  nlohmann::json env = nlohmann::json::object();
+  for (std::size_t l = 0; l < r.laws.size(); ++l) {
+    const Envelope& e = r.envelopes[l];
+    env[r.laws[l]] = {{"dt", e.dt}, {"e1_min", e.e1_min}, {"e1_max", e.e1_max}};
+  }
+  return {{"laws", r.laws}, {"summary", summary_json(r)}, {"records", recs}, {"envelopes", env}};
+}
+
+MonteCarloResult from_json(const nlohmann::json& j) {
+  MonteCarloResult r;
+  r.laws = j.at("laws").get<std::vector<std::string>>();
+  for (const auto& x : j.at("records")) {
+    MonteCarloRecord rec;
+    rec.index = x.at("index").get<std::uint64_t>();
+    rec.law = x.at("law").get<std::string>();
+    rec.in_funnel = x.at("in_funnel").get<bool>();
+    rec.exit_time = opt_of(x.at("exit_time"));
+    rec.integral_u1_sq = x.at("integral_u1_sq").get<double>();
+    rec.peak_abs_u1 = x.at("peak_abs_u1").get<double>();
+    rec.max_abs_e1_after_Ts = x.at("max_abs_e1_after_Ts").get<double>();
+    rec.t_enter_residual = opt_of(x.at("t_enter_residual"));
+    const auto& d = x.at("draw");
+    rec.draw.index = rec.index;
+    rec.draw.plant.J_alpha = d.at("J_alpha").get<double>();
+    rec.draw.plant.L_a = d.at("L_a").get<double>();
+    rec.draw.plant.m_e = d.at("m_e").get<double>();
+    rec.draw.plant.d_amp = d.at("d_amp").get<double>();
+    rec.draw.plant.d_freq = d.at("d_freq").get<double>();
+    rec.draw.plant.d_phase = d.at("d_phase").get<double>();
+    rec.draw.x1_0 = d.at("x1_0").get<double>();
+    rec.draw.x2_0 = d.at("x2_0").get<double>();
+    r.records.push_back(std::move(rec));
+  }
+  for (const auto& law : r.laws) {
+    const auto& e = j.at("envelopes").at(law);
+    Envelope env{e.at("dt").get<double>(), e.at("e1_min").get<std::vector<double>>(),
+                 e.at("e1_max").get<std::vector<double>>()};
+    r.envelopes.push_back(std::move(env));
+  }
+  return r;
+}
+
+MonteCarloResult merge(const std::vector<MonteCarloResult>& parts) {
+  if (parts.empty()) throw std::invalid_argument("merge: no parts");
+  MonteCarloResult out;
+  out.laws = parts.front().laws;
+  out.envelopes.assign(
+      out.laws.size(),
+      Envelope{parts.front().envelopes.empty() ? 0.0 : parts.front().envelopes.front().dt, {}, {}});
+  std::map<std::pair<std::uint64_t, std::size_t>, MonteCarloRecord> by_key;
+  for (const auto& p : parts) {
+    if (p.laws != out.laws) throw std::invalid_argument("merge: the parts simulate different laws");
+    for (const auto& rec : p.records) {
+      const auto l = static_cast<std::size_t>(std::find(out.laws.begin(), out.laws.end(), rec.law) -
+                                              out.laws.begin());
+      if (!by_key.emplace(std::make_pair(rec.index, l), rec).second) {
+        throw std::invalid_argument(fmt::format(
+            "merge: run {} of {} is in two parts (overlapping shards)", rec.index, rec.law));
+      }
+    }
+    for (std::size_t l = 0; l < out.laws.size(); ++l) out.envelopes[l].merge(p.envelopes[l]);
+  }
+  for (auto& [k, rec] : by_key) out.records.push_back(std::move(rec));
+  return out;
+}
+
+}  // namespace ppfxt::numeric

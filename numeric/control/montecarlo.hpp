@@ -1,0 +1,116 @@
+// Monte Carlo robustness campaigns over a scenario's [montecarlo] section
+// (numeric/control/montecarlo_spec.hpp): run i draws a perturbed plant, disturbance, initial
+// state and measurement noise as a pure function of (seed, i), and simulates every selected law
+// on it. Results per law: the fraction of runs that stay in the funnel with its 95%
+// Clopper-Pearson interval, quantiles of int u1^2, peak |u1|, max |e1| after Ts and the entry
+// time into the residual band, the worst run, and the envelope of e1 against the nominal funnel.
+// Shards (`--shard K/N`: run i belongs to shard i mod N) keep their records, so merging the
+// shards' records gives exactly the single-run campaign.
+// Throws std::invalid_argument (naming montecarlo.<key>) when the scenario has no [montecarlo]
+// section or an option is out of range; what the laws and the simulation throw propagates.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "numeric/control/scenario.hpp"
+#include "numeric/control/simulation.hpp"
+#include "numeric/engine/claim.hpp"
+#include "numeric/engine/sampler.hpp"
+
+namespace ppfxt::numeric {
+
+/// A value from `r` with the draws of `s` (uniform, log-uniform, or the truncated normal by the
+/// inverse CDF on [Phi(lo), Phi(hi)]).
+double draw_value(const ParamRange& r, SampleStream& s);
+
+/// What run `index` of a campaign simulates.
+struct MonteCarloDraw {
+  std::uint64_t index = 0;
+  PlantParams plant;  ///< the simulated plant (the laws keep the nominal model)
+  MassData masses;
+  double x1_0 = 0, x2_0 = 0;
+  MeasurementNoise noise;
+};
+
+/// Draw `index` under `seed`: each quantity from its own stream
+/// SampleStream(seed, "montecarlo.<key>", index), so adding a range never shifts the others.
+MonteCarloDraw draw_run(const Scenario& sc, std::uint64_t seed, std::uint64_t index);
+
+/// The [[run]] `law` of the scenario set up for the draw: the funnel (21) rebuilt from the drawn
+/// e1(0), the measurement noise in the simulation options.
+RunSpec run_spec_for(const Scenario& sc, const RunSpec& law, const MonteCarloDraw& d);
+
+/// The laws a campaign simulates: montecarlo.runs, or every [[run]].
+std::vector<const RunSpec*> campaign_laws(const Scenario& sc);
+
+/// One (run, law) result.
+struct MonteCarloRecord {
+  std::uint64_t index = 0;
+  std::string law;
+  bool in_funnel = false;  ///< reached the horizon and e1 never left (K_l, K_u)
+  std::optional<double> exit_time;
+  double integral_u1_sq = 0, peak_abs_u1 = 0, max_abs_e1_after_Ts = 0;
+  std::optional<double> t_enter_residual;
+  MonteCarloDraw draw;
+};
+
+/// The envelope of e1 of one law over the campaign, on the output grid t_k = k dt_out.
+struct Envelope {
+  double dt = 0;
+  std::vector<double> e1_min, e1_max;
+  void add(const RunResult& r);
+  void merge(const Envelope& o);
+};
+
+struct MonteCarloOptions {
+  std::uint64_t runs = 0;  ///< campaign size N, >= 1
+  std::uint64_t seed = 20261212;
+  Shard shard{};
+  unsigned threads = 0;  ///< 0 = the hardware concurrency
+  /// If set, told after each (run, law) simulation: update("montecarlo", done, total).
+  Progress* progress = nullptr;
+};
+
+struct MonteCarloResult {
+  std::vector<MonteCarloRecord> records;  ///< sorted by (index, law order)
+  std::vector<std::string> laws;          ///< law names, in the scenario's order
+  std::vector<Envelope> envelopes;        ///< one per law
+};
+
+/// Runs the campaign's owned runs (every law each).
+MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o);
+
+/// The scenario of run `index` of the campaign: the drawn plant, initial state and noise, the
+/// campaign's laws with their funnels rebuilt, and the figures whose runs are all among them
+/// (`ppfxt simulate SCENARIO --montecarlo-run I`).
+Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64_t index);
+
+/// Re-simulates run `index` of law `law` with its samples (for the CSV of the worst run).
+RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
+                     std::uint64_t index);
+
+/// 95% Clopper-Pearson interval of a binomial proportion k / n (n >= 1).
+std::pair<double, double> clopper_pearson_95(std::uint64_t k, std::uint64_t n);
+
+/// Quantile q in [0, 1] of `v` (linear interpolation between order statistics, Hyndman-Fan
+/// type 7); `v` is sorted in place. Throws std::invalid_argument when v is empty.
+double quantile(std::vector<double>& v, double q);
+
+/// The summary per law ({"name", "runs", "in_funnel", "fraction", "clopper_pearson_95",
+/// "quantiles": {...}, "worst_run"}); the worst run is the one that left the funnel earliest,
+/// else the one with the largest max |e1| after Ts.
+nlohmann::json summary_json(const MonteCarloResult& r);
+
+/// Everything: {"summary", "records", "envelopes"}; read back by from_json to merge shards.
+nlohmann::json to_json(const MonteCarloResult& r);
+MonteCarloResult from_json(const nlohmann::json& j);
+/// The union of shards' results (the records of run i from the shard that owns it).
+MonteCarloResult merge(const std::vector<MonteCarloResult>& parts);
+
+}  // namespace ppfxt::numeric
