@@ -8,50 +8,32 @@ namespace ppfxt::numeric {
 
 namespace {
 
-void need(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
-
 void need_positive(double v, const char* name, const char* eq) {
-  need(v > 0 && std::isfinite(v), std::string(name) + " must be > 0 per " + eq);
+  if (!(v > 0 && std::isfinite(v))) {
+    throw std::invalid_argument(std::string(name) + " must be > 0 per " + eq);
+  }
 }
 
-/// S(a; d, e) = sqrt((a + d^2 + e^2) / ((a + e^2)(a + d^2))), a >= 0, the smoothing factor of
-/// (36)-(37).
-inline double smoothing(double a, double dsq, double esq) noexcept {
-  return std::sqrt((a + dsq + esq) / ((a + esq) * (a + dsq)));
+/// The funnel parameters in the layout of the generated kernels' C API.
+ppfxt_pf_params kernel_pf(const lemmas::PfParams<double>& f) {
+  return {f.e0, f.delta_l, f.delta_u, f.einf_l, f.einf_u, f.Ts, f.a_l, f.b_l, f.a_u, f.b_u};
 }
+
+ppfxt_ubf_params kernel_ubf(const lemmas::UbfParams<double>& u) { return {u.c1, u.c2, u.m, u.n}; }
 
 }  // namespace
 
 ProposedController::ProposedController(const ProposedLawParams& params) : p_(params) {
-  const double p = p_.p.value<double>(), q = p_.q.value<double>();
-  need(p_.p.is_odd_ratio() && p > 0.5 && p < 1,
-       "p = " + p_.p.str() + " must be an odd ratio with 1/2 < p < 1 per (35)");
-  need(p_.q.is_odd_ratio() && q > 1,
-       "q = " + p_.q.str() + " must be an odd ratio with q > 1 per (35)");
-  need_positive(p_.k11, "k11", "(35)");
-  need_positive(p_.k12, "k12", "(35)");
-  need_positive(p_.k21, "k21", "(35)");
-  need_positive(p_.k22, "k22", "(35)");
-  need_positive(p_.delta1, "delta1", "(36)");
-  need_positive(p_.epsilon1, "epsilon1", "(36)");
-  need_positive(p_.delta2, "delta2", "(36)");
-  need_positive(p_.epsilon2, "epsilon2", "(36)");
-  need_positive(p_.lambda1, "lambda1", "(37)");
-  need_positive(p_.lambda2, "lambda2", "(37)");
-  need_positive(p_.lambda3, "lambda3", "(37)");
-  need_positive(p_.k1f, "k1f", "(33)");
-  need_positive(p_.k2f, "k2f", "(33)");
-  need_positive(p_.mu_f, "mu_f", "(34)");
-  need(std::isfinite(p_.zeta1_0) && std::isfinite(p_.zeta2_0) && std::isfinite(p_.omega_hat_0),
-       "zeta1_0, zeta2_0, omega_hat_0 must be finite");
+  const lemmas::ControlGains<double>& gains = p_;
+  lemmas::validate_control_law(p_.p, p_.q, gains);
+  if (!(std::isfinite(p_.zeta1_0) && std::isfinite(p_.zeta2_0) && std::isfinite(p_.omega_hat_0))) {
+    throw std::invalid_argument("zeta1_0, zeta2_0, omega_hat_0 must be finite");
+  }
   validate(p_.model);
+  kernel_pf_ = kernel_pf(p_.pf_params);
+  kernel_ubf_ = kernel_ubf(p_.ubf_params);
   if (p_.funnel) {
-    const auto& f = p_.pf_params;
-    lemmas::validate_pf(lemmas::PfParams<double>{f.e0, f.delta_l, f.delta_u, f.einf_l, f.einf_u,
-                                                 f.Ts, f.a_l, f.b_l, f.a_u, f.b_u},
-                        p_.pf);
+    lemmas::validate_pf(p_.pf_params, p_.pf);
     if (p_.ubf != lemmas::UbfVariant::ppc) {
       need_positive(p_.ubf_params.c1, "c1", "(29)");
       need_positive(p_.ubf_params.c2, "c2", "(29)");
@@ -59,23 +41,16 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
       need_positive(p_.ubf_params.n, "n", "(29)");
     }
     // The generated kernel's own domain (finite fields among them), at a valid (t, e1).
-    if (const char* f = generated::eta_invalid_parameter(p_.ubf, p_.pf, p_.pf_params, p_.ubf_params,
-                                                         0.0, 0.0)) {
+    if (const char* f =
+            generated::eta_invalid_parameter(p_.ubf, p_.pf, kernel_pf_, kernel_ubf_, 0.0, 0.0)) {
       throw std::invalid_argument(std::string(f) +
                                   " must be finite and > 0 (finite for e0) per (21)-(29)");
     }
   }
   step_ = select_step(p_.ubf, p_.pf, p_.funnel);
-  pow_p_ = make_signed_power(p_.p, "p");
-  pow_q_ = make_signed_power(p_.q, "q");
-  pow_1p2p_ = make_signed_power(lemmas::Ratio::make(p_.p.den + 2 * p_.p.num, p_.p.den), "1+2p");
-  d1sq_ = p_.delta1 * p_.delta1;
-  e1sq_ = p_.epsilon1 * p_.epsilon1;
-  d2sq_ = p_.delta2 * p_.delta2;
-  e2sq_ = p_.epsilon2 * p_.epsilon2;
   const auto& m = p_.model;
-  input_gain_ = m.J_alpha / m.L_a;
-  gravity_coeff_ = m.g / m.J_alpha * m.m_e * m.L_a;
+  law_ = lemmas::law_constants(gains, lemmas::law_exponents<double>(p_.p, p_.q),
+                               lemmas::ControlModel<double>{m.J_alpha, m.L_a, m.m_e, m.g});
 }
 
 /// The law with the eta kernel K fixed at compile time (inlined into the step); K = nullptr is
@@ -84,12 +59,12 @@ template <generated::EtaKernel K>
 StepStatus ProposedController::step_impl(const ProposedController& c, double t, double x1,
                                          double x2, const ProposedState& s,
                                          ProposedEval& out) noexcept {
-  const ProposedLawParams& p_ = c.p_;
-  const double e1 = x1 - p_.reference.value(t);
-  double z1 = e1, eta1 = 1, eta2 = 0, Kl = -HUGE_VAL, Ku = HUGE_VAL;
+  const double e1 = x1 - c.p_.reference.value(t);
+  lemmas::FunnelTerms<double> f{e1, 1, 0};
+  double Kl = -HUGE_VAL, Ku = HUGE_VAL;
   if constexpr (K != nullptr) {
     generated::EtaOut k;
-    const int rc = K(p_.pf_params, p_.ubf_params, t, e1, k);
+    const int rc = K(c.kernel_pf_, c.kernel_ubf_, t, e1, k);
     if (rc != generated::kOk) {
       // kOutsideFunnel: e1 left the funnel. kInvalidParameter (the parameters are checked by
       // the constructor, so: a NaN/Inf e1 or t) and kNotRepresentable (z1, eta1 or eta2 beyond
@@ -98,54 +73,18 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
       out.e1 = e1;
       return rc == generated::kOutsideFunnel ? StepStatus::outside_funnel : StepStatus::non_finite;
     }
-    z1 = k.z1, eta1 = k.eta1, eta2 = k.eta2, Kl = k.Kl, Ku = k.Ku;
+    f = {k.z1, k.eta1, k.eta2};
+    Kl = k.Kl, Ku = k.Ku;
   }
-  // Order of evaluation (timing only; the order changes no value, so
-  // the results are bit-identical): the libm calls that do not depend on the kernel (Omega_hat^q,
-  // the zeta1 and zeta2 powers) sit between the dependent ones of the chain
-  // eta -> w1 powers -> alpha1 (sqrt, division) -> sigma, so that the processor overlaps them with
-  // that chain's latency instead of running them after it (README, Benchmark: 142-190 ns per
-  // step against 173-175 ns before; the hand-written step, old order, 170-214 ns in those runs).
-  const double omega_q = c.pow_q_(s.omega_hat);  // (37), independent of the kernel
-  // (32)
-  const double w1 = z1 - s.zeta1;
-  const double w2 = x2 - s.x1f - s.zeta2;
-  // (36), virtual law: w1^(1+2p) and |w1|^(2+2p) = |w1| |w1^(1+2p)|
-  double w1_q, w1_1p2p;
-  signed_power_pair(w1, c.pow_q_, c.pow_1p2p_, w1_q, w1_1p2p);
-  // (35), independent of w1
-  double z1p, z1q, z2p, z2q;
-  signed_power_pair(s.zeta1, c.pow_p_, c.pow_q_, z1p, z1q);
-  const double a1 = std::fabs(w1) * std::fabs(w1_1p2p);
-  const double alpha1 =
-      p_.reference.rate(t) -
-      (eta2 + p_.k12 * w1_q + p_.k11 * w1_1p2p * smoothing(a1, c.d1sq_, c.e1sq_)) / eta1;
-  signed_power_pair(s.zeta2, c.pow_p_, c.pow_q_, z2p, z2q);
-  // (33)-(34)
-  const double sigma = s.x1f - alpha1;
-  const DifferentiatorRates diff =
-      differentiator_rhs(DifferentiatorParams{p_.k1f, p_.k2f, p_.mu_f}, s.x1f, s.x2f, alpha1);
-  const double dx1f = diff.dx1f, dx2f = diff.dx2f;
-  double w2p, w2q;
-  signed_power_pair(w2, c.pow_p_, c.pow_q_, w2p, w2q);
-  const double dzeta1 = -p_.k11 * z1p - p_.k12 * z1q + eta1 * (s.x1f - alpha1) + eta1 * s.zeta2;
-  const double dzeta2 = -p_.k21 * z2p - p_.k22 * z2q - eta1 * s.zeta1;
-  // (36), control; z2 per the chosen reading
-  const double S2 = smoothing(w2 * w2, c.d2sq_, c.e2sq_);
-  const double z2 = p_.z2 == Z2Reading::z1 ? z1 : w1;
-  const double u1 =
-      c.input_gain_ * (-p_.k21 * w2p - p_.k22 * w2q + c.gravity_coeff_ * std::cos(x1) + dx1f -
-                       eta1 * z2 - s.omega_hat * w2 * S2);
-  // (37)
-  const double domega =
-      p_.lambda1 * (w2 * w2 * S2 - p_.lambda2 * s.omega_hat - p_.lambda3 * omega_q);
-
-  out.u1 = u1;
-  out.dot = ProposedState{dx1f, dx2f, dzeta1, dzeta2, domega};
-  out.e1 = e1, out.z1 = z1, out.eta1 = eta1, out.eta2 = eta2, out.Kl = Kl, out.Ku = Ku;
-  out.alpha1 = alpha1, out.w1 = w1, out.w2 = w2, out.sigma_f = sigma;
+  lemmas::LawOutput<double> o;
+  lemmas::proposed_law(c.law_, c.p_.z2, f, c.p_.reference.rate(t), x1, x2, s, o);
+  out.u1 = o.u1;
+  out.dot = o.dot;
+  out.e1 = e1, out.z1 = f.z1, out.eta1 = f.eta1, out.eta2 = f.eta2, out.Kl = Kl, out.Ku = Ku;
+  out.alpha1 = o.alpha1, out.w1 = o.w1, out.w2 = o.w2, out.sigma_f = o.sigma_f;
   // One sum is non-finite iff some term is (or their sum overflows, which is as unusable).
-  if (!std::isfinite(u1 + dx1f + dx2f + dzeta1 + dzeta2 + domega + alpha1)) {
+  const ProposedState& d = o.dot;
+  if (!std::isfinite(o.u1 + d.x1f + d.x2f + d.zeta1 + d.zeta2 + d.omega_hat + o.alpha1)) {
     out = ProposedEval{};
     out.e1 = e1;
     return StepStatus::non_finite;

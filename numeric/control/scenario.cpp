@@ -354,8 +354,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       run.proposed = law.law;
       run.proposed.funnel = run.kind == LawKind::proposed;
       run.proposed.pf = run.funnel.pf;
-      run.proposed.pf_params = ppfxt_pf_params{fp.e0, fp.delta_l, fp.delta_u, fp.einf_l, fp.einf_u,
-                                               fp.Ts, fp.a_l,     fp.b_l,     fp.a_u,    fp.b_u};
+      run.proposed.pf_params = fp;
       run.proposed.ubf_params.m = law.m.value<double>();
       run.proposed.ubf_params.n = law.n.value<double>();
       run.m = law.m, run.n = law.n;

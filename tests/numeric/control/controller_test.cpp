@@ -1,5 +1,6 @@
-// Tests of numeric/control/controller.hpp and numeric/control/differentiator.hpp: the law (32)-(37) assembled
-// from the generated eta kernels, its status codes, the z2 reading, and the differentiator.
+// Tests of numeric/control/controller.hpp and numeric/control/differentiator.hpp: the law
+// (32)-(37) assembled from the generated eta kernels, its status codes, the z2 reading, and the
+// differentiator.
 #include "numeric/control/controller.hpp"
 
 #include <cmath>
@@ -28,11 +29,8 @@ ProposedLawParams sim2_law() {
 
 /// x1 whose e1 lies at `frac` of the way from K_l(t) to K_u(t).
 double x1_inside(const ProposedLawParams& p, double t, double frac) {
-  const auto& f = p.pf_params;
-  const lemmas::PfParams<double> pf{f.e0, f.delta_l, f.delta_u, f.einf_l, f.einf_u,
-                                    f.Ts, f.a_l,     f.b_l,     f.a_u,    f.b_u};
-  const double Kl = lemmas::pf(p.pf, lemmas::PfSide::lower, t, pf);
-  const double Ku = lemmas::pf(p.pf, lemmas::PfSide::upper, t, pf);
+  const double Kl = lemmas::pf(p.pf, lemmas::PfSide::lower, t, p.pf_params);
+  const double Ku = lemmas::pf(p.pf, lemmas::PfSide::upper, t, p.pf_params);
   return Kl + frac * (Ku - Kl) + p.reference.value(t);
 }
 
@@ -41,11 +39,8 @@ TEST(Controller, FunnelAndBarrierMatchTheLemmaTemplates) {
     ProposedLawParams p = sim2_law();
     p.ubf = ubf;
     const ProposedController c(p);
-    const auto& f = p.pf_params;
-    const lemmas::PfParams<double> pf{f.e0, f.delta_l, f.delta_u, f.einf_l, f.einf_u,
-                                      f.Ts, f.a_l,     f.b_l,     f.a_u,    f.b_u};
-    const lemmas::UbfParams<double> u{p.ubf_params.c1, p.ubf_params.c2, p.ubf_params.m,
-                                      p.ubf_params.n};
+    const lemmas::PfParams<double>& pf = p.pf_params;
+    const lemmas::UbfParams<double>& u = p.ubf_params;
     for (double t : {0.0, 0.3, 1.1, 1.2, 5.0}) {
       const double Kl = lemmas::pf(p.pf, lemmas::PfSide::lower, t, pf);
       const double Ku = lemmas::pf(p.pf, lemmas::PfSide::upper, t, pf);
@@ -118,10 +113,7 @@ TEST(Controller, Z2ReadingChangesOnlyTheCrossTerm) {
 TEST(Controller, OutsideTheFunnelIsAStatusNotANaN) {
   const ProposedLawParams p = sim2_law();
   const ProposedController c(p);
-  const double Ku = lemmas::pf(
-      p.pf, lemmas::PfSide::upper, 0.5,
-      lemmas::PfParams<double>{p.pf_params.e0, p.pf_params.delta_l, p.pf_params.delta_u,
-                               p.pf_params.einf_l, p.pf_params.einf_u, p.pf_params.Ts, 1, 1, 1, 1});
+  const double Ku = lemmas::pf(p.pf, lemmas::PfSide::upper, 0.5, p.pf_params);
   ProposedEval ev;
   const double x1 = Ku + 1e-9 + p.reference.value(0.5);
   EXPECT_EQ(c.evaluate(0.5, x1, 0.0, ProposedState{}, ev), StepStatus::outside_funnel);
