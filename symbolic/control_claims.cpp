@@ -1,5 +1,6 @@
-// The control law's symbolic claim, (36)-(39): dV/dt of (38) along (32)-(37) with the
-// undefined z2 of (36) as a symbol, and which readings of z2 make the eta1 cross terms vanish.
+// The control law's symbolic claim, (36)-(39): dV/dt of (38) along (1) and (32)-(37), built from
+// the templates of lemmas/control_law.hpp instantiated with GiNaC::ex, with the undefined z2 of
+// (36) as a symbol, and which readings of z2 make the eta1 cross terms vanish.
 #include <iterator>
 #include <string>
 #include <utility>
@@ -7,6 +8,7 @@
 
 #include "symbolic/claims.hpp"
 
+#include "lemmas/control_law.hpp"
 #include "symbolic/canonical_text.hpp"
 
 namespace ppfxt::symbolic {
@@ -23,36 +25,28 @@ const ControlSymbols& control_symbols() {
 
 ex control_vdot() {
   const auto& c = control_symbols();
-  using GiNaC::pow;
-  using GiNaC::sqrt;
   const GiNaC::realsymbol k11("k11"), k12("k12"), k21("k21"), k22("k22"), p("p"), q("q"),
       delta1("delta1"), eps1("epsilon1"), delta2("delta2"), eps2("epsilon2"), Om("Omega_d"),
       dbar("dbar_1"), l1("lambda1"), l2("lambda2"), l3("lambda3"), epsf("eps_f"), d1("d1"),
-      x1f_dot("x1f_dot"), JA("J_alpha"), LA("L_a"), g("g"), me("m_e"), x1("x1");
-  const ex w1p = pow(c.w1, 2 + 2 * p);
-  const ex N1 =
-      (w1p + delta1 * delta1 + eps1 * eps1) / ((w1p + eps1 * eps1) * (w1p + delta1 * delta1));
-  const ex N2 = (c.w2 * c.w2 + delta2 * delta2 + eps2 * eps2) /
-                ((c.w2 * c.w2 + eps2 * eps2) * (c.w2 * c.w2 + delta2 * delta2));
-  // (36): alpha1 - x1d_dot
-  const ex alpha1_minus_x1d_dot =
-      -(c.eta2 + k12 * pow(c.w1, q) + k11 * pow(c.w1, 1 + 2 * p) * sqrt(N1)) / c.eta1;
-  // (32) with x_{1,f} = alpha1 + eps_f: e1' = x2 - x1d' = w2 + x_{1,f} + zeta2 - x1d'
-  const ex e1_dot = c.w2 + c.zeta2 + epsf + alpha1_minus_x1d_dot;
-  const ex z1_dot = c.eta1 * e1_dot + c.eta2;  // (31)
-  const ex zeta1_dot =
-      -k11 * pow(c.zeta1, p) - k12 * pow(c.zeta1, q) + c.eta1 * epsf + c.eta1 * c.zeta2;   // (35)
-  const ex zeta2_dot = -k21 * pow(c.zeta2, p) - k22 * pow(c.zeta2, q) - c.eta1 * c.zeta1;  // (35)
-  const ex u1 = JA / LA *
-                (-k21 * pow(c.w2, p) - k22 * pow(c.w2, q) + g / JA * me * LA * GiNaC::cos(x1) +
-                 x1f_dot - c.eta1 * c.z2 - Om * c.w2 * sqrt(N2));               // (36)
-  const ex x2_dot = LA / JA * u1 - g / JA * me * LA * GiNaC::cos(x1) + d1;      // (1)
-  const ex w1_dot = z1_dot - zeta1_dot;                                         // (32)
-  const ex w2_dot = x2_dot - x1f_dot - zeta2_dot;                               // (32)
-  const ex Om_dot = l1 * (c.w2 * c.w2 * sqrt(N2) - l2 * Om - l3 * pow(Om, q));  // (37)
-  // (38): V = (Omega - dbar)^2 / (2 lambda1) + sum (w_i^2 + zeta_i^2)/2
-  return ((Om - dbar) * Om_dot / l1 + c.w1 * w1_dot + c.w2 * w2_dot + c.zeta1 * zeta1_dot +
-          c.zeta2 * zeta2_dot)
+      x1f_dot("x1f_dot"), x1d_dot("x1d_dot"), JA("J_alpha"), LA("L_a"), g("g"), me("m_e"), x1("x1");
+  // The gains of (35)-(37) (the differentiator's k1f, k2f, mu_f do not enter: (36) uses its
+  // output x1f_dot, kept as a symbol).
+  lemmas::ControlGains<ex> gains;
+  gains.k11 = k11, gains.k12 = k12, gains.k21 = k21, gains.k22 = k22;
+  gains.delta1 = delta1, gains.epsilon1 = eps1, gains.delta2 = delta2, gains.epsilon2 = eps2;
+  gains.lambda1 = l1, gains.lambda2 = l2, gains.lambda3 = l3;
+  const lemmas::LawExponents<ex> pw{{p, true}, {q, true}, {1 + 2 * p, true}};
+  // The same (1) for the plant and the controller's model: the law cancels its gravity term.
+  const lemmas::ControlModel<ex> model{JA, LA, me, g};
+  const auto law = lemmas::law_constants(gains, pw, model);
+  const lemmas::ErrorState<ex> s{c.w1, c.w2, c.zeta1, c.zeta2, Om};
+  lemmas::ClosedLoopInputs<ex> in;
+  in.eta1 = c.eta1, in.eta2 = c.eta2, in.z2 = c.z2, in.x1 = x1, in.x1d_rate = x1d_dot;
+  in.eps_f = epsf, in.dx1f = x1f_dot, in.d1 = d1;
+  // (38) along (1), (32)-(37), with the differentiator error eps_f = x_{1,f} - alpha1 kept.
+  const ex vdot =
+      lemmas::lyapunov_rate(s, lemmas::closed_loop_rates(law, model, s, in), ex(dbar), ex(l1));
+  return vdot
       .subs(epsf == 0)  // t > t1: the fixed-time differentiator (33) is exact, x_{1,f} = alpha1
       .expand();
 }
