@@ -2,8 +2,9 @@
 // paper's order, then the symbolic identities when ppfxt links symbolic/), writes
 // <out>/verification.json, <out>/verification.md and the figures <out>/figures/*.png, and prints
 // a summary table (or, with --json, only the report JSON on stdout). --list prints the selected
-// claims without running them. Progress goes to stderr,
-// and only when stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`;
+// claims without running them. The registry runs once, over the claims --only selects; progress
+// (each claim's start, samples done, verdict: numeric::Progress) goes to stderr, and only when
+// stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`;
 // --strict-undecided: also if any is `undecided`.
 // --out is checked before any claim runs and replaced as a whole (app/output_dir.hpp): after an
 // error or a signal it is the previous report whole, never a mix. --samples and --seed are parsed
@@ -114,13 +115,7 @@ int run_verify(const VerifyOptions& o) {
   std::unique_ptr<TerminalProgress> progress;
   if (stderr_is_terminal()) progress = std::make_unique<TerminalProgress>();
   ctx.progress = progress.get();
-  std::vector<numeric::ClaimRecord> records;
-  for (const auto* spec : selected) {
-    if (progress) progress->start(spec->id);
-    numeric::ClaimRecord rec = numeric::Registry::run_one(*spec, ctx);
-    if (progress) progress->finish(spec->id, numeric::verdict_name(rec.verdict()), rec.seconds);
-    records.push_back(std::move(rec));
-  }
+  const std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
   const double check_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -54,9 +54,10 @@ std::string TerminalProgress::simulation_line(std::string_view scenario, double 
                      bar, done_s, total_s, elapsed_seconds, left);
 }
 
-void TerminalProgress::finish(std::string_view claim_id, std::string_view verdict, double seconds) {
+void TerminalProgress::finish(std::string_view claim_id, numeric::Verdict verdict, double seconds) {
   std::lock_guard lock(mutex_);
-  fmt::print(stderr, "{}  {:<40} {:<10} {:8.2f} s\n", kClearLine, claim_id, verdict, seconds);
+  fmt::print(stderr, "{}  {:<40} {:<10} {:8.2f} s\n", kClearLine, claim_id,
+             numeric::verdict_name(verdict), seconds);
   std::fflush(stderr);
   current_.clear();
 }

@@ -21,11 +21,12 @@ class TerminalProgress final : public numeric::Progress {
   /// Width of the bar in characters.
   static constexpr int kBarWidth = 24;
 
-  /// Called before a claim runs.
-  void start(std::string_view claim_id);
+  /// Before a claim runs: its id.
+  void start(std::string_view claim_id) override;
+  /// The bar of the running claim (redrawn at most every kRedrawInterval).
   void update(std::string_view claim_id, std::uint64_t done, std::uint64_t total) override;
-  /// Called after the claim ran: prints its verdict line.
-  void finish(std::string_view claim_id, std::string_view verdict, double seconds);
+  /// After the claim ran: its verdict line.
+  void finish(std::string_view claim_id, numeric::Verdict verdict, double seconds) override;
 
   /// The bar line (without the leading carriage return) for `done` of `total` samples after
   /// `elapsed_seconds`.

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "numeric/claims/settling.hpp"
+#include "numeric/claims/settling_lemma1.hpp"
 #include "numeric/proof/settling_truth.hpp"
 
 namespace {
@@ -19,7 +19,7 @@ void BM_Remark1SamplingOneThread(benchmark::State& state) {
   ctx.threads = 1;
   const auto n = static_cast<std::uint64_t>(state.range(0));
   for (auto _ : state) {
-    auto acc = ppfxt::numeric::settling::check_t1_lt_t2(ctx, "remark1.t1_lt_t2", n);
+    auto acc = ppfxt::numeric::settling::check_t1_lt_t2(ctx.for_claim("remark1.t1_lt_t2"), n);
     benchmark::DoNotOptimize(acc.tally.samples());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * state.range(0));

@@ -1,6 +1,25 @@
 #include "numeric/claims/all_claims.hpp"
 
+#include "numeric/claims/inequality_lemma5_6.hpp"
+#include "numeric/claims/inequality_lemma7.hpp"
+#include "numeric/claims/inequality_lemma8.hpp"
+#include "numeric/claims/settling_lemma1.hpp"
+#include "numeric/claims/settling_lemma2_3.hpp"
+#include "numeric/claims/settling_lemma4.hpp"
+
 namespace ppfxt::numeric {
+
+void register_settling_claims(Registry& r) {
+  settling::register_lemma1_claims(r);
+  settling::register_lemma2_3_claims(r);
+  settling::register_lemma4_claims(r);
+}
+
+void register_inequality_claims(Registry& r) {
+  inequalities::register_lemma5_6_claims(r);
+  inequalities::register_lemma7_claims(r);
+  inequalities::register_lemma8_claims(r);
+}
 
 Registry build_registry() {
   Registry r;

@@ -1,16 +1,18 @@
 // Where every claim of the registry comes from. Each function adds the claims of one part of the
-// paper; build_registry() (numeric/claims/all_claims.cpp) calls them in the paper's order. symbolic/ adds its
-// identity claims through ppfxt::symbolic::register_symbolic_claims (symbolic/claims.hpp), which
-// the app calls when it links symbolic.
+// paper; build_registry() (numeric/claims/all_claims.cpp) calls them in the paper's order.
+// symbolic/ adds its identity claims through ppfxt::symbolic::register_symbolic_claims
+// (symbolic/claims.hpp), which the app calls when it links symbolic.
 #pragma once
 
 #include "numeric/engine/claim.hpp"
 
 namespace ppfxt::numeric {
 
-/// Lemma 1, Remarks 1-2, Lemmas 2-4 (numeric/claims/settling.cpp).
+/// Lemma 1, Remarks 1-2, Lemmas 2-4: settling_lemma1.hpp, settling_lemma2_3.hpp,
+/// settling_lemma4.hpp (numeric/claims/), in that order.
 void register_settling_claims(Registry& r);
-/// Lemmas 5-8 (numeric/claims/inequalities.cpp).
+/// Lemmas 5-8: inequality_lemma5_6.hpp, inequality_lemma7.hpp, inequality_lemma8.hpp
+/// (numeric/claims/), in that order.
 void register_inequality_claims(Registry& r);
 /// Theorem 1, Remark 3 / Fig. 2 and the settling bounds on the Section IV runs
 /// (numeric/claims/closed_loop.cpp).

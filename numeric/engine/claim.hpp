@@ -73,10 +73,16 @@ struct Shard {
   bool owns(std::uint64_t i) const { return i % count == index; }
 };
 
-/// Receives progress of long checks (the CLI draws it on a terminal; tests ignore it).
+/// Receives the progress of a run (the CLI draws it on a terminal; tests record or ignore it):
+/// start and finish of every claim (Registry::run_one), and in between the samples done of a
+/// sampled claim (numeric/engine/campaign.hpp). `update` is called from worker threads, possibly
+/// several at once: implementations are thread-safe.
 struct Progress {
   virtual ~Progress() = default;
+  virtual void start(std::string_view claim_id) = 0;
+  /// `done` of the `total` samples this shard owns.
   virtual void update(std::string_view claim_id, std::uint64_t done, std::uint64_t total) = 0;
+  virtual void finish(std::string_view claim_id, Verdict verdict, double seconds) = 0;
 };
 
 struct RunContext {
@@ -84,13 +90,23 @@ struct RunContext {
   std::uint64_t samples = 0;      ///< --samples: 0 = each claim's own default
   Shard shard{};                  ///< --shard
   Progress* progress = nullptr;   ///< may be null
-  unsigned threads = 0;           ///< 0 = hardware concurrency
+  unsigned threads = 0;           ///< 0 = hardware concurrency (numeric/engine/workers.hpp)
   std::uint64_t max_boxes = 0;    ///< interval certificates: box budget (0 = each one's own)
   double max_seconds = 0;         ///< interval certificates: time budget in s (0 = none)
+  /// The id of the claim being checked, set by Registry::run_one from its ClaimSpec: the key of
+  /// the claim's sample streams (numeric/engine/campaign.hpp) and the name progress is shown under.
+  std::string_view claim;
   /// The sample count a claim with default `d` uses in this run.
   std::uint64_t samples_or(std::uint64_t d) const { return samples ? samples : d; }
-  void report(std::string_view id, std::uint64_t done, std::uint64_t total) const {
-    if (progress) progress->update(id, done, total);
+  /// This context for claim `id` (what Registry::run_one hands the checker of `id`).
+  RunContext for_claim(std::string_view id) const {
+    RunContext c = *this;
+    c.claim = id;
+    return c;
+  }
+  /// Progress of the current claim: `done` of `total` samples of this shard.
+  void report(std::uint64_t done, std::uint64_t total) const {
+    if (progress) progress->update(claim, done, total);
   }
 };
 
@@ -159,12 +175,15 @@ class Registry {
     specs_.push_back(std::move(spec));
   }
   const std::vector<ClaimSpec>& specs() const { return specs_; }
-  /// Runs one claim, timed. Throws std::logic_error when its checker decided no verdict.
+  /// Runs one claim, timed, with ctx.for_claim(s.id); tells ctx.progress (if any) when it starts
+  /// and finishes. Throws std::logic_error when its checker decided no verdict.
   static ClaimRecord run_one(const ClaimSpec& s, const RunContext& ctx) {
+    if (ctx.progress) ctx.progress->start(s.id);
     const auto t0 = std::chrono::steady_clock::now();
-    ClaimRecord rec{&s, s.check(ctx), 0};
+    ClaimRecord rec{&s, s.check(ctx.for_claim(s.id)), 0};
     rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    decided(rec.result.verdict, s.id);
+    const Verdict v = decided(rec.result.verdict, s.id);
+    if (ctx.progress) ctx.progress->finish(s.id, v, rec.seconds);
     return rec;
   }
   /// Runs every claim whose id matches `only` (a glob; "*" = all), in registration order.

@@ -1,0 +1,93 @@
+// Tests of numeric/claims/settling_checks.*: the check of a bound against T_exact catches half
+// of T1 with a 50-digit-rechecked witness, and the same seed gives the same worst case whatever
+// the thread count.
+#include "numeric/claims/settling_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <string_view>
+
+#include "lemmas/lemma1.hpp"
+#include "lemmas/lemma2.hpp"
+#include "lemmas/lemma4.hpp"
+#include "lemmas/remark1.hpp"
+#include "lemmas/scalar.hpp"
+#include "numeric/claims/all_claims.hpp"
+
+namespace {
+
+using namespace ppfxt::numeric;
+using namespace ppfxt::numeric::settling;
+using ppfxt::mp50;
+
+RunContext ctx_with(unsigned threads, Shard shard = {}) {
+  RunContext c;
+  c.seed = 4242;
+  c.threads = threads;
+  c.shard = shard;
+  return c;
+}
+
+[[maybe_unused]] RunContext ctx_samples(std::uint64_t samples, std::string_view claim) {
+  RunContext c = ctx_with(2).for_claim(claim);
+  c.samples = samples;
+  return c;
+}
+
+// The registered claims on small runs reach the verdicts the analysis predicts.
+[[maybe_unused]] ClaimRecord run_one(const char* id, std::uint64_t samples) {
+  Registry r;
+  register_settling_claims(r);
+  RunContext ctx;
+  ctx.samples = samples;
+  auto recs = r.run(ctx, id);
+  EXPECT_EQ(recs.size(), 1u) << id;
+  return recs.at(0);
+}
+
+Params benign_sample(SampleStream& rng) {
+  return {rng.uniform(0.1, 0.9),    1 + rng.log_uniform(0.05, 20), rng.log_uniform(0.1, 10),
+          rng.log_uniform(0.1, 10), rng.log_uniform(0.1, 10),      rng.uniform(0.1, 0.9)};
+}
+ParamsMp lift(const Params& s) { return ppfxt::lemmas::convert<mp50>(s); }
+
+Bound scaled_t1(double k) {
+  return {[k](const Params& s) { return k * ppfxt::lemmas::settling_time_lemma1(s); },
+          [k](const ParamsMp& m) { return mp50(k) * ppfxt::lemmas::settling_time_lemma1(m); },
+          [](const Params& s) { return ppfxt::lemmas::settling_time_lemma1(s); }};
+}
+
+TEST(ClaimsSettling, BoundVsTruthCatchesHalfT1) {
+  const auto ctx = ctx_with(2);
+  const auto good =
+      check_bound_vs_truth(ctx.for_claim("test.t1"), 300, benign_sample, scaled_t1(1.0), lift);
+  EXPECT_EQ(good.violations(), 0u);
+  EXPECT_GT(good.worst_relative_margin(), 0.0);
+  const auto bad =
+      check_bound_vs_truth(ctx.for_claim("test.t1"), 300, benign_sample, scaled_t1(0.5), lift);
+  EXPECT_GT(bad.violations(), 0u);
+  const ClaimResult r = result_from_tally(bad, "half T1");
+  EXPECT_EQ(r.verdict, Verdict::fails);
+  ASSERT_TRUE(r.witness.contains("margin_mp50"));
+  EXPECT_LT(r.witness["margin_mp50"].get<double>(), 0.0);
+  EXPECT_GT(bad.rechecks(), 0u);
+}
+
+TEST(ClaimsSettling, SameSeedSameWorstCase) {
+  const auto a = check_bound_vs_truth(ctx_with(2).for_claim("test.seed"), 200, benign_sample,
+                                      scaled_t1(1.0), lift);
+  const auto b = check_bound_vs_truth(ctx_with(1).for_claim("test.seed"), 200, benign_sample,
+                                      scaled_t1(1.0), lift);
+  EXPECT_EQ(a.worst(), b.worst());
+  auto other = ctx_with(2);
+  other.seed = 4243;
+  const auto c =
+      check_bound_vs_truth(other.for_claim("test.seed"), 200, benign_sample, scaled_t1(1.0), lift);
+  EXPECT_NE(a.worst(), c.worst());
+}
+
+}  // namespace
