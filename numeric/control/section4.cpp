@@ -1,20 +1,17 @@
 #include "numeric/control/section4.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <fstream>
 #include <map>
 #include <stdexcept>
 #include <system_error>
-#include <thread>
 
 #include <fmt/core.h>
 
+#include "numeric/engine/workers.hpp"
 #include "numeric/report/gnuplot.hpp"
 
 namespace ppfxt::numeric {
@@ -62,32 +59,15 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
   std::vector<Law> laws;
   laws.reserve(sc.runs.size());
   for (const auto& r : sc.runs) laws.push_back(make_law(r));
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(sc.runs.size()));
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(threads);
-  auto worker = [&](unsigned w) {
-    try {
-      for (std::size_t i = next++; i < sc.runs.size(); i = next++) {
-        const auto t1 = std::chrono::steady_clock::now();
-        out.runs[i].spec = &sc.runs[i];
-        SimOptions options = sc.sim;
-        if (time_reached) options.time_reached = &time_reached[i];
-        out.runs[i].result =
-            simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
-        out.runs[i].seconds = seconds_since(t1);
-      }
-    } catch (...) {
-      errors[w] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < threads; ++w) pool.emplace_back(worker, w);
-  worker(0);
-  for (auto& th : pool) th.join();
-  for (auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  // Each run writes only its own slot: the result does not depend on the thread count.
+  run_tasks(worker_count(threads, sc.runs.size()), sc.runs.size(), [&](std::uint64_t i) {
+    const auto t1 = std::chrono::steady_clock::now();
+    out.runs[i].spec = &sc.runs[i];
+    SimOptions options = sc.sim;
+    if (time_reached) options.time_reached = &time_reached[i];
+    out.runs[i].result = simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
+    out.runs[i].seconds = seconds_since(t1);
+  });
   out.seconds = seconds_since(t0);
   return out;
 }
