@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Tabulate the constants of Lemmas 7 and 8 (equations (18)-(20)) at 60 significant digits with
 mpmath, independently of the C++ code (Newton on the analytic-free numerical derivative of the
-gap in ln v, not Brent), for tests/numeric/claims/inequalities_test.cpp.
+gap in ln v, not Brent), for tests/numeric/claims/inequality_lemma7_test.cpp and
+inequality_lemma8_test.cpp.
 
 Output: tests/numeric/claims/data/inequalities_mp60.txt, lines `key value` (value with 60 digits).
   lemma8_sup, lemma8_argmax        sup over v of the (19) gap for delta_v = 1, and its maximiser

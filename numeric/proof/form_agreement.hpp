@@ -5,8 +5,9 @@
 // form is judged by the digits it still has, not excluded). A point outside that allowance is a
 // witness that the claim's computation is not about the printed statement.
 //
-// Used by the Lemma 7 and Lemma 8 claims (sampled, numeric/claims/inequalities.cpp, and
-// certified, numeric/proof/certify.cpp). Agreements of threads and shards merge.
+// Used by the Lemma 7 and Lemma 8 claims (sampled, numeric/claims/inequality_lemma7.cpp and
+// inequality_lemma8.cpp, and certified, numeric/proof/certify.cpp). Agreements of threads and
+// shards merge.
 #pragma once
 
 #include <cmath>

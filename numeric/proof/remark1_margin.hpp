@@ -20,8 +20,8 @@
 //   (q-1)/(1-p) -> 0 (q -> 1 faster than p -> 1); then term2 ~ m and the tau part ~ m (-ln tau);
 //   term1 -> 0 needs l (rho - 1 - ln rho) -> 0 (rho near 1 unless l is tiny).
 // So T2/T1 - 1 ~ m (1 + ln(1/tau)) + l (rho - 1 - ln rho) near the edge; samples are placed
-// there (numeric/claims/settling.cpp, "tight" stratum) and every margin below the near-miss
-// threshold is rechecked at 50 digits.
+// there (numeric/claims/settling_samplers.cpp, "tight" stratum) and every margin below the
+// near-miss threshold is rechecked at 50 digits.
 //
 // Numerics: term1 is symmetric, term1(l, rho) = term1(1-l, 1/rho), and is evaluated with the
 // small weight m and r = rho or 1/rho: ln(1 + m (r-1)) - m ln r. It is a difference of two small
