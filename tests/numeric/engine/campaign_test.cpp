@@ -65,7 +65,9 @@ TEST(Campaign, ShardsOwnTheirResidueClassAndTogetherCoverEverySample) {
     EXPECT_EQ(part.indices.size(), plan_campaign(Shard{k, 3}, n).owned);
     for (std::uint64_t j = 0; j < part.indices.size(); ++j) {
       EXPECT_EQ(part.indices[j] % 3, k);
-      if (j > 0) EXPECT_LT(part.indices[j - 1], part.indices[j]);
+      if (j > 0) {
+        EXPECT_LT(part.indices[j - 1], part.indices[j]);
+      }
       ++seen[part.indices[j]];
     }
   }
