@@ -166,7 +166,7 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
   }
   mo.progress = bar.get();
   const numeric::MonteCarloResult res = numeric::run_montecarlo(sc, mo);
-  if (bar) bar->finish("montecarlo", "done", 0);
+  if (bar) fmt::print(stderr, "\r\033[K");  // the bar line is not kept
   nlohmann::json j = numeric::to_json(res);
   j["tool"] = "ppfxt";
   j["scenario"] = sc.name;

@@ -5,13 +5,15 @@
 #include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/core.h>
 
 #include <boost/math/special_functions/beta.hpp>
 #include <boost/math/special_functions/erf.hpp>
+
+#include "numeric/engine/workers.hpp"
 
 namespace ppfxt::numeric {
 
@@ -174,59 +176,42 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
   }
   const double dt_out = sc.sim.step * sc.sim.output_every;
-  unsigned threads = o.threads ? o.threads : std::thread::hardware_concurrency();
-  threads = static_cast<unsigned>(
-      std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(1, jobs.size())));
   std::vector<MonteCarloRecord> records(jobs.size());
-  std::vector<std::vector<Envelope>> env(
-      threads, std::vector<Envelope>(laws.size(), Envelope{dt_out, {}, {}}));
-  std::vector<std::exception_ptr> errors(threads);
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::uint64_t> done{0};
-  auto work = [&](unsigned t) {
-    try {
-      for (std::size_t j = next++; j < jobs.size(); j = next++) {
-        const RunSpec& law = *laws[jobs[j].law];
-        const MonteCarloDraw d = draw_run(sc, o.seed, jobs[j].index);
-        const RunSpec spec = run_spec_for(sc, law, d);
-        SimOptions so = sc.sim;
-        so.noise = d.noise;
-        const RunResult r = simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so);
-        MonteCarloRecord& rec = records[j];
-        const RunMetrics& m = r.metrics;
-        rec.index = jobs[j].index;
-        rec.law = law.name;
-        rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
-        if (m.funnel_exit)
-          rec.exit_time = m.funnel_exit->t;
-        else if (m.law_failure)
-          rec.exit_time = m.law_failure->t;
-        rec.integral_u1_sq = m.integral_u1_sq;
-        rec.peak_abs_u1 = m.peak_abs_u1;
-        rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
-        rec.t_enter_residual = m.t_enter_residual;
-        rec.draw = d;
-        env[t][jobs[j].law].add(r);
-        const std::uint64_t finished = ++done;
-        if (o.progress) o.progress->update("montecarlo", finished, jobs.size());
-      }
-    } catch (...) {
-      errors[t] = std::current_exception();
-      next = jobs.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-  res.records = std::move(records);
+  // min and max are exact and commutative, so the envelopes do not depend on the order in which
+  // the workers add their runs; one lock per law.
   res.envelopes.assign(laws.size(), Envelope{dt_out, {}, {}});
-  for (const auto& per_thread : env) {
-    for (std::size_t l = 0; l < laws.size(); ++l) res.envelopes[l].merge(per_thread[l]);
-  }
+  std::vector<std::mutex> envelope_lock(laws.size());
+  std::atomic<std::uint64_t> done{0};
+  run_tasks(worker_count(o.threads, jobs.size()), jobs.size(), [&](std::uint64_t j) {
+    const RunSpec& law = *laws[jobs[j].law];
+    const MonteCarloDraw d = draw_run(sc, o.seed, jobs[j].index);
+    const RunSpec spec = run_spec_for(sc, law, d);
+    SimOptions so = sc.sim;
+    so.noise = d.noise;
+    const RunResult r = simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so);
+    MonteCarloRecord& rec = records[j];
+    const RunMetrics& m = r.metrics;
+    rec.index = jobs[j].index;
+    rec.law = law.name;
+    rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
+    if (m.funnel_exit) {
+      rec.exit_time = m.funnel_exit->t;
+    } else if (m.law_failure) {
+      rec.exit_time = m.law_failure->t;
+    }
+    rec.integral_u1_sq = m.integral_u1_sq;
+    rec.peak_abs_u1 = m.peak_abs_u1;
+    rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
+    rec.t_enter_residual = m.t_enter_residual;
+    rec.draw = d;
+    {
+      std::lock_guard lock(envelope_lock[jobs[j].law]);
+      res.envelopes[jobs[j].law].add(r);
+    }
+    const std::uint64_t finished = ++done;
+    if (o.progress) o.progress->update("montecarlo", finished, jobs.size());
+  });
+  res.records = std::move(records);
   return res;
 }
 
