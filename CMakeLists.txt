@@ -19,6 +19,10 @@ option(PPFXT_BUILD_BENCH "Build the Google Benchmark executable" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(PpfxtWarnings)
 include(PpfxtDependencies)
+include(GNUInstallDirs)
+# Installed headers keep the source layout (lemmas/, numeric/control/, ppfxt/generated/,
+# ppfxt_eta.h) under one folder of their own, like Eigen's include/eigen3.
+set(PPFXT_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/ppfxt)
 
 # Where the build-time generated code (ppfxt-codegen output) lands; never committed.
 set(PPFXT_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
@@ -27,6 +31,12 @@ add_subdirectory(lemmas)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(app)
+# cmake --install: the ppfxt command, the headers, ppfxt::control, the CMake package
+# (find_package(ppfxt)) and the pkg-config file of ppfxt_eta.h.
+include(PpfxtInstall)
+# The shipped scenarios, for ppfxt simulate and the downstream examples (examples/cpp).
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ppfxt/scenarios
+        FILES_MATCHING PATTERN "*.toml")
 if(PPFXT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -40,3 +40,25 @@ add_library(ppfxt::generated ALIAS ppfxt_generated)
 target_include_directories(ppfxt_generated INTERFACE ${PPFXT_GENERATED_DIR})
 target_link_libraries(ppfxt_generated INTERFACE ppfxt::lemmas)
 add_dependencies(ppfxt_generated ppfxt_generated_files)
+
+# Installed package: the generated kernels as header-only targets, installed under
+# ${PPFXT_INSTALL_INCLUDEDIR} with the layout of ${PPFXT_GENERATED_DIR}:
+#   ppfxt::kernels_c  ppfxt_eta.h alone (self-contained C99: <math.h> and libm)
+#   ppfxt::kernels    also the C++ kernels ppfxt/generated/eta_kernels.hpp and ppfxt::lemmas
+add_library(ppfxt_kernels_c INTERFACE)
+add_library(ppfxt::kernels_c ALIAS ppfxt_kernels_c)
+target_sources(ppfxt_kernels_c INTERFACE FILE_SET HEADERS BASE_DIRS ${PPFXT_GENERATED_DIR}
+               FILES ${PPFXT_GENERATED_C})
+if(UNIX AND NOT APPLE)
+  target_link_libraries(ppfxt_kernels_c INTERFACE m)
+endif()
+add_dependencies(ppfxt_kernels_c ppfxt_generated_files)
+add_library(ppfxt_kernels INTERFACE)
+add_library(ppfxt::kernels ALIAS ppfxt_kernels)
+target_sources(ppfxt_kernels INTERFACE FILE_SET HEADERS BASE_DIRS ${PPFXT_GENERATED_DIR}
+               FILES ${PPFXT_GENERATED_CPP})
+target_link_libraries(ppfxt_kernels INTERFACE ppfxt_kernels_c ppfxt::lemmas)
+set_target_properties(ppfxt_kernels_c PROPERTIES EXPORT_NAME kernels_c)
+set_target_properties(ppfxt_kernels PROPERTIES EXPORT_NAME kernels)
+install(TARGETS ppfxt_kernels_c ppfxt_kernels EXPORT ppfxtTargets
+        FILE_SET HEADERS DESTINATION ${PPFXT_INSTALL_INCLUDEDIR})
