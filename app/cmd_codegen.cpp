@@ -1,13 +1,18 @@
-// ppfxt codegen --out DIR [--lang c|cpp] (DESIGN.md sections 4, 5): writes the generated
-// kernels of (31): ppfxt_eta.h (self-contained C99/C++, --lang c, the default) or
-// eta_kernels.hpp (the C++ header ppfxt itself uses, --lang cpp). Requires ppfxt::symbolic.
+// ppfxt codegen --out DIR [--lang c|cpp|mex] (DESIGN.md sections 4, 5): writes the generated
+// kernels of (31): ppfxt_eta.h (self-contained C99/C++, --lang c, the default),
+// eta_kernels.hpp (the C++ header ppfxt itself uses, --lang cpp), or the MEX source
+// ppfxt_eta_mex.c for MATLAB / GNU Octave together with the ppfxt_eta.h it includes (--lang
+// mex, symbolic/mex_codegen.hpp). Each file is written to a temporary name and renamed only
+// when every file is complete. Requires ppfxt::symbolic.
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -15,6 +20,7 @@
 #include "app/interrupt.hpp"
 #ifdef PPFXT_HAVE_SYMBOLIC
 #include "symbolic/codegen.hpp"
+#include "symbolic/mex_codegen.hpp"
 #endif
 
 namespace ppfxt::app {
@@ -25,12 +31,22 @@ struct CodegenOptions {
   bool json = false;
 };
 
+#ifdef PPFXT_HAVE_SYMBOLIC
+// One output file: its final path, the temporary it is written to first, and its text.
+struct OutFile {
+  std::filesystem::path path, tmp;
+  std::unique_ptr<InterruptCleanup> cleanup;
+  std::ofstream stream;
+  std::string text;
+};
+#endif
+
 int run_codegen(const CodegenOptions& o) {
-  if (o.lang != "c" && o.lang != "cpp") {
-    throw UsageError("--lang: must be c or cpp; got '" + o.lang + "'");
+  if (o.lang != "c" && o.lang != "cpp" && o.lang != "mex") {
+    throw UsageError("--lang: must be c, cpp or mex; got '" + o.lang + "'");
   }
 #ifdef PPFXT_HAVE_SYMBOLIC
-  // The location is checked (and the temporary file opened) before the kernels are generated.
+  // The location is checked (and the temporary files opened) before the kernels are generated.
   const std::filesystem::path dir(o.out);
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
@@ -38,29 +54,59 @@ int run_codegen(const CodegenOptions& o) {
   }
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("--out: cannot create directory '" + o.out + "': " + ec.message());
-  const std::filesystem::path path = dir / (o.lang == "c" ? "ppfxt_eta.h" : "eta_kernels.hpp");
-  const std::filesystem::path tmp =
-      dir / fmt::format(".{}.ppfxt-{}", path.filename().string(), static_cast<long>(::getpid()));
-  InterruptCleanup cleanup(tmp, CleanupKind::file);
-  std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-  if (!f) {
-    throw UsageError("--out: cannot write in '" + o.out + "': " + std::strerror(errno));
+  std::vector<std::string> names;
+  if (o.lang == "mex") {
+    names = {std::string(symbolic::kMexSourceFile), std::string(symbolic::kMexHeaderFile)};
+  } else {
+    names = {o.lang == "c" ? "ppfxt_eta.h" : "eta_kernels.hpp"};
   }
-  std::string text;
+  std::vector<OutFile> files(names.size());
+  auto remove_temporaries = [&] {
+    for (auto& f : files) {
+      if (f.stream.is_open()) f.stream.close();
+      if (!f.tmp.empty()) std::filesystem::remove(f.tmp, ec);
+    }
+  };
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    OutFile& f = files[i];
+    f.path = dir / names[i];
+    f.tmp = dir / fmt::format(".{}.ppfxt-{}", names[i], static_cast<long>(::getpid()));
+    f.cleanup = std::make_unique<InterruptCleanup>(f.tmp, CleanupKind::file);
+    f.stream.open(f.tmp, std::ios::binary | std::ios::trunc);
+    if (!f.stream) {
+      const std::string why = std::strerror(errno);
+      remove_temporaries();
+      throw UsageError("--out: cannot write in '" + o.out + "': " + why);
+    }
+  }
   try {
-    text = symbolic::generate_eta_header(o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
-    f << text;
-    f.close();
-    if (!f) throw UsageError("--out: cannot write '" + path.string() + "' (disk full?)");
-    std::filesystem::rename(tmp, path);
+    if (o.lang == "mex") {
+      files[1].text = symbolic::generate_eta_header(symbolic::Lang::c);
+      files[0].text = symbolic::generate_mex_source(files[1].text);
+    } else {
+      files[0].text =
+          symbolic::generate_eta_header(o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
+    }
+    for (auto& f : files) {
+      f.stream << f.text;
+      f.stream.close();
+      if (!f.stream) throw UsageError("--out: cannot write '" + f.path.string() + "' (disk full?)");
+    }
+    for (auto& f : files) std::filesystem::rename(f.tmp, f.path);
   } catch (...) {
-    std::filesystem::remove(tmp, ec);
+    remove_temporaries();
     throw;
   }
   if (o.json) {
-    print_json({{"file", path.string()}, {"bytes", text.size()}, {"lang", o.lang}});
+    nlohmann::json j{
+        {"file", files[0].path.string()}, {"bytes", files[0].text.size()}, {"lang", o.lang}};
+    if (o.lang == "mex") {
+      j["header"] = files[1].path.string();
+      j["header_bytes"] = files[1].text.size();
+    }
+    print_json(j);
   } else {
-    fmt::print("wrote {} ({} bytes)\n", path.string(), text.size());
+    for (const auto& f : files) fmt::print("wrote {} ({} bytes)\n", f.path.string(), f.text.size());
   }
   return kDone;
 #else
@@ -71,9 +117,12 @@ int run_codegen(const CodegenOptions& o) {
 
 Command add_codegen_command(CLI::App& root) {
   auto o = std::make_shared<CodegenOptions>();
-  CLI::App* c = root.add_subcommand("codegen", "write the generated eta kernels (ppfxt_eta.h)");
+  CLI::App* c = root.add_subcommand(
+      "codegen", "write the generated eta kernels (ppfxt_eta.h) or a MEX source over them");
   c->add_option("--out", o->out, "output directory")->required();
-  c->add_option("--lang", o->lang, "c (ppfxt_eta.h, default) or cpp (eta_kernels.hpp)")
+  c->add_option("--lang", o->lang,
+                "c (ppfxt_eta.h, default), cpp (eta_kernels.hpp) or mex (ppfxt_eta_mex.c and "
+                "the ppfxt_eta.h it includes)")
       ->capture_default_str();
   c->add_flag("--json", o->json, "one JSON object on stdout");
   return Command{c, [o] { return run_codegen(*o); }};

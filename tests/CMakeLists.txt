@@ -24,7 +24,8 @@ ppfxt_add_test_suite(ppfxt_app_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS pp
 if(TARGET ppfxt_app_tests)
   # The CLI tests run the real executable.
   add_dependencies(ppfxt_app_tests ppfxt)
-  target_compile_definitions(ppfxt_app_tests PRIVATE PPFXT_EXE="$<TARGET_FILE:ppfxt>")
+  target_compile_definitions(ppfxt_app_tests PRIVATE PPFXT_EXE="$<TARGET_FILE:ppfxt>"
+                                                     PPFXT_C_COMPILER="${CMAKE_C_COMPILER}")
 endif()
 # libFuzzer targets (fuzz/, clang only): the asan preset turns them on.
 option(PPFXT_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)

@@ -1,0 +1,27 @@
+// The MEX source of `ppfxt codegen --lang mex` (DESIGN.md section 4): ppfxt_eta_mex.c, one
+// MATLAB / GNU Octave MEX function (C, mex.h API) over the kernels of (31) in ppfxt_eta.h
+// (DESIGN.md section 5), which it includes and which is written beside it:
+//   [z1, eta1, eta2, code, invalid] = ppfxt_eta_mex(UBF, PF, pf, ubf, t, e1)
+// evaluates ppfxt_eta_<UBF>_<PF> at every point (t(i), e1(i)) and returns the kernel's codes
+// (0 ok, 1 outside the funnel, 2 invalid parameter, 3 not representable); z1, eta1, eta2 are the
+// kernel's outputs where the code is 0 and NaN elsewhere (the kernel writes nothing there). The
+// comment at the top of the generated file is its manual. Output is byte-identical run to run.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace ppfxt::symbolic {
+
+/// The name the MEX source gives the C header it includes (write it beside the source).
+inline constexpr std::string_view kMexHeaderFile = "ppfxt_eta.h";
+/// The file name of the MEX source; MATLAB and Octave name the function after it.
+inline constexpr std::string_view kMexSourceFile = "ppfxt_eta_mex.c";
+
+/// ppfxt_eta_mex.c over `c_header`, the text of ppfxt_eta.h (generate_eta_header(Lang::c)).
+/// Throws std::logic_error if c_header does not define exactly the kernels of every UBF x PF
+/// pair (all_ubf_variants() x all_pf_variants(), coth also as printed) or not the parameter
+/// structs of DESIGN.md section 5.
+std::string generate_mex_source(std::string_view c_header);
+
+}  // namespace ppfxt::symbolic
