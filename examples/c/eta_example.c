@@ -7,9 +7,8 @@
  * (so it reads back exactly), NaN where the code is not PPFXT_OK (the kernel leaves its output
  * untouched there), then "invalid Ts code NAME" for the invalid parameter. Exit 0 when every
  * code is the one the point was chosen for, 1 otherwise. */
-#include <math.h>
-#include <stdio.h>
 #include <ppfxt_eta.h>
+#include <stdio.h>
 
 /* One evaluation point and the code the kernel must return there. */
 struct point {
@@ -21,14 +20,14 @@ int main(void) {
   const ppfxt_pf_params pf = {-0.2443, 0.05, 0.05, 0.03, 0.03, 1.2, 1.0, 1.0, 1.0, 1.0};
   const ppfxt_ubf_params ubf = {1.0, 1.0, 1.0 / 7.0, 1.0 / 7.0};
   const struct point points[] = {
-      {0.0, -0.2443, PPFXT_OK},              /* t = 0: the middle of (e0 - Delta, e0 + Delta) */
-      {0.3, -0.13, PPFXT_OK},                /* K_l(0.3) = -0.172, K_u(0.3) = -0.0905 */
-      {0.6, -0.05, PPFXT_OK},                /* K_l(0.6) = -0.0786, K_u(0.6) = -0.0113 */
-      {0.9, 0.0, PPFXT_OK},                  /* K_l(0.9) = -0.0333, K_u(0.9) = 0.0272 */
-      {1.2, 0.01, PPFXT_OK},                 /* t = Ts: K = -e_inf, ebar_inf exactly */
-      {2.0, -0.029, PPFXT_OK},               /* settled, 0.001 from K_l */
-      {0.6, 0.0, PPFXT_OUTSIDE_FUNNEL},      /* above K_u(0.6) */
-      {-1.0, 0.0, PPFXT_INVALID_PARAMETER},  /* t < 0 is outside the domain */
+      {0.0, -0.2443, PPFXT_OK},             /* t = 0: the middle of (e0 - Delta, e0 + Delta) */
+      {0.3, -0.13, PPFXT_OK},               /* K_l(0.3) = -0.172, K_u(0.3) = -0.0905 */
+      {0.6, -0.05, PPFXT_OK},               /* K_l(0.6) = -0.0786, K_u(0.6) = -0.0113 */
+      {0.9, 0.0, PPFXT_OK},                 /* K_l(0.9) = -0.0333, K_u(0.9) = 0.0272 */
+      {1.2, 0.01, PPFXT_OK},                /* t = Ts: K = -e_inf, ebar_inf exactly */
+      {2.0, -0.029, PPFXT_OK},              /* settled, 0.001 from K_l */
+      {0.6, 0.0, PPFXT_OUTSIDE_FUNNEL},     /* above K_u(0.6) */
+      {-1.0, 0.0, PPFXT_INVALID_PARAMETER}, /* t < 0 is outside the domain */
   };
   const int n = (int)(sizeof points / sizeof points[0]);
   ppfxt_pf_params bad = pf;
@@ -53,9 +52,9 @@ int main(void) {
   }
   bad.Ts = 0.0;
   rc = ppfxt_eta_ubf29_exp(&bad, &ubf, 0.5, -0.2443, &out);
-  printf("invalid Ts %d %s\n", rc, rc == PPFXT_INVALID_PARAMETER
-                                      ? ppfxt_eta_ubf29_exp_invalid(&bad, &ubf, 0.5, -0.2443)
-                                      : "-");
+  printf(
+      "invalid Ts %d %s\n", rc,
+      rc == PPFXT_INVALID_PARAMETER ? ppfxt_eta_ubf29_exp_invalid(&bad, &ubf, 0.5, -0.2443) : "-");
   if (rc != PPFXT_INVALID_PARAMETER) ++failures;
   return failures ? 1 : 0;
 }

@@ -49,9 +49,10 @@ int main(int argc, char** argv) {
     ProposedEval step;
     const StepStatus status = controller.evaluate(0.0, sc.x1_0, sc.x2_0, s0, step);
     std::printf("run %s (%s)\n", run->name.c_str(), run->label.c_str());
-    std::printf("step t = 0: status %d, e1 = %.17g, z1 = %.17g, eta1 = %.17g, eta2 = %.17g, "
-                "u1 = %.17g N\n",
-                static_cast<int>(status), step.e1, step.z1, step.eta1, step.eta2, step.u1);
+    std::printf(
+        "step t = 0: status %d, e1 = %.17g, z1 = %.17g, eta1 = %.17g, eta2 = %.17g, "
+        "u1 = %.17g N\n",
+        static_cast<int>(status), step.e1, step.z1, step.eta1, step.eta2, step.u1);
 
     // The closed loop over the horizon.
     sc.sim.horizon = argc == 3 ? std::stod(argv[2]) : kDefaultHorizon;
