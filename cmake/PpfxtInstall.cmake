@@ -24,5 +24,6 @@ install(FILES ${PROJECT_BINARY_DIR}/ppfxtConfig.cmake ${PROJECT_BINARY_DIR}/ppfx
 # package works from whatever --prefix cmake --install was given.
 set(PPFXT_PKGCONFIG_DIR ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 file(RELATIVE_PATH PPFXT_PKGCONFIG_TO_PREFIX /prefix/${PPFXT_PKGCONFIG_DIR} /prefix)
+string(REGEX REPLACE "/$" "" PPFXT_PKGCONFIG_TO_PREFIX "${PPFXT_PKGCONFIG_TO_PREFIX}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ppfxt_eta.pc.in ${PROJECT_BINARY_DIR}/ppfxt_eta.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/ppfxt_eta.pc DESTINATION ${PPFXT_PKGCONFIG_DIR})
