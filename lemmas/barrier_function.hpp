@@ -8,12 +8,14 @@
 //         Bechlioulis and Rovithakis (2008), ppfxt's "classical UBF" (the paper's [UBF] is not in
 //         its source; see PAPER.md).
 // Templates over T (double, mp50, GiNaC::ex). Preconditions: s_l > 0, s_u > 0 (inside the
-// funnel), c1, c2 > 0, m, n > 0 (validate_ubf); nothing is checked on the hot path.
+// funnel), c1, c2 > 0, m, n > 0; nothing is checked on the hot path. The parameters (UbfParams)
+// are the list PPFXT_UBF_PARAMETERS of lemmas/parameter_list.hpp.
 #pragma once
 
 #include <stdexcept>
 #include <string_view>
 
+#include "lemmas/parameter_list.hpp"
 #include "lemmas/scalar.hpp"
 
 namespace ppfxt::lemmas {
@@ -32,14 +34,10 @@ inline std::string_view ubf_name(UbfVariant v) {
   return "?";
 }
 
-/// Parameters of (29)/(30); ignored by ppc.
-template <class T>
-struct UbfParams {
-  T c1;  ///< c1 > 0, weight of the lower barrier [rad^m] (29)
-  T c2;  ///< c2 > 0, weight of the upper barrier [rad^n] (29)
-  T m;   ///< m = m2/m1 > 0, m1, m2 odd, lower exponent (29)
-  T n;   ///< n = n2/n1 > 0, n1, n2 odd, upper exponent (29)
-};
+/// Whether the barrier `v` reads the parameter `p` of kUbfParameters (ppc reads none).
+inline bool ubf_reads(const Parameter& p, UbfVariant v) {
+  return p.read_by == ReadBy::ubf29_30 && v != UbfVariant::ppc;
+}
 
 /// z1 as a function of the positive distances s_l = e1 - K_l, s_u = K_u - e1 and of e1.
 template <class T>

@@ -9,15 +9,18 @@
 // As printed, (28) (coth, upper) uses a_l, b_l inside coth while its c_3u uses b_u; the
 // default here is the corrected (a_u, b_u); PfSide::as_printed reproduces the printed formula.
 // Templates over T (double, mp50, GiNaC::ex). The *_pre functions are the t < Ts branch only.
+// The parameters (PfParams) are the list PPFXT_PF_PARAMETERS of lemmas/parameter_list.hpp.
 // Preconditions (validate_pf): Ts > 0, Delta > 0, Delta_bar > 0, e_inf > 0, ebar_inf > 0 and
 // a_l, b_l, a_u, b_u > 0 for the sech/csch/coth variants; throws std::invalid_argument.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
 
+#include "lemmas/parameter_list.hpp"
 #include "lemmas/scalar.hpp"
 
 namespace ppfxt::lemmas {
@@ -39,35 +42,32 @@ inline std::string_view pf_name(PfVariant v) {
   return "?";
 }
 
-/// Parameters of (21)-(28). Field names follow the generated C API (DESIGN.md section 5).
-template <class T>
-struct PfParams {
-  T e0;       ///< e1(0), the initial tracking error [rad], any real (21)
-  T delta_l;  ///< Delta > 0, lower initial margin [rad] (21)
-  T delta_u;  ///< Delta_bar > 0, upper initial margin [rad] (22)
-  T einf_l;   ///< e_inf > 0, lower steady-state bound, K_l -> -e_inf [rad] (21)
-  T einf_u;   ///< ebar_inf > 0, upper steady-state bound, K_u -> ebar_inf [rad] (22)
-  T Ts;       ///< Ts > 0, prescribed settling time [s] (21)
-  T a_l;      ///< a_l > 0, time-scale of the lower sech/csch/coth PF [1] (23)
-  T b_l;      ///< b_l > 0, offset of the lower sech/csch/coth PF [1] (23)
-  T a_u;      ///< a_u > 0, time-scale of the upper PF [1] (24)
-  T b_u;      ///< b_u > 0, offset of the upper PF [1] (24)
-};
+/// Whether the PF `v` (the printed (28) when `as_printed`) reads the parameter `p` of
+/// kPfParameters; the others ignore its value.
+inline bool pf_reads(const Parameter& p, PfVariant v, bool as_printed) {
+  switch (p.read_by) {
+    case ReadBy::every_pf:
+      return true;
+    case ReadBy::shaped_pf:
+      return v != PfVariant::exp;
+    case ReadBy::shaped_pf_but_printed_28:
+      return v != PfVariant::exp && !(as_printed && v == PfVariant::coth);
+    case ReadBy::ubf29_30:
+      return false;
+  }
+  return false;
+}
 
+/// Throws std::invalid_argument naming the first positive parameter (in list order) that the
+/// PF `v` reads and that is not > 0: "delta_l (Delta) must be > 0 per (21)".
 inline void validate_pf(const PfParams<double>& p, PfVariant v) {
-  auto need = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(what);
-  };
-  need(p.Ts > 0, "Ts must be > 0 per (21)");
-  need(p.delta_l > 0, "delta_l (Delta) must be > 0 per (21)");
-  need(p.delta_u > 0, "delta_u (Delta_bar) must be > 0 per (22)");
-  need(p.einf_l > 0, "einf_l (e_inf) must be > 0 per (21)");
-  need(p.einf_u > 0, "einf_u (ebar_inf) must be > 0 per (22)");
-  if (v != PfVariant::exp) {
-    need(p.a_l > 0, "a_l must be > 0 per (28)");
-    need(p.b_l > 0, "b_l must be > 0 per (28)");
-    need(p.a_u > 0, "a_u must be > 0 per (28)");
-    need(p.b_u > 0, "b_u must be > 0 per (28)");
+  constexpr auto fields = pf_members<PfParams<double>>();
+  for (std::size_t i = 0; i < kPfParameters.size(); ++i) {
+    const Parameter& q = kPfParameters[i];
+    if (q.rule != Rule::positive || !pf_reads(q, v, false) || p.*fields[i] > 0) continue;
+    std::string who(q.name);
+    if (q.symbol != q.name) who += " (" + std::string(q.symbol) + ")";
+    throw std::invalid_argument(who + " must be > 0 per " + std::string(q.equation));
   }
 }
 

@@ -129,7 +129,7 @@ TEST(PerformanceFunctionProperties, ValidateNamesTheParameter) {
             "delta_u (Delta_bar) must be > 0 per (22)");
   EXPECT_EQ(msg([](auto& p) { p.einf_l = 0; }, PfVariant::sech),
             "einf_l (e_inf) must be > 0 per (21)");
-  EXPECT_EQ(msg([](auto& p) { p.b_u = 0; }, PfVariant::csch), "b_u must be > 0 per (28)");
+  EXPECT_EQ(msg([](auto& p) { p.b_u = 0; }, PfVariant::csch), "b_u must be > 0 per (23)-(28)");
   EXPECT_EQ(msg([](auto& p) { p.b_u = 0; }, PfVariant::exp), "no throw");  // exp ignores a, b
 }
 
