@@ -1,9 +1,13 @@
 #include "symbolic/codegen.hpp"
 
+#include <array>
+#include <cstddef>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "lemmas/parameter_list.hpp"
 #include "symbolic/derivation.hpp"
 #include "symbolic/printer.hpp"
 
@@ -16,9 +20,9 @@ using lemmas::UbfVariant;
 
 namespace {
 
-const char* const kPfFields[] = {"e0", "delta_l", "delta_u", "einf_l", "einf_u",
-                                 "Ts", "a_l",     "b_l",     "a_u",    "b_u"};
-const char* const kUbfFields[] = {"c1", "c2", "m", "n"};
+using lemmas::kPfParameters;
+using lemmas::kUbfParameters;
+using lemmas::Parameter;
 
 // The generated code is printed in four flavours: C or C++, and the double hot path or the
 // long double slow path ("wide") of the same expressions.
@@ -43,8 +47,10 @@ std::map<std::string, std::string> symbol_text(const Style& st) {
   std::map<std::string, std::string> m;
   // The wide flavour lifts every parameter to long double before any arithmetic on it.
   auto lift = [&](const std::string& x) { return st.wide ? "((long double)" + x + ")" : x; };
-  for (const char* f : kPfFields) m[f] = lift(st.pf + f);
-  for (const char* f : kUbfFields) m[f] = lift(st.ubf + f);
+  for (const Parameter& f : kPfParameters)
+    m[std::string(f.name)] = lift(st.pf + std::string(f.name));
+  for (const Parameter& f : kUbfParameters)
+    m[std::string(f.name)] = lift(st.ubf + std::string(f.name));
   m["t"] = lift("t");
   m["e1"] = lift("e1");
   for (const char* f : {"tau", "sl", "su", "Kl", "Ku", "dKl", "dKu"}) m[f] = f;
@@ -55,29 +61,23 @@ std::string pf_suffix(PfVariant v, bool as_printed) {
   return std::string(lemmas::pf_name(v)) + (as_printed ? "_as_printed" : "");
 }
 
-// The fields of ppfxt_pf_params a PF reads, with the paper's constraint and equation.
-struct Field {
-  const char* name;
-  const char* constraint;  // "any" (finite) or "> 0"
-};
-std::vector<Field> pf_fields(PfVariant v, bool as_printed) {
-  std::vector<Field> f{{"e0", "any"},     {"delta_l", "> 0"}, {"delta_u", "> 0"},
-                       {"einf_l", "> 0"}, {"einf_u", "> 0"},  {"Ts", "> 0"}};
-  if (v == PfVariant::exp) return f;
-  f.push_back({"a_l", "> 0"});
-  f.push_back({"b_l", "> 0"});
-  if (!as_printed) f.push_back({"a_u", "> 0"});  // the printed (28) reads a_l, b_l instead
-  f.push_back({"b_u", "> 0"});
+// The fields of ppfxt_pf_params (ppfxt_ubf_params) a PF (UBF) reads, in list order.
+std::vector<Parameter> pf_fields(PfVariant v, bool as_printed) {
+  std::vector<Parameter> f;
+  for (const Parameter& p : kPfParameters)
+    if (lemmas::pf_reads(p, v, as_printed)) f.push_back(p);
   return f;
 }
-std::vector<Field> ubf_fields(UbfVariant u) {
-  if (u == UbfVariant::ppc) return {};
-  return {{"c1", "> 0"}, {"c2", "> 0"}, {"m", "> 0"}, {"n", "> 0"}};
+std::vector<Parameter> ubf_fields(UbfVariant u) {
+  std::vector<Parameter> f;
+  for (const Parameter& p : kUbfParameters)
+    if (lemmas::ubf_reads(p, u)) f.push_back(p);
+  return f;
 }
 
 // "first invalid field" and "inside the box" functions of one PF or UBF.
 std::string check_functions(const Style& st, const std::string& name, const std::string& kind,
-                            const std::vector<Field>& fields) {
+                            const std::vector<Parameter>& fields) {
   const bool c = st.lang == Lang::c;
   const std::string arg = kind == "pf"
                               ? (c ? "const ppfxt_pf_params *pf" : "const ppfxt_pf_params& pf")
@@ -90,9 +90,11 @@ std::string check_functions(const Style& st, const std::string& name, const std:
   os << "/* The first field " << fn << " reads that is outside its domain, or 0. */\n"
      << pre << "const char *" << fn << "_invalid(" << arg << ")" << nx << " {\n";
   if (fields.empty()) os << "  (void)" << kind << ";\n";
-  for (const Field& f : fields) {
-    const std::string x = acc + f.name;
-    if (std::string(f.constraint) == "any") {
+  // A finite field may be any number; a positive or odd-ratio one must be > 0 (a double cannot
+  // show the odd ratio).
+  for (const Parameter& f : fields) {
+    const std::string x = acc + std::string(f.name);
+    if (f.rule == lemmas::Rule::finite) {
       os << "  if (!ppfxt_finite(" << x << ")) return \"" << f.name << "\";\n";
     } else {
       os << "  if (!(" << x << " > 0.0 && ppfxt_finite(" << x << "))) return \"" << f.name
@@ -108,9 +110,9 @@ std::string check_functions(const Style& st, const std::string& name, const std:
   }
   os << "  return ";
   for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string x = acc + fields[i].name;
+    const std::string x = acc + std::string(fields[i].name);
     os << (i ? " &&\n         " : "");
-    if (std::string(fields[i].constraint) == "any") {
+    if (fields[i].rule == lemmas::Rule::finite) {
       os << "ppfxt_in_box_abs(" << x << ")";
     } else {
       os << "ppfxt_in_box(" << x << ")";
@@ -294,15 +296,27 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
   return os.str();
 }
 
+// "typedef struct { double e0, delta_l, ...; } ppfxt_pf_params;": the C struct of one list, its
+// fields in list order (the order of DESIGN.md section 5).
+template <std::size_t N>
+std::string c_struct(const std::array<Parameter, N>& list, const char* type) {
+  std::string s = "typedef struct { double ";
+  for (std::size_t i = 0; i < N; ++i) s += (i ? ", " : "") + std::string(list[i].name);
+  return s + "; } " + type + ";\n";
+}
+
+// The PF fields exp ignores, "a_l, b_l, a_u, b_u".
+std::string ignored_by_exp() {
+  std::string s;
+  for (const Parameter& p : kPfParameters) {
+    if (lemmas::pf_reads(p, PfVariant::exp, false)) continue;
+    s += (s.empty() ? "" : ", ") + std::string(p.name);
+  }
+  return s;
+}
+
 // clang-format off
-const char* const kTypes =
-    "#ifndef PPFXT_ETA_TYPES_DEFINED\n"
-    "#define PPFXT_ETA_TYPES_DEFINED\n"
-    "/* Parameters of the performance functions (21)-(28); a_l, b_l, a_u, b_u are ignored by exp. */\n"
-    "typedef struct { double e0, delta_l, delta_u, einf_l, einf_u, Ts, a_l, b_l, a_u, b_u; } "
-    "ppfxt_pf_params;\n"
-    "/* Parameters of the barrier functions (29), (30) (ignored by ppc). */\n"
-    "typedef struct { double c1, c2, m, n; } ppfxt_ubf_params;\n"
+const char* const kTypesRest =
     "typedef struct { double z1, eta1, eta2; } ppfxt_eta;\n"
     "\n"
     "/* Return codes of every kernel (out is written only with PPFXT_OK). */\n"
@@ -342,6 +356,16 @@ const char* const kTypes =
     "#endif\n\n";
 // clang-format on
 
+std::string types_text() {
+  return "#ifndef PPFXT_ETA_TYPES_DEFINED\n"
+         "#define PPFXT_ETA_TYPES_DEFINED\n"
+         "/* Parameters of the performance functions (21)-(28); " +
+         ignored_by_exp() + " are ignored by exp. */\n" +
+         c_struct(kPfParameters, "ppfxt_pf_params") +
+         "/* Parameters of the barrier functions (29), (30) (ignored by ppc). */\n" +
+         c_struct(kUbfParameters, "ppfxt_ubf_params") + kTypesRest;
+}
+
 std::string all_kernels(const Style& st) {
   std::string s;
   const Style wst = style(st.lang, true);
@@ -370,6 +394,24 @@ std::string enum_name(UbfVariant u) {
 }
 std::string enum_name(PfVariant v) {
   return "lemmas::PfVariant::" + std::string(lemmas::pf_name(v));
+}
+
+// The body of a C++ function of (u, v, as_printed) that returns `before` + the pair's kernel
+// name + `after` for every UBF x PF pair (the printed (28) when as_printed, for coth).
+std::string dispatch(const std::string& before, const std::string& after) {
+  std::ostringstream os;
+  for (UbfVariant u : all_ubf_variants()) {
+    os << "  if (u == " << enum_name(u) << ") {\n";
+    for (PfVariant v : all_pf_variants()) {
+      const std::string base = before + "eta_" + std::string(lemmas::ubf_name(u)) + "_" +
+                               std::string(lemmas::pf_name(v));
+      os << "    if (v == " << enum_name(v) << ") return ";
+      if (v == PfVariant::coth) os << "as_printed ? " << base << "_as_printed" << after << " : ";
+      os << base << after << ";\n";
+    }
+    os << "  }\n";
+  }
+  return os.str();
 }
 
 }  // namespace
@@ -410,7 +452,7 @@ std::string generate_eta_header(Lang lang) {
        << " * double it adds no range. -ffinite-math-only (in -ffast-math) lets the compiler drop\n"
        << " * the NaN/Inf checks: the domain check then holds for finite inputs only. */\n"
        << "#ifndef PPFXT_ETA_H\n#define PPFXT_ETA_H\n\n#include <math.h>\n\n"
-       << kTypes << all_kernels(st) << "#endif /* PPFXT_ETA_H */\n";
+       << types_text() << all_kernels(st) << "#endif /* PPFXT_ETA_H */\n";
     return os.str();
   }
   os << "// ppfxt/generated/eta_kernels.hpp: generated by ppfxt-codegen; do not edit.\n"
@@ -421,7 +463,7 @@ std::string generate_eta_header(Lang lang) {
      << "#pragma once\n\n#include <cmath>\n\n"
      << "#include \"lemmas/barrier_function.hpp\"\n#include \"lemmas/performance_function.hpp\"\n\n"
      << "extern \"C++\" {\n"
-     << kTypes << "}\n\n"
+     << types_text() << "}\n\n"
      << "namespace ppfxt::generated {\n\n"
      << "/// z1 (29)/(30)/ppc, eta1, eta2 (31), and the funnel K_l, K_u with dK/dt.\n"
      << "struct EtaOut {\n  double z1, eta1, eta2, Kl, Ku, dKl, dKu;\n};\n\n"
@@ -437,21 +479,7 @@ std::string generate_eta_header(Lang lang) {
      << "/// The kernel of one pair; as_printed selects the printed (28) for coth (else ignored).\n"
      << "inline EtaKernel eta_kernel(lemmas::UbfVariant u, lemmas::PfVariant v,\n"
      << "                            bool as_printed = false) noexcept {\n";
-  for (UbfVariant u : all_ubf_variants()) {
-    os << "  if (u == " << enum_name(u) << ") {\n";
-    for (PfVariant v : all_pf_variants()) {
-      const std::string base =
-          "eta_" + std::string(lemmas::ubf_name(u)) + "_" + std::string(lemmas::pf_name(v));
-      if (v == PfVariant::coth) {
-        os << "    if (v == " << enum_name(v) << ") return as_printed ? &" << base
-           << "_as_printed : &" << base << ";\n";
-      } else {
-        os << "    if (v == " << enum_name(v) << ") return &" << base << ";\n";
-      }
-    }
-    os << "  }\n";
-  }
-  os << "  return nullptr;\n}\n\n"
+  os << dispatch("&", "") << "  return nullptr;\n}\n\n"
      << "/// Evaluates one pair: kOk, kOutsideFunnel, kInvalidParameter or kNotRepresentable\n"
      << "/// (out written only with kOk).\n"
      << "inline int eta(lemmas::UbfVariant u, lemmas::PfVariant v, const ppfxt_pf_params& pf,\n"
@@ -467,22 +495,7 @@ std::string generate_eta_header(Lang lang) {
      << "                                         const ppfxt_ubf_params& ubf, double t, double "
         "e1,\n"
      << "                                         bool as_printed = false) noexcept {\n";
-  for (UbfVariant u : all_ubf_variants()) {
-    os << "  if (u == " << enum_name(u) << ") {\n";
-    for (PfVariant v : all_pf_variants()) {
-      const std::string base =
-          "eta_" + std::string(lemmas::ubf_name(u)) + "_" + std::string(lemmas::pf_name(v));
-      if (v == PfVariant::coth) {
-        os << "    if (v == " << enum_name(v) << ") return as_printed ? " << base
-           << "_as_printed_invalid(pf, ubf, t, e1) : " << base << "_invalid(pf, ubf, t, e1);\n";
-      } else {
-        os << "    if (v == " << enum_name(v) << ") return " << base
-           << "_invalid(pf, ubf, t, e1);\n";
-      }
-    }
-    os << "  }\n";
-  }
-  os << "  return \"ubf\";\n}\n\n"
+  os << dispatch("", "_invalid(pf, ubf, t, e1)") << "  return \"ubf\";\n}\n\n"
      << "/// K_l, dK_l/dt, K_u, dK_u/dt of one PF variant (t >= Ts: K_inf, 0), the double\n"
      << "/// evaluation only: inside its box (PPFXT_BOX_MIN) and the domain of the kernels.\n"
      << "struct PfOut {\n  double Kl, dKl, Ku, dKu;\n};\n"
@@ -525,9 +538,12 @@ std::string generate_naive_header() {
       os << "inline int eta_" << lemmas::ubf_name(u) << "_" << lemmas::pf_name(v)
          << "(const ppfxt_pf_params& pf, const ppfxt_ubf_params& ubf, double t,\n"
          << "    double e1, generated::EtaOut& out) noexcept {\n";
-      for (const char* fld : kPfFields) os << "  const double " << fld << " = pf." << fld << ";\n";
-      for (const char* fld : kUbfFields) {
-        os << "  const double " << fld << " = ubf." << fld << ";\n  (void)" << fld << ";\n";
+      for (const Parameter& f : kPfParameters) {
+        os << "  const double " << f.name << " = pf." << f.name << ";\n";
+      }
+      for (const Parameter& f : kUbfParameters) {
+        os << "  const double " << f.name << " = ubf." << f.name << ";\n  (void)" << f.name
+           << ";\n";
       }
       os << "  (void)a_l; (void)b_l; (void)a_u; (void)b_u;\n"
          << "  if (!(t < Ts)) {\n"

@@ -38,9 +38,11 @@ REGISTER_FUNCTION(expm1_fn, eval_func(expm1_eval)
                                 .set_name("expm1_fn", "expm1"))
 
 lemmas::PfParams<ex> Symbols::pf_params() const {
-  return {e0, delta_l, delta_u, einf_l, einf_u, Ts, a_l, b_l, a_u, b_u};
+  return lemmas::pf_convert<lemmas::PfParams<ex>>(*this);
 }
-lemmas::UbfParams<ex> Symbols::ubf_params() const { return {c1, c2, m, n}; }
+lemmas::UbfParams<ex> Symbols::ubf_params() const {
+  return lemmas::ubf_convert<lemmas::UbfParams<ex>>(*this);
+}
 
 const Symbols& syms() {
   static const Symbols s;

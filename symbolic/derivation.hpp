@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "lemmas/barrier_function.hpp"
+#include "lemmas/parameter_list.hpp"
 #include "lemmas/performance_function.hpp"
 
 namespace ppfxt::symbolic {
@@ -26,16 +27,22 @@ namespace ppfxt::symbolic {
 /// expm1(x) = exp(x) - 1 as a GiNaC function (derivative exp(x)), printed as C99 expm1.
 DECLARE_FUNCTION_1P(expm1_fn)
 
-/// The symbols of the derivation. Names are the C identifiers the printer maps to parameters.
+#define PPFXT_SYMBOL(name, ...) GiNaC::realsymbol name{#name};
+
+/// The symbols of the derivation. Names are the C identifiers the printer maps to parameters;
+/// one per parameter of lemmas/parameter_list.hpp (lemmas::pf_members<Symbols>() lists them).
+/// Declared, hence created, in a fixed order: t, tau, e1, the PF and UBF parameters in list
+/// order, then the intermediates.
 struct Symbols {
   GiNaC::realsymbol t{"t"}, tau{"tau"}, e1{"e1"};
-  GiNaC::realsymbol e0{"e0"}, delta_l{"delta_l"}, delta_u{"delta_u"}, einf_l{"einf_l"},
-      einf_u{"einf_u"}, Ts{"Ts"}, a_l{"a_l"}, b_l{"b_l"}, a_u{"a_u"}, b_u{"b_u"};
-  GiNaC::realsymbol c1{"c1"}, c2{"c2"}, m{"m"}, n{"n"};
+  PPFXT_PF_PARAMETERS(PPFXT_SYMBOL)
+  PPFXT_UBF_PARAMETERS(PPFXT_SYMBOL)
   GiNaC::realsymbol sl{"sl"}, su{"su"}, Kl{"Kl"}, Ku{"Ku"}, dKl{"dKl"}, dKu{"dKu"};
   lemmas::PfParams<GiNaC::ex> pf_params() const;
   lemmas::UbfParams<GiNaC::ex> ubf_params() const;
 };
+
+#undef PPFXT_SYMBOL
 
 /// The process-wide symbols (created once, in a fixed order).
 const Symbols& syms();
