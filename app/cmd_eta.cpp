@@ -6,6 +6,10 @@
 // them (exp ignores them; the printed (28) ignores a_u). Where the funnel's edges are known
 // exactly (t = 0: e0 - Delta, e0 + Delta_bar; t >= Ts: -e_inf, ebar_inf) and the inputs are
 // exact rationals, e1 on or beyond an edge is refused on the exact values, before rounding.
+// The PF and UBF flags, their help and their constraints are the lists of
+// lemmas/parameter_list.hpp.
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -15,33 +19,55 @@
 
 #include "app/cli.hpp"
 #include "lemmas/barrier_function.hpp"
+#include "lemmas/parameter_list.hpp"
 #include "lemmas/performance_function.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
 
 namespace ppfxt::app {
 
 namespace {
+
+using lemmas::kPfParameters;
+using lemmas::kUbfParameters;
+using lemmas::Parameter;
+using lemmas::Rule;
+
+// The generated C structs carry the fields of the lists, in list order.
+static_assert(lemmas::pf_layout_matches<ppfxt_pf_params>());
+static_assert(lemmas::ubf_layout_matches<ppfxt_ubf_params>());
+
+/// The value of a PF parameter that some PF ignores (a_l, b_l, a_u, b_u) when its flag is not
+/// given: valid for every PF that reads it, so that exp needs none of these flags.
+constexpr const char* kIgnorableDefault = "1";
+
 struct EtaOptions {
   std::string ubf, pf;
-  std::string t, e1, e0, delta_l, delta_u, einf_l, einf_u, Ts;
-  std::string a_l = "1", b_l = "1", a_u = "1", b_u = "1";
-  std::string c1, c2, m, n;
+  std::string t, e1;
+  std::array<std::string, kPfParameters.size()> pf_text;    ///< in list order
+  std::array<std::string, kUbfParameters.size()> ubf_text;  ///< in list order
   bool as_printed = false;
   bool json = false;
 };
 
-double positive(const std::string& name, const std::string& text, const char* eq) {
-  const Number x = parse_number(name, text);
-  if (!(x.value > 0) || x.negative) {
-    throw UsageError(fmt::format("--{}: must be > 0 per {}; got '{}'", name, eq, text));
+/// The flag without its dashes ("delta-l"), the name parse_number and the messages use.
+std::string flag_name(const Parameter& q) { return std::string(q.flag.substr(2)); }
+
+/// The value of one parameter, parsed from `x`; checked against the list's constraint when the
+/// variant reads it. A number written for a variant that ignores it is parsed (a typo is still
+/// bad input), its value not checked.
+double checked(const Parameter& q, const Number& x, bool read) {
+  if (!read || q.rule == Rule::finite) return x.value;
+  if (q.rule == Rule::positive && (!(x.value > 0) || x.negative)) {
+    throw UsageError(
+        fmt::format("--{}: must be > 0 per {}; got '{}'", flag_name(q), q.equation, x.text));
+  }
+  if (q.rule == Rule::odd_ratio && (x.negative || !x.exact || !x.exact->is_odd_ratio())) {
+    const std::string n = flag_name(q);
+    throw UsageError(fmt::format(
+        "--{}: must be a positive ratio of odd integers ({}2/{}1, both odd) per {}; got '{}'", n, n,
+        n, q.equation, x.text));
   }
   return x.value;
-}
-
-// A finite number written for the PFs that ignore it: parsed (a typo is still bad input),
-// its value not checked.
-double ignored(const std::string& name, const std::string& text) {
-  return parse_number(name, text).value;
 }
 
 using Rational = boost::multiprecision::cpp_rational;
@@ -57,35 +83,37 @@ std::optional<Rational> exact_value(const Number& x) {
   return std::nullopt;
 }
 
-/// The command-line flag of a kernel input ("delta_l" -> "--delta-l").
-std::string flag_of(std::string field) {
-  for (char& c : field)
-    if (c == '_') c = '-';
-  return "--" + field;
+/// The row of a PF or UBF parameter, or nullptr ("t", "e1").
+const Parameter* row_of(const std::string& field) {
+  for (const Parameter& q : kPfParameters)
+    if (q.name == field) return &q;
+  for (const Parameter& q : kUbfParameters)
+    if (q.name == field) return &q;
+  return nullptr;
+}
+
+/// The command-line flag of a kernel input ("delta_l" -> "--delta-l", "t" -> "--t").
+std::string flag_of(const std::string& field) {
+  const Parameter* q = row_of(field);
+  return q ? std::string(q->flag) : "--" + field;
 }
 
 /// The constraint of the generated kernels' domain on one input, with the paper's equation.
 std::string constraint_of(const std::string& field) {
   if (field == "t") return "must be finite and >= 0 (the PFs (21)-(28) are defined for t >= 0)";
-  if (field == "e1" || field == "e0") return "must be a finite number";
-  if (field == "c1" || field == "c2" || field == "m" || field == "n") {
-    return "must be finite and > 0 per (29)";
-  }
-  if (field == "a_l" || field == "b_l" || field == "a_u" || field == "b_u") {
-    return "must be finite and > 0 per (23)-(28)";
-  }
-  if (field == "delta_u" || field == "einf_u") return "must be finite and > 0 per (22)";
-  return "must be finite and > 0 per (21)";
+  const Parameter* q = row_of(field);
+  if (!q || q->rule == Rule::finite) return "must be a finite number";
+  return "must be finite and > 0 per " + std::string(q->equation);
 }
 
-double odd_ratio(const std::string& name, const std::string& text) {
-  const Number x = parse_number(name, text);
-  if (x.negative || !x.exact || !x.exact->is_odd_ratio()) {
-    throw UsageError(fmt::format(
-        "--{}: must be a positive ratio of odd integers ({}2/{}1, both odd) per (29); got '{}'",
-        name, name, name, text));
-  }
-  return x.value;
+/// The --help text of a PF or UBF flag: "Delta > 0, lower initial margin [rad] (21)".
+std::string help_of(const Parameter& q, bool pf) {
+  std::string h = q.rule == Rule::finite ? std::string(q.symbol) : lemmas::rule_text(q);
+  h += ", " + std::string(q.meaning) + " [" + std::string(q.unit) + "] " + std::string(q.equation);
+  // The barrier flags are checked for ppc too, which ignores their values.
+  const std::string_view ignored = pf ? lemmas::ignored_by(q) : std::string_view();
+  if (!ignored.empty()) h += ", ignored by " + std::string(ignored);
+  return h;
 }
 
 /// e1 strictly inside (lo, hi), decided on the exact rationals; a missing one decides nothing.
@@ -100,14 +128,15 @@ void require_inside(const std::optional<Rational>& e1, const std::optional<Ratio
   }
 }
 
-void check_exact_edges(const EtaOptions& o, const Number& e0, const Number& t, const Number& e1) {
+void check_exact_edges(const EtaOptions& o, const lemmas::PfParams<Number>& p, const Number& t,
+                       const Number& e1) {
   const auto x = exact_value(e1), t_exact = exact_value(t);
-  const auto ts = exact_value(parse_number("Ts", o.Ts));
+  const auto ts = exact_value(p.Ts);
   if (!t_exact) return;
   if (*t_exact == 0) {
-    const auto e0x = exact_value(e0);
-    const auto dl = exact_value(parse_number("delta-l", o.delta_l));
-    const auto du = exact_value(parse_number("delta-u", o.delta_u));
+    const auto e0x = exact_value(p.e0);
+    const auto dl = exact_value(p.delta_l);
+    const auto du = exact_value(p.delta_u);
     std::optional<Rational> lo, hi;
     if (e0x && dl) lo = *e0x - *dl;
     // The printed (28) does not pass through e0 + Delta_bar at t = 0.
@@ -115,8 +144,8 @@ void check_exact_edges(const EtaOptions& o, const Number& e0, const Number& t, c
     if (e0x && du && !printed) hi = *e0x + *du;
     require_inside(x, lo, hi, "t = 0, K_l(0) = e0 - Delta, K_u(0) = e0 + Delta_bar");
   } else if (ts && *t_exact >= *ts) {
-    const auto el = exact_value(parse_number("einf-l", o.einf_l));
-    const auto eu = exact_value(parse_number("einf-u", o.einf_u));
+    const auto el = exact_value(p.einf_l);
+    const auto eu = exact_value(p.einf_u);
     std::optional<Rational> lo, hi;
     if (el) lo = -*el;
     if (eu) hi = *eu;
@@ -147,30 +176,32 @@ int run_eta(const EtaOptions& o) {
   } else {
     throw UsageError("--pf: must be one of exp, sech, csch, coth; got '" + o.pf + "'");
   }
-  const bool shaped = v != lemmas::PfVariant::exp;
-  const bool reads_a_u = shaped && !(o.as_printed && v == lemmas::PfVariant::coth);
-  auto shape = [&](const char* name, const std::string& text, bool read) {
-    return read ? positive(name, text, "(23)-(28)") : ignored(name, text);
-  };
-  const Number e0 = parse_number("e0", o.e0);
-  const ppfxt_pf_params pf{e0.value,
-                           positive("delta-l", o.delta_l, "(21)"),
-                           positive("delta-u", o.delta_u, "(22)"),
-                           positive("einf-l", o.einf_l, "(21)"),
-                           positive("einf-u", o.einf_u, "(22)"),
-                           positive("Ts", o.Ts, "(21)"),
-                           shape("a-l", o.a_l, shaped),
-                           shape("b-l", o.b_l, shaped),
-                           shape("a-u", o.a_u, reads_a_u),
-                           shape("b-u", o.b_u, shaped)};
-  const ppfxt_ubf_params ubf{positive("c1", o.c1, "(29)"), positive("c2", o.c2, "(29)"),
-                             odd_ratio("m", o.m), odd_ratio("n", o.n)};
+  // Each flag parsed and checked in list order: the first bad one is named.
+  lemmas::PfParams<Number> pf_num;
+  ppfxt_pf_params pf{};
+  constexpr auto pf_numbers = lemmas::pf_members<lemmas::PfParams<Number>>();
+  constexpr auto pf_fields = lemmas::pf_members<ppfxt_pf_params>();
+  for (std::size_t i = 0; i < kPfParameters.size(); ++i) {
+    const Parameter& q = kPfParameters[i];
+    Number& x = pf_num.*pf_numbers[i];
+    x = parse_number(flag_name(q), o.pf_text[i]);
+    pf.*pf_fields[i] = checked(q, x, lemmas::pf_reads(q, v, o.as_printed));
+  }
+  // The barrier flags are checked for every UBF (ppc ignores their values).
+  ppfxt_ubf_params ubf{};
+  constexpr auto ubf_fields = lemmas::ubf_members<ppfxt_ubf_params>();
+  for (std::size_t i = 0; i < kUbfParameters.size(); ++i) {
+    const Parameter& q = kUbfParameters[i];
+    ubf.*ubf_fields[i] = checked(q, parse_number(flag_name(q), o.ubf_text[i]), true);
+  }
   const Number t = parse_number("t", o.t);
-  if (t.negative && (t.exact || t.value != 0)) {
-    throw UsageError("--t: must be >= 0 (the PFs (21)-(28) are defined for t >= 0)");
+  // Any t below 0 is refused, also one that rounds to -0.0 (-1e-400): the sign is exact.
+  if (t.negative) {
+    throw UsageError(
+        fmt::format("--t: must be >= 0 (the PFs (21)-(28) are defined for t >= 0); got '{}'", o.t));
   }
   const Number e1 = parse_number("e1", o.e1);
-  check_exact_edges(o, e0, t, e1);
+  check_exact_edges(o, pf_num, t, e1);
   generated::EtaOut out{};
   const int rc = generated::eta(u, v, pf, ubf, t.value, e1.value, out, o.as_printed);
   if (rc == generated::kOutsideFunnel) {
@@ -215,21 +246,21 @@ Command add_eta_command(CLI::App& root) {
       ->required();
   c->add_option("--t", o->t, "time t >= 0 [s]")->required();
   c->add_option("--e1", o->e1, "tracking error e1 [rad], inside the funnel")->required();
-  c->add_option("--e0", o->e0, "e1(0) [rad] (21)")->required();
-  c->add_option("--delta-l", o->delta_l, "Delta > 0 [rad] (21)")->required();
-  c->add_option("--delta-u", o->delta_u, "Delta_bar > 0 [rad] (22)")->required();
-  c->add_option("--einf-l", o->einf_l, "e_inf > 0 [rad] (21)")->required();
-  c->add_option("--einf-u", o->einf_u, "ebar_inf > 0 [rad] (22)")->required();
-  c->add_option("--Ts", o->Ts, "prescribed time Ts > 0 [s] (21)")->required();
-  c->add_option("--a-l", o->a_l, "a_l > 0 (23)-(28), ignored by exp")->capture_default_str();
-  c->add_option("--b-l", o->b_l, "b_l > 0 (23)-(28), ignored by exp")->capture_default_str();
-  c->add_option("--a-u", o->a_u, "a_u > 0 (23)-(28), ignored by exp and the printed (28)")
-      ->capture_default_str();
-  c->add_option("--b-u", o->b_u, "b_u > 0 (23)-(28), ignored by exp")->capture_default_str();
-  c->add_option("--c1", o->c1, "c1 > 0 (29)")->required();
-  c->add_option("--c2", o->c2, "c2 > 0 (29)")->required();
-  c->add_option("--m", o->m, "m = m2/m1, both odd (29)")->required();
-  c->add_option("--n", o->n, "n = n2/n1, both odd (29)")->required();
+  for (std::size_t i = 0; i < kPfParameters.size(); ++i) {
+    const Parameter& q = kPfParameters[i];
+    CLI::Option* opt = c->add_option(std::string(q.flag), o->pf_text[i], help_of(q, true));
+    // Required unless some PF ignores it; then it defaults to a value every PF accepts.
+    if (q.read_by == lemmas::ReadBy::every_pf) {
+      opt->required();
+    } else {
+      o->pf_text[i] = kIgnorableDefault;
+      opt->capture_default_str();
+    }
+  }
+  for (std::size_t i = 0; i < kUbfParameters.size(); ++i) {
+    const Parameter& q = kUbfParameters[i];
+    c->add_option(std::string(q.flag), o->ubf_text[i], help_of(q, false))->required();
+  }
   c->add_flag("--as-printed", o->as_printed, "coth: (28) as printed (a_l, b_l in K_3u)");
   c->add_flag("--json", o->json, "one JSON object on stdout");
   return Command{c, [o] { return run_eta(*o); }};

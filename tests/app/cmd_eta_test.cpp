@@ -2,7 +2,10 @@
 // exactly, dK/dt = 0, z1 of (29) in closed form) and at t = 0 (K = e0 -+ Delta, dK/dt of sech in
 // closed form, at Ts = 1e-300), bad input, points outside the funnel (also on the exact
 // rationals at the edge) and results beyond double are UsageError (exit 2, no output) naming the
-// parameter; exp ignores a_l..b_u; --ubf ubf29 is 29; codegen writes the generated header.
+// parameter; a t below zero is refused even when it rounds to -0.0; exp ignores a_l..b_u and
+// --ubf ubf29 is 29, as the help says (also through the real executable); every flag of the
+// parameter lists (lemmas/parameter_list.hpp) is an option whose help gives its equation and
+// whose bad value is refused by name; codegen writes the generated header.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +17,8 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "lemmas/parameter_list.hpp"
+#include "tests/app/run_exe.hpp"
 
 namespace ppfxt::app {
 namespace {
@@ -166,6 +171,72 @@ TEST(CmdEta, AnInvalidParameterIsNamed) {
   EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--c1", "1e400")).find("--c1"),
             std::string::npos);
   EXPECT_NE(refusal(with(base_args("0.3", "-0.2"), "--t", "-1")).find("--t"), std::string::npos);
+}
+
+TEST(CmdEta, ANegativeTimeIsRefusedEvenWhenItRoundsToZero) {
+  // -1e-400 is below 0 but its nearest double is -0.0: the sign of the exact value decides.
+  for (const char* t : {"-1e-400", "-pi/1e400", "-1e-320", "-1"}) {
+    const std::string r = refusal(with(base_args("0", "-0.2"), "--t", t));
+    EXPECT_NE(r.find("--t"), std::string::npos) << t << ": " << r;
+    EXPECT_NE(r.find("t >= 0"), std::string::npos) << t << ": " << r;
+  }
+  // -0 is 0: the funnel at t = 0.
+  EXPECT_EQ(eta_json(with(base_args("0", "-0.2"), "--t", "-0")).dump(),
+            eta_json(base_args("0", "-0.2")).dump());
+}
+
+/// The `ppfxt eta --help` line of one flag.
+std::string help_line(const std::string& help, const std::string& flag) {
+  std::istringstream in(help);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto pos = line.find(flag + " ");
+    if (pos != std::string::npos && line.find_first_not_of(' ') == pos) return line;
+  }
+  return "(no line for " + flag + ")";
+}
+
+TEST(CmdEta, ExpAndUbf29BehaveAsTheHelpSaysThroughTheExecutable) {
+  exe_test::TempDir dir;
+  const auto help = exe_test::run_ppfxt({"eta", "--help"}, dir.path);
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_NE(help_line(help.out, "--a-l").find("ignored by exp"), std::string::npos) << help.out;
+  EXPECT_NE(help_line(help.out, "--ubf").find("ubf29"), std::string::npos) << help.out;
+  auto args = with(with(base_args("2", "0.01"), "--pf", "exp"), "--a-l", "1");
+  args.insert(args.begin(), "eta");
+  const auto plain = exe_test::run_ppfxt(args, dir.path);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  // --a-l -1: refused by sech (it reads a_l), ignored by exp.
+  const auto neg = exe_test::run_ppfxt(with(args, "--a-l", "-1"), dir.path);
+  EXPECT_EQ(neg.exit_code, 0) << neg.err;
+  EXPECT_EQ(neg.out, plain.out);
+  const auto sech = exe_test::run_ppfxt(with(with(args, "--a-l", "-1"), "--pf", "sech"), dir.path);
+  EXPECT_EQ(sech.exit_code, 2);
+  EXPECT_NE(sech.err.find("--a-l: must be > 0 per (23)-(28)"), std::string::npos) << sech.err;
+  // --ubf ubf29, the scenario files' spelling, is (29).
+  const auto u29 = exe_test::run_ppfxt(with(args, "--ubf", "ubf29"), dir.path);
+  EXPECT_EQ(u29.exit_code, 0) << u29.err;
+  EXPECT_EQ(u29.out, plain.out);
+}
+
+TEST(CmdEta, EveryListedParameterIsAFlagWithItsEquationAndIsCheckedByName) {
+  CLI::App root{"ppfxt"};
+  const Command c = add_eta_command(root);
+  std::vector<lemmas::Parameter> rows(lemmas::kPfParameters.begin(), lemmas::kPfParameters.end());
+  rows.insert(rows.end(), lemmas::kUbfParameters.begin(), lemmas::kUbfParameters.end());
+  for (const lemmas::Parameter& q : rows) {
+    const std::string flag(q.flag);
+    const CLI::Option* opt = c.app->get_option_no_throw(flag);
+    ASSERT_NE(opt, nullptr) << flag;
+    EXPECT_NE(opt->get_description().find(std::string(q.equation)), std::string::npos)
+        << flag << ": " << opt->get_description();
+    // sech reads every PF parameter and (29) every UBF one: a bad value is refused by name.
+    const char* bad = q.rule == lemmas::Rule::finite      ? "abc"
+                      : q.rule == lemmas::Rule::odd_ratio ? "2/3"
+                                                          : "0";
+    const std::string r = refusal(with(base_args("0.3", "-0.2"), flag, bad));
+    EXPECT_EQ(r.rfind(flag + ":", 0), 0u) << flag << ": " << r;
+  }
 }
 
 TEST(CmdEta, AnExponentLongerThanALongIsBadInputNotACrash) {
