@@ -1,6 +1,7 @@
 #include "numeric/control/scenario.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <fstream>
 #include <limits>
 #include <regex>
@@ -10,6 +11,8 @@
 
 #include <fmt/core.h>
 #include <toml++/toml.h>
+
+#include "lemmas/parameter_list.hpp"
 
 namespace ppfxt::numeric {
 
@@ -168,21 +171,19 @@ void read_funnel(Section& s, FunnelSpec& f) {
             {"sech", lemmas::PfVariant::sech},
             {"csch", lemmas::PfVariant::csch},
             {"coth", lemmas::PfVariant::coth}});
-  auto& p = f.params;
-  s.num("Ts", p.Ts, positive("Ts > 0 per (21)"));
-  s.num("delta_l", p.delta_l, positive("Delta > 0 per (21)"));
-  s.num("delta_u", p.delta_u, positive("Delta_bar > 0 per (22)"));
-  s.num("einf_l", p.einf_l, positive("e_inf > 0 per (21)"));
-  s.num("einf_u", p.einf_u, positive("ebar_inf > 0 per (22)"));
-  s.num("a_l", p.a_l, positive("a_l > 0 per (23)"));
-  s.num("b_l", p.b_l, positive("b_l > 0 per (23)"));
-  s.num("a_u", p.a_u, positive("a_u > 0 per (24)"));
-  s.num("b_u", p.b_u, positive("b_u > 0 per (24)"));
+  // The keys of lemmas::kPfParameters (e0 has none: e1(0) = x1(0) - x1d(0)), all > 0.
+  constexpr auto fields = lemmas::pf_members<lemmas::PfParams<double>>();
+  for (std::size_t i = 0; i < lemmas::kPfParameters.size(); ++i) {
+    const lemmas::Parameter& q = lemmas::kPfParameters[i];
+    if (q.toml_key.empty()) continue;
+    s.num(q.toml_key.data(), f.params.*fields[i], positive(lemmas::requirement(q).c_str()));
+  }
 }
 
 struct LawKeys {
   ProposedLawParams law;
-  lemmas::Ratio m{1, 1}, n{1, 1};
+  /// The exact odd ratios of the odd_ratio keys (m, n); the other fields are unused.
+  lemmas::UbfParams<lemmas::Ratio> exact{{1, 1}, {1, 1}, {1, 1}, {1, 1}};
 };
 
 void read_law(Section& s, LawKeys& k) {
@@ -191,10 +192,18 @@ void read_law(Section& s, LawKeys& k) {
            {{"ubf29", lemmas::UbfVariant::ubf29},
             {"ubf30", lemmas::UbfVariant::ubf30},
             {"ppc", lemmas::UbfVariant::ppc}});
-  s.num("c1", l.ubf_params.c1, positive("c1 > 0 per (29)"));
-  s.num("c2", l.ubf_params.c2, positive("c2 > 0 per (29)"));
-  s.ratio("m", k.m, true, positive("m = m2/m1, m1, m2 positive odd per (29)"));
-  s.ratio("n", k.n, true, positive("n = n2/n1, n1, n2 positive odd per (29)"));
+  // The keys of lemmas::kUbfParameters: numbers > 0, or exact odd ratios.
+  constexpr auto numbers = lemmas::ubf_members<ppfxt_ubf_params>();
+  constexpr auto ratios = lemmas::ubf_members<lemmas::UbfParams<lemmas::Ratio>>();
+  for (std::size_t i = 0; i < lemmas::kUbfParameters.size(); ++i) {
+    const lemmas::Parameter& q = lemmas::kUbfParameters[i];
+    const std::string why = lemmas::requirement(q);
+    if (q.rule == lemmas::Rule::odd_ratio) {
+      s.ratio(q.toml_key.data(), k.exact.*ratios[i], true, positive(why.c_str()));
+    } else {
+      s.num(q.toml_key.data(), l.ubf_params.*numbers[i], positive(why.c_str()));
+    }
+  }
   s.ratio("p", l.p, true, Range{0.5, 1, true, true, "1/2 < p = p2/p1 < 1, odd per (35)"});
   s.ratio("q", l.q, true, Range{1, kInf, true, false, "q = q2/q1 > 1, odd per (35)"});
   s.num("k11", l.k11, positive("k11 > 0 per (35)"));
@@ -356,9 +365,9 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       run.proposed.pf = run.funnel.pf;
       run.proposed.pf_params = ppfxt_pf_params{fp.e0, fp.delta_l, fp.delta_u, fp.einf_l, fp.einf_u,
                                                fp.Ts, fp.a_l,     fp.b_l,     fp.a_u,    fp.b_u};
-      run.proposed.ubf_params.m = law.m.value<double>();
-      run.proposed.ubf_params.n = law.n.value<double>();
-      run.m = law.m, run.n = law.n;
+      run.proposed.ubf_params.m = law.exact.m.value<double>();
+      run.proposed.ubf_params.n = law.exact.n.value<double>();
+      run.m = law.exact.m, run.n = law.exact.n;
       run.proposed.reference = sc.reference;
       run.proposed.model = sc.plant;
       run.cfb.reference = sc.reference;

@@ -1,27 +1,34 @@
+// clang-format off
 // Scenario files (scenarios/*.toml, read with toml++): the plant, the reference (42), the
 // funnel (21)-(28), the laws (29)-(37) and the comparison laws, the integrator, the runs and the
 // figures of one of the paper's simulations (Section IV). Layout:
-//   [scenario]  name, description
-//   [plant]     J_alpha, L_a, L_w, m_body, m_counterweight, g, d_amp, d_freq, saturate, K_f, V_max
-//   [initial]   x1, x2
-//   [reference] amplitude, omega, phase
-//   [simulation] integrator ("rk4" | "dopri5"), step, horizon, output_every, abs_tol, rel_tol,
-//                max_halvings
-//   [funnel]    pf ("exp" | "sech" | "csch" | "coth"), Ts, delta_l, delta_u, einf_l, einf_u,
-//               a_l, b_l, a_u, b_u
-//   [law]       ubf ("ubf29" | "ubf30" | "ppc"), c1, c2, m, n, p, q (exact ratios "a/b"), k11,
-//               k12, k21, k22, delta1, epsilon1, delta2, epsilon2, lambda1, lambda2, lambda3,
-//               omega_hat_0, k1f, k2f, mu_f, zeta1_0, zeta2_0, z2_reading ("z1" | "w1")
-//   [cfb]       k1, k2, omega_c, zeta_c   (command-filtered backstepping,
-//   numeric/control/cfb_controller.hpp)
-//   [[run]]     name, label, controller ("proposed" | "proposed_no_pf" | "cfb"), and optional
-//               [run.funnel], [run.law], [run.cfb] tables overriding any key of the sections.
-//   [[figure]]  name, kind ("u1" | "e1_funnel" | "adaptive"), title, runs = [names], optional t_max
+//   [scenario]    name, description
+//   [plant]       J_alpha, L_a, L_w, m_body, m_counterweight, g, d_amp, d_freq, saturate, K_f,
+//                 V_max
+//   [initial]     x1, x2
+//   [reference]   amplitude, omega, phase
+//   [simulation]  integrator ("rk4" | "dopri5"), step, horizon, output_every, abs_tol, rel_tol,
+//                 max_halvings
+//   [funnel]      pf ("exp" | "sech" | "csch" | "coth"), Ts, delta_l, delta_u, einf_l, einf_u,
+//                 a_l, b_l, a_u, b_u
+//                 (the TOML keys of lemmas::kPfParameters, lemmas/parameter_list.hpp)
+//   [law]         ubf ("ubf29" | "ubf30" | "ppc"), c1, c2, m, n (the keys of
+//                 lemmas::kUbfParameters; m, n exact ratios "a/b"), p, q (exact ratios "a/b"),
+//                 k11, k12, k21, k22, delta1, epsilon1, delta2, epsilon2, lambda1, lambda2,
+//                 lambda3, omega_hat_0, k1f, k2f, mu_f, zeta1_0, zeta2_0,
+//                 z2_reading ("z1" | "w1")
+//   [cfb]         k1, k2, omega_c, zeta_c
+//                 (command-filtered backstepping, numeric/control/cfb_controller.hpp)
+//   [[run]]       name, label, controller ("proposed" | "proposed_no_pf" | "cfb"), and optional
+//                 [run.funnel], [run.law], [run.cfb] tables overriding any key of the sections.
+//   [[figure]]    name, kind ("u1" | "e1_funnel" | "adaptive"), title, runs = [names],
+//                 optional t_max
 // Every key of [plant] ... [cfb] is required (the paper leaves most of them open; the file says
 // why each value was chosen). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
 // The plant's m_e is derived from the masses (numeric/control/plant.hpp, derive_effective_mass).
 // Errors: std::invalid_argument with "FILE:LINE: section.key: what" for unknown keys, missing
 // keys, wrong types and out-of-range values (the range and the paper's equation named).
+// clang-format on
 #pragma once
 
 #include <filesystem>

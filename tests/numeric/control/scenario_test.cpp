@@ -1,4 +1,6 @@
-// Tests of numeric/control/scenario.hpp: the shipped scenarios parse; errors name file, line and key.
+// Tests of numeric/control/scenario.hpp: the shipped scenarios parse; errors name file, line and
+// key; every TOML key of the PF and UBF parameter lists (lemmas/parameter_list.hpp) is read,
+// required and checked against the list's constraint and equation.
 #include "numeric/control/scenario.hpp"
 
 #include <cmath>
@@ -9,6 +11,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "lemmas/parameter_list.hpp"
 
 namespace ppfxt::numeric {
 namespace {
@@ -112,6 +116,30 @@ TEST(Scenario, MissingKeyIsAnError) {
   const std::string msg = parse_error(text);
   EXPECT_NE(msg.find("law.lambda3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("missing"), std::string::npos) << msg;
+}
+
+TEST(Scenario, EveryListedKeyIsRequiredAndCheckedWithItsEquation) {
+  auto check = [](const lemmas::Parameter& q, const std::string& section) {
+    const std::string key(q.toml_key), where = section + "." + key;
+    const std::string text = sim1_text();
+    const std::string missing = parse_error(replace_line(text, key + " = ", ""));
+    EXPECT_NE(missing.find(where + ": is missing"), std::string::npos) << missing;
+    const std::string bad = q.rule == lemmas::Rule::odd_ratio ? "\"2/3\"" : "0.0";
+    const std::string msg = parse_error(replace_line(text, key + " = ", key + " = " + bad));
+    EXPECT_NE(msg.find(where), std::string::npos) << msg;
+    EXPECT_NE(msg.find(lemmas::requirement(q)), std::string::npos) << msg;
+  };
+  int keys = 0;
+  for (const lemmas::Parameter& q : lemmas::kPfParameters) {
+    if (q.toml_key.empty()) continue;
+    check(q, "funnel");
+    ++keys;
+  }
+  for (const lemmas::Parameter& q : lemmas::kUbfParameters) {
+    check(q, "law");
+    ++keys;
+  }
+  EXPECT_EQ(keys, 13);  // 9 [funnel] keys (all but e0) and 4 [law] keys
 }
 
 TEST(Scenario, FigureMustNameExistingRuns) {
