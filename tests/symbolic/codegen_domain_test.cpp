@@ -31,12 +31,14 @@
 #include "numeric/engine/sampler.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
 #include "symbolic/derivation.hpp"
+#include "tests/symbolic/kernel_cases.hpp"
 
 namespace ppfxt::symbolic {
 namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+using namespace kernel_test;  // PfCase, kPfCases, kExponents, case_name, double_map
 using lemmas::PfSide;
 using lemmas::PfVariant;
 using lemmas::UbfVariant;
@@ -63,28 +65,33 @@ constexpr int kDigits = 60;
 /// keeps about log2(2b / eps_ld) bits, 2^-40 of the edge band needs b >= 2^-20 with margin.
 constexpr double kMinTemplateB = 1e-3;
 
-struct PfCase {
-  PfVariant v;
-  bool as_printed;
-};
-const PfCase kPfCases[] = {{PfVariant::exp, false},
-                           {PfVariant::sech, false},
-                           {PfVariant::csch, false},
-                           {PfVariant::coth, false},
-                           {PfVariant::coth, true}};
-const double kExponents[] = {1.0, 1.0 / 3, 1.0 / 5, 1.0 / 7, 3.0 / 5, 5.0 / 3, 7.0 / 3};
+/// The inputs of a kernel: the PF fields, the UBF fields (list order), t, e1.
+constexpr int kPfFields = static_cast<int>(lemmas::kPfParameters.size());
+constexpr int kUbfFields = static_cast<int>(lemmas::kUbfParameters.size());
+constexpr int kFields = kPfFields + kUbfFields + 2;
+static_assert(kFields == 16, "the indices below (f[0] = e0 ... f[15] = e1) follow the lists");
 
-const char* const kFieldNames[] = {"e0",  "delta_l", "delta_u", "einf_l", "einf_u", "Ts",
-                                   "a_l", "b_l",     "a_u",     "b_u",    "c1",     "c2",
-                                   "m",   "n",       "t",       "e1"};
-constexpr int kFields = 16;
+/// The name of input k, as *_invalid returns it.
+std::string field_name(int k) {
+  if (k < kPfFields) return std::string(lemmas::kPfParameters[k].name);
+  if (k < kPfFields + kUbfFields) return std::string(lemmas::kUbfParameters[k - kPfFields].name);
+  return k == kPfFields + kUbfFields ? "t" : "e1";
+}
 
 struct Point {
-  double f[kFields];  // the fields in kFieldNames order
+  double f[kFields];  // the inputs in field_name order
   ppfxt_pf_params pf() const {
-    return {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], f[9]};
+    ppfxt_pf_params p{};
+    constexpr auto m = lemmas::pf_members<ppfxt_pf_params>();
+    for (int k = 0; k < kPfFields; ++k) p.*m[k] = f[k];
+    return p;
   }
-  ppfxt_ubf_params ubf() const { return {f[10], f[11], f[12], f[13]}; }
+  ppfxt_ubf_params ubf() const {
+    ppfxt_ubf_params u{};
+    constexpr auto m = lemmas::ubf_members<ppfxt_ubf_params>();
+    for (int k = 0; k < kUbfFields; ++k) u.*m[k] = f[kPfFields + k];
+    return u;
+  }
 };
 
 bool finite(double x) { return std::isfinite(x); }
@@ -186,8 +193,7 @@ struct RefFunnel {
 };
 RefFunnel ref_funnel(const Point& p, const PfCase& c) {
   using L = long double;
-  const lemmas::PfParams<L> q{p.f[0], p.f[1], p.f[2], p.f[3], p.f[4],
-                              p.f[5], p.f[6], p.f[7], p.f[8], p.f[9]};
+  const lemmas::PfParams<L> q = lemmas::pf_convert<lemmas::PfParams<L>>(p.pf());
   const L t = p.f[14];
   const L Kl = lemmas::pf<L>(c.v, PfSide::lower, t, q, c.as_printed);
   const L Ku = lemmas::pf<L>(c.v, PfSide::upper, t, q, c.as_printed);
@@ -205,12 +211,11 @@ struct Reference {
 
 GiNaC::exmap param_map(const Point& p) {
   const auto& s = syms();
-  const GiNaC::symbol* sy[] = {&s.e0,  &s.delta_l, &s.delta_u, &s.einf_l, &s.einf_u, &s.Ts,
-                               &s.a_l, &s.b_l,     &s.a_u,     &s.b_u,    &s.c1,     &s.c2,
-                               &s.m,   &s.n,       &s.t,       &s.e1};
-  GiNaC::exmap m;
   // Fields a kernel does not read may hold anything (an injected NaN): mapped to 0.
-  for (int k = 0; k < kFields; ++k) m[*sy[k]] = finite(p.f[k]) ? exact(p.f[k]) : numeric(0);
+  auto value = [](double x) { return finite(x) ? exact(x) : numeric(0); };
+  GiNaC::exmap m = kernel_test::param_map(p.pf(), p.ubf(), value);
+  m[s.t] = value(p.f[14]);
+  m[s.e1] = value(p.f[15]);
   if (finite(p.f[5]) && finite(p.f[14])) m[s.tau] = exact(p.f[5]) - exact(p.f[14]);
   return m;
 }
@@ -362,11 +367,11 @@ TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
     std::string in;
     char buf[64];
     for (int k = 0; k < kFields; ++k) {
-      std::snprintf(buf, sizeof buf, " %s=%.17g", kFieldNames[k], p.f[k]);
+      std::snprintf(buf, sizeof buf, " %s=%.17g", field_name(k).c_str(), p.f[k]);
       in += buf;
     }
-    ADD_FAILURE() << what << ": " << lemmas::ubf_name(u) << " " << lemmas::pf_name(kPfCases[c].v)
-                  << (kPfCases[c].as_printed ? "_as_printed" : "") << " rc=" << rc << in;
+    ADD_FAILURE() << what << ": " << lemmas::ubf_name(u) << " " << case_name(kPfCases[c])
+                  << " rc=" << rc << in;
   };
   for (int i = 0; i < kPoints; ++i) {
     Point base = draw(i);
@@ -418,9 +423,9 @@ TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
           ++n.invalid;
           const char* named = generated::eta_invalid_parameter(u, kPfCases[c].v, pf, ub, t, e1,
                                                                kPfCases[c].as_printed);
-          if (!named || std::string(named) != kFieldNames[want_invalid]) {
+          if (!named || std::string(named) != field_name(want_invalid)) {
             fail(std::string("names ") + (named ? named : "nothing") + " instead of " +
-                     kFieldNames[want_invalid],
+                     field_name(want_invalid),
                  p, c, u, rc);
           }
           continue;

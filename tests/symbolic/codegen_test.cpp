@@ -23,6 +23,7 @@
 #include "numeric/engine/sampler.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
 #include "symbolic/derivation.hpp"
+#include "tests/symbolic/kernel_cases.hpp"
 
 #ifndef PPFXT_ACCURACY_POINTS
 #define PPFXT_ACCURACY_POINTS 10000
@@ -33,6 +34,7 @@ namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+using namespace kernel_test;  // PfCase, kPfCases, kExponents, case_name, double_map
 using lemmas::PfSide;
 using lemmas::PfVariant;
 using lemmas::UbfVariant;
@@ -60,36 +62,8 @@ const ParamSet kSets[] = {
     {{0.5, 0.2, 0.1, 0.01, 0.02, 2.0, 1.0, 1.5, 0.5, 1.5}, {0.2, 0.2, 1, 1}},
     {{-1.0, 0.5, 0.3, 0.05, 0.04, 0.5, 0.3, 2.0, 3.0, 0.1}, {2.0, 0.5, 1, 1}},
 };
-const double kExponents[] = {1.0, 1.0 / 3, 1.0 / 5, 1.0 / 7, 3.0 / 5, 5.0 / 3, 7.0 / 3};
-
-struct PfCase {
-  PfVariant v;
-  bool as_printed;
-};
-const PfCase kPfCases[] = {{PfVariant::exp, false},
-                           {PfVariant::sech, false},
-                           {PfVariant::csch, false},
-                           {PfVariant::coth, false},
-                           {PfVariant::coth, true}};
-
 GiNaC::exmap param_map(const ppfxt_pf_params& p, const ppfxt_ubf_params& u) {
-  const auto& s = syms();
-  GiNaC::exmap m;
-  m[s.e0] = exact(p.e0);
-  m[s.delta_l] = exact(p.delta_l);
-  m[s.delta_u] = exact(p.delta_u);
-  m[s.einf_l] = exact(p.einf_l);
-  m[s.einf_u] = exact(p.einf_u);
-  m[s.Ts] = exact(p.Ts);
-  m[s.a_l] = exact(p.a_l);
-  m[s.b_l] = exact(p.b_l);
-  m[s.a_u] = exact(p.a_u);
-  m[s.b_u] = exact(p.b_u);
-  m[s.c1] = exact(u.c1);
-  m[s.c2] = exact(u.c2);
-  m[s.m] = exact(u.m);
-  m[s.n] = exact(u.n);
-  return m;
+  return kernel_test::param_map(p, u, [](double x) { return exact(x); });
 }
 
 numeric eval(const ex& e, const GiNaC::exmap& m) {
@@ -146,23 +120,6 @@ double eval_double(const ex& e, const std::map<std::string, double>& v, bool abs
   }
   ADD_FAILURE() << "eval_double: " << e;
   return 0;
-}
-
-std::map<std::string, double> double_map(const ppfxt_pf_params& p, const ppfxt_ubf_params& u) {
-  return {{"e0", p.e0},
-          {"delta_l", p.delta_l},
-          {"delta_u", p.delta_u},
-          {"einf_l", p.einf_l},
-          {"einf_u", p.einf_u},
-          {"Ts", p.Ts},
-          {"a_l", p.a_l},
-          {"b_l", p.b_l},
-          {"a_u", p.a_u},
-          {"b_u", p.b_u},
-          {"c1", u.c1},
-          {"c2", u.c2},
-          {"m", u.m},
-          {"n", u.n}};
 }
 
 struct Stats {
@@ -366,12 +323,9 @@ TEST(GeneratedKernels, AccuracyAgainstGinac60DigitsAllPairs) {
     for (int k = 0; k < 4; ++k) {
       Stats& st = pf_stats[c][k];
       std::printf("%-6s %-16s %-5s %10.3g %10.3g %12.4g %10.3g %8ld %8.3g %6ld %10s %10s %10s\n",
-                  "-",
-                  (std::string(lemmas::pf_name(kPfCases[c].v)) +
-                   (kPfCases[c].as_printed ? "_as_printed" : ""))
-                      .c_str(),
-                  names[k], st.quantile(0.5), st.quantile(0.99), st.quantile(1.0), st.max_rel,
-                  st.by_terms, st.max_term_ulps, st.nonfinite, "-", "-", "-");
+                  "-", case_name(kPfCases[c]).c_str(), names[k], st.quantile(0.5),
+                  st.quantile(0.99), st.quantile(1.0), st.max_rel, st.by_terms, st.max_term_ulps,
+                  st.nonfinite, "-", "-", "-");
       EXPECT_EQ(st.nonfinite, 0);
       EXPECT_EQ(st.failures, 0);
     }
@@ -382,10 +336,7 @@ TEST(GeneratedKernels, AccuracyAgainstGinac60DigitsAllPairs) {
         Stats& st = stats[u][c][k];
         std::printf(
             "%-6s %-16s %-5s %10.3g %10.3g %12.4g %10.3g %8ld %8.3g %6ld %10.3g %10.3g %10.4g\n",
-            lemmas::ubf_name(all_ubf_variants()[u]).data(),
-            (std::string(lemmas::pf_name(kPfCases[c].v)) +
-             (kPfCases[c].as_printed ? "_as_printed" : ""))
-                .c_str(),
+            lemmas::ubf_name(all_ubf_variants()[u]).data(), case_name(kPfCases[c]).c_str(),
             out_names[k], st.quantile(0.5), st.quantile(0.99), st.quantile(1.0), st.max_rel,
             st.by_terms, st.max_term_ulps, st.nonfinite, st.quantile(0.5, true),
             st.quantile(0.99, true), st.quantile(1.0, true));
