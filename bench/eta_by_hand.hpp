@@ -3,13 +3,18 @@
 // ((21)-(28)) and lemmas/barrier_function.hpp ((29), (30), ppc). It exists only so that
 // bench/controller_bench.cpp can time the generated kernels against a hand-written step in the
 // same binary; the controller itself always uses the generated code (ppfxt::generated).
+// clang-format off
 // With s_l = e1 - K_l > 0, s_u = K_u - e1 > 0 and K = A g(t) + K_inf:
-//   (29)  eta1 = c1 m s_l^(-m-1) + c2 n s_u^(-n-1),  eta2 = -c1 m s_l^(-m-1) dK_l - c2 n s_u^(-n-1)
-//   dK_u (30)  eta1 = 1 + (29's eta1)/2,                 eta2 = (29's eta2)/2 ppc   eta1 = 1/s_l +
-//   1/s_u,                     eta2 = -dK_l/s_l - dK_u/s_u g' (exp)  = -exp(1 - Ts/(Ts-t)) (1 +
-//   Ts/(Ts-t)) / Ts g' (sech) = -sech(v) tanh(v) v' / c,  g' (csch) = -csch(v) coth(v) v' / c, g'
-//   (coth) = -csch(v)^2 v' / c,        v = a t/(Ts-t) + b, v' = a Ts/(Ts-t)^2.
+//   (29)  eta1 = c1 m s_l^(-m-1) + c2 n s_u^(-n-1)
+//         eta2 = -c1 m s_l^(-m-1) dK_l - c2 n s_u^(-n-1) dK_u
+//   (30)  eta1 = 1 + (29's eta1)/2,    eta2 = (29's eta2)/2
+//   ppc   eta1 = 1/s_l + 1/s_u,        eta2 = -dK_l/s_l - dK_u/s_u
+//   g' (exp)  = -exp(1 - Ts/(Ts-t)) (1 + Ts/(Ts-t)) / Ts
+//   g' (sech) = -sech(v) tanh(v) v' / c
+//   g' (csch) = -csch(v) coth(v) v' / c
+//   g' (coth) = -csch(v)^2 v' / c,     v = a t/(Ts-t) + b,  v' = a Ts/(Ts-t)^2
 // The upper coth PF uses (a_u, b_u) (the corrected (28)).
+// clang-format on
 #pragma once
 
 #include <cmath>
