@@ -1,5 +1,7 @@
 #include "numeric/control/controller.hpp"
 
+#include "lemmas/parameter_list.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,12 +16,15 @@ void need_positive(double v, const char* name, const char* eq) {
   }
 }
 
-/// The funnel parameters in the layout of the generated kernels' C API.
+/// The funnel and barrier parameters in the layout of the generated kernels' C API, copied
+/// through the one parameter list (lemmas/parameter_list.hpp).
 ppfxt_pf_params kernel_pf(const lemmas::PfParams<double>& f) {
-  return {f.e0, f.delta_l, f.delta_u, f.einf_l, f.einf_u, f.Ts, f.a_l, f.b_l, f.a_u, f.b_u};
+  return lemmas::pf_convert<ppfxt_pf_params>(f);
 }
 
-ppfxt_ubf_params kernel_ubf(const lemmas::UbfParams<double>& u) { return {u.c1, u.c2, u.m, u.n}; }
+ppfxt_ubf_params kernel_ubf(const lemmas::UbfParams<double>& u) {
+  return lemmas::ubf_convert<ppfxt_ubf_params>(u);
+}
 
 }  // namespace
 

@@ -193,7 +193,7 @@ void read_law(Section& s, LawKeys& k) {
             {"ubf30", lemmas::UbfVariant::ubf30},
             {"ppc", lemmas::UbfVariant::ppc}});
   // The keys of lemmas::kUbfParameters: numbers > 0, or exact odd ratios.
-  constexpr auto numbers = lemmas::ubf_members<ppfxt_ubf_params>();
+  constexpr auto numbers = lemmas::ubf_members<lemmas::UbfParams<double>>();
   constexpr auto ratios = lemmas::ubf_members<lemmas::UbfParams<lemmas::Ratio>>();
   for (std::size_t i = 0; i < lemmas::kUbfParameters.size(); ++i) {
     const lemmas::Parameter& q = lemmas::kUbfParameters[i];
