@@ -4,8 +4,6 @@
 #include <stdexcept>
 
 #include <fmt/core.h>
-#include <boost/math/constants/constants.hpp>
-#include <boost/math/special_functions/expm1.hpp>
 #include <boost/math/special_functions/log1p.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
 
@@ -13,8 +11,9 @@
 #include "lemmas/lemma2.hpp"
 #include "lemmas/lemma3.hpp"
 #include "lemmas/lemma4.hpp"
-#include "lemmas/power_integral.hpp"
+#include "lemmas/preconditions.hpp"
 #include "lemmas/remark1.hpp"
+#include "lemmas/settling_log.hpp"
 #include "numeric/proof/settling_truth.hpp"
 
 namespace ppfxt::app {
@@ -39,9 +38,6 @@ std::string inexact_reason(const Number& n) {
   if (n.irrational) return "irrational";
   return "no exact rational form";
 }
-
-/// The exact rational of a Number (empty when irrational).
-const std::optional<cpp_rational>& exact_of(const Number& n) { return n.rational; }
 
 /// c - n at 50 digits: from the exact rational when there is one (no digit lost to the
 /// cancellation of 1 - p for p -> 1), else from the 50-digit value.
@@ -83,102 +79,11 @@ constexpr const char* kSettleMaxText = "1e300";
                   name, range, n.text));
 }
 
-/// The 50-digit parameters with the complements taken exactly.
-struct Params50 {
-  mp50 p, q, mu1, mu2, mu3, tau;
-  mp50 one_minus_p, q_minus_1, one_minus_tau;
-  mp50 lmu1, lmu2, lmu3, ltau, lomt;  ///< ln mu1, ln mu2, ln mu3, ln tau, ln(1 - tau)
-  lemmas::PowerExponents<mp50> e;
-};
-
-Params50 params50(const SettleInput& in) {
-  Params50 P;
-  P.p = in.p.value50;
-  P.q = in.q.value50;
-  P.mu1 = in.mu1.value50;
-  P.mu2 = in.mu2.value50;
-  P.mu3 = in.mu3.value50;
-  P.tau = in.tau.value50;
-  P.one_minus_p = complement(1, in.p);
-  P.q_minus_1 = excess(in.q, 1);
-  P.one_minus_tau = complement(1, in.tau);
-  P.lmu1 = log(P.mu1);
-  P.lmu2 = log(P.mu2);
-  P.lmu3 = log(P.mu3);
-  P.ltau = log(P.tau);
-  P.lomt = log(P.one_minus_tau);
-  P.e = lemmas::power_exponents(P.p, P.one_minus_p, P.q_minus_1);
-  return P;
-}
-
-/// ln(e^u + e^v).
-mp50 log_add_exp(const mp50& u, const mp50& v) {
-  const mp50 hi = u < v ? v : u, lo = u < v ? u : v;
-  return hi + boost::math::log1p(mp50(exp(lo - hi)));
-}
-
-mp50 max50(const mp50& a, const mp50& b) { return a < b ? b : a; }
-
-/// Below this logarithm e^L is beneath mp50's epsilon squared: atan(e^L) = e^L to 100 digits.
-constexpr double kTinyLog = -240;
-
-/// ln(pi/2 - atan(e^L)) without cancellation: atan(e^{-L}) for L > 0.
-mp50 log_arccot_exp(const mp50& L) {
-  if (L > 0) {
-    if (-L < kTinyLog) return -L;
-    return log(atan(mp50(exp(-L))));
-  }
-  return log(boost::math::constants::half_pi<mp50>() - atan(mp50(exp(L))));
-}
-
-/// ln of a - b from ln a > ln b; throws when more than kSettleMaxDigitsLost digits cancel.
-mp50 log_difference(const mp50& la, const mp50& lb, const char* what) {
-  const mp50 rest = -boost::math::expm1(mp50(lb - la));  // 1 - b/a
-  if (!(rest > 0) || log10(rest) < -kSettleMaxDigitsLost) {
-    throw std::domain_error(fmt::format(
-        "{}: the difference loses more than {} of its 50 digits here", what, kSettleMaxDigitsLost));
-  }
-  return la + log(rest);
-}
-
-/// ln max{a1 - b1, a2 - b2} from the logarithms. A difference that cancels beyond
-/// kSettleMaxDigitsLost digits is known only to lie below a 10^-kSettleMaxDigitsLost; it may be
-/// left out when the other is larger than that (e.g. T6 of Lemma 4 for q -> inf, where full and
-/// head agree to 1/q). Throws std::domain_error otherwise.
-mp50 log_max_of_differences(const mp50& la1, const mp50& lb1, const mp50& la2, const mp50& lb2,
-                            const char* what) {
-  const mp50 lost = -kSettleMaxDigitsLost * log(mp50(10));
-  std::optional<mp50> best;
-  mp50 ceiling = -std::numeric_limits<mp50>::infinity();
-  for (const auto& [la, lb] : {std::pair{la1, lb1}, std::pair{la2, lb2}}) {
-    const mp50 rest = -boost::math::expm1(mp50(lb - la));  // 1 - b/a
-    if (rest > 0 && log(rest) >= lost) {
-      const mp50 v = la + log(rest);
-      if (!best || *best < v) best = v;
-    } else if (ceiling < la + lost) {
-      ceiling = la + lost;
-    }
-  }
-  if (!best || !(*best > ceiling)) {
-    throw std::domain_error(fmt::format(
-        "{}: the difference loses more than {} of its 50 digits here", what, kSettleMaxDigitsLost));
-  }
-  return *best;
-}
-
-/// ln of the bracket of (11)-(12): pi/(a sin(pi/a)) - I_a(x) + I_a(0) = int_x^inf ds/(1+s^a),
-/// from ln x. For x <= 1 the printed I_a (13) is evaluated; for x > 1 the same integral in the
-/// Beta form, (1/a) J((a-1)/a, -a ln x) (lemmas/power_integral.hpp).
-mp50 log_lemma3_bracket(long a, const mp50& log_x) {
-  const int ai = static_cast<int>(a);
-  if (!(log_x > 0)) {
-    const mp50 x = log_x < kTinyLog ? mp50(0) : mp50(exp(log_x));
-    const mp50 full = lemmas::lemma3_full_integral<mp50>(ai);
-    const mp50 part = lemmas::lemma3_Ia(ai, x) - lemmas::lemma3_Ia(ai, mp50(0));
-    return log_difference(log(full), log(part), "Lemma 3 (11)-(13)");
-  }
-  const mp50 A(a);
-  return lemmas::power_integral_log_J(mp50((A - 1) / A), mp50(1 / A), mp50(-A * log_x)) - log(A);
+/// The 50-digit parameters with the complements taken exactly from the rationals.
+lemmas::SettlingLogParams log_params(const SettleInput& in) {
+  return {in.p.value50,        complement(1, in.p),       excess(in.q, 1),
+          log(in.mu1.value50), log(in.mu2.value50),       log(in.mu3.value50),
+          log(in.tau.value50), log(complement(1, in.tau))};
 }
 
 }  // namespace
@@ -210,10 +115,9 @@ Precondition lemma2_precondition(const Number& p, const Number& q) {
       return {false, fmt::format("{}{} = {} ({})", head, n == &p ? "p" : "q", n->text, why)};
     }
   }
-  const cpp_rational sum = *exact_of(p) + *exact_of(q);
-  if (sum == 2) return {true, ""};
-  return {false,
-          fmt::format("{}p = {}, q = {} (p + q = {})", head, p.text, q.text, rational_text(sum))};
+  if (lemmas::lemma2_holds(*p.rational, *q.rational)) return {true, ""};
+  return {false, fmt::format("{}p = {}, q = {} (p + q = {})", head, p.text, q.text,
+                             rational_text(*p.rational + *q.rational))};
 }
 
 Precondition lemma3_precondition(const Number& p, const Number& q, long* a) {
@@ -224,24 +128,25 @@ Precondition lemma3_precondition(const Number& p, const Number& q, long* a) {
       return {false, fmt::format("{}{} = {} ({})", head, n == &p ? "p" : "q", n->text, why)};
     }
   }
-  const cpp_rational P = *exact_of(p), Q = *exact_of(q);
-  if (!(P < 1)) return {false, fmt::format("{}p = {} (needs p < 1)", head, p.text)};
-  // (a - 1) p + q = a  <=>  a = (q - p) / (1 - p)
-  const cpp_rational A = (Q - P) / (1 - P);
-  if (denominator(A) != 1) {
-    return {false, fmt::format("{}p = {}, q = {} (a = (q - p)/(1 - p) = {} is not an integer)",
-                               head, p.text, q.text, rational_text(A))};
+  if (!(*p.rational < 1)) return {false, fmt::format("{}p = {} (needs p < 1)", head, p.text)};
+  const lemmas::Lemma3Order o = lemmas::lemma3_order(*p.rational, *q.rational);
+  const std::string a_text = rational_text(o.a);
+  switch (o.failure) {
+    case lemmas::Lemma3Failure::kNotInteger:
+      return {false, fmt::format("{}p = {}, q = {} (a = (q - p)/(1 - p) = {} is not an integer)",
+                                 head, p.text, q.text, a_text)};
+    case lemmas::Lemma3Failure::kBelowTwo:
+      return {false, fmt::format("{}p = {}, q = {} (a = (q - p)/(1 - p) = {} < 2)", head, p.text,
+                                 q.text, a_text)};
+    case lemmas::Lemma3Failure::kHolds:
+      break;
   }
-  if (A < 2) {
-    return {false, fmt::format("{}p = {}, q = {} (a = (q - p)/(1 - p) = {} < 2)", head, p.text,
-                               q.text, rational_text(A))};
-  }
-  if (A > kMaxLemma3A) {
+  if (o.a > kMaxLemma3A) {
     return {false, fmt::format("{}p = {}, q = {}: a = {} holds, but I_a (13) is evaluated only for "
                                "a <= {}",
-                               head, p.text, q.text, rational_text(A), kMaxLemma3A)};
+                               head, p.text, q.text, a_text, kMaxLemma3A)};
   }
-  if (a) *a = static_cast<long>(numerator(A));
+  if (a) *a = static_cast<long>(o.integer());
   return {true, ""};
 }
 
@@ -256,6 +161,7 @@ Precondition lemma4_precondition(const Number& p, const Number& q) {
                                "({})",
                                q.text, why)};
   }
+  lemmas::lemma4_exponents(*p.rational, *q.rational);  // throws unless p, q > 0
   return {true, ""};
 }
 
@@ -367,63 +273,24 @@ SettleBounds compute_plot_bounds(const SettleInput& in) {
 SettleBounds compute_settle_bounds(const SettleInput& in, SettlePrecision precision) {
   validate_settle_input(in);
   if (precision == SettlePrecision::kPlot) return compute_plot_bounds(in);
-  const Params50 P = params50(in);
-  const auto& e = P.e;
+  const lemmas::SettlingLogParams P = log_params(in);
   PreciseBounds x;
-
-  // T1 (5): the larger of the split (7) (coefficients mu1, tau mu2) and (6) (tau mu1, mu2).
-  const mp50 full7 = lemmas::power_integral_log_full(P.lmu1, mp50(P.ltau + P.lmu2), e);
-  const mp50 full6 = lemmas::power_integral_log_full(mp50(P.ltau + P.lmu1), P.lmu2, e);
-  x.T1 = max50(full7, full6);
-  // T2 (8) = 1/(tau mu1 (1-p)) + 1/(tau mu2 (q-1)).
-  x.T2 = log_add_exp(mp50(-(P.ltau + P.lmu1 + log(P.one_minus_p))),
-                     mp50(-(P.ltau + P.lmu2 + log(P.q_minus_1))));
-  // Residual levels (4): ln R6 = ln(mu3/((1-tau) mu1))/p, ln R7 = ln(mu3/((1-tau) mu2))/q.
-  const mp50 log_r6 = (P.lmu3 - P.lomt - P.lmu1) / P.p;
-  const mp50 log_r7 = (P.lmu3 - P.lomt - P.lmu2) / P.q;
-  x.residual_V = log_r6 < log_r7 ? log_r6 : log_r7;
-  // Tight: each split integrated from infinity down to its residual level.
-  x.lemma4_tight = max50(lemmas::power_integral_log_tail(mp50(P.ltau + P.lmu1), P.lmu2, e, log_r6),
-                         lemmas::power_integral_log_tail(P.lmu1, mp50(P.ltau + P.lmu2), e, log_r7));
+  x.T1 = lemmas::log_settling_time_lemma1(P);
+  x.T2 = lemmas::log_settling_time_classical(P);
+  x.residual_V = lemmas::log_residual_bound(P);
+  x.lemma4_tight = lemmas::log_settling_time_lemma4_tight(P);
 
   SettleBounds b;
   b.lemma2_pre = lemma2_precondition(in.p, in.q);
-  if (b.lemma2_pre.holds) {
-    // (10): Tbar = 1/((1-p) sqrt(tau mu1 mu2)); pi/2 - atan(arg) taken as atan(1/arg) for
-    // arg > 1 (the same number, no cancellation). With p + q = 2: 2 - p = 1 + (1 - p).
-    const mp50 log_tbar = -log(P.one_minus_p) - (P.ltau + P.lmu1 + P.lmu2) / 2;
-    const mp50 arg6 =
-        (P.lmu2 - P.ltau - P.lmu1) / 2 + P.one_minus_p / P.p * (P.lmu3 - P.lomt - P.lmu1);
-    const mp50 arg7 = (P.ltau + P.lmu2 - P.lmu1) / 2 +
-                      P.one_minus_p / (1 + P.one_minus_p) * (P.lmu3 - P.lomt - P.lmu2);
-    x.lemma2 = log_tbar + max50(log_arccot_exp(arg6), log_arccot_exp(arg7));
-  }
+  if (b.lemma2_pre.holds) x.lemma2 = lemmas::log_settling_time_lemma2(P);
   long a = 0;
   b.lemma3_pre = lemma3_precondition(in.p, in.q, &a);
-  if (b.lemma3_pre.holds) {
-    const mp50 A(a);
-    const mp50 log_tbar3 = (P.ltau + P.lmu1 - P.lmu2) / A - log(P.one_minus_p) - P.ltau - P.lmu1;
-    const mp50 log_x3 =
-        (P.lmu2 - P.ltau - P.lmu1) / A + P.one_minus_p / P.p * (P.lmu3 - P.lomt - P.lmu1);
-    const mp50 log_tbar4 = (P.lmu1 - P.ltau - P.lmu2) / A - log(P.one_minus_p) - P.lmu1;
-    const mp50 log_x4 =
-        (P.ltau + P.lmu2 - P.lmu1) / A + P.one_minus_p / P.q * (P.lmu3 - P.lomt - P.lmu2);
-    x.lemma3 =
-        max50(log_tbar3 + log_lemma3_bracket(a, log_x3), log_tbar4 + log_lemma3_bracket(a, log_x4));
-  }
+  if (b.lemma3_pre.holds) x.lemma3 = lemmas::log_settling_time_lemma3(static_cast<int>(a), P);
   b.lemma4_pre = lemma4_precondition(in.p, in.q);
-  if (b.lemma4_pre.holds) {
-    // (14) as printed: T5 = full(tau mu1, mu2) - [I_ef(x5) - I_ef(0)], T6 = full(mu1, tau mu2) -
-    // [I_ef(x6) - I_ef(0)], I_ef with mu1, mu2; the heads run up to R6 and R7 (lemmas/lemma4.hpp).
-    const mp50 head6 = lemmas::power_integral_log_head(P.lmu1, P.lmu2, e, log_r6);
-    const mp50 head7 = lemmas::power_integral_log_head(P.lmu1, P.lmu2, e, log_r7);
-    x.lemma4 = log_max_of_differences(full6, head6, full7, head7, "Lemma 4 (14)");
-  }
+  if (b.lemma4_pre.holds) x.lemma4 = lemmas::log_settling_time_lemma4(P);
 
-  const numeric::SettlingLogParams lp{P.p,    P.one_minus_p, P.q_minus_1, P.lmu1,
-                                      P.lmu2, P.lmu3,        P.ltau,      P.lomt};
   const numeric::SettlingTimeEstimate te = numeric::settling_time_exact_log(
-      lp, in.V0 ? std::optional<mp50>(log(in.V0->value50)) : std::nullopt);
+      P, in.V0 ? std::optional<mp50>(log(in.V0->value50)) : std::nullopt);
   x.T_exact = te.value;
   x.T_exact_error = te.error;
 

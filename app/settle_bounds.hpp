@@ -12,9 +12,10 @@
 // preconditions of Lemmas 2-4.
 // Numbers: every bound is evaluated at 50 digits from the exact rationals and held as its natural
 // logarithm (SettleBounds::precise): the complements 1 - p, q - 1, 1 - tau are taken exactly from
-// the rationals, the integrals of Lemma 1 and 4 in the log-space Beta form of
-// lemmas/power_integral.hpp, the residual level R6 = (.)^(1/p) as a logarithm (it leaves even the
-// 50-digit range for p -> 0), T_exact at 50 digits with its error estimate. The double fields
+// the rationals, the bounds by lemmas/settling_log.hpp (log space; the residual level
+// R6 = (.)^(1/p) leaves even the 50-digit range for p -> 0), T_exact at 50 digits with its error
+// estimate (numeric/proof/settling_truth.hpp). The preconditions are lemmas/preconditions.hpp;
+// here they are only worded. The double fields
 // are the nearest doubles (+inf or 0 outside the double range; the figures use them).
 // Throws std::invalid_argument naming the parameter and the paper's constraint when p, q, mu1,
 // mu2, tau are out of range or mu3 <= 0 or V0 <= 0, and naming the range ppfxt computes
@@ -48,8 +49,8 @@ inline constexpr double kSettleMax = 1e300;
 /// A bound may fall below the ground truth T_exact only by the error of the two evaluations:
 /// T_exact's own error estimate plus this relative margin for the 50-digit closed forms and
 /// Beta-form integrals (good to 1e-40 relative; 1e-30 leaves room for the cancellation checks
-/// of kSettleMaxDigitsLost). A bound further below T_exact is not a valid bound (a bug or a false
-/// lemma) and is never named `tightest`.
+/// of lemmas::kSettleMaxDigitsLost). A bound further below T_exact is not a valid bound (a bug or a
+/// false lemma) and is never named `tightest`.
 inline constexpr double kBoundBelowTruthRelTol = 1e-30;
 
 /// In the kPlot evaluation (doubles): T_exact is good to kSettlingTruthRelTol = 1e-10 relative,
@@ -61,11 +62,6 @@ inline constexpr double kPlotBelowTruthRelTol = 1e-9;
 /// same integral for (a-1)p + q = a); the first in the order T1, T2, lemma2, lemma3, lemma4,
 /// lemma4_tight is then named `tightest`, so a printed lemma wins a tie.
 inline constexpr double kBoundTieRelTol = 1e-12;
-
-/// A difference evaluated at 50 digits may lose at most this many decimal digits to
-/// cancellation (Lemma 4 as printed: full integral minus head; Lemma 3's I_a difference) and
-/// still carry the 17 printed ones with a margin: 50 - 17 - 3.
-inline constexpr double kSettleMaxDigitsLost = 30;
 
 struct SettleInput {
   Number p, q, mu1, mu2, mu3, tau;  ///< as parsed (exact rationals where written so)

@@ -5,8 +5,8 @@
 // by Boost.Math quadrature, to 1e-10 relative or better (kSettlingTruthRelTol). V_res lies
 // strictly above the equilibrium of the comparison system, so the integrand is finite on
 // [V_res, V0]; from infinity the integral converges because q > 1.
-// Method and measured accuracy: numeric/proof/settling_truth.cpp (log variable, no cancellation near
-// the equilibrium, tail rescaled for q -> 1); where the logarithms of the coefficients exceed
+// Method and measured accuracy: numeric/proof/settling_truth.cpp (log variable, no cancellation
+// near the equilibrium, tail rescaled for q -> 1); where the logarithms of the coefficients exceed
 // 1e5 in magnitude (V_res far outside the double range, q ~ 1e5 and beyond) the double version
 // evaluates at 50 digits and rounds.
 // Preconditions: lemmas::validate(s) and mu3 > 0 (mu3 = 0: V_res = 0 and T_exact is the Gamma
@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "lemmas/scalar.hpp"
+#include "lemmas/settling_log.hpp"
 #include "lemmas/settling_params.hpp"
 
 namespace ppfxt::numeric {
@@ -39,11 +40,7 @@ struct SettlingTimeEstimate {
 
 /// The parameters as `settle` has them: 50 digits, complements computed exactly by the caller,
 /// the scales as logarithms (so each may range over 1e-300 .. 1e300 and R6 = (.)^(1/p) beyond).
-struct SettlingLogParams {
-  mp50 p, one_minus_p, q_minus_1;  ///< 0 < p < 1, 1 - p, q - 1 > 0
-  mp50 log_mu1, log_mu2, log_mu3;
-  mp50 log_tau, log_one_minus_tau;  ///< ln tau, ln(1 - tau)
-};
+using SettlingLogParams = lemmas::SettlingLogParams;
 
 // T_exact in the Beta variable of lemmas/power_integral.hpp, w = e^s = mu2 V^q / (mu1 V^p):
 // clang-format off
