@@ -136,8 +136,13 @@ T power_integral_log_J(const T& l, const T& m, const T& S) {
   if (!(S > T(0))) return l * S - log(l) + log(T(1) - r_of(S));
   const T head0 = (T(1) - r_of(T(0))) / l;
   const T rise = -boost::math::expm1(T(-m * S)) / m;
+  // int_{e^-S}^1 u^m / (1 + u) du on [0, 1] (u = lo + w t, w = 1 - e^-S = -expm1(-S) without
+  // cancellation): Boost's error estimate on a short interval is not scaled by its length (on
+  // [1 - 1e-15, 1] it failed the convergence test above), on [0, 1] it is.
   const T lo = -S < T(kPowerLogDropS) ? T(0) : T(exp(-S));
-  const T fall = quad([&](const T& u) { return pow(u, m) / (T(1) + u); }, lo, T(1));
+  const T w = -S < T(kPowerLogDropS) ? T(1) : T(-boost::math::expm1(T(-S)));
+  const T fall =
+      w * quad([&](const T& t) { return pow(T(lo + w * t), m) / (T(1) + lo + w * t); }, T(0), T(1));
   return log(head0 + rise - fall);
 }
 

@@ -61,5 +61,22 @@ TEST(PowerIntegralProperties, TailIsContinuousAcrossTheCrossover) {
   EXPECT_NEAR(below / above, 1.0, kQuadratureRel);
 }
 
+/// The log-space J at 50 digits against its closed form: a few 50-digit roundings.
+inline constexpr double kLogJRel = 1e-40;
+
+TEST(PowerIntegralLogJ, ClosedFormForLOneHalfJustAboveZero) {
+  // l = m = 1/2: J(1/2, S) = int_0^{e^S} u^{-1/2} / (1 + u) du = 2 atan(e^{S/2}). For S = 1e-15
+  // the S > 0 branch integrates u^m/(1+u) over [e^-S, 1], an interval 1e-15 long (the
+  // quadrature's error estimate must be taken on [0, 1]: on the short interval it did not
+  // converge and `settle` refused, e.g. Lemma 4 at p = 1 - 1e-8, q = 1e25).
+  const mp50 half("0.5");
+  for (const char* S_text : {"1e-15", "1e-40", "1e-3", "2"}) {
+    SCOPED_TRACE(S_text);
+    const mp50 S(S_text);
+    const mp50 expected = log(2 * atan(exp(S / 2)));
+    EXPECT_LE(abs(power_integral_log_J(half, half, S) - expected), kLogJRel);
+  }
+}
+
 }  // namespace
 }  // namespace ppfxt::lemmas
