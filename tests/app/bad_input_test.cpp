@@ -46,6 +46,10 @@ const std::vector<std::string> kVerify{"verify", "--only", "lemma1*", "--samples
                                        "100",    "--out",  "rep"};
 const std::vector<std::string> kSimulate{"simulate", "short.toml", "--out", "sim"};
 
+/// 1 - 1e-301 and 1 + 1e-301 as decimals (0.999...9 with 301 nines, 1.000...01).
+const std::string kOneMinusTiny301 = "0." + std::string(301, '9');
+const std::string kOnePlusTiny301 = "1." + std::string(300, '0') + "1";
+
 /// `base` with the value of `flag` replaced (or the flag appended with `value`).
 std::vector<std::string> with(std::vector<std::string> base, const std::string& flag,
                               const std::string& value) {
@@ -123,7 +127,7 @@ std::vector<BadInput> cases() {
   add(with(kVerify, "--out", "/"), {"--out", "root folder"});
   add(with(kVerify, "--out", ""), {"--out"});
 
-  // settle (the cases with a range another fix is still settling are not in this table).
+  // settle: the paper's domain (3)-(4), decided on the exact rationals.
   add(with(kSettle, "--p", "0"), {"--p"});
   add(with(kSettle, "--p", "1"), {"--p"});
   add(with(kSettle, "--p", "-0.5"), {"--p"});
@@ -150,6 +154,24 @@ std::vector<BadInput> cases() {
   add(without(kSettle, "--p"), {"--p"});
   add(without(kSettle, "--tau"), {"--tau"});
   add(plus(kSettle, {"--bogus"}), {"--bogus"});
+  // settle: just past the range it computes (kSettleMin = 1e-300, kSettleMax = 1e300, each
+  // checked on the exact rational: 1 - 1e-301 and 1 + 1e-301 have no double of their own).
+  const std::string range = "inside the paper's domain, but ppfxt settle computes only";
+  add(with(kSettle, "--p", "1e-301"), {"--p", range, "1e-300 <= p <= 1 - 1e-300"});
+  add(with(kSettle, "--p", kOneMinusTiny301), {"--p", range, "1e-300 <= p <= 1 - 1e-300"});
+  add(with(kSettle, "--q", kOnePlusTiny301), {"--q", range, "1 + 1e-300 <= q <= 1e300"});
+  add(with(kSettle, "--q", "1.0000000000000001e300"), {"--q", range, "q <= 1e300"});
+  add(with(kSettle, "--q", "1e308"), {"--q", range, "q <= 1e300"});
+  add(with(kSettle, "--tau", "1e-301"), {"--tau", range, "1e-300 <= tau <= 1 - 1e-300"});
+  add(with(kSettle, "--tau", kOneMinusTiny301), {"--tau", range, "1e-300 <= tau <= 1 - 1e-300"});
+  add(with(kSettle, "--mu1", "1e-301"), {"--mu1", range, "1e-300 <= mu1 <= 1e300"});
+  add(with(kSettle, "--mu2", "1e301"), {"--mu2", range, "1e-300 <= mu2 <= 1e300"});
+  add(with(kSettle, "--mu3", "1e301"), {"--mu3", range, "1e-300 <= mu3 <= 1e300"});
+  add(with(kSettle, "--mu3", "inf"), {"--mu3"});
+  add(with(kSettle, "--V0", "1e301"), {"--V0", range, "V0 = infinity"});
+  add(with(kSettle, "--V0", "1e-301"), {"--V0", range, "V0 = infinity"});
+  add(with(kSettle, "--V0", "-inf"), {"--V0"});
+  add(with(kSettle, "--V0", "nan"), {"--V0"});
 
   // eta.
   add(with(kEta, "--ubf", "31"), {"--ubf"});
@@ -297,6 +319,29 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
     }
     EXPECT_EQ(snapshot(dir.path), before);
   }
+}
+
+TEST(BadInput, SettleEdgesInsideTheRangeAreComputedNotRefused) {
+  // Inputs once refused or misread that are not bad: each is computed (exit 0) from its exact
+  // value. p = 1 - 1e-17 rounds to 1 in double; from the exact rational, T2 (8) =
+  // 1/(tau mu1 (1-p)) + 1/(tau mu2 (q-1)) = 2e17 + 1 exactly.
+  TempDir dir;
+  const auto near_one =
+      run_ppfxt(with(with(kSettle, "--p", "0.99999999999999999"), "--q", "3"), dir.path);
+  EXPECT_EQ(near_one.exit_code, 0) << near_one.err;
+  EXPECT_NE(near_one.out.find("200000000000000001"), std::string::npos) << near_one.out;
+  // --V0 inf is the default (V0 = infinity), spelled out.
+  const auto inf = run_ppfxt(with(kSettle, "--V0", "inf"), dir.path);
+  EXPECT_EQ(inf.exit_code, 0) << inf.err;
+  EXPECT_EQ(inf.out, run_ppfxt(kSettle, dir.path).out);
+  // The limits of the computed range themselves are inside it.
+  for (const auto& args : {with(kSettle, "--p", "1e-300"), with(kSettle, "--mu3", "1e300"),
+                           with(kSettle, "--V0", "1e-300")}) {
+    SCOPED_TRACE(args.at(2) + " " + args.back());
+    const auto res = run_ppfxt(args, dir.path);
+    EXPECT_EQ(res.exit_code, 0) << res.err;
+  }
+  EXPECT_EQ(dir.entries(), 0u);
 }
 
 /// Runs `ppfxt args... <redirect>` in `cwd` through the shell; returns the exit code, and
