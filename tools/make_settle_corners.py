@@ -1,23 +1,28 @@
 #!/usr/bin/env python3
-"""Corner table for `ppfxt settle` (tests/app/settle_corners_test.cpp): the bounds of Section II.B
-over the extreme corners of the domain the paper allows (p down to 1e-300 and up to 1 - 1e-300,
-q from 1 + 1e-300 to 1e300, tau within 1e-15 of 0 and 1, every mu from 1e-300 to 1e300), computed
-independently of ppfxt with mpmath, straight from the paper's formulas and with its own methods:
+"""Corner table for `ppfxt settle` (tests/app/settle_test.cpp, SettleCorners): the bounds of
+Section II.B over the extreme corners of the domain the paper allows (p down to 1e-300 and up to
+1 - 1e-300, q from 1 + 1e-300 to 1e300, tau within 1e-15 of 0 and 1, every mu from 1e-300 to
+1e300), computed independently of ppfxt with mpmath, straight from the paper's formulas and with
+its own methods:
   T1 (5) by mpmath.loggamma; T2 (8); the residual level min{R6, R7} (4) as a logarithm;
   Lemma 2 (10) with mpmath.acot (= pi/2 - atan); Lemma 3 (11)-(13) with the printed I_a at a
   working precision raised by the digits its difference cancels, or for x > 1e3 by mpmath.hyp2f1
   (int_x^inf ds/(1+s^a) = x^(1-a)/(a-1) 2F1(1, (a-1)/a; (2a-1)/a; -x^-a));
   Lemma 4 (14)-(15) as printed and the tight bound with mpmath.betainc (the integrals of
-  1/(c1 V^p + c2 V^q) are incomplete Beta functions);
-  T_exact = int_{V_res}^{V0} dV/(mu1 V^p + mu2 V^q - mu3) by mpmath.quad in ln V with breakpoints at
-  the residual layer, the crossover of the two power terms and decades in between.
+  1/(c1 V^p + c2 V^q) are incomplete Beta functions); where a Beta integral is formed as
+  B(a, b) minus an incomplete one, at a working precision raised by the digits that difference
+  can cancel (log10 B(a, b): 305 for l = (1-p)/(q-p) = 1e-305);
+  T_exact = int_{V_res}^{V0} dV/(mu1 V^p + mu2 V^q - mu3) by two methods: mpmath.quad in ln V with
+  breakpoints at the residual layer, the crossover of the two power terms and decades in
+  between (at kDps), and mpmath.quad in the Beta variable s = ln(mu2/mu1) + (q-p) ln V measured
+  from the residual level, with 1 - rho from the exact form at V_res (at kDps + kDpsCheck).
 Every value is evaluated at two working precisions (kDps and kDps + kDpsCheck, more where a
-difference cancels) and kept only when both agree to kAgreeDigits; a value is left out ("?") where
-mpmath does not agree with itself (listed on stderr).
+difference cancels; T_exact by the two methods) and kept only when both agree to kAgreeDigits; a
+value is left out ("?") where the two do not agree (listed on stderr).
 Writes tests/app/data/settle_corners.inc: one C++ initializer per point with the texts as passed
 on the command line and every value as the decimal text of its natural logarithm (T_exact, which
 may be 0, as a plain decimal).
-Usage: python3 tools/make_settle_corners.py   (mpmath 1.x; about 10 min on two cores)
+Usage: python3 tools/make_settle_corners.py   (mpmath 1.x; about 40 min on two idle cores)
 """
 import multiprocessing
 import os
@@ -25,7 +30,7 @@ import random
 import sys
 from fractions import Fraction
 from mpmath import mp, mpf, loggamma, log, exp, pi, sin, cos, atan, acot, betainc, beta, quad, inf
-from mpmath import hyp2f1, log1p, nstr
+from mpmath import hyp2f1, log1p, expm1, nstr
 
 kDps = 60          # working precision (decimal digits)
 kDpsCheck = 20     # the second evaluation uses this many more
@@ -54,17 +59,23 @@ def frac(text):
     return Fraction(text)
 
 
+def cancel_digits(a, b):
+    """Decimal digits B(a, b) - (an integral >= 1/(2 max(a, b))) may cancel, plus a margin."""
+    return int(max(0, log(1 / a + 1 / b, 10))) + 10
+
+
 def mpq(fr):
     return mpf(fr.numerator) / fr.denominator
 
 
-def stable(f, label):
-    """f() evaluated at kDps and kDps + kDpsCheck digits; the value when both agree."""
+def stable(f, label, g=None):
+    """f() evaluated at kDps and kDps + kDpsCheck digits (or f() at kDps and a second method g()
+    at kDps + kDpsCheck); the value when both agree."""
     values = []
-    for dps in (kDps, kDps + kDpsCheck):
+    for dps, h in ((kDps, f), (kDps + kDpsCheck, g or f)):
         with mp.workdps(dps):
             try:
-                values.append(f())
+                values.append(h())
             except (ValueError, TypeError, ZeroDivisionError) as e:
                 print(f"  {label}: {e}: dropped", file=sys.stderr)
                 return DROPPED
@@ -105,10 +116,13 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
 
     def beta_lower(a, b, lw):
         """int_0^W w^(a-1)/(1+w)^(a+b) dw = B(W/(1+W); a, b) from ln W (exact complements)."""
-        W = exp(lw)
         if lw <= 0:
-            return betainc(a, b, 0, W / (1 + W))
-        return beta(a, b) - betainc(b, a, 0, 1 / (1 + W))
+            return betainc(a, b, 0, exp(lw) / (1 + exp(lw)))
+        # B(a, b) - B(1/(1+W); b, a): the head is at least int_0^1 >= 1/(2a), B(a, b) ~ 1/a + 1/b.
+        with mp.extradps(cancel_digits(a, b)):
+            W = exp(lw)
+            v = beta(a, b) - betainc(b, a, 0, 1 / (1 + W))
+        return +v
 
     def logs():
         p, q, tau, omp, qm1, omt, qmp, l, m, L1, L2, L3, Lt, Lomt = base()
@@ -132,11 +146,15 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
         for lc1, lc2, lr in ((Lt + L1, L2, l6), (L1, Lt + L2, l7)):
             lw = log_W(lc1, lc2, lr)
             # tail = C int_W^inf w^(l-1)/(1+w) dw = C B(1/(1+W); m, l)
-            W = exp(lw)
             if lw >= 0:
-                t = betainc(m, l, 0, 1 / (1 + W))
+                t = betainc(m, l, 0, 1 / (1 + exp(lw)))
             else:
-                t = beta(m, l) - betainc(l, m, 0, W / (1 + W))
+                # B(m, l) - B(W/(1+W); l, m): the tail is at least int_1^inf >= 1/(2m) while
+                # B(m, l) ~ 1/l + 1/m, so the difference cancels up to log10(B(m, l)) digits (305
+                # for l = 1e-305): evaluated with that many more.
+                with mp.extradps(cancel_digits(l, m)):
+                    W = exp(lw)
+                    t = beta(m, l) - betainc(l, m, 0, W / (1 + W))
             vals.append(log_C(lc1, lc2) + log(t))
         return max(vals)
     out["lemma4_tight"] = stable(tight, "log tight")
@@ -214,7 +232,10 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
         yc = (L1 - L2) / qmp  # crossover of the two power terms
         pts = {yres, yc}
         for k in range(-40, 4, 2):
+            # the residual layer, in ln V and in the Beta variable's units 1/(q-p) (for q = 1e300
+            # the layer at V_res is 1e-300 wide in ln V)
             pts.add(yres + mpf(10) ** k)
+            pts.add(yres + mpf(10) ** k / qmp)
         for k in range(0, 8):
             pts.add(yc - mpf(10) ** k / qmp)
             pts.add(yc + mpf(10) ** k / qmp)
@@ -223,6 +244,14 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
                 pts.add(sgn * mpf(10) ** k)
         pts = sorted(x for x in pts if yres <= x < yend)
         pts = [x for i, x in enumerate(pts) if i == 0 or x != pts[i - 1]]
+        # Beyond the crossover the integrand falls like e^{-(q-1) y}: the rest from a point y is
+        # below f(y) (y - yc + 1/(q-1)) there; once that is negligible next to the integrand's
+        # size the rest is dropped (saves the empty decades up to 1e400).
+        fmax = max(f(x) for x in pts)
+        for i, x in enumerate(pts):
+            if x > yc + 2 / qm1 and f(x) * (x - yc + 1 / qm1) < fmax * mpf(10) ** -(mp.dps + 5):
+                pts, yend = pts[:i], x
+                break
         # mpmath's quad stops on an absolute error of epsilon: scale the integrand to O(1) by its
         # largest value at the breakpoints (1e-300 for mu = 1e300 would stop after one level).
         scale = max(f(x) for x in pts[1:] + [pts[0] + (pts[1] - pts[0]) / 2 if len(pts) > 1 else pts[0] + 1])
@@ -237,7 +266,77 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
             else:
                 total += quad(f, [lo, hi])
         return total * scale
-    out["T_exact"] = stable(texact, "T_exact")
+
+    def texact_beta():
+        """The same integral in the Beta variable s = ln(mu2/mu1) + (q-p) ln V, d = s - s_res:
+        T = C int_{s_res}^{s_end} e^{l s - softplus(s)} / (1 - rho) ds,
+        rho = rho_r e^{-kappa d - D(d)}, D(d) = softplus(s) - softplus(s_res),
+        rho_r from the exact form of the branch that is the minimum. For s_res < 0 the stretch
+        next to s_res is integrated in d, the rest in s (where s is O(1), s = s_res + d would
+        lose it for |s_res| up to 1e600)."""
+        p, q, tau, omp, qm1, omt, qmp, l, m, L1, L2, L3, Lt, Lomt = base()
+        l6, l7 = logs()
+        yres = min(l6, l7)
+        yend = log(mpq(frac(V0t))) if V0t else inf
+        if yend <= yres:
+            return mpf(0)
+        kappa = p / qmp
+        if l6 <= l7:  # V_res = R6: mu1 R6^p = mu3/(1-tau), rho_r = (1-tau)/(1 + (1-tau) mu2 R6^q/mu3)
+            log_rho_r = Lomt - softplus(Lomt + L2 + q * l6 - L3)
+        else:
+            log_rho_r = Lomt - softplus(Lomt + L1 + p * l7 - L3)
+        s_res = L2 - L1 + qmp * yres
+        s_end = L2 - L1 + qmp * yend if yend != inf else inf
+        sp_res = softplus(s_res)
+
+        def h(s, d):
+            sp = softplus(s)
+            lead = l * s - sp
+            if lead < -mpf(10) ** 6:
+                return mpf(0)
+            return exp(lead) / -expm1(log_rho_r - kappa * d - (sp - sp_res))
+
+        # stretch next to s_res, in d
+        d_split = -s_res / 2 if s_res < 0 else inf
+        d_end = min(d_split, s_end - s_res)
+        pts = sorted({mpf(0)} | {mpf(10) ** k for k in range(-40, 400, 2) if mpf(10) ** k < d_end})
+        total = mpf(0)
+        for lo, hi in zip(pts, pts[1:] + [d_end]):
+            if hi == inf:
+                total += quad(lambda t: h(s_res + lo + t / m, lo + t / m) / m, [0, 1, 10, 100, inf])
+            else:
+                total += quad(lambda d: h(s_res + d, d), [lo, hi])
+                # s_res >= 0: the integrand falls like e^{-m d} from the start (beyond the
+                # layer); stop once the rest is negligible
+                if d_split == inf and hi > 2 / m and \
+                        h(s_res + hi, hi) * (hi + 1 / m) < total * mpf(10) ** -(mp.dps + 5):
+                    break
+        if s_res < 0 and s_end > s_res / 2:
+            # the rest, in s: breakpoints at -10^k, 0, 10^k
+            lo_s = s_res / 2
+            pts = {lo_s, mpf(0)}
+            for k in range(-2, 400, 2):
+                pts |= {-mpf(10) ** k, mpf(10) ** k}
+            pts = sorted(x for x in pts if lo_s <= x < s_end)
+            for lo, hi in zip(pts, pts[1:] + [s_end]):
+                if hi == inf:
+                    total += quad(lambda t: h(lo + t / m, lo + t / m - s_res) / m,
+                                  [0, 1, 10, 100, inf])
+                    break
+                total += quad(lambda s: h(s, s - s_res), [lo, hi])
+                # past the crossover the integrand falls like e^{-m s}: stop once the rest is
+                # negligible
+                if hi > 2 / m and h(hi, hi - s_res) * (hi + 1 / m) < total * mpf(10) ** -(mp.dps + 5):
+                    break
+        log_C = l * (L1 - L2) - L1 - log(qmp)
+        return total * exp(log_C)
+
+    def softplus(x):
+        return x + log1p(exp(-x)) if x > 0 else log1p(exp(x))
+
+    # Two methods at the two precisions: the quadrature in ln V at kDps, the one in the Beta
+    # variable at kDps + kDpsCheck; kept only where they agree to kAgreeDigits.
+    out["T_exact"] = stable(texact, "T_exact", texact_beta)
     return out
 
 
