@@ -11,6 +11,7 @@
 #include "lemmas/lemma2.hpp"
 #include "lemmas/lemma3.hpp"
 #include "lemmas/lemma4.hpp"
+#include "lemmas/preconditions.hpp"
 #include "lemmas/remark1.hpp"
 
 namespace ppfxt::lemmas {
