@@ -16,37 +16,13 @@
 #include "lemmas/remark1.hpp"
 #include "lemmas/scalar.hpp"
 #include "numeric/claims/all_claims.hpp"
+#include "tests/numeric/claims/settling_test_support.hpp"
 
 namespace {
 
 using namespace ppfxt::numeric;
 using namespace ppfxt::numeric::settling;
 using ppfxt::mp50;
-
-RunContext ctx_with(unsigned threads, Shard shard = {}) {
-  RunContext c;
-  c.seed = 4242;
-  c.threads = threads;
-  c.shard = shard;
-  return c;
-}
-
-[[maybe_unused]] RunContext ctx_samples(std::uint64_t samples, std::string_view claim) {
-  RunContext c = ctx_with(2).for_claim(claim);
-  c.samples = samples;
-  return c;
-}
-
-// The registered claims on small runs reach the verdicts the analysis predicts.
-[[maybe_unused]] ClaimRecord run_one(const char* id, std::uint64_t samples) {
-  Registry r;
-  register_settling_claims(r);
-  RunContext ctx;
-  ctx.samples = samples;
-  auto recs = r.run(ctx, id);
-  EXPECT_EQ(recs.size(), 1u) << id;
-  return recs.at(0);
-}
 
 TEST(ClaimsSettling, Lemma2Relation) {
   const auto rec = run_one("lemma2.relation", 3000);
