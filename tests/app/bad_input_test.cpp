@@ -22,9 +22,7 @@ namespace ppfxt::app {
 namespace {
 
 namespace fs = std::filesystem;
-using exe_test::run_ppfxt;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 
 /// One bad command line. `expect`: substrings that must all be in stderr. `scenario_edit`:
 /// replaces `from` by `to` in the short Sim II scenario written as bad.toml; the message must

@@ -13,9 +13,7 @@
 namespace ppfxt::app {
 namespace {
 
-using exe_test::run_ppfxt;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 
 /// Empty if `named` ("path/relative/to/source:Suite.Name") is a test defined in that file,
 /// otherwise what is wrong with it.

@@ -24,9 +24,7 @@
 namespace ppfxt::app {
 namespace {
 
-using exe_test::run_ppfxt;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 
 int run_codegen(std::vector<std::string> args) {
   CLI::App root{"ppfxt"};

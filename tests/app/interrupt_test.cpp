@@ -27,9 +27,7 @@ namespace ppfxt::app {
 namespace {
 
 namespace fs = std::filesystem;
-using exe_test::run_ppfxt;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 using Snapshot = std::map<std::string, std::string>;
 
 /// Moments at which the signal is sent: k / kMoments of the uninterrupted run's wall time,

@@ -17,8 +17,7 @@ namespace ppfxt::app {
 namespace {
 
 namespace fs = std::filesystem;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 
 TEST(StagedOutput, CommitReplacesTheOldFolderAsAWhole) {
   TempDir dir;

@@ -21,8 +21,7 @@
 namespace ppfxt::app {
 namespace {
 
-using exe_test::run_ppfxt;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 
 constexpr double kNull = std::numeric_limits<double>::quiet_NaN();
 

@@ -15,9 +15,7 @@
 namespace ppfxt::app {
 namespace {
 
-using exe_test::run_ppfxt;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 using nlohmann::json;
 
 /// Keys of the report whose values may differ between two runs of the same build, or name files.

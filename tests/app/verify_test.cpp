@@ -16,9 +16,7 @@ namespace ppfxt::app {
 namespace {
 
 namespace fs = std::filesystem;
-using exe_test::run_ppfxt;
-using exe_test::slurp;
-using exe_test::TempDir;
+using namespace exe_test;  // tests/app/run_exe.hpp
 
 /// Samples for the verify runs of these tests: enough to exercise the sampling path, small
 /// enough to keep each run well under a second.
