@@ -1,12 +1,12 @@
 // ppfxt certify [--only GLOB] [--max-boxes N] [--max-seconds S] [--strict] [--strict-undecided]
 // [--json] (DESIGN.md section 4): runs the interval (Arb ball) certificates of
-// numeric/claims/certified.hpp and prints a table claim | source | verdict | boxes | seconds | evidence,
-// or with --json one object {"tool": "ppfxt", "version", "claims": [...]} with, per claim, id,
-// source, verdict (certified | fails | undecided), domain, boxes, max_depth, precision_bits,
-// seconds, enclosure, witness, left and evidence. Budgets too small to decide give `undecided`.
-// Exit 0 when done (a claim that is not certified is reported, not an error) or 1 under
-// --strict / --strict-undecided (app/verify_outcome.hpp); 2 when --only matches no claim or a
-// budget is out of range.
+// numeric/claims/certified.hpp and prints a table claim | source | verdict | boxes | seconds |
+// evidence, or with --json one object {"tool": "ppfxt", "version", "claims": [...]} with, per
+// claim, id, source, verdict (certified | fails | undecided), domain, boxes, max_depth,
+// precision_bits, seconds, enclosure, witness, left and evidence. Budgets too small to decide give
+// `undecided`. Exit 0 when done (a claim that is not certified is reported, not an error) or 1
+// under --strict / --strict-undecided (app/verify_outcome.hpp); 2 when --only matches no claim or
+// a budget is out of range.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -15,8 +15,8 @@
 
 #include "app/cli.hpp"
 #include "app/verify_outcome.hpp"
-#include "numeric/engine/claim.hpp"
 #include "numeric/claims/all_claims.hpp"
+#include "numeric/engine/claim.hpp"
 
 namespace ppfxt::app {
 

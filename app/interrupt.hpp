@@ -1,6 +1,6 @@
 // Cleanup when a signal ends ppfxt (Ctrl-C = SIGINT, SIGTERM, SIGHUP): the temporary paths the
-// command registered are removed, a running gnuplot is stopped (numeric/report/gnuplot.hpp), and the
-// process then dies of the same signal (exit status 128 + signal for the shell).
+// command registered are removed, a running gnuplot is stopped (numeric/report/gnuplot.hpp), and
+// the process then dies of the same signal (exit status 128 + signal for the shell).
 //
 // The handler is async-signal-safe: the registry is a fixed table of fixed-size path buffers
 // published with lock-free atomics (no allocation), and removal uses only system calls (unlinkat,

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "bench/controller_by_hand.hpp"
-#include "numeric/control/section4.hpp"
 #include "numeric/control/controller.hpp"
 #include "numeric/control/scenario.hpp"
+#include "numeric/control/section4.hpp"
 
 namespace {
 

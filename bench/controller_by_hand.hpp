@@ -1,8 +1,8 @@
 // The benchmark's hand-written controller step: (32)-(37) typed by hand, with z1, eta1, eta2
 // from bench/eta_by_hand.hpp inlined (no generated code). Everything but the eta part is written
-// the way numeric/control/controller.cpp writes it (same shared-logarithm powers), so the comparison
-// isolates the generated kernels against hand-typed derivatives. It computes the same numbers as
-// ProposedController::evaluate (checked at start-up by controller_bench.cpp).
+// the way numeric/control/controller.cpp writes it (same shared-logarithm powers), so the
+// comparison isolates the generated kernels against hand-typed derivatives. It computes the same
+// numbers as ProposedController::evaluate (checked at start-up by controller_bench.cpp).
 #pragma once
 
 #include <cmath>

@@ -4,9 +4,9 @@
 // Formulas in lemmas/ are function templates over a scalar type T and call elementary functions
 // unqualified (sqrt, pow, exp, log, sin, cos, atan, sinh, cosh, tanh, abs): the using-declarations
 // below make std:: visible for double, and argument-dependent lookup finds the overloads of
-// boost::multiprecision (mp50), of ppfxt::Ball (numeric/proof/ball.hpp) and of GiNaC::ex (symbolic/).
-// What ADL cannot give (pi, Gamma, max/min of a type without a total order) goes through
-// ScalarOps<T>, which numeric/proof/ball.hpp specialises for Ball.
+// boost::multiprecision (mp50), of ppfxt::Ball (numeric/proof/ball.hpp) and of GiNaC::ex
+// (symbolic/). What ADL cannot give (pi, Gamma, max/min of a type without a total order) goes
+// through ScalarOps<T>, which numeric/proof/ball.hpp specialises for Ball.
 #pragma once
 
 #include <algorithm>
