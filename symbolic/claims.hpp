@@ -16,9 +16,9 @@
 // sum of residuals, which two wrong halves could cancel), fails/misprint with the residual
 // expressions otherwise. Each check takes the formula under test as a parameter, defaulting to
 // the lemmas/ template or the derivation, so tests/symbolic/claims_test.cpp can hand it a
-// deliberately wrong one and see it fail. Header-only registry interface (numeric/engine/claim.hpp);
-// the checks are in symbolic/claims.cpp and symbolic/control_claims.cpp (link GiNaC, not
-// ppfxt_numeric).
+// deliberately wrong one and see it fail. Header-only registry interface
+// (numeric/engine/claim.hpp); the checks are in symbolic/claims.cpp and symbolic/control_claims.cpp
+// (link GiNaC, not ppfxt_numeric).
 #pragma once
 
 #include <functional>

@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "lemmas/settling_params.hpp"
-#include "numeric/engine/claim.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/simulation.hpp"
+#include "numeric/engine/claim.hpp"
 
 namespace ppfxt::numeric {
 

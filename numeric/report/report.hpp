@@ -3,8 +3,8 @@
 //                             "claims":[to_json(ClaimRecord)...],"findings":[to_json(Finding)...]}
 //   <dir>/verification.md    title, run parameters, a table claim | source | verdict | evidence,
 //                            the findings (source, what, evidence), then each claim's worst case.
-// Every double is written with 17 significant digits (numeric/report/json_text.hpp). The findings are
-// those of every ClaimResult, in claim order, de-duplicated on (source, what): two claims that
+// Every double is written with 17 significant digits (numeric/report/json_text.hpp). The findings
+// are those of every ClaimResult, in claim order, de-duplicated on (source, what): two claims that
 // show the same misprint list it once, with the first claim's evidence.
 //
 // write_report writes both files to temporary names in <dir> first and renames them into place

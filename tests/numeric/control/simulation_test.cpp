@@ -1,6 +1,6 @@
-// Tests of numeric/control/simulation.hpp on the shipped scenarios: the proposed law respects the funnel,
-// a deliberately bad gain set is caught leaving it (time and state), the step-size study behind
-// the scenarios' h = 1e-4 s, and RK4 against the adaptive Dormand-Prince.
+// Tests of numeric/control/simulation.hpp on the shipped scenarios: the proposed law respects the
+// funnel, a deliberately bad gain set is caught leaving it (time and state), the step-size study
+// behind the scenarios' h = 1e-4 s, and RK4 against the adaptive Dormand-Prince.
 #include "numeric/control/simulation.hpp"
 
 #include <cmath>

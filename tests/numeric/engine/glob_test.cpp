@@ -1,6 +1,6 @@
-// Tests of numeric/engine/glob.hpp: the claim-id wildcards of --only, first on the ids of the paper's
-// claims, then against POSIX fnmatch(3) (glibc, C locale) as the independent reference over every
-// pattern and text built from a small alphabet.
+// Tests of numeric/engine/glob.hpp: the claim-id wildcards of --only, first on the ids of the
+// paper's claims, then against POSIX fnmatch(3) (glibc, C locale) as the independent reference over
+// every pattern and text built from a small alphabet.
 #include "numeric/engine/glob.hpp"
 
 #include <fnmatch.h>

@@ -1,5 +1,5 @@
-// numeric/engine/recheck.hpp: a near miss is decided by its 50-digit margin, never by the double one;
-// worst cases and witnesses merge across tallies.
+// numeric/engine/recheck.hpp: a near miss is decided by its 50-digit margin, never by the double
+// one; worst cases and witnesses merge across tallies.
 #include "numeric/engine/recheck.hpp"
 
 #include <gtest/gtest.h>

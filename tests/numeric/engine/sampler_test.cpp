@@ -1,5 +1,5 @@
-// numeric/engine/sampler.hpp: counter-based streams are pure functions of (seed, key, index), stay in
-// their domains and reach the domain edges.
+// numeric/engine/sampler.hpp: counter-based streams are pure functions of (seed, key, index), stay
+// in their domains and reach the domain edges.
 #include "numeric/engine/sampler.hpp"
 
 #include <gtest/gtest.h>

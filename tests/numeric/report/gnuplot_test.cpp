@@ -1,5 +1,5 @@
-// Tests of numeric/report/gnuplot.cpp: a figure is rendered into a real PNG; malformed figures and a
-// failing gnuplot are reported with the figure's name, and leave no file behind.
+// Tests of numeric/report/gnuplot.cpp: a figure is rendered into a real PNG; malformed figures and
+// a failing gnuplot are reported with the figure's name, and leave no file behind.
 #include "numeric/report/gnuplot.hpp"
 
 #include <unistd.h>
