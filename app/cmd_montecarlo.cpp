@@ -33,11 +33,18 @@ constexpr std::uint64_t kMaxRuns = 10'000'000;
 constexpr std::uint64_t kMaxThreads = 4096;
 /// Bins of each histogram figure.
 constexpr int kHistogramBins = 30;
+/// Largest output written without --allow-large-output (as `simulate`): the records are held in
+/// memory until written, and a campaign that large is more likely a typo than a plan.
+constexpr std::uint64_t kMaxOutputBytes = 1'000'000'000;
+/// Bytes one (run, law) record takes in montecarlo.json and runs.csv together: about 450 and
+/// 250 (17-digit numbers); rounded up so the estimate does not understate the output.
+constexpr std::uint64_t kBytesPerRecord = 1000;
 
 struct MonteCarloCliOptions {
   std::string scenario, out, runs, seed = std::to_string(numeric::MonteCarloOptions{}.seed),
                                    shard = "0/1", threads = "0";
   bool json = false;
+  bool allow_large_output = false;
 };
 
 /// The histogram of v as a step outline (x at bin edges), for gnuplot's lines style.
@@ -157,6 +164,16 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
   mo.shard = parse_shard(o.shard);
   mo.threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
+  const std::uint64_t owned =
+      mo.runs / mo.shard.count + (mo.shard.index < mo.runs % mo.shard.count);
+  const std::uint64_t estimate = owned * numeric::campaign_laws(sc).size() * kBytesPerRecord;
+  if (estimate > kMaxOutputBytes && !o.allow_large_output) {
+    throw UsageError(fmt::format(
+        "--runs: {} runs of {} laws would write about {:.3g} GB of records, above the limit of "
+        "{:.3g} GB: run fewer, split them with --shard K/N, or pass --allow-large-output",
+        owned, numeric::campaign_laws(sc).size(), static_cast<double>(estimate) / 1e9,
+        static_cast<double>(kMaxOutputBytes) / 1e9));
+  }
   StagedOutput output("out", o.out, montecarlo_output_owned);
   const std::filesystem::path& dir = output.staging();
   std::unique_ptr<TerminalProgress> bar;
@@ -232,6 +249,9 @@ Command add_montecarlo_command(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--out", options->out, "output directory")->required();
   app->add_flag("--json", options->json, "print the summary per law as JSON on stdout");
+  app->add_flag("--allow-large-output", options->allow_large_output,
+                fmt::format("write more than {:.3g} GB of records (refused otherwise)",
+                            static_cast<double>(kMaxOutputBytes) / 1e9));
   return {app, [options] { return run_montecarlo_command(*options); }};
 }
 

@@ -93,6 +93,7 @@ TEST(CmdMonteCarlo, BadInputIsExit2AndWritesNothing) {
       {"montecarlo", sc, "--runs", "-1", "--out", "x"},
       {"montecarlo", sc, "--runs", "2", "--shard", "2/2", "--out", "x"},
       {"montecarlo", sc, "--runs", "2", "--seed", "1.5", "--out", "x"},
+      {"montecarlo", sc, "--runs", "10000000", "--out", "x"},  // ~30 GB of records
       {"simulate", sim1, "--montecarlo-run", "0", "--out", "x"},
       {"simulate", sc, "--montecarlo-run", "-3", "--out", "x"}};
   for (const auto& args : bad) {
