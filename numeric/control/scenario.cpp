@@ -130,8 +130,13 @@ class Section {
       if (!std::regex_match(*s, m, re)) {
         fail(line_of(n), key, "'" + *s + "' is not an exact ratio like \"3/5\"");
       }
-      const std::int64_t a = std::stoll(m[1].matched ? m[1].str() : m[3].str());
-      const std::int64_t b = m[2].matched ? std::stoll(m[2].str()) : 1;
+      std::int64_t a = 0, b = 1;
+      try {
+        a = std::stoll(m[1].matched ? m[1].str() : m[3].str());
+        if (m[2].matched) b = std::stoll(m[2].str());
+      } catch (const std::out_of_range&) {
+        fail(line_of(n), key, "'" + *s + "': numerator and denominator must be below 2^63");
+      }
       if (a <= 0 || b <= 0) fail(line_of(n), key, "needs a numerator and denominator > 0");
       v = lemmas::Ratio::make(a, b);
     } else {

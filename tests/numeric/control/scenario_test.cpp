@@ -101,6 +101,16 @@ TEST(Scenario, ExponentMustBeAnOddRatio) {
   EXPECT_NE(parse_error(text).find("exact ratio"), std::string::npos);
 }
 
+TEST(Scenario, AnExponentTooLargeForA64BitIntegerIsAnErrorNotACrash) {
+  // Found by the scenario fuzzer: the digits of "a/b" went to std::stoll, whose out_of_range
+  // escaped the parser (a crash under the fuzzer, exit 3 from ppfxt simulate).
+  for (const char* p : {"p = \"3/50000000000000000000\"", "p = \"30000000000000000000/5\""}) {
+    const std::string msg = parse_error(replace_line(sim1_text(), "p = \"3/5\"", p));
+    EXPECT_NE(msg.find("law.p"), std::string::npos) << p << ": " << msg;
+    EXPECT_NE(msg.find("below 2^63"), std::string::npos) << p << ": " << msg;
+  }
+}
+
 TEST(Scenario, RunOverrideErrorsNameTheRun) {
   std::string text = sim1_text();
   const auto pos = text.find("m = \"1/5\"");
