@@ -10,7 +10,7 @@ namespace ppfxt::numeric::inequalities {
 Campaign make_campaign(std::initializer_list<std::pair<const char*, Strictness>> sides) {
   Campaign c;
   for (const auto& [name, strict] : sides)
-    c.sides.push_back(Side{name, strict, MarginTally(strict), 0, 0});
+    c.sides.push_back(Side{name, strict, MarginTally(strict), 0});
   return c;
 }
 
@@ -19,25 +19,23 @@ void Campaign::merge(const Campaign& o) {
   for (std::size_t k = 0; k < sides.size(); ++k) {
     sides[k].tally.merge(o.sides[k].tally);
     sides[k].double_violations += o.sides[k].double_violations;
-    sides[k].unresolved += o.sides[k].unresolved;
   }
   forms.merge(o.forms);
 }
 
-/// The ClaimResult fields every sampled claim shares: counts, worst per side, witness, verdict
-/// fails on a confirmed counterexample (else holds; the caller refines with its analysis).
 ClaimResult summarise(const Campaign& c) {
   ClaimResult r;
   r.samples = c.sides.empty() ? 0 : c.sides.front().tally.samples();
   nlohmann::json worst = nlohmann::json::object();
-  std::uint64_t alarms = 0;
+  std::uint64_t alarms = 0, unresolved = 0;
   for (const auto& s : c.sides) {
     r.rechecks += s.tally.rechecks();
     nlohmann::json w = s.tally.worst();
     w["rechecks"] = s.tally.rechecks();
     w["double_violations"] = s.double_violations;
     w["confirmed_violations"] = s.tally.violations();
-    w["unresolved_at_200_digits"] = s.unresolved;
+    w["unresolved_at_200_digits"] = s.tally.unresolved();
+    unresolved += s.tally.unresolved();
     worst[s.name] = w;
     alarms += s.double_violations - s.tally.violations();
     if (r.witness.is_null() && s.tally.violations() > 0) {
@@ -56,7 +54,9 @@ ClaimResult summarise(const Campaign& c) {
     }
   }
   r.worst = worst;
-  r.verdict = r.witness.is_null() ? Verdict::holds : Verdict::fails;
+  r.verdict = !r.witness.is_null() ? Verdict::fails
+              : unresolved > 0     ? Verdict::undecided
+                                   : Verdict::holds;
   return r;
 }
 

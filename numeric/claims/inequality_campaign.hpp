@@ -35,8 +35,6 @@ struct Side {
   Strictness strictness = Strictness::non_strict;
   MarginTally tally;
   std::uint64_t double_violations = 0;
-  /// Near misses whose sign even 200 digits could not resolve (taken as equality, 0).
-  std::uint64_t unresolved = 0;
 };
 
 struct Campaign {
@@ -68,9 +66,9 @@ enum class Rounding { cancels, cancellation_free };
 /// The ladder of numeric/engine/recheck.hpp for a margin that cancels; 50 digits for one that
 /// cannot.
 template <class Margin>
-mp50 recheck_ladder(const Margin& margin, double scale, Rounding kind, bool& unresolved) {
+Rechecked recheck_ladder(const Margin& margin, double scale, Rounding kind) {
   if (kind == Rounding::cancellation_free) return margin(mp50{});
-  return numeric::recheck_ladder(margin, scale, kMp50ResolutionRel, unresolved);
+  return numeric::recheck_ladder(margin, scale, kMp50ResolutionRel);
 }
 
 /// Records one side of one sample: the double margin, the ladder recheck and the point.
@@ -81,17 +79,16 @@ void record(Side& side, std::uint64_t index, double scale, const Margin& margin,
   const double m = margin(0.0);
   const bool violated_in_double = side.strictness == Strictness::strict ? !(m > 0) : !(m >= 0);
   if (violated_in_double) ++side.double_violations;
-  bool unresolved = false;
   side.tally.add(
-      m, scale, [&] { return recheck_ladder(margin, scale, kind, unresolved); }, point, index);
-  if (unresolved) ++side.unresolved;
+      m, scale, [&] { return recheck_ladder(margin, scale, kind); }, point, index);
 }
 
 /// A campaign with one empty side per (name, strictness).
 Campaign make_campaign(std::initializer_list<std::pair<const char*, Strictness>> sides);
 
 /// The ClaimResult fields every sampled claim shares: counts, worst per side, witness, verdict
-/// fails on a confirmed counterexample (else holds; the caller refines with its analysis).
+/// fails on a confirmed counterexample, else undecided where a side has near misses 200 digits
+/// could not decide, else holds (the caller refines with its analysis).
 ClaimResult summarise(const Campaign& c);
 
 /// The evidence line of a failed Lemma 7 / 8 claim: which check produced the witness.

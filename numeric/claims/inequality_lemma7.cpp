@@ -168,7 +168,7 @@ ClaimResult check_lemma7(const RunContext& ctx, const Lemma7Options& opt) {
         {"margin_mp50", to_double((printed - first.C) * lemmas::lemma7_bound(mp50(1), first.rho))},
         {"side", "upper"}};
   }
-  if (r.verdict != Verdict::fails) {
+  if (r.verdict == Verdict::holds) {  // undecided samples stay undecided
     r.verdict = printed - sup_c < mp50(kTightTol) ? Verdict::holds : Verdict::loose;
   }
   r.evidence = fmt::format(

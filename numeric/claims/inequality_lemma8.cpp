@@ -94,8 +94,10 @@ ClaimResult check_lemma8_sqrt(const RunContext& ctx, const Lemma8SqrtOptions& op
   ClaimResult r = summarise(run_lemma8_sqrt(ctx, opt));
   const Lemma8Sup sup = lemma8_sqrt_sup();
   const mp50 c = mp50(opt.constant_num) / mp50(opt.constant_den);
+  const bool sampled_undecided = r.verdict == Verdict::undecided;
   r.verdict =
       lemma8_sqrt_verdict(sup.sup, opt.constant_num, opt.constant_den, !r.witness.is_null());
+  if (sampled_undecided && r.verdict != Verdict::fails) r.verdict = Verdict::undecided;
   if (r.verdict == Verdict::fails && r.witness.is_null()) {
     r.witness = {{"point", {{"v", to_double(sup.argmax)}, {"delta_v", 1.0}}},
                  {"margin_mp50", to_double(c - sup.sup)},
@@ -280,7 +282,7 @@ ClaimResult check_lemma8_atan(const RunContext& ctx, const Lemma8AtanOptions& op
   r.tight = lemma8_atan_approach();
   // The constant is tight if (2/pi) dv - h(v) -> 0: the last asymptote row is at v = 1e20 dv.
   const double far_margin = r.tight["asymptote"].back()["bound_minus_h_over_dv"];
-  if (r.verdict != Verdict::fails) {
+  if (r.verdict == Verdict::holds) {  // undecided samples stay undecided
     // Distance of the printed bound to the sup, in units of (2/pi) dv, bounded via v = 1e20 dv.
     const double excess = (opt.bound_factor - 1) + far_margin / lemmas::lemma8_atan_bound(1.0);
     const bool approached = excess < kTightTol && r.tight["h_increasing_on_1e-6_to_1e30"] &&

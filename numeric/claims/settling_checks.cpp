@@ -14,7 +14,10 @@ ClaimResult result_from_tally(const MarginTally& t, std::string evidence) {
   r.samples = t.samples();
   r.rechecks = t.rechecks();
   r.worst = t.worst();
-  r.verdict = t.violations() > 0 ? Verdict::fails : Verdict::holds;
+  // A near miss whose sign the recheck could not decide is no counterexample, and no proof.
+  r.verdict = t.violations() > 0   ? Verdict::fails
+              : t.unresolved() > 0 ? Verdict::undecided
+                                   : Verdict::holds;
   if (t.violations() > 0) {
     r.witness = t.worst();  // the most violated point; rechecked at 50 digits (margin_mp50)
     r.witness["violations"] = t.violations();

@@ -95,7 +95,6 @@ struct ReflectionAcc {
 void Remark1Acc::merge(const Remark1Acc& o) {
   tally.merge(o.tally);
   tight_samples += o.tight_samples;
-  unresolved += o.unresolved;
 }
 
 Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::uint64_t n, const std::string& t2_factor) {
@@ -125,11 +124,8 @@ Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::uint64_t n, const std::str
         const auto recheck = [&] {
           Ball m = remark1_balls(s, t2_factor, kRemark1RecheckBits).margin;
           if (m.contains_zero()) m = remark1_balls(s, t2_factor, kRemark1RecheckBitsHigh).margin;
-          if (m.contains_zero()) {
-            ++a.unresolved;
-            return mp50(0);
-          }
-          return to_mp50(m);
+          if (m.contains_zero()) return Rechecked::unresolved();
+          return Rechecked(to_mp50(m));
         };
         a.tally.add(margin, 1.0, recheck, point, i);
       });
@@ -244,12 +240,6 @@ ClaimResult check_residual_set(const RunContext& ctx, const Formula& level) {
 ClaimResult check_remark1(const RunContext& ctx, const std::string& t2_factor) {
   const Remark1Acc a = check_t1_lt_t2(ctx, ctx.samples_or(10'000'000), t2_factor);
   ClaimResult r = result_from_tally(a.tally, "");
-  // An unresolved near miss is counted by the strict tally as a violation; it is not a
-  // counterexample: with no other violation the claim is undecided, not failed.
-  if (a.unresolved > 0 && a.tally.violations() <= a.unresolved) {
-    r.verdict = Verdict::undecided;
-    r.witness = nullptr;
-  }
   const nlohmann::json w = a.tally.worst();
   const double smallest = w.value("relative_margin", kInf);  // 1 - T1/T2 at the worst point
   r.tight = {{"smallest_1_minus_T1_over_T2", smallest},
@@ -260,7 +250,7 @@ ClaimResult check_remark1(const RunContext& ctx, const std::string& t2_factor) {
               "min(l,1-l) -> 0 (l=(1-p)/(q-p)), tau -> 1, mu1/mu2 near 1; see claim "
               "remark1.log_ratio_decomposition: ln(T2/T1) = [ln(1+l(rho-1)) - l ln rho] + "
               "[ln(sin(pi m)/(pi m)) - ln(1-m)] + m ln(1/tau), m = min(l,1-l), rho = mu1/mu2"}};
-  r.worst["unresolved_at_200_digits"] = a.unresolved;
+  r.worst["unresolved_at_200_digits"] = a.tally.unresolved();
   r.worst["tight_stratum_samples"] = a.tight_samples;
   r.evidence = fmt::format(
       "T1 of (5) < {}T2 of (8), both as printed, on {} samples ({} placed where T2/T1 -> 1); {} "
@@ -268,7 +258,7 @@ ClaimResult check_remark1(const RunContext& ctx, const std::string& t2_factor) {
       "digits (211 where 57 cannot decide; {} undecided at 211){}; smallest 1 - T1/T2 = {:.3g} at "
       "p={}, q={}, tau={}",
       t2_factor == "1" ? "" : t2_factor + " ", a.tally.samples(), a.tight_samples,
-      a.tally.rechecks(), a.unresolved,
+      a.tally.rechecks(), a.tally.unresolved(),
       a.tally.violations() ? fmt::format("; {} counterexamples", a.tally.violations()) : "",
       smallest, w.value("point", nlohmann::json::object()).value("p", 0.0),
       w.value("point", nlohmann::json::object()).value("q", 0.0),
@@ -298,7 +288,10 @@ ClaimResult check_remark1_decomposition(const RunContext& ctx, const Remark1Deco
     r.witness = a.identity.json();
     r.witness["part"] = "term1 + term2 + tau part = ln T2 - ln T1";
   }
-  r.verdict = r.witness.is_null() ? Verdict::holds : Verdict::fails;
+  const bool unresolved = a.term1.unresolved() + a.term2.unresolved() + a.tau_part.unresolved() > 0;
+  r.verdict = !r.witness.is_null() ? Verdict::fails
+              : unresolved         ? Verdict::undecided
+                                   : Verdict::holds;
   r.evidence = fmt::format(
       "on {} samples: term1 >= 0 (smallest relative {:.3g}, {} rechecked at 50 digits), term2 > 0 "
       "(smallest {:.3g}), m ln(1/tau) >= 0; the sum equals ln T2 - ln T1 of the printed (5), (8) "

@@ -27,12 +27,11 @@ inline constexpr long kRemark1RecheckBits = 192;
 inline constexpr long kRemark1RecheckBitsHigh = 704;
 
 /// What the Remark 1 check gathers: the tally of the margin 1 - T1/(k T2) of the printed (5)
-/// and (8) on every sample (near misses rechecked in Arb at 57, then 211 digits), and the points
-/// even 211 digits could not decide.
+/// and (8) on every sample (near misses rechecked in Arb at 57, then 211 digits; the points even
+/// 211 digits could not decide are the tally's unresolved ones).
 struct Remark1Acc {
   MarginTally tally{Strictness::strict, kRemark1NearMissRel};
   std::uint64_t tight_samples = 0;  ///< samples drawn in the stratum where T2/T1 -> 1
-  std::uint64_t unresolved = 0;     ///< near misses 211 digits could not decide (none expected)
   void merge(const Remark1Acc& o);
 };
 /// T1 < k T2 on n samples (strict), T1 of (5) and T2 of (8) as printed (lemmas/lemma1.hpp,

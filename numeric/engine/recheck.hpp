@@ -6,7 +6,9 @@
 // miss: its margin is re-evaluated in mp50 by the same template formula before anything is
 // concluded. A counterexample is only ever a point whose mp50 margin violates the claim.
 //
-// recheck_ladder goes up to 200 digits where 50 cannot decide the sign of a margin.
+// recheck_ladder goes up to 200 digits where 50 cannot decide the sign of a margin; a margin
+// that even the top rung cannot decide is unresolved: never a counterexample, and a claim with
+// unresolved points and no counterexample is undecided (verdict_of_tally).
 //
 // MarginTally keeps the worst (smallest relative margin) point, the first confirmed
 // counterexample, and the counts; tallies of threads or shards merge.
@@ -36,23 +38,35 @@ enum class Strictness { non_strict, strict };  ///< claim is margin >= 0, or mar
 using mp200 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<200>>;
 
 /// A 200-digit margin smaller than this (relative to the sample's scale) is unresolved: the
-/// rechecked formulas lose at most ~50 of the 200 digits. It is counted and taken as an
-/// equality (0), never as a counterexample.
+/// rechecked formulas lose at most ~50 of the 200 digits, so its sign is not known. It is
+/// counted, never taken as a counterexample, and makes a claim without one undecided.
 inline constexpr double kMp200ResolutionRel = 1e-150;
 
+/// What a recheck found: the high-precision margin, or that its sign could not be decided (then
+/// `margin` is 0 and stands for nothing). A plain mp50 converts to a resolved result.
+struct Rechecked {
+  mp50 margin;
+  bool resolved = true;
+  Rechecked(mp50 m) : margin(std::move(m)) {}  // NOLINT: implicit, a decided margin
+  static Rechecked unresolved() {
+    Rechecked r{mp50(0)};
+    r.resolved = false;
+    return r;
+  }
+};
+
 /// The recheck ladder: margin(mp50{}) and, where its magnitude is below `mp50_resolution_rel`
-/// times `scale` (50 digits cannot decide its sign), margin(mp200{}). Sets `unresolved` (and
-/// returns 0) when 200 digits cannot decide either. An exact 0 at 50 digits is returned as is.
+/// times `scale` (50 digits cannot decide its sign), margin(mp200{}); unresolved when 200 digits
+/// cannot decide either. An exact 0 at 50 digits is returned as is (the forms rechecked are
+/// exactly 0 in the equality cases of the claims).
 template <class Margin>
-mp50 recheck_ladder(const Margin& margin, double scale, double mp50_resolution_rel,
-                    bool& unresolved) {
+Rechecked recheck_ladder(const Margin& margin, double scale, double mp50_resolution_rel) {
   const mp50 m = margin(mp50{});
   const double sc = scale > 0 ? scale : 1.0;
   if (m == 0 || abs(m) >= mp50(mp50_resolution_rel) * mp50(sc)) return m;
   const mp200 mh = margin(mp200{});
   if (abs(mh) >= mp200(kMp200ResolutionRel) * mp200(sc)) return static_cast<mp50>(mh);
-  unresolved = true;
-  return mp50(0);
+  return Rechecked::unresolved();
 }
 
 /// Converts an mp50 value to double for reporting.
@@ -65,23 +79,32 @@ class MarginTally {
       : strict_(strict), near_miss_rel_(near_miss_rel) {}
 
   /// Records one point. `margin` and `scale` (> 0) are the double evaluation; `recheck()` returns
-  /// the mp50 margin and is called only for near misses; `point()` returns a JSON description of
-  /// the sample and is called only when the point becomes the worst or a counterexample.
-  /// `index` (the sample index) breaks ties: among equal worst margins, and among witnesses, the
-  /// lowest index is kept, so tallies of shards or threads merge to the single-run result in any
-  /// order (callers that pass no index get the first-come behaviour).
+  /// the mp50 margin (or a Rechecked, which may be unresolved: counted, with relative margin 0 for
+  /// the worst point, never a violation) and is called only for near misses; `point()` returns a
+  /// JSON description of the sample and is called only when the point becomes the worst or a
+  /// counterexample. `index` (the sample index) breaks ties: among equal worst margins, and among
+  /// witnesses, the lowest index is kept, so tallies of shards or threads merge to the single-run
+  /// result in any order (callers that pass no index get the first-come behaviour).
   template <class Recheck, class Point>
   void add(double margin, double scale, Recheck&& recheck, Point&& point, std::uint64_t index = 0) {
     ++samples_;
     double rel = scale > 0 ? margin / scale : margin;
     bool violated = false;
+    bool undecided = false;
     std::optional<double> mp_margin;
     if (!(rel >= near_miss_rel_)) {  // also catches NaN
       ++rechecks_;
-      const mp50 m = recheck();
-      mp_margin = to_double(m);
-      rel = scale > 0 ? static_cast<double>(m / mp50(scale)) : static_cast<double>(m);
-      violated = strict_ == Strictness::strict ? !(m > 0) : !(m >= 0);
+      const Rechecked re = recheck();
+      const mp50& m = re.margin;
+      if (!re.resolved) {
+        ++unresolved_;
+        undecided = true;
+        rel = 0;
+      } else {
+        mp_margin = to_double(m);
+        rel = scale > 0 ? static_cast<double>(m / mp50(scale)) : static_cast<double>(m);
+        violated = strict_ == Strictness::strict ? !(m > 0) : !(m >= 0);
+      }
     }
     if (!worst_ || rel < worst_rel_ || (rel == worst_rel_ && index < worst_index_)) {
       worst_rel_ = rel;
@@ -89,6 +112,7 @@ class MarginTally {
       worst_ = nlohmann::json{
           {"relative_margin", rel}, {"margin", margin}, {"scale", scale}, {"point", point()}};
       if (mp_margin) (*worst_)["margin_mp50"] = *mp_margin;
+      if (undecided) (*worst_)["sign_unresolved_at_200_digits"] = true;
     }
     if (violated) {
       ++violations_;
@@ -107,6 +131,7 @@ class MarginTally {
   void merge(const MarginTally& o) {
     samples_ += o.samples_;
     rechecks_ += o.rechecks_;
+    unresolved_ += o.unresolved_;
     violations_ += o.violations_;
     if (o.worst_ && (!worst_ || o.worst_rel_ < worst_rel_ ||
                      (o.worst_rel_ == worst_rel_ && o.worst_index_ < worst_index_))) {
@@ -123,6 +148,8 @@ class MarginTally {
   std::uint64_t samples() const { return samples_; }
   std::uint64_t rechecks() const { return rechecks_; }
   std::uint64_t violations() const { return violations_; }
+  /// Near misses whose sign no rung of the recheck could decide.
+  std::uint64_t unresolved() const { return unresolved_; }
   double worst_relative_margin() const { return worst_rel_; }
   nlohmann::json worst() const { return worst_ ? *worst_ : nlohmann::json::object(); }
   nlohmann::json witness() const { return witness_ ? *witness_ : nlohmann::json(nullptr); }
@@ -130,7 +157,7 @@ class MarginTally {
  private:
   Strictness strict_;
   double near_miss_rel_;
-  std::uint64_t samples_ = 0, rechecks_ = 0, violations_ = 0;
+  std::uint64_t samples_ = 0, rechecks_ = 0, violations_ = 0, unresolved_ = 0;
   double worst_rel_ = std::numeric_limits<double>::infinity();
   std::uint64_t worst_index_ = 0, witness_index_ = 0;
   std::optional<nlohmann::json> worst_;

@@ -53,6 +53,21 @@ TEST(ClaimsSettling, BoundVsTruthCatchesHalfT1) {
   EXPECT_GT(bad.rechecks(), 0u);
 }
 
+TEST(ClaimsSettling, UnresolvedNearMissesMakeTheClaimUndecidedNeverHoldsOrFails) {
+  MarginTally t(Strictness::strict);
+  t.add(
+      0.5, 1.0, [] { return mp50(0.5); }, [] { return nlohmann::json::object(); }, 0);
+  EXPECT_EQ(result_from_tally(t, "").verdict, Verdict::holds);
+  t.add(
+      0.0, 1.0, [] { return Rechecked::unresolved(); }, [] { return nlohmann::json::object(); }, 1);
+  const ClaimResult r = result_from_tally(t, "");
+  EXPECT_EQ(r.verdict, Verdict::undecided);
+  EXPECT_TRUE(r.witness.is_null());
+  t.add(
+      -1.0, 1.0, [] { return mp50(-1); }, [] { return nlohmann::json::object(); }, 2);
+  EXPECT_EQ(result_from_tally(t, "").verdict, Verdict::fails);
+}
+
 TEST(ClaimsSettling, SameSeedSameWorstCase) {
   const auto a = check_bound_vs_truth(ctx_with(2).for_claim("test.seed"), 200, benign_sample,
                                       scaled_t1(1.0), lift);

@@ -40,7 +40,7 @@ TEST(ClaimsSettling, Remark1CatchesSlightlySmallT2) {
   EXPECT_GT(good.tight_samples, 0u);
   EXPECT_LT(good.tally.worst_relative_margin(), 1e-12);  // the tight stratum reaches T2/T1 -> 1
   EXPECT_GT(good.tally.worst_relative_margin(), 0.0);
-  EXPECT_EQ(good.unresolved, 0u);
+  EXPECT_EQ(good.tally.unresolved(), 0u);
   // A T2 too small by one part in 1e9 is wrong only where T2/T1 < 1 + 1e-9: the tight stratum
   // must find such points and confirm them at 50 digits.
   const auto slight = check_t1_lt_t2(ctx.for_claim("remark1.t1_lt_t2"), n, "0.999999999").tally;

@@ -83,5 +83,45 @@ TEST(MarginTally, MergeKeepsTheSmallestMarginAndAddsCounts) {
   EXPECT_EQ(a.witness()["point"]["k"], 3);
 }
 
+// A margin of the same tiny size at every precision: what a formula whose terms cancel to below
+// the 200-digit resolution looks like to the ladder.
+template <class T>
+T tiny_margin(T, double rel) {
+  return T(rel);
+}
+
+TEST(RecheckLadder, DecidesAt200DigitsWhat50CannotAndLeavesTheRestUnresolved) {
+  const auto at = [](double rel) {
+    return recheck_ladder([rel](auto x) { return tiny_margin(x, rel); }, 1.0, 1e-25);
+  };
+  EXPECT_TRUE(at(1e-10).resolved);   // 50 digits decide
+  const Rechecked mid = at(1e-100);  // only 200 digits decide
+  EXPECT_TRUE(mid.resolved);
+  EXPECT_GT(mid.margin, 0);
+  EXPECT_FALSE(at(1e-170).resolved);  // below kMp200ResolutionRel
+  EXPECT_FALSE(at(-1e-170).resolved);
+  EXPECT_TRUE(at(0.0).resolved);  // an exact 0 is an equality, decided at 50 digits
+}
+
+TEST(MarginTally, AnUnresolvedNearMissIsNeitherAViolationNorAWitness) {
+  MarginTally strict(Strictness::strict), non_strict(Strictness::non_strict);
+  for (MarginTally* t : {&strict, &non_strict}) {
+    t->add(
+        1e-300, 1.0, [] { return Rechecked::unresolved(); }, point(7), 7);
+    EXPECT_EQ(t->violations(), 0u);
+    EXPECT_EQ(t->unresolved(), 1u);
+    EXPECT_TRUE(t->witness().is_null());
+    EXPECT_EQ(t->worst()["point"]["k"], 7);
+    EXPECT_TRUE(t->worst().value("sign_unresolved_at_200_digits", false));
+  }
+  MarginTally other(Strictness::strict);
+  other.add(
+      -1.0, 1.0, [] { return mp50(-1); }, point(8), 8);
+  strict.merge(other);
+  EXPECT_EQ(strict.unresolved(), 1u);
+  EXPECT_EQ(strict.violations(), 1u);
+  EXPECT_EQ(strict.witness()["point"]["k"], 8);  // the confirmed one, not the unresolved one
+}
+
 }  // namespace
 }  // namespace ppfxt::numeric
