@@ -72,15 +72,11 @@ double checked(const Parameter& q, const Number& x, bool read) {
 
 using Rational = boost::multiprecision::cpp_rational;
 
-/// The exact rational the text names, or nothing (irrational, or too many digits for Number).
+/// The exact rational the text names, whatever its size (1e-400 is 10^-400, not its double 0),
+/// or nothing when it is irrational.
 std::optional<Rational> exact_value(const Number& x) {
   if (x.irrational) return std::nullopt;
-  if (x.exact) {
-    Rational r(x.exact->num, x.exact->den);
-    return x.negative ? Rational(-r) : r;
-  }
-  if (x.value == 0) return Rational(0);
-  return std::nullopt;
+  return x.rational;
 }
 
 /// The row of a PF or UBF parameter, or nullptr ("t", "e1").
@@ -117,22 +113,26 @@ std::string help_of(const Parameter& q, bool pf) {
 }
 
 /// e1 strictly inside (lo, hi), decided on the exact rationals; a missing one decides nothing.
-void require_inside(const std::optional<Rational>& e1, const std::optional<Rational>& lo,
+/// Returns whether the exact values decided that e1 is inside (all three known).
+bool require_inside(const std::optional<Rational>& e1, const std::optional<Rational>& lo,
                     const std::optional<Rational>& hi, const char* where) {
-  if (!e1) return;
+  if (!e1) return false;
   if ((lo && *e1 <= *lo) || (hi && *e1 >= *hi)) {
     throw UsageError(fmt::format(
         "--e1: outside the funnel K_l(t) < e1 < K_u(t) of (21)-(28) at {} (on the exact values; "
         "z1 is undefined there)",
         where));
   }
+  return lo && hi;
 }
 
-void check_exact_edges(const EtaOptions& o, const lemmas::PfParams<Number>& p, const Number& t,
+/// At t = 0 and t >= Ts the funnel's edges are exact rationals: e1 is decided against them on
+/// the exact values (throws UsageError when outside). Returns whether e1 was found inside.
+bool check_exact_edges(const EtaOptions& o, const lemmas::PfParams<Number>& p, const Number& t,
                        const Number& e1) {
   const auto x = exact_value(e1), t_exact = exact_value(t);
   const auto ts = exact_value(p.Ts);
-  if (!t_exact) return;
+  if (!t_exact) return false;
   if (*t_exact == 0) {
     const auto e0x = exact_value(p.e0);
     const auto dl = exact_value(p.delta_l);
@@ -142,15 +142,16 @@ void check_exact_edges(const EtaOptions& o, const lemmas::PfParams<Number>& p, c
     // The printed (28) does not pass through e0 + Delta_bar at t = 0.
     const bool printed = o.as_printed && o.pf == "coth";
     if (e0x && du && !printed) hi = *e0x + *du;
-    require_inside(x, lo, hi, "t = 0, K_l(0) = e0 - Delta, K_u(0) = e0 + Delta_bar");
+    return require_inside(x, lo, hi, "t = 0, K_l(0) = e0 - Delta, K_u(0) = e0 + Delta_bar");
   } else if (ts && *t_exact >= *ts) {
     const auto el = exact_value(p.einf_l);
     const auto eu = exact_value(p.einf_u);
     std::optional<Rational> lo, hi;
     if (el) lo = -*el;
     if (eu) hi = *eu;
-    require_inside(x, lo, hi, "t >= Ts, K_l = -e_inf, K_u = ebar_inf");
+    return require_inside(x, lo, hi, "t >= Ts, K_l = -e_inf, K_u = ebar_inf");
   }
+  return false;
 }
 
 int run_eta(const EtaOptions& o) {
@@ -201,9 +202,15 @@ int run_eta(const EtaOptions& o) {
         fmt::format("--t: must be >= 0 (the PFs (21)-(28) are defined for t >= 0); got '{}'", o.t));
   }
   const Number e1 = parse_number("e1", o.e1);
-  check_exact_edges(o, pf_num, t, e1);
+  const bool inside_exactly = check_exact_edges(o, pf_num, t, e1);
   generated::EtaOut out{};
   const int rc = generated::eta(u, v, pf, ubf, t.value, e1.value, out, o.as_printed);
+  if (rc == generated::kOutsideFunnel && inside_exactly) {
+    throw UsageError(fmt::format(
+        "--e1: '{}' is inside the funnel on the exact values, but its nearest double {} lies on "
+        "or beyond the funnel's edge, where the generated kernels (double) cannot evaluate z1",
+        o.e1, e1.value));
+  }
   if (rc == generated::kOutsideFunnel) {
     throw UsageError(
         "--e1: outside the funnel K_l(t) < e1 < K_u(t) of (21)-(28) at this --t (z1 is "

@@ -185,6 +185,26 @@ TEST(CmdEta, ANegativeTimeIsRefusedEvenWhenItRoundsToZero) {
             eta_json(base_args("0", "-0.2")).dump());
 }
 
+TEST(CmdEta, AnEdgeValueBeyondDoubleIsDecidedOnItsExactValue) {
+  // K_l(0) = e0 - Delta = 0 exactly. 1e-400 is above it though its nearest double, 0, is on it:
+  // not "outside", but a refusal saying the double kernels cannot evaluate there.
+  const auto at_zero = [](const std::string& e1) {
+    auto a = with(base_args("0", e1), "--e0", "0.05");
+    return refusal(a);
+  };
+  const std::string inside = at_zero("1e-400");
+  EXPECT_NE(inside.find("inside the funnel on the exact values"), std::string::npos) << inside;
+  EXPECT_NE(inside.find("--e1"), std::string::npos) << inside;
+  const std::string below = at_zero("-1e-400");
+  EXPECT_NE(below.find("outside the funnel"), std::string::npos) << below;
+  EXPECT_NE(below.find("exact values"), std::string::npos) << below;
+  // After Ts: K_u = ebar_inf = 0.03; 0.03 + 1e-400 is outside, 0.03 - 1e-400 inside.
+  const std::string above = refusal(base_args("2", "0.03000000000000000000000000000000001"));
+  EXPECT_NE(above.find("outside the funnel"), std::string::npos) << above;
+  const std::string under = refusal(base_args("2", "0.02999999999999999999999999999999999"));
+  EXPECT_NE(under.find("inside the funnel on the exact values"), std::string::npos) << under;
+}
+
 /// The `ppfxt eta --help` line of one flag.
 std::string help_line(const std::string& help, const std::string& flag) {
   std::istringstream in(help);
