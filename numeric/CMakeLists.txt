@@ -42,8 +42,8 @@ if(TARGET ppfxt::generated)
   target_link_libraries(ppfxt_numeric PUBLIC ppfxt::generated)
 endif()
 target_compile_definitions(ppfxt_numeric PUBLIC PPFXT_VERSION="${PROJECT_VERSION}")
-# The shipped Section IV scenarios the closed-loop claims run (numeric/claims/closed_loop.cpp);
-# the environment variable PPFXT_SCENARIO_DIR overrides it at run time.
+# The source tree's copy of the shipped Section IV scenarios, the last place
+# numeric/control/shipped_scenarios.cpp looks (after PPFXT_SCENARIO_DIR and the installed copy).
 target_compile_definitions(ppfxt_numeric PRIVATE PPFXT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 if(GNUPLOT)
   target_compile_definitions(ppfxt_numeric PUBLIC PPFXT_GNUPLOT="${GNUPLOT}")

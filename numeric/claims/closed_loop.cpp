@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +12,7 @@
 #include "lemmas/remark1.hpp"
 #include "numeric/claims/all_claims.hpp"
 #include "numeric/control/section4.hpp"
+#include "numeric/control/shipped_scenarios.hpp"
 
 namespace ppfxt::numeric {
 
@@ -260,8 +260,7 @@ const Section4& section4() {
   static std::exception_ptr error;
   std::call_once(once, [] {
     try {
-      const char* env = std::getenv("PPFXT_SCENARIO_DIR");
-      const std::filesystem::path dir = env ? env : PPFXT_SCENARIO_DIR;
+      const std::filesystem::path dir = shipped_scenario_dir();
       s.sim1 = load_scenario(dir / "sim1.toml");
       s.sim2 = load_scenario(dir / "sim2.toml");
       s.res1 = run_scenario(s.sim1);
