@@ -76,7 +76,7 @@ def stable(f, label, g=None):
         with mp.workdps(dps):
             try:
                 values.append(h())
-            except (ValueError, TypeError, ZeroDivisionError) as e:
+            except (ValueError, TypeError, ZeroDivisionError, IndexError) as e:
                 print(f"  {label}: {e}: dropped", file=sys.stderr)
                 return DROPPED
     a, b = values
@@ -249,7 +249,8 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
         # size the rest is dropped (saves the empty decades up to 1e400).
         fmax = max(f(x) for x in pts)
         for i, x in enumerate(pts):
-            if x > yc + 2 / qm1 and f(x) * (x - yc + 1 / qm1) < fmax * mpf(10) ** -(mp.dps + 5):
+            # never before the second breakpoint: the first is the lower limit itself
+            if i >= 1 and x > yc + 2 / qm1 and f(x) * (x - yc + 1 / qm1) < fmax * mpf(10) ** -(mp.dps + 5):
                 pts, yend = pts[:i], x
                 break
         # mpmath's quad stops on an absolute error of epsilon: scale the integrand to O(1) by its
