@@ -13,6 +13,7 @@
 #include "symbolic/derivation.hpp"
 #include "symbolic/ginac_scalar.hpp"
 #include "symbolic/radicals.hpp"
+#include "symbolic/theorem1_claims.hpp"
 
 namespace ppfxt::symbolic {
 
@@ -461,6 +462,7 @@ void register_symbolic_claims(ppfxt::numeric::Registry& reg) {
       [](const RunContext&) { return check_z2_reading(); }});
   register_stable_form_claims(reg);
   register_remark1_claims(reg);
+  register_theorem1_claims(reg);
 }
 
 }  // namespace ppfxt::symbolic

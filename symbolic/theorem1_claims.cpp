@@ -1,0 +1,150 @@
+#include "symbolic/theorem1_claims.hpp"
+
+#include <string>
+#include <vector>
+
+#include "lemmas/control_law.hpp"
+#include "symbolic/claims.hpp"
+
+namespace ppfxt::symbolic {
+
+using GiNaC::ex;
+using ppfxt::numeric::ClaimResult;
+
+namespace {
+const char* const kTestFile = "tests/symbolic/theorem1_claims_test.cpp:";
+
+ex residual(const ex& e) { return GiNaC::normal(e.expand()); }
+}  // namespace
+
+const Theorem1Symbols& theorem1_symbols() {
+  static const Theorem1Symbols s;
+  return s;
+}
+
+Theorem1Vdot theorem1_vdot(const ex& z2) {
+  const auto& s = theorem1_symbols();
+  lemmas::ControlGains<ex> gains;
+  gains.k11 = s.k11, gains.k12 = s.k12, gains.k21 = s.k21, gains.k22 = s.k22;
+  gains.delta1 = s.delta1, gains.epsilon1 = s.epsilon1, gains.delta2 = s.delta2;
+  gains.epsilon2 = s.epsilon2, gains.lambda1 = s.lambda1, gains.lambda2 = s.lambda2;
+  gains.lambda3 = s.lambda3;
+  const lemmas::LawExponents<ex> pw{{s.p, true}, {s.q, true}, {1 + 2 * s.p, true}};
+  // The plant (1) and the controller's model are the same: the law cancels the gravity term.
+  const lemmas::ControlModel<ex> model{s.J_alpha, s.L_a, s.m_e, s.g};
+  const auto law = lemmas::law_constants(gains, pw, model);
+  const lemmas::ErrorState<ex> st{s.w1, s.w2, s.zeta1, s.zeta2, s.omega_hat};
+  lemmas::ClosedLoopInputs<ex> in;
+  in.eta1 = s.eta1, in.eta2 = s.eta2, in.z2 = z2, in.x1 = s.x1, in.x1d_rate = s.x1d_dot;
+  in.eps_f = s.eps_f, in.dx1f = s.x1f_dot, in.d1 = s.d1;
+  const auto r = lemmas::closed_loop_rates(law, model, st, in);
+  // The three parts of lemmas::lyapunov_rate, kept apart for the claims.
+  Theorem1Vdot v;
+  v.w_part = (s.w1 * r.w1 + s.w2 * r.w2).expand();
+  v.zeta_part = (s.zeta1 * r.zeta1 + s.zeta2 * r.zeta2).expand();
+  v.omega_part = ((s.omega_hat - s.dbar1) * r.omega_hat / s.lambda1).expand();
+  return v;
+}
+
+Theorem1Vdot theorem1_vdot() {
+  const auto& s = theorem1_symbols();
+  return theorem1_vdot(s.w1 + s.zeta1);
+}
+
+ex theorem1_remainder() {
+  const auto& s = theorem1_symbols();
+  // clang-format off
+  //   w1 dw1 + zeta1 dzeta1: -k11 w1^(2+2p) S1 + k11 w1 zeta1^p - k11 zeta1^(1+p)
+  //                          -k12 w1^(1+q) + k12 w1 zeta1^q - k12 zeta1^(1+q)
+  //   w2 dw2 + zeta2 dzeta2: the same with k21, k22 and no smoothing, + d1 w2 - Omega_hat w2^2 S2
+  //   (Omega_hat - dbar1)(w2^2 S2 - lambda2 Omega_hat - lambda3 Omega_hat^q)
+  // clang-format on
+  const ex a1 = GiNaC::pow(s.w1, 2 + 2 * s.p);
+  const ex d1sq = s.delta1 * s.delta1, e1sq = s.epsilon1 * s.epsilon1;
+  const ex S1 = GiNaC::sqrt((a1 + d1sq + e1sq) / ((a1 + e1sq) * (a1 + d1sq)));
+  const ex a2 = s.w2 * s.w2;
+  const ex d2sq = s.delta2 * s.delta2, e2sq = s.epsilon2 * s.epsilon2;
+  const ex S2 = GiNaC::sqrt((a2 + d2sq + e2sq) / ((a2 + e2sq) * (a2 + d2sq)));
+  const auto pw = [](const ex& x, const ex& r) { return GiNaC::pow(x, r); };
+  const ex pair1 = -s.k11 * a1 * S1 + s.k11 * s.w1 * pw(s.zeta1, s.p) -
+                   s.k11 * pw(s.zeta1, 1 + s.p) - s.k12 * pw(s.w1, 1 + s.q) +
+                   s.k12 * s.w1 * pw(s.zeta1, s.q) - s.k12 * pw(s.zeta1, 1 + s.q);
+  const ex pair2 = -s.k21 * pw(s.w2, 1 + s.p) + s.k21 * s.w2 * pw(s.zeta2, s.p) -
+                   s.k21 * pw(s.zeta2, 1 + s.p) - s.k22 * pw(s.w2, 1 + s.q) +
+                   s.k22 * s.w2 * pw(s.zeta2, s.q) - s.k22 * pw(s.zeta2, 1 + s.q);
+  const ex adaptive = s.d1 * s.w2 - s.omega_hat * a2 * S2 +
+                      (s.omega_hat - s.dbar1) *
+                          (a2 * S2 - s.lambda2 * s.omega_hat - s.lambda3 * pw(s.omega_hat, s.q));
+  return (pair1 + pair2 + adaptive).expand();
+}
+
+ClaimResult check_theorem1_zeta_cross(const Theorem1Vdot& v) {
+  const auto& s = theorem1_symbols();
+  return from_residuals(
+      {{"eta1 terms of zeta1 dzeta1 + zeta2 dzeta2 at eps_f = 0",
+        residual(v.zeta_part.subs(s.eps_f == 0).coeff(s.eta1, 1))},
+       {"eta1 terms of zeta1 dzeta1 + zeta2 dzeta2 - eta1 zeta1 eps_f",
+        residual(v.zeta_part.coeff(s.eta1, 1) - s.zeta1 * s.eps_f)}},
+      "(35): eta1 zeta1 zeta2 of zeta1 dzeta1/dt cancels -eta1 zeta1 zeta2 of zeta2 dzeta2/dt");
+}
+
+ClaimResult check_theorem1_w_cross(const Theorem1Vdot& v) {
+  const auto& s = theorem1_symbols();
+  return from_residuals(
+      {{"eta1 terms of w1 dw1 + w2 dw2 (eps_f kept)", residual(v.w_part.coeff(s.eta1, 1))},
+       {"eta1 terms of w1 dw1 + w2 dw2 of order 2 (eps_f kept)",
+        residual(v.w_part.coeff(s.eta1, 2))}},
+      "(36) with z2 = z1: eta1 w1 w2 of w1 dw1/dt cancels -eta1 z1 w2 + eta1 zeta1 w2 of "
+      "w2 dw2/dt, for any differentiator error");
+}
+
+ClaimResult check_theorem1_eps_f(const Theorem1Vdot& v) {
+  const auto& s = theorem1_symbols();
+  const ex vdot = v.total();
+  std::vector<NamedResidual> res{
+      {"dV/dt - dV/dt|eps_f=0 - eta1 zeta1 eps_f",
+       residual(vdot - vdot.subs(s.eps_f == 0) - s.eta1 * s.zeta1 * s.eps_f)}};
+  const std::pair<const char*, const GiNaC::realsymbol*> absent[] = {
+      {"d(dV/dt)/d(x1f_dot)", &s.x1f_dot}, {"d(dV/dt)/d(x1)", &s.x1},
+      {"d(dV/dt)/d(x1d_dot)", &s.x1d_dot}, {"d(dV/dt)/d(eta2)", &s.eta2},
+      {"d(dV/dt)/d(J_alpha)", &s.J_alpha}, {"d(dV/dt)/d(L_a)", &s.L_a},
+      {"d(dV/dt)/d(m_e)", &s.m_e},         {"d(dV/dt)/d(g)", &s.g}};
+  for (const auto& [name, sym] : absent) res.push_back({name, residual(vdot.diff(*sym))});
+  return from_residuals(res,
+                        "(33): the differentiator error enters dV/dt only as eta1 zeta1 eps_f "
+                        "(0 for t > t1); x1f_dot, x1, dx1d/dt, eta2 and the model cancel");
+}
+
+ClaimResult check_theorem1_remainder(const Theorem1Vdot& v) {
+  const auto& s = theorem1_symbols();
+  return from_residuals({{"dV/dt|eps_f=0 - remainder",
+                          residual(v.total().subs(s.eps_f == 0) - theorem1_remainder())}},
+                        "(39): for t > t1 dV/dt of (38) is exactly the sum of the (35)-(37) "
+                        "terms that the brackets of (39) bound (no eta1, eta2, x1f_dot, gravity)");
+}
+
+void register_theorem1_claims(ppfxt::numeric::Registry& reg) {
+  using ppfxt::numeric::ClaimSpec;
+  using ppfxt::numeric::RunContext;
+  const auto test = [](const char* name) { return std::string(kTestFile) + name; };
+  reg.add(ClaimSpec{"theorem1.vdot.zeta_cross", "(38)",
+                    "dV/dt of (38): the eta1 zeta1 zeta2 cross terms of the compensators (35) "
+                    "cancel; eta1 zeta1 (x1f - alpha1) is what is left of eta1 there",
+                    test("Theorem1Claims.ZetaCrossFailsWithWrongCompensator"),
+                    [](const RunContext&) { return check_theorem1_zeta_cross(); }});
+  reg.add(ClaimSpec{"theorem1.vdot.w_cross", "(38)",
+                    "dV/dt of (38): the eta1 w1 w2 cross terms cancel with z2 = z1 in (36)",
+                    test("Theorem1Claims.WCrossFailsForZ2ReadAsW1"),
+                    [](const RunContext&) { return check_theorem1_w_cross(); }});
+  reg.add(ClaimSpec{"theorem1.vdot.eps_f", "(38)",
+                    "dV/dt of (38): the differentiator error x1f - alpha1 enters only through "
+                    "(35) and vanishes for t > t1",
+                    test("Theorem1Claims.EpsFFailsWithExtraDifferentiatorTerm"),
+                    [](const RunContext&) { return check_theorem1_eps_f(); }});
+  reg.add(ClaimSpec{"theorem1.vdot.remainder", "(39)",
+                    "for t > t1, dV/dt of (38) is the sum of the (35)-(37) terms that (39) bounds",
+                    test("Theorem1Claims.RemainderFailsWithWrongCoefficient"),
+                    [](const RunContext&) { return check_theorem1_remainder(); }});
+}
+
+}  // namespace ppfxt::symbolic

@@ -1,0 +1,58 @@
+// The proof of Theorem 1, step 1: dV/dt of (38) along the plant (1) and the law (32)-(37), built
+// with GiNaC from the templates of lemmas/control_law.hpp (closed_loop_rates), with the
+// differentiator error eps_f = x_{1,f} - alpha1 of (33) and the rate dx_{1,f}/dt that (36) uses
+// kept as symbols, and z2 of (36) replaced by a reading (z1 = w1 + zeta1 by default). The
+// cancellations the proof relies on before (39), each a claim (ids "theorem1.vdot.*"):
+//   zeta_cross  (35)  the eta1 zeta1 zeta2 terms of zeta1 dzeta1/dt + zeta2 dzeta2/dt cancel; the
+//                     only eta1 term left there is eta1 zeta1 eps_f
+//   w_cross     (36)  the eta1 w1 w2 terms of w1 dw1/dt + w2 dw2/dt cancel (z2 = z1), for any eps_f
+//   eps_f       (33)  eps_f enters dV/dt only as eta1 zeta1 eps_f (0 for t > t1), and dV/dt does
+//   not
+//                     depend on dx_{1,f}/dt, x1, dx1d/dt, eta2 or the model constants
+//   remainder   (39)  for t > t1, dV/dt equals the sum (39) bounds term by term
+//   (theorem1_remainder)
+// Each check takes the dV/dt under test, so tests/symbolic/theorem1_claims_test.cpp can hand it a
+// wrong one (the z2 := w1 reading, a wrong coefficient) and see it fail.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include "numeric/engine/claim.hpp"
+
+namespace ppfxt::symbolic {
+
+/// The symbols of the symbolic dV/dt of Theorem 1 (one set per process).
+struct Theorem1Symbols {
+  GiNaC::realsymbol w1{"w1"}, w2{"w2"}, zeta1{"zeta1"}, zeta2{"zeta2"}, omega_hat{"Omega_hat"},
+      eta1{"eta1"}, eta2{"eta2"}, eps_f{"eps_f"}, x1f_dot{"x1f_dot"}, x1d_dot{"x1d_dot"}, x1{"x1"},
+      d1{"d1"}, dbar1{"dbar1"};
+  GiNaC::realsymbol k11{"k11"}, k12{"k12"}, k21{"k21"}, k22{"k22"}, p{"p"}, q{"q"},
+      delta1{"delta1"}, epsilon1{"epsilon1"}, delta2{"delta2"}, epsilon2{"epsilon2"},
+      lambda1{"lambda1"}, lambda2{"lambda2"}, lambda3{"lambda3"}, J_alpha{"J_alpha"}, L_a{"L_a"},
+      m_e{"m_e"}, g{"g"};
+};
+const Theorem1Symbols& theorem1_symbols();
+
+/// dV/dt of (38) in its three parts: w1 dw1/dt + w2 dw2/dt, zeta1 dzeta1/dt + zeta2 dzeta2/dt and
+/// (Omega_hat - dbar1) dOmega_hat/dt / lambda1 (expanded; eps_f kept).
+struct Theorem1Vdot {
+  GiNaC::ex w_part, zeta_part, omega_part;
+  GiNaC::ex total() const { return (w_part + zeta_part + omega_part).expand(); }
+};
+/// The parts from lemmas::closed_loop_rates with z2 := `z2` (an expression in theorem1_symbols()).
+Theorem1Vdot theorem1_vdot(const GiNaC::ex& z2);
+/// The default reading z2 := z1 = w1 + zeta1.
+Theorem1Vdot theorem1_vdot();
+
+/// What is left of dV/dt for t > t1 (eps_f = 0), written from (1), (35)-(37) term by term: the
+/// sum whose brackets (39) bounds (lemmas/theorem1_bound.hpp).
+GiNaC::ex theorem1_remainder();
+
+ppfxt::numeric::ClaimResult check_theorem1_zeta_cross(const Theorem1Vdot& v = theorem1_vdot());
+ppfxt::numeric::ClaimResult check_theorem1_w_cross(const Theorem1Vdot& v = theorem1_vdot());
+ppfxt::numeric::ClaimResult check_theorem1_eps_f(const Theorem1Vdot& v = theorem1_vdot());
+ppfxt::numeric::ClaimResult check_theorem1_remainder(const Theorem1Vdot& v = theorem1_vdot());
+
+void register_theorem1_claims(ppfxt::numeric::Registry& registry);
+
+}  // namespace ppfxt::symbolic
