@@ -6,6 +6,7 @@
 #include "numeric/claims/settling_lemma1.hpp"
 #include "numeric/claims/settling_lemma2_3.hpp"
 #include "numeric/claims/settling_lemma4.hpp"
+#include "numeric/claims/theorem1_proof.hpp"
 
 namespace ppfxt::numeric {
 
@@ -27,6 +28,7 @@ Registry build_registry() {
   register_inequality_claims(r);
   register_certified_claims(r);
   register_closed_loop_claims(r);
+  theorem1::register_theorem1_proof_claims(r);
   return r;
 }
 

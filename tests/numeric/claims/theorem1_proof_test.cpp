@@ -1,0 +1,118 @@
+// Tests of numeric/claims/theorem1_proof.hpp: the located mu3 of (39) against the known values of
+// tools/theorem1_mu3.py (mpmath, 30 digits), and each checker on a case where it must fail.
+#include "numeric/claims/theorem1_proof.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "numeric/control/scenario.hpp"
+
+namespace ppfxt::numeric::theorem1 {
+namespace {
+
+// python3 tools/theorem1_mu3.py (Sim I / II gains, dbar1 = 0.3):
+constexpr double kSupPBracket = 0.0200367290866388654;      // k11 sup of the Lemma 7 gap
+constexpr double kSupOmegaBracket = 0.0140639873329887773;  // dbar1 sup gap + sup over Om
+constexpr double kSupTotal = 0.0341007164196276427;
+constexpr double kMu3Young = 0.103544829758177264;
+constexpr double kMu2Corrected = 0.0174059581260479208;
+/// The located supremum is a maximiser's value: within 1e-6 relative of the true one.
+constexpr double kSupRel = 1e-6;
+
+RunContext ctx_for(const char* id) {
+  RunContext c;
+  return c.for_claim(id);
+}
+
+Scenario load(const char* name) {
+  return load_scenario(std::string(PPFXT_SOURCE_DIR) + "/scenarios/" + name);
+}
+
+TEST(Theorem1Proof, LocatedSupremaMatchMpmath) {
+  const LawCase c = scenario_cases().at(0);
+  EXPECT_NEAR(locate_sup(c, Bracket::p_terms, lemmas::Bound39Form::corrected, 1, 2000).value,
+              kSupPBracket, kSupRel * kSupPBracket);
+  EXPECT_NEAR(locate_sup(c, Bracket::omega_terms, lemmas::Bound39Form::corrected, 1, 2000).value,
+              kSupOmegaBracket, kSupRel * kSupOmegaBracket);
+  EXPECT_NEAR(mu3_39(c, 1), kSupTotal, kSupRel * kSupTotal);
+  EXPECT_NEAR(mu3_young(c, Bracket::all), kMu3Young, 1e-15);
+  EXPECT_NEAR(rates_40(c, kSupTotal, 0.5).mu2, kMu2Corrected, 1e-15);
+}
+
+TEST(Theorem1Proof, BracketFailsWithWrongCoefficient) {
+  const auto& cases = scenario_cases();
+  const auto ctx = ctx_for("theorem1.test.bracket");
+  EXPECT_EQ(check_bracket(ctx, Bracket::p_terms, cases, 2, 300).verdict, Verdict::holds);
+  // k11 instead of k11 p/(1+p) on |w1|^(1+p): more than Young gives, the corrected form fails.
+  CoefficientScale k;
+  k.cp[lemmas::kW1] = (1 + 0.6) / 0.6;
+  const auto bad = check_bracket(ctx, Bracket::p_terms, cases, 2, 300, k);
+  EXPECT_EQ(bad.verdict, Verdict::fails);
+  EXPECT_FALSE(bad.witness.is_null());
+  // The printed Omega bracket: no finite mu3 for lambda3 = 0.1 < q/(1+q).
+  const auto om = check_bracket(ctx, Bracket::omega_terms, cases, 2, 300);
+  EXPECT_EQ(om.verdict, Verdict::misprint);
+  EXPECT_NEAR(om.witness["growth"]["exponent"].get<double>(), 1 + 5.0 / 3, 1e-3);
+  ASSERT_EQ(om.findings.size(), 1u);
+}
+
+TEST(Theorem1Proof, TotalFindsMu3AndPrintedGrowth) {
+  const auto r = check_total(ctx_for("theorem1.test.total"), scenario_cases(), 5000);
+  EXPECT_EQ(r.verdict, Verdict::misprint);
+  EXPECT_NEAR(r.tight.at(0)["mu3_located"].get<double>(), kSupTotal, kSupRel * kSupTotal);
+  // The same gains with lambda3 > q/(1+q): the printed (39) has a finite mu3.
+  LawCase c = scenario_cases().at(0);
+  c.gains.lambda3 = 1;
+  EXPECT_EQ(check_total(ctx_for("theorem1.test.total"), {c}, 2000).verdict, Verdict::holds);
+}
+
+TEST(Theorem1Proof, From39FailsWithLemma6ConstantForHAbove1) {
+  const auto ctx = ctx_for("theorem1.test.from39");
+  EXPECT_EQ(check_40_from_39(ctx, 5000).verdict, Verdict::holds);
+  // (17) misapplied for h' > 1 (constant 1 instead of 5^(1-h')): fails at equal chi_j.
+  const auto bad = check_40_from_39(ctx, 5000, [](double) { return 1.0; });
+  EXPECT_EQ(bad.verdict, Verdict::fails);
+  EXPECT_FALSE(bad.witness.is_null());
+}
+
+TEST(Theorem1Proof, AlongRunsFailsWithSmallMu3) {
+  const Scenario sc = load("sim1.toml");
+  const RunSpec& spec = sc.runs.at(0);
+  SimOptions o = sc.sim;
+  o.horizon = 3.0;
+  const RunResult res = simulate(make_law(spec), sc.plant, spec.funnel, sc.x1_0, sc.x2_0, o);
+  const std::vector<RunEvidence> runs{{"sim1", &spec, &res}};
+  const auto ok = check_40_along_runs(runs, {sc.plant}, {kSupTotal}, 0.5);
+  EXPECT_EQ(ok.verdict, Verdict::holds);
+  EXPECT_LT(ok.tight["largest_mu3_run_over_mu3_39"].get<double>(), 1.0);
+  const auto bad = check_40_along_runs(runs, {sc.plant}, {1e-9}, 0.5);
+  EXPECT_EQ(bad.verdict, Verdict::fails);
+}
+
+TEST(Theorem1Proof, Residual41FailsForLateRun) {
+  const Scenario sc = load("sim1.toml");
+  const RunSpec& spec = sc.runs.at(0);
+  // V = w1^2/2 = 2 > the residual level 0.737 until t = 900 s, beyond T1 (~207 s): must fail.
+  RunResult late;
+  for (int i = 0; i <= 1000; ++i) {
+    Sample s{};
+    s.t = i;
+    s.omega_hat = sc.plant.d_amp;
+    s.w1 = i < 900 ? 2.0 : 0.01;
+    s.eta1 = 1;
+    late.samples.push_back(s);
+  }
+  const auto bad = check_41({{"sim1", &spec, &late}}, {sc.plant}, {kSupTotal}, 0.5, 0.05);
+  EXPECT_EQ(bad.verdict, Verdict::fails);
+  EXPECT_NEAR(bad.witness["residual_bound_41"].get<double>(), 1.21412858485296238, 1e-12);
+  SimOptions o = sc.sim;
+  o.horizon = 3.0;
+  const RunResult res = simulate(make_law(spec), sc.plant, spec.funnel, sc.x1_0, sc.x2_0, o);
+  EXPECT_EQ(check_41({{"sim1", &spec, &res}}, {sc.plant}, {kSupTotal}, 0.5, 0.25).verdict,
+            Verdict::loose);
+}
+
+}  // namespace
+}  // namespace ppfxt::numeric::theorem1
