@@ -12,6 +12,7 @@
 #include "lemmas/lemma1.hpp"
 #include "lemmas/remark1.hpp"
 #include "numeric/claims/all_claims.hpp"
+#include "numeric/claims/theorem1_proof.hpp"
 #include "numeric/control/section4.hpp"
 
 namespace ppfxt::numeric {
@@ -192,18 +193,34 @@ double simulated_settling_time(const RunResult& r, double lambda1, double dbar1,
   return t_settle;
 }
 
+double entry_time(const RunResult& r, double lambda1, double dbar1, double level) {
+  double t_settle = 0;
+  for (const auto& s : r.samples) {
+    if (lyapunov_V(s, lambda1, dbar1) > level) t_settle = s.t;
+  }
+  return t_settle;
+}
+
 ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double dbar1, double tau,
-                                 double tail) {
+                                 double tail, const std::vector<double>& mu3) {
   ClaimResult res;
   nlohmann::json table = nlohmann::json::array();
   double worst_ratio = HUGE_VAL;  // T1 / T_sim, smallest over the runs
-  for (const auto& r : runs) {
+  if (!mu3.empty() && mu3.size() != runs.size()) {
+    throw std::invalid_argument("check_settling_bound: one mu3 per run");
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& r = runs[i];
     const auto& law = r.spec->proposed;
-    const auto s = lyapunov_rates(law, tau);
+    const auto s =
+        mu3.empty() ? lyapunov_rates(law, tau)
+                    : theorem1::rates_40(theorem1::law_case(r.spec->name, law, dbar1), mu3[i], tau);
     lemmas::validate(s);
     const double T1 = lemmas::settling_time_lemma1(s);
     const double T2 = lemmas::settling_time_classical(s);
-    const double T_sim = simulated_settling_time(*r.result, law.lambda1, dbar1, tail);
+    const double T_sim =
+        mu3.empty() ? simulated_settling_time(*r.result, law.lambda1, dbar1, tail)
+                    : entry_time(*r.result, law.lambda1, dbar1, lemmas::residual_bound_lemma1(s));
     const double V0 =
         r.result->samples.empty() ? 0 : lyapunov_V(r.result->samples.front(), law.lambda1, dbar1);
     ++res.samples;
@@ -211,6 +228,9 @@ ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double db
         {{"run", run_id(r)},
          {"mu1", s.mu1},
          {"mu2", s.mu2},
+         {"mu3", s.mu3},
+         {"residual_level_V",
+          mu3.empty() ? nlohmann::json(nullptr) : nlohmann::json(lemmas::residual_bound_lemma1(s))},
          {"p_40", s.p},
          {"q_40", s.q},
          {"tau", tau},
@@ -222,7 +242,7 @@ ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double db
                                      ? nlohmann::json(*r.result->metrics.t_enter_residual)
                                      : nlohmann::json(nullptr)}});
     const double ratio = T_sim > 0 ? T1 / T_sim : HUGE_VAL;
-    if (ratio < worst_ratio) {
+    if (ratio < worst_ratio || res.worst.empty()) {
       worst_ratio = ratio;
       res.worst = table.back();
     }
@@ -238,11 +258,24 @@ ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double db
       res.tight = {{"T_sim", res.worst["T_sim"]}, {"T1", res.worst["T1"]}};
     }
   }
-  res.evidence = fmt::format(
-      "T1 = {:.4g} s (T2 = {:.4g} s) for the Sim I gains (mu1 = {:.4g}, mu2 = {:.4g}, tau = {}); "
-      "V of (38) reaches its residual level after {:.4g} s in the closest run (T1/T_sim = {:.3g})",
-      res.worst["T1"].get<double>(), res.worst["T2"].get<double>(), res.worst["mu1"].get<double>(),
-      res.worst["mu2"].get<double>(), tau, res.worst["T_sim"].get<double>(), worst_ratio);
+  if (mu3.empty()) {
+    res.evidence = fmt::format(
+        "T1 = {:.4g} s (T2 = {:.4g} s) for the Sim I gains (mu1 = {:.4g}, mu2 = {:.4g}, tau = {}); "
+        "V of (38) reaches its residual level after {:.4g} s in the closest run (T1/T_sim = "
+        "{:.3g})",
+        res.worst["T1"].get<double>(), res.worst["T2"].get<double>(),
+        res.worst["mu1"].get<double>(), res.worst["mu2"].get<double>(), tau,
+        res.worst["T_sim"].get<double>(), worst_ratio);
+  } else {
+    res.evidence = fmt::format(
+        "T1 = {:.4g} s (T2 = {:.4g} s) for the Sim I gains with the corrected (39) (mu1 = {:.4g}, "
+        "mu2 = {:.4g}, mu3 = {:.4g} located, tau = {}); V of (38) is inside its residual set (4), "
+        "V <= {:.4g}, from t = {:.4g} s on in the latest run (V0 = {:.4g})",
+        res.worst["T1"].get<double>(), res.worst["T2"].get<double>(),
+        res.worst["mu1"].get<double>(), res.worst["mu2"].get<double>(),
+        res.worst["mu3"].get<double>(), tau, res.worst["residual_level_V"].get<double>(),
+        res.worst["T_sim"].get<double>(), res.worst["V0"].get<double>());
+  }
   return res;
 }
 
@@ -293,6 +326,46 @@ std::vector<RunEvidence> proposed_runs(const Scenario& sc, const ScenarioResult&
   return out;
 }
 
+/// Every run of the proposed law in Sim I and Sim II (classical barrier and no-PF runs included).
+std::vector<RunEvidence> all_proposed_runs(const Section4& s) {
+  std::vector<RunEvidence> runs = proposed_runs(s.sim1, s.res1, true);
+  for (const auto& e : proposed_runs(s.sim2, s.res2, true)) runs.push_back(e);
+  return runs;
+}
+
+std::vector<PlantParams> plants_of(const Section4& s, const std::vector<RunEvidence>& runs) {
+  std::vector<PlantParams> out;
+  for (const auto& r : runs) out.push_back(r.scenario == s.sim1.name ? s.sim1.plant : s.sim2.plant);
+  return out;
+}
+
+/// mu3 of (39) for each run's gains (theorem1::mu3_39), computed once per distinct gain set.
+std::vector<double> mu3_of_runs(const std::vector<RunEvidence>& runs,
+                                const std::vector<PlantParams>& plants, std::uint64_t seed) {
+  std::vector<std::pair<theorem1::LawCase, double>> done;
+  const auto same = [](const theorem1::LawCase& a, const theorem1::LawCase& b) {
+    const auto& x = a.gains;
+    const auto& y = b.gains;
+    return x.k11 == y.k11 && x.k12 == y.k12 && x.k21 == y.k21 && x.k22 == y.k22 &&
+           x.delta1 == y.delta1 && x.epsilon1 == y.epsilon1 && x.delta2 == y.delta2 &&
+           x.epsilon2 == y.epsilon2 && x.lambda1 == y.lambda1 && x.lambda2 == y.lambda2 &&
+           x.lambda3 == y.lambda3 && a.p == b.p && a.q == b.q && a.dbar1 == b.dbar1;
+  };
+  std::vector<double> out;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto c = theorem1::law_case("gains", runs[i].spec->proposed, plants[i].d_amp);
+    const auto it =
+        std::find_if(done.begin(), done.end(), [&](const auto& d) { return same(d.first, c); });
+    if (it != done.end()) {
+      out.push_back(it->second);
+      continue;
+    }
+    done.emplace_back(c, theorem1::mu3_39(c, seed));
+    out.push_back(done.back().second);
+  }
+  return out;
+}
+
 /// tau of Lemma 1 for the settling claim: the paper leaves it open; 1/2 splits (6)-(7) evenly.
 constexpr double kSettlingTau = 0.5;
 /// The residual level of V is its maximum over the last quarter of the horizon.
@@ -331,10 +404,34 @@ void register_closed_loop_claims(Registry& r) {
          "w_i, zeta_i converge to the residual set (41) within a fixed time (T1 of (5) with mu1, "
          "mu2 of (40))",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.SettlingCheckerCatchesLateRun",
-         [](const RunContext&) {
+         [](const RunContext& ctx) {
            const auto& s = section4();
-           return check_settling_bound(proposed_runs(s.sim1, s.res1, false), s.sim1.plant.d_amp,
-                                       kSettlingTau, kResidualTail);
+           const auto runs = proposed_runs(s.sim1, s.res1, false);
+           return check_settling_bound(runs, s.sim1.plant.d_amp, kSettlingTau, kResidualTail,
+                                       mu3_of_runs(runs, plants_of(s, runs), ctx.seed));
+         }});
+  r.add(
+      {"theorem1.bound40.along_runs", "(40)",
+       "dV/dt <= -mu1 V^((1+p)/2) - mu2 V^((1+q)/2) + mu3 along the closed loop for t > t1 (every "
+       "Sim I and Sim II run of the proposed law, at every recorded step)",
+       "tests/numeric/claims/theorem1_proof_test.cpp:Theorem1Proof.AlongRunsFailsWithSmallMu3",
+       [](const RunContext& ctx) {
+         const auto& s = section4();
+         const auto runs = all_proposed_runs(s);
+         const auto plants = plants_of(s, runs);
+         return theorem1::check_40_along_runs(runs, plants, mu3_of_runs(runs, plants, ctx.seed),
+                                              kSettlingTau);
+       }});
+  r.add({"theorem1.residual41", "(41)",
+         "w_i, zeta_i converge within a fixed time to |w_i|, |zeta_i| <= min{sqrt(2 (mu3/((1-tau) "
+         "mu1))^(2/(1+p))), sqrt(2 (mu3/((1-tau) mu2))^(2/(1+q)))}",
+         "tests/numeric/claims/theorem1_proof_test.cpp:Theorem1Proof.Residual41FailsForLateRun",
+         [](const RunContext& ctx) {
+           const auto& s = section4();
+           const auto runs = all_proposed_runs(s);
+           const auto plants = plants_of(s, runs);
+           return theorem1::check_41(runs, plants, mu3_of_runs(runs, plants, ctx.seed),
+                                     kSettlingTau, kResidualTail);
          }});
 }
 

@@ -54,9 +54,11 @@ double lyapunov_V(const Sample& s, double lambda1, double dbar1);
 double simulated_settling_time(const RunResult& r, double lambda1, double dbar1, double tail);
 
 /// theorem1.settling_bound: fails if the simulated time exceeds T1; loose if T1 exceeds it by
-/// more than kLooseFactor (tight = the simulated time).
+/// more than kLooseFactor (tight = the simulated time). With `mu3` (one per run): mu1, mu2 of the
+/// corrected (39) (theorem1::rates_40) and the simulated time is when V enters the residual set
+/// (4) for good; without: the printed (39), mu3 = 0 and the residual level of the last `tail`.
 ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double dbar1, double tau,
-                                 double tail);
+                                 double tail, const std::vector<double>& mu3 = {});
 
 /// A bound is reported `loose` when it exceeds the simulated value more than this factor.
 inline constexpr double kLooseFactor = 2.0;

@@ -108,7 +108,7 @@ TEST(ClosedLoopClaims, RegisteredClaimsRunOnTheShippedScenarios) {
   Registry reg;
   register_closed_loop_claims(reg);
   const auto records = reg.run(RunContext{});
-  ASSERT_EQ(records.size(), 3u);
+  ASSERT_EQ(records.size(), 5u);
   for (const auto& rec : records) {
     SCOPED_TRACE(rec.spec->id);
     EXPECT_FALSE(rec.result.evidence.empty());
