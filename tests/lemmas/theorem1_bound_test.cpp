@@ -36,7 +36,7 @@ TEST(Theorem1Bound, CoefficientsPrintedAndCorrected) {
   EXPECT_DOUBLE_EQ(co.cp[kZeta1], 1 / 1.6);
   EXPECT_DOUBLE_EQ(pr.cq[kOmega], kQ / (1 + kQ));
   // lambda3 / (2^q (1+q)) (python3: 0.1/(2**(5/3)*(8/3)))
-  EXPECT_NEAR(co.cq[kOmega], 0.011812937800246738, 1e-17);
+  EXPECT_NEAR(co.cq[kOmega], 0.011811759842764436, 1e-17);
   EXPECT_DOUBLE_EQ(co.cp[kW2], 2 * kP / (1 + kP));
 }
 
