@@ -439,14 +439,13 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
               .add(
                   margin, sc,
                   [&] {
-                    bool unresolved = false;
                     return recheck_ladder(
                         [&](auto zero) {
                           using T = decltype(zero);
                           return T(mu3_young_t<T>(c, b) -
                                    (vdot_part<T>(c, b, pt) + bracket_value<T>(c, b, form, pt, k)));
                         },
-                        sc, kMp50ResolutionRel, unresolved);
+                        sc, kMp50ResolutionRel);
                   },
                   [&] {
                     return nlohmann::json{{"case", case_json(c)}, {"state", point_json(pt)}};
@@ -500,6 +499,16 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         "{}: the corrected bracket exceeds Young's mu3 at {} of {} samples (the derivation of "
         "lemmas/theorem1_bound.hpp is wrong there)",
         what, acc.corrected.violations(), r.samples);
+    return r;
+  }
+  const std::uint64_t unresolved =
+      acc.corrected.unresolved() + (printed_violations == 0 ? acc.printed.unresolved() : 0);
+  if (unresolved > 0) {
+    r.verdict = Verdict::undecided;
+    r.evidence = fmt::format(
+        "{}: no counterexample, but {} near misses of {} samples whose sign 200 digits could not "
+        "decide",
+        what, unresolved, r.samples);
     return r;
   }
   if (printed_violations == 0) {
@@ -694,6 +703,14 @@ ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
         "(40) does not follow from (39) with these mu1, mu2: {} of {} samples violate the "
         "|x|^(1+p) side, {} the |x|^(1+q) side",
         acc.p.violations(), r.samples, acc.q.violations());
+    return r;
+  }
+  if (acc.p.unresolved() + acc.q.unresolved() > 0) {
+    r.verdict = Verdict::undecided;
+    r.evidence = fmt::format(
+        "(40) from (39): no counterexample, but {} near misses of {} samples whose sign 200 digits "
+        "could not decide",
+        acc.p.unresolved() + acc.q.unresolved(), r.samples);
     return r;
   }
   r.verdict = Verdict::holds;
