@@ -1,11 +1,13 @@
 #include "numeric/claims/all_claims.hpp"
 
+#include "numeric/claims/funnel_order.hpp"
 #include "numeric/claims/inequality_lemma5_6.hpp"
 #include "numeric/claims/inequality_lemma7.hpp"
 #include "numeric/claims/inequality_lemma8.hpp"
 #include "numeric/claims/settling_lemma1.hpp"
 #include "numeric/claims/settling_lemma2_3.hpp"
 #include "numeric/claims/settling_lemma4.hpp"
+#include "numeric/claims/theorem1_statement.hpp"
 
 namespace ppfxt::numeric {
 
@@ -26,7 +28,9 @@ Registry build_registry() {
   register_settling_claims(r);
   register_inequality_claims(r);
   register_certified_claims(r);
+  register_funnel_order_claims(r);
   register_closed_loop_claims(r);
+  register_theorem1_statement_claims(r);
   return r;
 }
 
