@@ -19,6 +19,7 @@
 
 #include "app/cli.hpp"
 #include "lemmas/barrier_function.hpp"
+#include "lemmas/funnel_order.hpp"
 #include "lemmas/parameter_list.hpp"
 #include "lemmas/performance_function.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
@@ -193,6 +194,16 @@ int run_eta(const EtaOptions& o) {
   for (std::size_t i = 0; i < kUbfParameters.size(); ++i) {
     const Parameter& q = kUbfParameters[i];
     ubf.*ubf_fields[i] = checked(q, parse_number(flag_name(q), o.ubf_text[i]), true);
+  }
+  lemmas::PfParams<double> funnel;  // the flags' funnel: refused if K_l < K_u fails on [0, Ts)
+  constexpr auto funnel_fields = lemmas::pf_members<lemmas::PfParams<double>>();
+  for (std::size_t i = 0; i < kPfParameters.size(); ++i) {
+    funnel.*funnel_fields[i] = pf.*pf_fields[i];
+  }
+  if (const auto fo = lemmas::funnel_order(v, funnel, o.as_printed);
+      fo.outcome != lemmas::FunnelOrder::Outcome::ordered) {
+    throw UsageError("--a-l, --b-l, --a-u, --b-u: " +
+                     lemmas::funnel_crossing_message(v, funnel, fo, o.as_printed));
   }
   const Number t = parse_number("t", o.t);
   // Any t below 0 is refused, also one that rounds to -0.0 (-1e-400): the sign is exact.

@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 #include <toml++/toml.h>
 
+#include "lemmas/funnel_order.hpp"
 #include "lemmas/parameter_list.hpp"
 
 namespace ppfxt::numeric {
@@ -413,7 +414,8 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       run.funnel = base_funnel;
       LawKeys law = base_law;
       run.cfb = base_cfb;
-      if (const toml::table* ft = subtable("funnel", s)) {
+      const toml::table* ft = subtable("funnel", s);
+      if (ft) {
         Section f(ft, "run." + run.name + ".funnel", source, false, line_of_table(ft));
         read_funnel(f, run.funnel);
         f.finish();
@@ -431,6 +433,12 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       s.finish();
       run.funnel.params.e0 = e0;
       const auto& fp = run.funnel.params;
+      if (const auto o = lemmas::funnel_order(run.funnel.pf, fp);
+          o.outcome != lemmas::FunnelOrder::Outcome::ordered) {
+        // The line of the run's [run.funnel] if it has one, else of [funnel].
+        s.fail(line_of_table(ft ? ft : table("funnel")), "funnel",
+               lemmas::funnel_crossing_message(run.funnel.pf, fp, o));
+      }
       run.proposed = law.law;
       run.proposed.funnel = run.kind == LawKind::proposed;
       run.proposed.pf = run.funnel.pf;

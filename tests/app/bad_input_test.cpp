@@ -191,6 +191,8 @@ std::vector<BadInput> cases() {
   add(with(kEta, "--e0", "abc"), {"--e0"});
   add(with(kEta, "--a-l", "0"), {"--a-l"});
   add(with(kEta, "--b-u", "-1"), {"--b-u"});
+  // A funnel whose bounds cross (lemmas/funnel_order.hpp): a_l = 4 a_u.
+  add(with(kEta, "--a-l", "4"), {"--a-l", "--a-u", "the funnel crosses", "at t = ", "a_l = 4"});
   add(without(kEta, "--ubf"), {"--ubf"});
   add(without(kEta, "--Ts"), {"--Ts"});
 
@@ -250,6 +252,11 @@ std::vector<BadInput> cases() {
   add_scenario("runs = [\"proposed\"]", "runs = [\"nobody\"]", {"runs", "nobody"});
   add_scenario("kind = \"u1\"", "kind = \"u9\"", {"kind"});
   add_scenario("omega_c = 50.0", "omega_c = 0.0", {"cfb.omega_c"});
+  // sech PFs with a_l = 2 a_u on Sim II's funnel cross at t = 0.413611 s
+  // (tools/tabulate_funnel_order.py).
+  add_scenario("controller = \"proposed\"",
+               "controller = \"proposed\"\nfunnel = { pf = \"sech\", a_l = 2.0 }",
+               {"run.funnel", "the funnel crosses", "at t = 0.41361143", "a_l = 2, b_l = 1"});
   // The output size limit (about 3 x 10^8 rows of CSV), refused before any simulation.
   add_scenario("horizon = 1.5", "horizon = 10000.0",
                {"GB", "simulation.output_every", "--allow-large-output"});
