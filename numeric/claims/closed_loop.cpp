@@ -12,6 +12,7 @@
 #include "lemmas/lemma1.hpp"
 #include "lemmas/remark1.hpp"
 #include "numeric/claims/all_claims.hpp"
+#include "numeric/control/overshoot.hpp"
 #include "numeric/control/section4.hpp"
 
 namespace ppfxt::numeric {
@@ -143,6 +144,48 @@ ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
       "int u1^2 relative to the classical barrier: {} (peak |u1| {:.4g} N "
       "for the classical barrier)",
       parts, c.peak_abs_u1);
+  return res;
+}
+
+ClaimResult check_small_overshoot(const RunEvidence& proposed,
+                                  const std::vector<RunEvidence>& comparisons) {
+  if (comparisons.empty()) throw std::invalid_argument("fig3.small_overshoot needs a comparison");
+  ClaimResult res;
+  const auto row = [&](const RunEvidence& r) {
+    const auto& f = r.spec->funnel.params;
+    const Overshoot o = measure_overshoot(r.result->samples, f.einf_l, f.einf_u);
+    res.samples += r.result->samples.size();
+    return std::pair{o, nlohmann::json{{"run", run_id(r)},
+                                       {"e1_0", o.e0},
+                                       {"crossed_zero", o.crossed},
+                                       {"t_cross", o.t_cross},
+                                       {"peak_past_zero", o.peak},
+                                       {"t_peak", o.t_peak},
+                                       {"percent_of_e1_0", o.percent},
+                                       {"far_final_value", o.far_final},
+                                       {"past_final_value", o.past_final}}};
+  };
+  const auto [mine, mine_json] = row(proposed);
+  nlohmann::json table = nlohmann::json::array({mine_json});
+  std::string parts =
+      fmt::format("{} {:.4g} mrad ({:.3g}%, {:.4g} mrad past ebar_inf)", run_id(proposed),
+                  1e3 * mine.peak, mine.percent, 1e3 * mine.past_final);
+  for (const auto& c : comparisons) {
+    const auto [o, j] = row(c);
+    table.push_back(j);
+    parts += fmt::format("; {} {:.4g} mrad ({:.3g}%, {:.4g} mrad past)", run_id(c), 1e3 * o.peak,
+                         o.percent, 1e3 * o.past_final);
+    if (!(mine.peak < o.peak) && res.witness.is_null()) {
+      res.witness = {{"proposed", mine_json}, {"not_larger", j}};
+    }
+  }
+  res.worst = {{"runs", table}};
+  res.verdict = res.witness.is_null() ? Verdict::holds : Verdict::fails;
+  res.evidence = fmt::format(
+      "far-side peak of e1 over the first excursion past 0 (recorded samples): {}; {}", parts,
+      res.verdict == Verdict::holds ? "the proposed law overshoots least"
+                                    : "the proposed law does not overshoot less than every "
+                                      "comparison law");
   return res;
 }
 
@@ -326,6 +369,26 @@ void register_closed_loop_claims(Registry& r) {
            }
            if (!classical) throw std::runtime_error("sim1.toml has no classical (ppc) run");
            return check_control_effort(proposed_runs(s.sim1, s.res1, false), *classical);
+         }});
+  r.add({"fig3.small_overshoot", "Fig. 3",
+         "\"Furthermore, the tracking error owns better transient behavior, especially small "
+         "overshoot.\" (Sim II: the proposed law against the law without PF and the CFB law); "
+         "checked as: the far-side peak of e1 past 0 in the approach is smaller for the proposed "
+         "law than for each comparison law",
+         "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.OvershootCheckerCatchesLarger",
+         [](const RunContext&) {
+           const auto& s = section4();
+           std::optional<RunEvidence> mine;
+           std::vector<RunEvidence> others;
+           for (const auto& e : evidence(s.sim2, s.res2)) {
+             if (e.spec->kind == LawKind::proposed && !mine) {
+               mine = e;
+             } else if (e.spec->kind != LawKind::proposed) {
+               others.push_back(e);
+             }
+           }
+           if (!mine) throw std::runtime_error("sim2.toml has no run of the proposed law");
+           return check_small_overshoot(*mine, others);
          }});
   r.add({"theorem1.settling_bound", "Theorem 1, (38)-(40), Lemma 1",
          "w_i, zeta_i converge to the residual set (41) within a fixed time (T1 of (5) with mu1, "

@@ -6,6 +6,8 @@
 //   theorem1.settling_bound  (38)-(40) with Lemma 1: the fixed-time bound T1 (5) for the Sim I
 //                            gains against the simulated time V(t) of (38) takes to reach its
 //                            residual level.
+//   fig3.small_overshoot     Fig. 3: the proposed law's e1 overshoots 0 less than the law
+//                            without PF and the CFB law (numeric/control/overshoot.hpp).
 // The checkers are functions of run results, so the tests feed them runs that must fail.
 // mu1, mu2 of (40) from the coefficients of (39), with x = (w1, w2, zeta1, zeta2,
 // (Omega_hat - dbar1)/sqrt(lambda1)) and V = |x|^2/2:
@@ -42,6 +44,12 @@ ClaimResult check_funnel_runs(const std::vector<RunEvidence>& runs);
 /// peak |u1| than the classical run.
 ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
                                  const RunEvidence& classical);
+
+/// fig3.small_overshoot: holds iff the proposed run's far-side peak of e1
+/// (numeric/control/overshoot.hpp) is smaller than that of every comparison run; fails
+/// otherwise, with the run that overshoots at least as much as the witness.
+ClaimResult check_small_overshoot(const RunEvidence& proposed,
+                                  const std::vector<RunEvidence>& comparisons);
 
 /// mu1, mu2 of (40) (exponents (1+p)/2, (1+q)/2 in Lemma 1's p, q; mu3 = 0, tau as given).
 lemmas::SettlingParams<double> lyapunov_rates(const ProposedLawParams& law, double tau);

@@ -66,6 +66,44 @@ TEST(ClosedLoopClaims, EffortCheckerFailsWithoutGain) {
   EXPECT_LT(good.tight["energy_ratio_to_classical"].get<double>(), 1.0);
 }
 
+/// e1(t) = e0 (1 - t/t1) for t < t1, then a far-side bump of height `peak` over [t1, t1 + 1]
+/// (sin^2 shape), then 0: 2 ms samples as a run records them.
+RunResult bump_run(double e0, double peak) {
+  RunResult r;
+  constexpr double kDt = 2e-3, kT1 = 0.5, kEnd = 3.0;
+  for (int i = 0; i * kDt <= kEnd; ++i) {
+    const double t = i * kDt;
+    Sample x{};
+    x.t = t;
+    const double u = t - kT1;
+    x.e1 = t < kT1 ? e0 * (1 - t / kT1)
+                   : (u < 1 ? -std::copysign(peak, e0) * std::pow(std::sin(M_PI * u), 2) : 0.0);
+    r.samples.push_back(x);
+  }
+  return r;
+}
+
+TEST(ClosedLoopClaims, OvershootCheckerCatchesLarger) {
+  const Scenario sc = load("sim2.toml");
+  const RunSpec& mine = sc.runs.at(0);
+  const RunSpec& other = sc.runs.at(2);
+  const RunResult small = bump_run(-0.24, 0.002), large = bump_run(-0.24, 0.005);
+  // The proposed law overshooting more than a comparison law must fail.
+  const ClaimResult bad =
+      check_small_overshoot({"sim2", &mine, &large}, {{"sim2", &other, &small}});
+  EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
+  ASSERT_FALSE(bad.witness.is_null());
+  EXPECT_NEAR(bad.witness["proposed"]["peak_past_zero"].get<double>(), 0.005, 1e-9);
+  // Equal overshoot is not "better" either.
+  EXPECT_EQ(check_small_overshoot({"sim2", &mine, &small}, {{"sim2", &other, &small}}).verdict,
+            Verdict::fails);
+  const ClaimResult good =
+      check_small_overshoot({"sim2", &mine, &small}, {{"sim2", &other, &large}});
+  EXPECT_EQ(good.verdict, Verdict::holds) << good.evidence;
+  // 5 mrad peak against ebar_inf = 10 mrad: not past the funnel's final value.
+  EXPECT_EQ(good.worst["runs"][1]["past_final_value"].get<double>(), 0.0);
+}
+
 TEST(ClosedLoopClaims, LyapunovRatesForSimIGains) {
   const Scenario sc = load("sim1.toml");
   const auto s = lyapunov_rates(sc.runs.at(0).proposed, 0.5);
