@@ -23,8 +23,11 @@ namespace ppfxt::numeric {
 
 /// The verdicts of DESIGN.md section 3. `undecided`: a proof was attempted and did not finish
 /// (budget, tail); what is left is reported. Interval certification answers only `certified`,
-/// `fails` or `undecided`.
-enum class Verdict { holds, certified, fails, misprint, loose, undecided };
+/// `fails` or `undecided`. `unstated`: the statement rests on a symbol or condition the paper
+/// never defines or states (found by computation over its text); the reading ppfxt takes and
+/// where the symbol is used are reported as a finding. Like `misprint` and `loose`, a finding
+/// about the paper.
+enum class Verdict { holds, certified, fails, misprint, loose, undecided, unstated };
 
 inline std::string_view verdict_name(Verdict v) {
   switch (v) {
@@ -40,14 +43,16 @@ inline std::string_view verdict_name(Verdict v) {
       return "loose";
     case Verdict::undecided:
       return "undecided";
+    case Verdict::unstated:
+      return "unstated";
   }
   return "?";
 }
 
 /// Every verdict, in the order of DESIGN.md section 3 (for counts and documentation).
-inline constexpr Verdict kAllVerdicts[] = {Verdict::holds, Verdict::certified,
-                                           Verdict::fails, Verdict::misprint,
-                                           Verdict::loose, Verdict::undecided};
+inline constexpr Verdict kAllVerdicts[] = {
+    Verdict::holds, Verdict::certified, Verdict::fails,   Verdict::misprint,
+    Verdict::loose, Verdict::undecided, Verdict::unstated};
 
 /// A claim's verdict once its checker has run: a checker that ends without deciding is an
 /// internal error (std::logic_error naming the claim), never a default pass.

@@ -121,7 +121,8 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
       "(interval or symbolic proof), `fails` (a rechecked counterexample is the witness), "
       "`misprint` (fails as printed, a stated correction holds), `loose` (holds; the tight "
       "value is reported), `undecided` (a proof was attempted and did not finish; what is left "
-      "is reported).\n\n";
+      "is reported), `unstated` (the paper uses a symbol or condition it never defines or "
+      "states; the reading ppfxt takes is reported).\n\n";
   md += "## Run\n\n";
   md += "| parameter | value |\n|---|---|\n";
   md += fmt::format("| ppfxt version | {} |\n", cell(run.version));

@@ -80,7 +80,8 @@ TEST(Report, JsonHasTheDesignSchema) {
   EXPECT_EQ(j["verdict_counts"]["holds"], 1);
   EXPECT_EQ(j["verdict_counts"]["misprint"], 1);
   EXPECT_EQ(j["verdict_counts"]["undecided"], 0);
-  EXPECT_EQ(j["verdict_counts"].size(), 6u);
+  EXPECT_EQ(j["verdict_counts"]["unstated"], 0);
+  EXPECT_EQ(j["verdict_counts"].size(), 7u);
   EXPECT_TRUE(j["claims"][0]["witness"].is_null());
   ASSERT_EQ(j.at("findings").size(), 2u);
   EXPECT_EQ(j["findings"][1]["source"], "Lemma 4");

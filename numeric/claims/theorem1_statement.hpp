@@ -1,0 +1,61 @@
+// What Theorem 1 rests on, checked by computation over the paper's LaTeX text (the committed
+// excerpt numeric/claims/theorem1_excerpt.inc, made by tools/make_theorem1_excerpt.py; the test
+// compares it with the whole source where that is present). Each claim scans the text with
+// braces and blanks removed ("{{\bar d}_1}" -> "\bard_1"), locates every use of a symbol by line
+// and equation number ((n) = the n-th equation environment), and decides whether the paper
+// defines or constrains it; where it does not, the verdict is `unstated` and a finding gives the
+// place used and the reading ppfxt takes:
+//   theorem1.assumptions_stated   "Assumptions 1-2" of Theorem 1 are stated environments.
+//   theorem1.dbar1_defined        d̄1 of (38)-(39) is defined.
+//   theorem1.t1_defined           t1 of "when t > t1" before (39) is defined.
+//   theorem1.omega_hat_d          (37) is the law of the Omega_hat_d that (36), (38), (39) use
+//                                 (as printed its left side is Omega_hat: `misprint`).
+//   theorem1.smoothing_constants  delta_1, eps_1, delta_2, eps_2 of (36)-(37) are constrained.
+//   theorem1.gain_condition       the (39) coefficients k11/(1+p) - 1/2, k12/(1+q) - 1/2 that
+//                                 (40) needs positive are made positive by a stated condition.
+// No throws beyond allocation.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "numeric/engine/claim.hpp"
+
+namespace ppfxt::numeric {
+
+/// Consecutive lines of the LaTeX source: the number of the first, the equation environments
+/// before it, and the text.
+struct PaperChunk {
+  int first_line = 1;
+  int equations_before = 0;
+  std::string_view text;
+};
+
+/// The committed excerpt.
+const std::vector<PaperChunk>& theorem1_excerpt();
+
+/// One use of a symbol: line, equation number (0 = running text) and the normalised line.
+struct TextHit {
+  int line = 0;
+  int equation = 0;
+  std::string after;   ///< the normalised text after the token (up to 12 characters)
+  std::string before;  ///< the normalised text before the token (up to 12 characters)
+};
+
+/// Every occurrence of `token` (normalised: no braces, no blanks) not preceded by a letter or
+/// a backslash.
+std::vector<TextHit> find_symbol(const std::vector<PaperChunk>& text, std::string_view token);
+
+ClaimResult check_assumptions_stated(const std::vector<PaperChunk>& text);
+ClaimResult check_dbar1_defined(const std::vector<PaperChunk>& text);
+ClaimResult check_t1_defined(const std::vector<PaperChunk>& text);
+ClaimResult check_omega_hat_d(const std::vector<PaperChunk>& text);
+ClaimResult check_smoothing_constants(const std::vector<PaperChunk>& text);
+/// `k11, p, k12, q`: the scenario gains, for the margins of the reading.
+ClaimResult check_gain_condition(const std::vector<PaperChunk>& text, double k11, double p,
+                                 double k12, double q);
+
+void register_theorem1_statement_claims(Registry& r);
+
+}  // namespace ppfxt::numeric
