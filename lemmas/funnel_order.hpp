@@ -97,7 +97,12 @@ struct FunnelOrder {
   double t = 0;    ///< crosses: the earliest t found with K_u - K_l <= margin; else the argmin
   double gap = 0;  ///< K_u - K_l at t (double)
   std::uint64_t intervals = 0;  ///< intervals evaluated
+  /// crosses: the smallest K_u - K_l on a grid of kFunnelMinGrid points of [t, Ts) and where.
+  double min_gap = 0, t_min = 0;
 };
+
+/// Grid of the reported minimum of a crossing funnel (a report, not a decision).
+inline constexpr int kFunnelMinGrid = 1024;
 
 /// Relative rounding margin of funnel_order in double: K_u - K_l is a sum of three terms each
 /// below |A_u| + |A_l| + E in size, evaluated with a few dozen roundings of the elementary
@@ -141,6 +146,12 @@ inline FunnelOrder funnel_order(PfVariant v, const PfParams<double>& p, bool as_
     if (g0 <= margin) {
       out.outcome = FunnelOrder::Outcome::crosses;
       out.t = I.t0, out.gap = g0;
+      out.min_gap = g0, out.t_min = I.t0;
+      for (int k = 1; k < kFunnelMinGrid; ++k) {
+        const double t = I.t0 + (p.Ts - I.t0) * k / kFunnelMinGrid;
+        const double g = Au * u(t) - Al * l(t) + E;
+        if (g < out.min_gap) out.min_gap = g, out.t_min = t;
+      }
       return out;  // intervals are taken left to right: the earliest crossing found
     }
     if (lower(I.u0, I.u1, I.l0, I.l1) > margin) continue;
@@ -164,7 +175,9 @@ inline std::string funnel_crossing_message(PfVariant v, const PfParams<double>& 
   char head[160];
   if (o.outcome == FunnelOrder::Outcome::crosses) {
     std::snprintf(head, sizeof head,
-                  "the funnel crosses: K_u(t) - K_l(t) = %.6g <= 0 at t = %.9g s", o.gap, o.t);
+                  "the funnel crosses: K_u(t) - K_l(t) reaches 0 at t = %.9g s (and %.6g at t = "
+                  "%.6g s)",
+                  o.t, o.min_gap, o.t_min);
   } else {
     std::snprintf(head, sizeof head,
                   "the funnel is not resolved in double: K_u(t) - K_l(t) = %.6g at t = %.9g s",
