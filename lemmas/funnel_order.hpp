@@ -52,6 +52,39 @@ T funnel_shape(PfVariant v, PfSide side, const T& t, const PfParams<T>& p,
   return pf_shape_pre(v, t, p.Ts, misprint ? p.a_l : p.a_u, misprint ? p.b_l : p.b_u, p.b_u);
 }
 
+/// The shape g of (23)-(28) (corrected (28)) written with E = exp(-x), x = a t/(Ts - t) + b, for
+/// ball arithmetic: cosh and sinh of a wide ball (x spans decades near Ts) enclose 0 and 1/cosh is
+/// then unbounded, while E stays in a tight enclosure of small numbers. Same value as
+/// pf_shape_pre (1/sech b = (e^b + e^-b)/2, 1/csch b = (e^b - e^-b)/2, 1/(coth b - 1) =
+/// (e^(2b) - 1)/2):
+///   sech: (e^b + e^-b) E/(1 + E^2);  csch: (e^b - e^-b) E/(1 - E^2);
+///   coth: (e^(2b) - 1) E^2/(1 - E^2);  exp: (21)/(22) itself.  t < Ts, a, b > 0.
+template <class T>
+T funnel_shape_stable(PfVariant v, const T& t, const T& Ts, const T& a, const T& b) {
+  if (v == PfVariant::exp) return (Ts - t) / Ts * exp(T(1) - Ts / (Ts - t));  // (21)/(22)
+  const T E = exp(-(a * t / (Ts - t) + b));
+  const T E2 = E * E;
+  switch (v) {
+    case PfVariant::sech:
+      return (exp(b) + exp(-b)) * E / (T(1) + E2);
+    case PfVariant::csch:
+      return (exp(b) - exp(-b)) * E / (T(1) - E2);
+    case PfVariant::coth:
+      return (exp(T(2) * b) - T(1)) * E2 / (T(1) - E2);
+    case PfVariant::exp:
+      break;
+  }
+  return (Ts - t) / Ts * exp(T(1) - Ts / (Ts - t));
+}
+
+/// K_u(t) - K_l(t) on [0, Ts) from funnel_shape_stable (corrected (28)).
+template <class T>
+T funnel_gap_stable(PfVariant v, const T& t, const PfParams<T>& p) {
+  return (p.e0 + p.delta_u - p.einf_u) * funnel_shape_stable(v, t, p.Ts, p.a_u, p.b_u) -
+         (p.e0 - p.delta_l + p.einf_l) * funnel_shape_stable(v, t, p.Ts, p.a_l, p.b_l) + p.einf_l +
+         p.einf_u;
+}
+
 /// The amplitudes A_l, A_u of (21)-(28).
 template <class T>
 T funnel_amplitude(PfSide side, const PfParams<T>& p) {

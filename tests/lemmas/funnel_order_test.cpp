@@ -51,6 +51,21 @@ TEST(FunnelOrder, GapMatchesMpmathAndTheEnds) {
   }
 }
 
+TEST(FunnelOrder, StableShapeIsThePrintedOne) {
+  // The exp(-x) form the ball searches use, against (23)-(28) as printed, in double.
+  for (PfVariant v : {PfVariant::exp, PfVariant::sech, PfVariant::csch, PfVariant::coth}) {
+    for (double t : {0.0, 0.1, 0.4, 0.8, 1.1}) {
+      for (double a : {0.3, 1.0, 3.0}) {
+        for (double b : {0.2, 1.0, 4.0}) {
+          const double printed = pf_shape_pre(v, t, 1.2, a, b, b);
+          EXPECT_NEAR(funnel_shape_stable(v, t, 1.2, a, b), printed, 1e-13 * printed + 1e-300)
+              << pf_name(v) << " t " << t << " a " << a << " b " << b;
+        }
+      }
+    }
+  }
+}
+
 TEST(FunnelOrder, FindsTheFirstCrossing) {
   for (const auto& k : kKnown) {
     SCOPED_TRACE(std::string(pf_name(k.v)));

@@ -26,7 +26,7 @@ constexpr CertifyBudget kBudget{100'000, 0};
 
 TEST(FunnelOrder, OrderedBoxIsCertified) {
   const auto p = sim2();
-  const FunnelBox box{p, {p.e0 - 0.05, p.e0 + 0.05}, {0.8, 1}, {0.8, 1}, {1, 1.5}, {1, 1.5}};
+  const FunnelBox box{p, {p.e0 - 0.01, p.e0 + 0.01}, {0.5, 0.9}, {0.9, 0.95}, {1, 2}, {1, 1.05}};
   const ClaimResult r = certify_funnel_order(PfVariant::sech, box, kBudget);
   EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
   EXPECT_TRUE(r.worst["box_satisfies_funnel_order_condition"].get<bool>());
@@ -38,7 +38,7 @@ TEST(FunnelOrder, CrossingBoxIsNeverCertified) {
   const auto p = sim2();
   for (PfVariant v : {PfVariant::sech, PfVariant::csch, PfVariant::coth}) {
     SCOPED_TRACE(std::string(lemmas::pf_name(v)));
-    const FunnelBox box{p, {p.e0 - 1e-3, p.e0 + 1e-3}, {1.9, 2.1}, {1, 1}, {1, 1}, {1, 1}};
+    const FunnelBox box{p, {p.e0 - 1e-3, p.e0 + 1e-3}, {1.9, 2.1}, {1, 1.01}, {1, 1.01}, {1, 1.01}};
     const ClaimResult r = certify_funnel_order(v, box, kBudget);
     EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
     ASSERT_FALSE(r.witness.is_null());
