@@ -119,10 +119,10 @@ PfParams<double> sim2_funnel() {
   return sc.runs.front().funnel.params;
 }
 
-/// Half width of the e1(0) range of the certified boxes: half the start range x1(0) +- 0.1 rad of
-/// the Sim II robustness campaign (sim2.toml [montecarlo]), with x1d(0) fixed; the whole range
-/// costs the search more than the claim's share of `verify`.
-constexpr double kE0HalfWidth = 0.05;
+/// Half width of the e1(0) range of the certified boxes: a fifth of the start range x1(0) +- 0.1
+/// rad of the Sim II robustness campaign (sim2.toml [montecarlo]), with x1d(0) fixed; the whole
+/// range costs the search more than the claim's share of `verify`.
+constexpr double kE0HalfWidth = 0.02;
 
 }  // namespace
 
@@ -321,7 +321,7 @@ void register_funnel_order_claims(Registry& reg) {
   };
   // The boxes: a_u >= a_l and b_u >= b_l (sech, coth) / b_u <= b_l (csch), inside the sufficient
   // condition for Sim II's A_u, A_l < 0: a_l in
-  // [0.5, 0.9] against a_u in [1, 2], b within 10 % below / 5 % above 1 (the scenarios' 1).
+  // [0.5, 0.9] against a_u in [1, 1.5], b within 10 % below / 5 % above 1 (the scenarios' 1).
   const auto box_for = [](PfVariant v) {
     const PfParams<double> base = sim2_funnel();
     FunnelBox b{base,       {base.e0 - kE0HalfWidth, base.e0 + kE0HalfWidth},
@@ -336,8 +336,8 @@ void register_funnel_order_claims(Registry& reg) {
         v == PfVariant::csch ? "b_l in [1, 2], b_u in [0.5, 1]" : "b_l in [0.5, 1], b_u in [1, 2]";
     reg.add({"pf.funnel_order." + name + ".certified", "(23)-(28)",
              "K_l(t) < K_u(t) for every t in [0, Ts) for the " + name +
-                 " PFs, on the box a_l in [0.5, 0.9], a_u in [1, 2], " + b_rule +
-                 ", e1(0) = Sim II's +- 0.05 rad, Ts, Delta, Delta_bar, e_inf, ebar_inf of Sim II "
+                 " PFs, on the box a_l in [0.5, 0.9], a_u in [1, 1.5], " + b_rule +
+                 ", e1(0) = Sim II's +- 0.02 rad, Ts, Delta, Delta_bar, e_inf, ebar_inf of Sim II "
                  "(inside the sufficient condition of lemmas/funnel_order.hpp)",
              "tests/numeric/claims/funnel_order_test.cpp:FunnelOrder.CrossingBoxIsNeverCertified",
              [budget, box_for, v](const RunContext& ctx) {

@@ -122,8 +122,12 @@ std::vector<TextHit> find_symbol(const std::vector<PaperChunk>& text, std::strin
       const std::string n = normalise(raw);
       for (std::size_t pos = n.find(token); pos != std::string::npos;
            pos = n.find(token, pos + 1)) {
+        // A token that starts with a letter must start a word (a command "\\..." always does).
         const char prev = pos ? n[pos - 1] : ' ';
-        if (std::isalpha(static_cast<unsigned char>(prev)) || prev == '\\') continue;
+        if (std::isalnum(static_cast<unsigned char>(token.front())) &&
+            (std::isalpha(static_cast<unsigned char>(prev)) || prev == '\\')) {
+          continue;
+        }
         const std::size_t after = pos + token.size();
         // A digit right after "t_1" would be another symbol (t_10).
         if (after < n.size() && std::isdigit(static_cast<unsigned char>(n[after])) &&
@@ -143,9 +147,9 @@ std::vector<TextHit> find_symbol(const std::vector<PaperChunk>& text, std::strin
 
 ClaimResult check_assumptions_stated(const std::vector<PaperChunk>& text) {
   ClaimResult r;
-  const auto envs = find_symbol(text, "\\begin{assumption}");
-  const auto decl = find_symbol(text, "\\newtheorem{assumption}");
-  const auto cited = find_symbol(text, "Assumptions1-2");
+  const auto envs = find_symbol(text, "\\beginassumption");
+  const auto decl = find_symbol(text, "\\newtheoremassumption");
+  const auto cited = find_symbol(text, "\\emphAssumptions1-2");
   r.samples = envs.size();
   r.worst = {{"environments", hits_json(envs)},
              {"newtheorem", hits_json(decl)},

@@ -43,8 +43,8 @@ struct TextHit {
   std::string before;  ///< the normalised text before the token (up to 12 characters)
 };
 
-/// Every occurrence of `token` (normalised: no braces, no blanks) not preceded by a letter or
-/// a backslash.
+/// Every occurrence of `token` (normalised: no braces, no blanks); a token that starts with a
+/// letter or digit only where it starts a word (not after a letter or a backslash).
 std::vector<TextHit> find_symbol(const std::vector<PaperChunk>& text, std::string_view token);
 
 ClaimResult check_assumptions_stated(const std::vector<PaperChunk>& text);

@@ -41,9 +41,9 @@ TEST(Theorem1Statement, ExcerptIsThePapersText) {
   if (!std::filesystem::exists(kSeedPath)) {
     // Without the source, the excerpt's own numbering is checked: (36)-(39) where they belong.
     const auto uses = find_symbol(theorem1_excerpt(), "\\bard_1");
-    ASSERT_EQ(uses.size(), 2u);
+    ASSERT_EQ(uses.size(), 3u);
     EXPECT_EQ(uses[0].equation, 38);
-    EXPECT_EQ(uses[1].equation, 39);
+    EXPECT_EQ(uses[2].equation, 39);
     return;
   }
   std::ifstream in(kSeedPath);
