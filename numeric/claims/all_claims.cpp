@@ -1,5 +1,6 @@
 #include "numeric/claims/all_claims.hpp"
 
+#include "numeric/claims/funnel_order.hpp"
 #include "numeric/claims/inequality_lemma5_6.hpp"
 #include "numeric/claims/inequality_lemma7.hpp"
 #include "numeric/claims/inequality_lemma8.hpp"
@@ -7,6 +8,7 @@
 #include "numeric/claims/settling_lemma2_3.hpp"
 #include "numeric/claims/settling_lemma4.hpp"
 #include "numeric/claims/theorem1_proof.hpp"
+#include "numeric/claims/theorem1_statement.hpp"
 
 namespace ppfxt::numeric {
 
@@ -27,8 +29,10 @@ Registry build_registry() {
   register_settling_claims(r);
   register_inequality_claims(r);
   register_certified_claims(r);
+  register_funnel_order_claims(r);
   register_closed_loop_claims(r);
   theorem1::register_theorem1_proof_claims(r);
+  register_theorem1_statement_claims(r);
   return r;
 }
 
