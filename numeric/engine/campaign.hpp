@@ -16,17 +16,24 @@
 // every kProgressEvery samples of a block, from the worker threads, then (owned, owned) once all
 // are done.
 //
+// ctx.states (numeric/engine/campaign_state.hpp): in record mode the accumulator's state() is
+// kept after the campaign; in replay mode no sample is evaluated and the merge of the recorded
+// shards' accumulators is returned.
+//
 // Throws std::logic_error when ctx.claim is empty (the stream key would not be the claim's);
 // an exception of fn propagates (that of the lowest failing block) once every thread stopped.
 #pragma once
 
 #include <atomic>
+#include <concepts>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "numeric/engine/campaign_state.hpp"
 #include "numeric/engine/claim.hpp"
 #include "numeric/engine/sampler.hpp"
 #include "numeric/engine/workers.hpp"
@@ -54,6 +61,13 @@ struct CampaignPlan {
 /// numeric/engine/campaign.cpp).
 CampaignPlan plan_campaign(const Shard& shard, std::uint64_t n);
 
+/// An accumulator that a shard can keep and a merge rebuild (numeric/engine/campaign_state.hpp).
+template <class Acc>
+concept StatefulAccumulator = requires(const Acc& a, Acc& b, const nlohmann::json& j) {
+  { a.state() } -> std::convertible_to<nlohmann::json>;
+  b.load_state(j);
+};
+
 template <class Make, class Fn>
 auto run_campaign(const RunContext& ctx, std::uint64_t n, Make&& make, Fn&& fn) {
   using Acc = decltype(make());
@@ -61,6 +75,20 @@ auto run_campaign(const RunContext& ctx, std::uint64_t n, Make&& make, Fn&& fn) 
     throw std::logic_error(
         "run_campaign: RunContext::claim is empty (the sample streams are keyed "
         "on the claim id: run the claim through Registry::run_one)");
+  }
+  const std::string claim(ctx.claim);
+  if (ctx.states && ctx.states->mode() == CampaignStates::Mode::replay) {
+    if constexpr (StatefulAccumulator<Acc>) {
+      std::unique_ptr<Acc> acc(new Acc(make()));
+      for (const auto& state : ctx.states->next_replay(claim)) {
+        Acc part(make());
+        part.load_state(state);
+        acc->merge(part);
+      }
+      return std::move(*acc);
+    } else {
+      throw std::logic_error("merge: claim " + claim + " has a campaign that keeps no state");
+    }
   }
   const CampaignPlan plan = plan_campaign(ctx.shard, n);
   std::vector<std::unique_ptr<Acc>> accs(plan.blocks);
@@ -81,6 +109,13 @@ auto run_campaign(const RunContext& ctx, std::uint64_t n, Make&& make, Fn&& fn) 
   });
   ctx.report(plan.owned, plan.owned);
   for (std::uint64_t b = 1; b < plan.blocks; ++b) accs[0]->merge(*accs[b]);
+  if (ctx.states) {
+    if constexpr (StatefulAccumulator<Acc>) {
+      ctx.states->record(claim, accs[0]->state());
+    } else {
+      ctx.states->mark_unmergeable(claim);
+    }
+  }
   return std::move(*accs[0]);
 }
 

@@ -85,6 +85,8 @@ struct Progress {
   virtual void finish(std::string_view claim_id, Verdict verdict, double seconds) = 0;
 };
 
+class CampaignStates;  // numeric/engine/campaign_state.hpp
+
 struct RunContext {
   std::uint64_t seed = 20261212;  ///< --seed
   std::uint64_t samples = 0;      ///< --samples: 0 = each claim's own default
@@ -93,6 +95,9 @@ struct RunContext {
   unsigned threads = 0;           ///< 0 = hardware concurrency (numeric/engine/workers.hpp)
   std::uint64_t max_boxes = 0;    ///< interval certificates: box budget (0 = each one's own)
   double max_seconds = 0;         ///< interval certificates: time budget in s (0 = none)
+  /// Shard runs and their merge: the campaigns' accumulators kept or replayed
+  /// (numeric/engine/campaign_state.hpp); null = neither.
+  CampaignStates* states = nullptr;
   /// The id of the claim being checked, set by Registry::run_one from its ClaimSpec: the key of
   /// the claim's sample streams (numeric/engine/campaign.hpp) and the name progress is shown under.
   std::string_view claim;

@@ -120,6 +120,33 @@ class MarginTally {
     }
   }
 
+  /// The tally as JSON and back (numeric/engine/campaign_state.hpp): a shard keeps it, a merge
+  /// rebuilds it; load_state(state()) gives the same tally (doubles at 17 digits round-trip).
+  nlohmann::json state() const {
+    const auto opt = [](const std::optional<nlohmann::json>& j) {
+      return j ? *j : nlohmann::json(nullptr);
+    };
+    return {{"samples", samples_},         {"rechecks", rechecks_},
+            {"violations", violations_},   {"worst_relative_margin", worst_ ? worst_rel_ : 0.0},
+            {"worst_index", worst_index_}, {"witness_index", witness_index_},
+            {"worst", opt(worst_)},        {"witness", opt(witness_)}};
+  }
+  void load_state(const nlohmann::json& j) {
+    samples_ = j.at("samples").get<std::uint64_t>();
+    rechecks_ = j.at("rechecks").get<std::uint64_t>();
+    violations_ = j.at("violations").get<std::uint64_t>();
+    worst_index_ = j.at("worst_index").get<std::uint64_t>();
+    witness_index_ = j.at("witness_index").get<std::uint64_t>();
+    worst_.reset();
+    witness_.reset();
+    worst_rel_ = std::numeric_limits<double>::infinity();
+    if (!j.at("worst").is_null()) {
+      worst_ = j.at("worst");
+      worst_rel_ = j.at("worst_relative_margin").get<double>();
+    }
+    if (!j.at("witness").is_null()) witness_ = j.at("witness");
+  }
+
   std::uint64_t samples() const { return samples_; }
   std::uint64_t rechecks() const { return rechecks_; }
   std::uint64_t violations() const { return violations_; }
