@@ -11,15 +11,21 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <sstream>
 
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/distribution.hpp"
+#include "app/merge.hpp"
+#include "app/montecarlo_output.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/section4.hpp"
+#include "numeric/engine/sampler.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/json_text.hpp"
 
@@ -145,18 +151,8 @@ void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarlo
 }
 
 int run_montecarlo_command(const MonteCarloCliOptions& o) {
-  numeric::Scenario sc;
-  try {
-    sc = numeric::load_scenario(o.scenario);
-    for (const auto& r : sc.runs) (void)numeric::make_law(r);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  if (!sc.montecarlo) {
-    throw UsageError(o.scenario +
-                     ": has no [montecarlo] section (the ranges of the campaign: README, "
-                     "\"ppfxt montecarlo\")");
-  }
+  const CampaignScenario cs = load_campaign_scenario(o.scenario);
+  const numeric::Scenario& sc = cs.scenario;
   numeric::MonteCarloOptions mo;
   mo.runs = parse_count("runs", o.runs, 1, kMaxRuns, "Monte Carlo runs");
   mo.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
@@ -164,8 +160,18 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
   mo.shard = parse_shard(o.shard);
   mo.threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
-  const std::uint64_t owned =
-      mo.runs / mo.shard.count + (mo.shard.index < mo.runs % mo.shard.count);
+  Distribution* dist = distribution();
+  if (dist) {
+    if (mo.shard.count != 1) {
+      throw UsageError(
+          "--shard: ppfxt-mpi gives each process its shard (rank/size); leave "
+          "--shard out");
+    }
+    mo.shard = dist->shard;
+  }
+  // The size limit concerns what is written: under ppfxt-mpi the writer writes all runs.
+  const numeric::Shard written = dist ? numeric::Shard{} : mo.shard;
+  const std::uint64_t owned = mo.runs / written.count + (written.index < mo.runs % written.count);
   const std::uint64_t estimate = owned * numeric::campaign_laws(sc).size() * kBytesPerRecord;
   if (estimate > kMaxOutputBytes && !o.allow_large_output) {
     throw UsageError(fmt::format(
@@ -174,47 +180,100 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
         owned, numeric::campaign_laws(sc).size(), static_cast<double>(estimate) / 1e9,
         static_cast<double>(kMaxOutputBytes) / 1e9));
   }
-  StagedOutput output("out", o.out, montecarlo_output_owned);
-  const std::filesystem::path& dir = output.staging();
+  std::optional<StagedOutput> output;
+  if (!dist || dist->writes) output.emplace("out", o.out, montecarlo_output_owned);
   std::unique_ptr<TerminalProgress> bar;
-  if (stderr_is_terminal()) {
+  if (stderr_is_terminal() && (!dist || dist->writes)) {
     bar = std::make_unique<TerminalProgress>();
     bar->start("montecarlo");
   }
   mo.progress = bar.get();
-  const numeric::MonteCarloResult res = numeric::run_montecarlo(sc, mo);
+  numeric::MonteCarloResult res = numeric::run_montecarlo(sc, mo);
   if (bar) fmt::print(stderr, "\r\033[K");  // the bar line is not kept
+  nlohmann::json j = montecarlo_report(cs, mo, res);
+  if (dist) {
+    const std::vector<std::string> parts = dist->gather(dump_json(j));
+    if (!dist->writes) return kDone;
+    std::vector<ShardReport> shards;
+    for (std::size_t r = 0; r < parts.size(); ++r) {
+      shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
+    }
+    MergedMonteCarlo merged = merge_montecarlo_reports(shards);
+    j = std::move(merged.report);
+    res = std::move(merged.result);
+  }
+  output->write([&] { write_montecarlo_output(sc, j, res, output->staging()); });
+  output->commit();
+  print_montecarlo_summary(j, o.json, output->target() / "montecarlo.json");
+  return kDone;
+}
+
+}  // namespace
+
+CampaignScenario load_campaign_scenario(const std::string& path) {
+  CampaignScenario out;
+  try {
+    out.scenario = numeric::load_scenario(path);
+    for (const auto& r : out.scenario.runs) (void)numeric::make_law(r);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (!out.scenario.montecarlo) {
+    throw UsageError(path +
+                     ": has no [montecarlo] section (the ranges of the campaign: README, "
+                     "\"ppfxt montecarlo\")");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  out.fnv1a = fmt::format("{:016x}", numeric::stream_key(bytes.str()));
+  return out;
+}
+
+nlohmann::json montecarlo_report(const CampaignScenario& cs, const numeric::MonteCarloOptions& mo,
+                                 const numeric::MonteCarloResult& res) {
   nlohmann::json j = numeric::to_json(res);
   j["tool"] = "ppfxt";
-  j["scenario"] = sc.name;
-  j["source"] = sc.source;
+  j["version"] = PPFXT_VERSION;
+  j["scenario"] = cs.scenario.name;
+  j["source"] = cs.scenario.source;
+  j["scenario_fnv1a"] = cs.fnv1a;
   j["seed"] = mo.seed;
   j["runs"] = mo.runs;
   j["shard"] = fmt::format("{}/{}", mo.shard.index, mo.shard.count);
+  return j;
+}
+
+void write_montecarlo_output(const numeric::Scenario& sc, const nlohmann::json& j,
+                             const numeric::MonteCarloResult& res,
+                             const std::filesystem::path& dir) {
   const auto laws = numeric::campaign_laws(sc);
-  output.write([&] {
-    write_runs_csv(dir / "runs.csv", res);
-    for (const auto& s : j["summary"]) {
-      for (const numeric::RunSpec* l : laws) {
-        if (l->name != s["name"]) continue;
-        numeric::write_run_csv(
-            dir / ("worst_" + l->name + ".csv"),
-            numeric::resimulate(sc, *l, mo.seed, s["worst_run"].get<std::uint64_t>()));
-      }
+  const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
+  write_runs_csv(dir / "runs.csv", res);
+  for (const auto& s : j.at("summary")) {
+    for (const numeric::RunSpec* l : laws) {
+      if (l->name != s["name"]) continue;
+      numeric::write_run_csv(
+          dir / ("worst_" + l->name + ".csv"),
+          numeric::resimulate(sc, *l, seed, s["worst_run"].get<std::uint64_t>()));
     }
-    if (numeric::gnuplot_available()) draw_figures(sc, res, dir);
-    std::ofstream out(dir / "montecarlo.json");
-    out << dump_json(j) << "\n";
-    out.close();
-    if (!out) throw std::runtime_error("cannot write montecarlo.json (disk full?)");
-  });
-  output.commit();
-  if (o.json) {
-    print_json(j["summary"]);
-    return kDone;
   }
-  fmt::print("{}: {} runs (shard {}), seed {}\n", sc.name, mo.runs, j["shard"].get<std::string>(),
-             mo.seed);
+  if (numeric::gnuplot_available()) draw_figures(sc, res, dir);
+  std::ofstream out(dir / "montecarlo.json");
+  out << dump_json(j) << "\n";
+  out.close();
+  if (!out) throw std::runtime_error("cannot write montecarlo.json (disk full?)");
+}
+
+void print_montecarlo_summary(const nlohmann::json& j, bool json,
+                              const std::filesystem::path& where) {
+  if (json) {
+    print_json(j["summary"]);
+    return;
+  }
+  fmt::print("{}: {} runs (shard {}), seed {}\n", j["scenario"].get<std::string>(),
+             j["runs"].get<std::uint64_t>(), j["shard"].get<std::string>(),
+             j["seed"].get<std::uint64_t>());
   fmt::print("{:<18} {:>6} {:>9} {:>19} {:>12} {:>12} {:>12} {:>6}\n", "law", "runs", "in funnel",
              "95% Clopper-Pearson", "median cost", "p95 |u1|pk", "p95 |e1|>Ts", "worst");
   for (const auto& s : j["summary"]) {
@@ -227,11 +286,8 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
                q["integral_u1_sq"]["median"].get<double>(), q["peak_abs_u1"]["p95"].get<double>(),
                q["max_abs_e1_after_Ts"]["p95"].get<double>(), s["worst_run"].get<std::uint64_t>());
   }
-  fmt::print("report: {}\n", (output.target() / "montecarlo.json").string());
-  return kDone;
+  fmt::print("report: {}\n", where.string());
 }
-
-}  // namespace
 
 Command add_montecarlo_command(CLI::App& root) {
   auto options = std::make_shared<MonteCarloCliOptions>();

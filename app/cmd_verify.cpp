@@ -14,15 +14,19 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <regex>
 
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/distribution.hpp"
 #include "app/figures.hpp"
+#include "app/merge.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "app/verify_outcome.hpp"
+#include "app/verify_report.hpp"
 #include "numeric/claims/all_claims.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/report.hpp"
@@ -55,14 +59,6 @@ struct VerifyOptions {
   bool list = false;
 };
 
-numeric::Registry full_registry() {
-  numeric::Registry r = numeric::build_registry();
-#ifdef PPFXT_VERIFY_WITH_SYMBOLIC
-  symbolic::register_symbolic_claims(r);
-#endif
-  return r;
-}
-
 int run_verify(const VerifyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   numeric::RunContext ctx;
@@ -73,7 +69,7 @@ int run_verify(const VerifyOptions& o) {
                                                "samples per sampled claim; leave --samples out "
                                                "for each claim's own default");
   ctx.shard = parse_shard(o.shard);
-  const numeric::Registry registry = full_registry();
+  const numeric::Registry registry = verify_registry();
   std::vector<const numeric::ClaimSpec*> selected;
   for (const auto& s : registry.specs()) {
     if (numeric::glob_match(o.only, s.id)) selected.push_back(&s);
@@ -94,17 +90,88 @@ int run_verify(const VerifyOptions& o) {
     return kDone;
   }
 
+  Distribution* dist = distribution();
+  if (dist) {
+    if (ctx.shard.count != 1) {
+      throw UsageError(
+          "--shard: ppfxt-mpi gives each process its shard (rank/size); leave --shard out");
+    }
+    ctx.shard = dist->shard;
+  }
   // The output location is checked before any claim runs; the report and the figures are
   // written into a staging folder that replaces --out as a whole (app/output_dir.hpp).
-  StagedOutput output("out", o.out, verify_output_owned);
+  std::optional<StagedOutput> output;
+  if (!dist || dist->writes) output.emplace("out", o.out, verify_output_owned);
 
+  // A shard keeps its campaigns' accumulators for the merge (numeric/engine/campaign_state.hpp).
+  numeric::CampaignStates states(numeric::CampaignStates::Mode::record);
+  if (ctx.shard.count > 1) ctx.states = &states;
   std::unique_ptr<TerminalProgress> progress;
-  if (stderr_is_terminal()) progress = std::make_unique<TerminalProgress>();
+  if (stderr_is_terminal() && (!dist || dist->writes))
+    progress = std::make_unique<TerminalProgress>();
   ctx.progress = progress.get();
-  const std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
-  const double check_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
+  VerifyRun run;
+  run.seed = ctx.seed;
+  run.samples = ctx.samples;
+  run.shard = ctx.shard;
+  run.only = o.only;
+  run.json = o.json;
+  run.strict = Strictness{o.strict, o.strict_undecided};
+  run.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json shard_state =
+      ctx.states ? shard_state_json(records, states) : nlohmann::json(nullptr);
+  if (dist) {
+    numeric::ReportRun rr;
+    rr.version = PPFXT_VERSION;
+    rr.seed = run.seed;
+    rr.samples = run.samples;
+    rr.shard = run.shard;
+    rr.only = run.only;
+    rr.shard_state = shard_state;
+    const std::vector<std::string> parts =
+        dist->gather(dump_json(numeric::report_json(records, rr)));
+    if (!dist->writes) return kDone;
+    std::vector<ShardReport> shards;
+    for (std::size_t r = 0; r < parts.size(); ++r) {
+      shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
+    }
+    MergedVerify merged = merge_verify_reports(shards, registry, ctx.threads);
+    records = std::move(merged.records);
+    run.shard = numeric::Shard{};
+    run.check_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return write_verify_output(*output, records, run);
+  }
+  return write_verify_output(*output, records, run, shard_state);
+}
 
+}  // namespace
+
+numeric::Registry verify_registry() {
+  numeric::Registry r = numeric::build_registry();
+#ifdef PPFXT_VERIFY_WITH_SYMBOLIC
+  symbolic::register_symbolic_claims(r);
+#endif
+  return r;
+}
+
+nlohmann::json shard_state_json(const std::vector<numeric::ClaimRecord>& records,
+                                const numeric::CampaignStates& states) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& r : records) {
+    nlohmann::json findings = nlohmann::json::array();
+    for (const auto& f : r.result.findings) findings.push_back(numeric::to_json(f));
+    out[r.spec->id] = {{"campaigns", states.recorded(r.spec->id)},
+                       {"unmergeable", states.unmergeable(r.spec->id)},
+                       {"findings", findings}};
+  }
+  return out;
+}
+
+int write_verify_output(StagedOutput& output, const std::vector<numeric::ClaimRecord>& records,
+                        const VerifyRun& vr, const nlohmann::json& shard_state) {
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<fs::path> figures;
   if (numeric::gnuplot_available()) {
     output.write([&] { figures = draw_verify_figures(output.staging() / "figures"); });
@@ -114,20 +181,22 @@ int run_verify(const VerifyOptions& o) {
 
   numeric::ReportRun run;
   run.version = PPFXT_VERSION;
-  run.seed = ctx.seed;
-  run.samples = ctx.samples;
-  run.shard = ctx.shard;
-  run.only = o.only;
-  run.wall_seconds = check_seconds;
+  run.seed = vr.seed;
+  run.samples = vr.samples;
+  run.shard = vr.shard;
+  run.only = vr.only;
+  run.wall_seconds = vr.check_seconds;
+  run.shard_state = shard_state;
   numeric::ReportFiles staged;
   output.write([&] { staged = numeric::write_report(output.staging(), records, run); });
   output.commit();
   const numeric::ReportFiles files{output.final_path(staged.json),
                                    output.final_path(staged.markdown)};
   for (auto& f : figures) f = output.final_path(f);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = vr.check_seconds +
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  if (o.json) {
+  if (vr.json) {
     print_json(numeric::report_json(records, run));
   } else {
     fmt::print("{:<40} {:<20} {:<10} {:>12} {:>9}\n", "claim", "source", "verdict", "samples",
@@ -140,12 +209,12 @@ int run_verify(const VerifyOptions& o) {
     fmt::print("\n{} claims, {} findings; report: {}, {}\n", records.size(), findings.size(),
                files.json.string(), files.markdown.string());
     for (const auto& f : figures) fmt::print("figure: {}\n", f.string());
-    fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, check_seconds);
+    fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, vr.check_seconds);
   }
-  return verify_exit_code(records, Strictness{o.strict, o.strict_undecided});
+  return verify_exit_code(records, vr.strict);
 }
 
-}  // namespace
+namespace {}  // namespace
 
 Command add_verify_command(CLI::App& root) {
   auto options = std::make_shared<VerifyOptions>();

@@ -98,17 +98,19 @@ nlohmann::json report_json(const std::vector<ClaimRecord>& records, const Report
     auto& n = counts[std::string(verdict_name(r.verdict()))];
     n = n.get<int>() + 1;
   }
-  return nlohmann::json{{"tool", "ppfxt"},
-                        {"version", run.version},
-                        {"seed", run.seed},
-                        {"run",
-                         {{"samples", run.samples},
-                          {"shard", shard_text(run.shard)},
-                          {"only", run.only},
-                          {"wall_seconds", run.wall_seconds}}},
-                        {"verdict_counts", std::move(counts)},
-                        {"claims", std::move(claims)},
-                        {"findings", std::move(findings)}};
+  nlohmann::json out{{"tool", "ppfxt"},
+                     {"version", run.version},
+                     {"seed", run.seed},
+                     {"run",
+                      {{"samples", run.samples},
+                       {"shard", shard_text(run.shard)},
+                       {"only", run.only},
+                       {"wall_seconds", run.wall_seconds}}},
+                     {"verdict_counts", std::move(counts)},
+                     {"claims", std::move(claims)},
+                     {"findings", std::move(findings)}};
+  if (!run.shard_state.is_null()) out["shard_state"] = run.shard_state;
+  return out;
 }
 
 std::string report_markdown(const std::vector<ClaimRecord>& records, const ReportRun& run) {

@@ -32,6 +32,9 @@ struct ReportRun {
   Shard shard{};                    ///< --shard K/N
   std::string only = "*";           ///< --only glob
   double wall_seconds = 0;          ///< wall time of the claim runs, seconds
+  /// A shard run's campaign states for `ppfxt merge` (app/verify_report.hpp), written as
+  /// "shard_state" when not null.
+  nlohmann::json shard_state = nullptr;
 };
 
 /// The findings of every record, in order, de-duplicated on (source, what).

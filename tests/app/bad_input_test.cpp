@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/app/run_exe.hpp"
 
@@ -250,6 +251,16 @@ std::vector<BadInput> cases() {
   add_scenario("runs = [\"proposed\"]", "runs = [\"nobody\"]", {"runs", "nobody"});
   add_scenario("kind = \"u1\"", "kind = \"u9\"", {"kind"});
   add_scenario("omega_c = 50.0", "omega_c = 0.0", {"cfb.omega_c"});
+  // merge: shard folders that are not one whole campaign (fixtures mc_s0 = shard 0/2 seed 1,
+  // mc_s1 = shard 1/2 seed 2), folders that hold no report.
+  add({"merge", "mc_s0", "--out", "m"}, {"shard 1/2 missing"});
+  add({"merge", "mc_s0", "mc_s0", "--out", "m"}, {"'mc_s0' and 'mc_s0' are both shard 0/2"});
+  add({"merge", "mc_s0", "mc_s1", "--out", "m"}, {"'mc_s0' and 'mc_s1'", "seed 1 against 2"});
+  add({"merge", "no_such_dir", "--out", "m"}, {"'no_such_dir' is not a folder"});
+  add({"merge", "foreign", "--out", "m"}, {"'foreign' holds no report"});
+  add({"merge", "old_rep", "--out", "m"}, {"'old_rep' is not the report of a shard run"});
+  add({"merge", "--out", "m"}, {"dirs"});
+  add({"merge", "mc_s0", "mc_s1"}, {"--out"});
   // The output size limit (about 3 x 10^8 rows of CSV), refused before any simulation.
   add_scenario("horizon = 1.5", "horizon = 10000.0",
                {"GB", "simulation.output_every", "--allow-large-output"});
@@ -292,6 +303,20 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
     fs::create_directories(dir.path / "old_rep" / "figures");
     std::ofstream(dir.path / "old_rep" / "verification.json") << "{}\n";
     std::ofstream(dir.path / "short.toml") << scenario;
+    for (int k = 0; k < 2; ++k) {
+      const fs::path shard = dir.path / ("mc_s" + std::to_string(k));
+      fs::create_directories(shard);
+      std::ofstream(shard / "montecarlo.json") << nlohmann::json{
+          {"tool", "ppfxt"},
+          {"version", "0"},
+          {"scenario", "sim2"},
+          {"source", "short.toml"},
+          {"scenario_fnv1a", "0"},
+          {"seed", k + 1},
+          {"runs", 2},
+          {"laws", {"proposed"}},
+          {"shard", std::to_string(k) + "/2"}}.dump();
+    }
     std::string expect_line;
     if (!bad.from.empty()) {
       std::string text = scenario;

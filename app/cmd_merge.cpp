@@ -1,0 +1,373 @@
+// ppfxt merge DIR... --out DIR [--scenario FILE] [--json] (DESIGN.md section 6): merges the
+// output folders of the runs `ppfxt verify --shard K/N` or `ppfxt montecarlo --shard K/N` of one
+// campaign (a Slurm job array, for instance) into the output of the whole campaign, identical to
+// the single run for the same seed, timings aside (app/merge.hpp says what is refused).
+// The merged folder holds what the single run writes: for verify verification.json,
+// verification.md and the figures; for montecarlo montecarlo.json, runs.csv, the worst runs
+// re-simulated (worst_<law>.csv) and the figures, drawn from the scenario file the shards name
+// (its "source"; --scenario FILE reads it from elsewhere, and its bytes must hash as the shards'
+// did). Bad input is exit 2 and nothing is written (--out is replaced as a whole,
+// app/output_dir.hpp).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include <fmt/core.h>
+
+#include "app/cli.hpp"
+#include "app/figures.hpp"
+#include "app/merge.hpp"
+#include "app/montecarlo_output.hpp"
+#include "app/output_dir.hpp"
+#include "app/verify_report.hpp"
+#include "numeric/engine/campaign_state.hpp"
+#include "numeric/report/gnuplot.hpp"
+#include "numeric/report/report.hpp"
+
+namespace ppfxt::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The keys montecarlo.json carries besides the campaign (app/montecarlo_output.hpp) that all
+/// shards of one campaign share; the merged report has them as they are.
+constexpr const char* kMonteCarloCommonKeys[] = {"tool",           "version", "scenario", "source",
+                                                 "scenario_fnv1a", "seed",    "runs",     "laws"};
+
+std::string show(const nlohmann::json& j) {
+  return j.is_string() ? j.get<std::string>() : j.dump();
+}
+
+/// Refuses shards that disagree on `key` (a JSON pointer into the report), naming two of them.
+void require_same(const std::vector<ShardReport>& shards, const nlohmann::json::json_pointer& key,
+                  const std::string& what) {
+  const ShardReport& first = shards.front();
+  for (const auto& s : shards) {
+    if (!s.report.contains(key)) {
+      throw UsageError(
+          fmt::format("'{}' is not the report of a shard run: it has no \"{}\"", s.name, what));
+    }
+    if (s.report.at(key) != first.report.at(key)) {
+      throw UsageError(fmt::format(
+          "'{}' and '{}' are not shards of one campaign: {} {} against {} (run every shard with "
+          "the same arguments but --shard)",
+          first.name, s.name, what, show(first.report.at(key)), show(s.report.at(key))));
+    }
+  }
+}
+
+/// Checks that the shards are 0/N ... N-1/N, each once; returns them sorted by K.
+std::vector<const ShardReport*> complete_shards(const std::vector<ShardReport>& shards) {
+  if (shards.empty()) throw UsageError("merge: no shard folders given");
+  std::map<std::uint64_t, const ShardReport*> by_index;
+  const numeric::Shard first = report_shard(shards.front().name, shards.front().report);
+  for (const auto& s : shards) {
+    const numeric::Shard k = report_shard(s.name, s.report);
+    if (k.count != first.count) {
+      throw UsageError(fmt::format(
+          "'{}' is shard {}/{} and '{}' is shard {}/{}: not shards of one campaign (another "
+          "shard count)",
+          shards.front().name, first.index, first.count, s.name, k.index, k.count));
+    }
+    const auto [it, fresh] = by_index.emplace(k.index, &s);
+    if (!fresh) {
+      throw UsageError(fmt::format("'{}' and '{}' are both shard {}/{} (a duplicated shard)",
+                                   it->second->name, s.name, k.index, k.count));
+    }
+  }
+  std::string missing;
+  for (std::uint64_t k = 0; k < first.count; ++k) {
+    if (!by_index.count(k))
+      missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", k, first.count);
+  }
+  if (!missing.empty()) {
+    throw UsageError(
+        fmt::format("shard {} missing: give the folders of all {} shards", missing, first.count));
+  }
+  std::vector<const ShardReport*> out;
+  for (const auto& [k, s] : by_index) out.push_back(s);
+  return out;
+}
+
+}  // namespace
+
+numeric::Shard report_shard(const std::string& name, const nlohmann::json& report) {
+  const nlohmann::json* text = nullptr;
+  if (report.contains("shard")) text = &report["shard"];
+  if (report.contains("run") && report["run"].is_object() && report["run"].contains("shard")) {
+    text = &report["run"]["shard"];
+  }
+  if (!text || !text->is_string()) {
+    throw UsageError(fmt::format("'{}' is not the report of a shard run: it names no shard", name));
+  }
+  try {
+    return parse_shard(text->get<std::string>());
+  } catch (const UsageError&) {
+    throw UsageError(fmt::format("'{}' is not the report of a shard run: shard '{}'", name,
+                                 text->get<std::string>()));
+  }
+}
+
+MergedMonteCarlo merge_montecarlo_reports(const std::vector<ShardReport>& shards) {
+  const std::vector<const ShardReport*> sorted = complete_shards(shards);
+  for (const char* key : kMonteCarloCommonKeys) {
+    require_same(shards, nlohmann::json::json_pointer("/" + std::string(key)), key);
+  }
+  const std::uint64_t runs = shards.front().report.at("runs").get<std::uint64_t>();
+  const std::size_t laws = shards.front().report.at("laws").size();
+  std::vector<numeric::MonteCarloResult> parts;
+  for (const ShardReport* s : sorted) {
+    const numeric::Shard k = report_shard(s->name, s->report);
+    try {
+      parts.push_back(numeric::from_json(s->report));
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError(fmt::format("'{}' is not the report of a shard run: {}", s->name, e.what()));
+    }
+    const std::uint64_t owned = runs / k.count + (k.index < runs % k.count);
+    bool own = parts.back().records.size() == owned * laws;
+    for (const auto& rec : parts.back().records) own = own && rec.index < runs && k.owns(rec.index);
+    if (!own) {
+      throw UsageError(
+          fmt::format("'{}' does not hold the {} runs of shard {}/{} of {} runs ({} records)",
+                      s->name, owned, k.index, k.count, runs, parts.back().records.size()));
+    }
+  }
+  MergedMonteCarlo out;
+  out.result = numeric::merge(parts);
+  out.report = numeric::to_json(out.result);
+  for (const char* key : kMonteCarloCommonKeys) out.report[key] = shards.front().report.at(key);
+  out.report["shard"] = "0/1";
+  return out;
+}
+
+namespace {
+
+numeric::Verdict verdict_of(const std::string& name, const std::string& claim) {
+  for (numeric::Verdict v : numeric::kAllVerdicts) {
+    if (numeric::verdict_name(v) == name) return v;
+  }
+  throw UsageError(fmt::format("claim {}: '{}' is not a verdict", claim, name));
+}
+
+/// A claim's JSON without its timing.
+nlohmann::json untimed(nlohmann::json j) {
+  j.erase("seconds");
+  return j;
+}
+
+/// The record of a claim that ran no campaign: every shard computed it whole, so it is taken
+/// from shard 0 once all agree.
+numeric::ClaimRecord record_from_json(const numeric::ClaimSpec& spec, const nlohmann::json& j,
+                                      const nlohmann::json& findings) {
+  numeric::ClaimRecord rec;
+  rec.spec = &spec;
+  rec.result.verdict = verdict_of(j.at("verdict").get<std::string>(), spec.id);
+  rec.result.samples = j.at("samples").get<std::uint64_t>();
+  rec.result.rechecks = j.at("rechecks").get<std::uint64_t>();
+  rec.result.worst = j.at("worst");
+  rec.result.witness = j.at("witness");
+  rec.result.tight = j.at("tight");
+  rec.result.evidence = j.at("evidence").get<std::string>();
+  rec.result.certificate = j.at("certificate");
+  for (const auto& f : findings) {
+    rec.result.findings.push_back({f.at("source").get<std::string>(),
+                                   f.at("what").get<std::string>(),
+                                   f.at("evidence").get<std::string>()});
+  }
+  rec.seconds = j.at("seconds").get<double>();
+  return rec;
+}
+
+}  // namespace
+
+MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
+                                  const numeric::Registry& registry, unsigned threads) {
+  const std::vector<const ShardReport*> sorted = complete_shards(shards);
+  using ptr = nlohmann::json::json_pointer;
+  require_same(shards, ptr("/tool"), "tool");
+  require_same(shards, ptr("/version"), "version");
+  require_same(shards, ptr("/seed"), "seed");
+  require_same(shards, ptr("/run/samples"), "samples");
+  require_same(shards, ptr("/run/only"), "claim selection (--only)");
+  std::vector<ShardReport> ids;
+  for (const ShardReport* s : sorted) {
+    nlohmann::json list = nlohmann::json::array();
+    if (!s->report.contains("claims") || !s->report.contains("shard_state")) {
+      throw UsageError(fmt::format(
+          "'{}' is not the report of a shard run: it has no \"claims\" or \"shard_state\" "
+          "(written by ppfxt verify --shard K/N with N > 1)",
+          s->name));
+    }
+    for (const auto& c : s->report["claims"]) list.push_back(c.at("id"));
+    ids.push_back({s->name, {{"ids", list}}});
+  }
+  require_same(ids, ptr("/ids"), "claim set");
+
+  MergedVerify out;
+  const nlohmann::json& first = sorted.front()->report;
+  out.seed = first.at("seed").get<std::uint64_t>();
+  out.samples = first.at("run").at("samples").get<std::uint64_t>();
+  out.only = first.at("run").at("only").get<std::string>();
+  numeric::CampaignStates replay(numeric::CampaignStates::Mode::replay);
+  numeric::RunContext ctx;
+  ctx.seed = out.seed;
+  ctx.samples = out.samples;
+  ctx.threads = threads;
+  ctx.states = &replay;
+  const auto& claims = first.at("claims");
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    const std::string id = claims[c].at("id").get<std::string>();
+    const numeric::ClaimSpec* spec = nullptr;
+    for (const auto& s : registry.specs()) {
+      if (s.id == id) spec = &s;
+    }
+    if (!spec) {
+      throw UsageError(
+          fmt::format("claim {} of the shards is not one this ppfxt knows (another "
+                      "version?)",
+                      id));
+    }
+    std::vector<std::vector<nlohmann::json>> campaigns;
+    for (const ShardReport* s : sorted) {
+      const auto& st = s->report.at("shard_state").at(id);
+      if (st.at("unmergeable").get<bool>()) {
+        throw UsageError(fmt::format(
+            "claim {} cannot be merged from shards: its campaign keeps no state to merge "
+            "(numeric/engine/campaign_state.hpp); run it unsharded, e.g. --only '{}'",
+            id, id));
+      }
+      const auto& mine = st.at("campaigns");
+      if (s == sorted.front()) campaigns.assign(mine.size(), {});
+      if (mine.size() != campaigns.size()) {
+        throw UsageError(fmt::format("claim {}: '{}' and '{}' ran different campaigns", id,
+                                     sorted.front()->name, s->name));
+      }
+      for (std::size_t k = 0; k < mine.size(); ++k) campaigns[k].push_back(mine[k]);
+    }
+    if (campaigns.empty()) {
+      for (const ShardReport* s : sorted) {
+        if (untimed(s->report["claims"][c]) != untimed(claims[c])) {
+          throw UsageError(fmt::format(
+              "claim {}: '{}' and '{}' report different results for a claim that runs whole on "
+              "every shard",
+              id, sorted.front()->name, s->name));
+        }
+      }
+      out.records.push_back(
+          record_from_json(*spec, claims[c], first.at("shard_state").at(id).at("findings")));
+      continue;
+    }
+    replay.set_replay(id, std::move(campaigns));
+    try {
+      out.records.push_back(numeric::Registry::run_one(*spec, ctx));
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError(
+          fmt::format("claim {}: a shard's state is not one a shard run writes: {}", id, e.what()));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+struct MergeOptions {
+  std::vector<std::string> dirs;
+  std::string out, scenario;
+  bool json = false;
+};
+
+nlohmann::json read_report(const fs::path& file, const std::string& dir) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw UsageError(fmt::format("'{}': cannot read {}", dir, file.string()));
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(fmt::format("'{}': {} is not JSON ({})", dir, file.string(), e.what()));
+  }
+}
+
+int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shards) {
+  MergedMonteCarlo merged = merge_montecarlo_reports(shards);
+  const std::string source =
+      o.scenario.empty() ? merged.report.at("source").get<std::string>() : o.scenario;
+  const CampaignScenario cs = load_campaign_scenario(source);
+  if (cs.fnv1a != merged.report.at("scenario_fnv1a").get<std::string>()) {
+    throw UsageError(fmt::format(
+        "--scenario: '{}' is not the scenario file the shards ran (its bytes hash to {}, the "
+        "shards' to {})",
+        source, cs.fnv1a, merged.report.at("scenario_fnv1a").get<std::string>()));
+  }
+  StagedOutput output("out", o.out, montecarlo_output_owned);
+  output.write([&] {
+    write_montecarlo_output(cs.scenario, merged.report, merged.result, output.staging());
+  });
+  output.commit();
+  print_montecarlo_summary(merged.report, o.json, output.target() / "montecarlo.json");
+  return kDone;
+}
+
+int merge_verify(const MergeOptions& o, const std::vector<ShardReport>& shards) {
+  const numeric::Registry registry = verify_registry();
+  const MergedVerify merged = merge_verify_reports(shards, registry, 0);
+  StagedOutput output("out", o.out, verify_output_owned);
+  VerifyRun run;
+  run.seed = merged.seed;
+  run.samples = merged.samples;
+  run.only = merged.only;
+  run.json = o.json;
+  return write_verify_output(output, merged.records, run);
+}
+
+int run_merge(const MergeOptions& o) {
+  std::vector<ShardReport> shards;
+  std::optional<bool> montecarlo;
+  for (const auto& d : o.dirs) {
+    const fs::path dir(d);
+    if (!fs::is_directory(dir)) throw UsageError(fmt::format("'{}' is not a folder", d));
+    const bool mc = fs::exists(dir / "montecarlo.json"),
+               ver = fs::exists(dir / "verification.json");
+    if (mc == ver) {
+      throw UsageError(fmt::format(
+          "'{}' holds {} (a shard folder of ppfxt verify holds verification.json, one of ppfxt "
+          "montecarlo montecarlo.json)",
+          d, mc ? "both verification.json and montecarlo.json" : "no report"));
+    }
+    if (montecarlo && *montecarlo != mc) {
+      throw UsageError(
+          fmt::format("'{}' and '{}' are not shards of one campaign (a verify and a "
+                      "montecarlo report)",
+                      o.dirs.front(), d));
+    }
+    montecarlo = mc;
+    shards.push_back({d, read_report(dir / (mc ? "montecarlo.json" : "verification.json"), d)});
+  }
+  if (!o.scenario.empty() && !*montecarlo) {
+    throw UsageError("--scenario: only a montecarlo campaign has a scenario file");
+  }
+  return *montecarlo ? merge_montecarlo(o, shards) : merge_verify(o, shards);
+}
+
+}  // namespace
+
+Command add_merge_command(CLI::App& root) {
+  auto options = std::make_shared<MergeOptions>();
+  CLI::App* app = root.add_subcommand(
+      "merge", "Merge the output folders of --shard K/N runs into the report of the campaign");
+  app->add_option("dirs", options->dirs, "the output folders of the shards 0/N ... N-1/N")
+      ->required();
+  app->add_option("--out", options->out, "output directory of the merged report")->required();
+  app->add_option("--scenario", options->scenario,
+                  "montecarlo: the scenario file, when it is not where the shards read it");
+  app->add_flag("--json", options->json, "print the merged report (verify) or summary as JSON");
+  return {app, [options] { return run_merge(*options); }};
+}
+
+}  // namespace ppfxt::app

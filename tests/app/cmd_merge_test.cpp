@@ -1,0 +1,204 @@
+// Tests of `ppfxt merge` (app/cmd_merge.cpp) on the real executable: the shards 0/3, 1/3, 2/3 of
+// a verify run and of a montecarlo campaign merge to the single run's output (timings aside),
+// and sets of shards that are not one campaign are refused with exit 2, nothing written.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/run_exe.hpp"
+
+namespace ppfxt::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace exe_test;
+
+/// Sampled claims whose campaigns keep a MarginTally (mergeable), and a claim computed whole on
+/// every shard (no campaign).
+const std::string kMergeable = "lemma?.valid_bound";
+const std::string kWhole = "lemma3.full_integral";
+
+/// verification.json without its timings.
+nlohmann::json untimed_report(const fs::path& file) {
+  auto j = nlohmann::json::parse(slurp(file));
+  j["run"].erase("wall_seconds");
+  for (auto& c : j["claims"]) c.erase("seconds");
+  return j;
+}
+
+/// verification.md without the lines that print timings.
+std::string untimed_markdown(const fs::path& file) {
+  std::istringstream in(slurp(file));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("| wall time", 0) == 0 || line.rfind("Verdict **", 0) == 0) continue;
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> files_below(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    out.push_back(fs::relative(e.path(), dir).string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void run_ok(const std::vector<std::string>& args, const fs::path& cwd) {
+  const auto res = run_ppfxt(args, cwd);
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+}
+
+std::vector<std::string> verify_args(const std::string& only, const std::string& out) {
+  return {"verify", "--only", only, "--samples", "3000", "--seed", "11", "--out", out};
+}
+
+void expect_merged_verify_equals_single(const std::string& only) {
+  TempDir dir;
+  run_ok(verify_args(only, "single"), dir.path);
+  for (int k = 0; k < 3; ++k) {
+    auto args = verify_args(only, "s" + std::to_string(k));
+    args.insert(args.end(), {"--shard", std::to_string(k) + "/3"});
+    run_ok(args, dir.path);
+  }
+  // Given out of order: the merge sorts the shards.
+  run_ok({"merge", "s2", "s0", "s1", "--out", "merged"}, dir.path);
+  EXPECT_EQ(untimed_report(dir.path / "merged" / "verification.json"),
+            untimed_report(dir.path / "single" / "verification.json"));
+  EXPECT_EQ(untimed_markdown(dir.path / "merged" / "verification.md"),
+            untimed_markdown(dir.path / "single" / "verification.md"));
+  EXPECT_EQ(files_below(dir.path / "merged"), files_below(dir.path / "single"));
+  // The shards themselves are not the whole: each holds a third of the samples.
+  const auto s0 = nlohmann::json::parse(slurp(dir.path / "s0" / "verification.json"));
+  const auto single = nlohmann::json::parse(slurp(dir.path / "single" / "verification.json"));
+  if (single["claims"][0]["samples"].get<int>() > 1) {
+    EXPECT_LT(s0["claims"][0]["samples"], single["claims"][0]["samples"]);
+  }
+}
+
+TEST(CmdMerge, ThreeVerifyShardsOfSampledClaimsMergeToTheSingleRun) {
+  expect_merged_verify_equals_single(kMergeable);
+}
+
+TEST(CmdMerge, ThreeVerifyShardsOfAWholeClaimMergeToTheSingleRun) {
+  expect_merged_verify_equals_single(kWhole);
+}
+
+/// sim2.toml with a 1.5 s horizon written into `dir` as mc.toml.
+void write_short_scenario(const fs::path& dir) {
+  std::string t = slurp(std::string(PPFXT_SOURCE_DIR) + "/scenarios/sim2.toml");
+  const auto h = t.find("horizon = 20.0");
+  ASSERT_NE(h, std::string::npos);
+  t.replace(h, 14, "horizon = 1.5");
+  std::ofstream(dir / "mc.toml") << t;
+}
+
+std::vector<std::string> mc_args(const std::string& out, const std::string& runs = "5") {
+  return {"montecarlo", "mc.toml", "--runs", runs, "--seed", "9", "--out", out};
+}
+
+TEST(CmdMerge, ThreeMonteCarloShardsMergeToTheSingleRunByteForByte) {
+  TempDir dir;
+  write_short_scenario(dir.path);
+  run_ok(mc_args("single"), dir.path);
+  for (int k = 0; k < 3; ++k) {
+    auto args = mc_args("s" + std::to_string(k));
+    args.insert(args.end(), {"--shard", std::to_string(k) + "/3"});
+    run_ok(args, dir.path);
+  }
+  run_ok({"merge", "s0", "s1", "s2", "--out", "merged"}, dir.path);
+  const auto files = files_below(dir.path / "single");
+  EXPECT_EQ(files_below(dir.path / "merged"), files);
+  EXPECT_NE(std::find(files.begin(), files.end(), "runs.csv"), files.end());
+  for (const auto& f : files) {
+    EXPECT_EQ(slurp(dir.path / "merged" / f), slurp(dir.path / "single" / f)) << f;
+  }
+  // A shard alone is not the campaign.
+  EXPECT_NE(slurp(dir.path / "s0" / "montecarlo.json"),
+            slurp(dir.path / "single" / "montecarlo.json"));
+}
+
+/// Shard folders of one campaign and of its variants, for the refusals.
+struct Shards {
+  TempDir dir;
+  Shards() {
+    write_short_scenario(dir.path);
+    for (int k = 0; k < 2; ++k) {
+      auto args = mc_args("m" + std::to_string(k), "2");
+      args.insert(args.end(), {"--shard", std::to_string(k) + "/2"});
+      run_ok(args, dir.path);
+    }
+    run_ok({"montecarlo", "mc.toml", "--runs", "2", "--seed", "10", "--shard", "1/2", "--out",
+            "m1_seed"},
+           dir.path);
+    run_ok({"montecarlo", "mc.toml", "--runs", "3", "--seed", "9", "--shard", "1/2", "--out",
+            "m1_runs"},
+           dir.path);
+    run_ok({"montecarlo", "mc.toml", "--runs", "2", "--seed", "9", "--shard", "1/3", "--out",
+            "m1_of3"},
+           dir.path);
+    for (int k = 0; k < 2; ++k) {
+      auto args = verify_args(kMergeable, "v" + std::to_string(k));
+      args.insert(args.end(), {"--shard", std::to_string(k) + "/2"});
+      run_ok(args, dir.path);
+    }
+    run_ok({"verify", "--only", kMergeable, "--samples", "2000", "--seed", "11", "--shard", "1/2",
+            "--out", "v1_samples"},
+           dir.path);
+    run_ok({"verify", "--only", "lemma1.valid_bound", "--samples", "3000", "--seed", "11",
+            "--shard", "1/2", "--out", "v1_claims"},
+           dir.path);
+    run_ok({"verify", "--only", "lemma1.residual_set", "--samples", "300", "--shard", "0/2",
+            "--out", "u0"},
+           dir.path);
+    run_ok({"verify", "--only", "lemma1.residual_set", "--samples", "300", "--shard", "1/2",
+            "--out", "u1"},
+           dir.path);
+  }
+};
+
+struct Refusal {
+  std::vector<std::string> args;
+  std::vector<std::string> expect;
+};
+
+TEST(CmdMerge, ShardsThatAreNotOneCampaignAreRefusedNamingThem) {
+  Shards s;
+  const std::vector<Refusal> cases = {
+      {{"merge", "m0", "--out", "x"}, {"shard 1/2 missing"}},
+      {{"merge", "m0", "m0", "m1", "--out", "x"}, {"'m0' and 'm0' are both shard 0/2"}},
+      {{"merge", "m0", "m1_seed", "--out", "x"}, {"'m0' and 'm1_seed'", "seed 9 against 10"}},
+      {{"merge", "m0", "m1_runs", "--out", "x"}, {"'m0' and 'm1_runs'", "runs 2 against 3"}},
+      {{"merge", "m0", "m1_of3", "--out", "x"}, {"'m1_of3' is shard 1/3", "shard count"}},
+      {{"merge", "m0", "v1", "--out", "x"}, {"'m0' and 'v1'", "verify and a montecarlo"}},
+      {{"merge", "v0", "v1_samples", "--out", "x"}, {"'v0' and 'v1_samples'", "samples"}},
+      {{"merge", "v0", "v1_claims", "--out", "x"}, {"'v0' and 'v1_claims'", "claim"}},
+      {{"merge", "u0", "u1", "--out", "x"}, {"lemma1.residual_set", "cannot be merged"}},
+      {{"merge", "m0", "m1", "--out", "x", "--scenario", "other.toml"}, {"--scenario"}},
+      {{"merge", "nowhere", "--out", "x"}, {"'nowhere' is not a folder"}},
+  };
+  std::ofstream(s.dir.path / "other.toml") << slurp(s.dir.path / "mc.toml") << "\n# edited\n";
+  for (const auto& c : cases) {
+    std::string line;
+    for (const auto& a : c.args) line += " " + a;
+    SCOPED_TRACE("ppfxt" + line);
+    const auto res = run_ppfxt(c.args, s.dir.path);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    for (const auto& e : c.expect) EXPECT_NE(res.err.find(e), std::string::npos) << res.err;
+    EXPECT_FALSE(fs::exists(s.dir.path / "x"));
+  }
+  // The whole set merges.
+  run_ok({"merge", "m1", "m0", "--out", "x"}, s.dir.path);
+  EXPECT_TRUE(fs::exists(s.dir.path / "x" / "montecarlo.json"));
+}
+
+}  // namespace
+}  // namespace ppfxt::app
