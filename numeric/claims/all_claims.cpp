@@ -3,6 +3,7 @@
 #include "numeric/claims/inequality_lemma5_6.hpp"
 #include "numeric/claims/inequality_lemma7.hpp"
 #include "numeric/claims/inequality_lemma8.hpp"
+#include "numeric/claims/robustness.hpp"
 #include "numeric/claims/settling_lemma1.hpp"
 #include "numeric/claims/settling_lemma2_3.hpp"
 #include "numeric/claims/settling_lemma4.hpp"
@@ -27,6 +28,7 @@ Registry build_registry() {
   register_inequality_claims(r);
   register_certified_claims(r);
   register_closed_loop_claims(r);
+  register_robustness_claims(r);
   return r;
 }
 
