@@ -248,24 +248,25 @@ ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double db
 
 namespace {
 
-/// The shipped scenarios, simulated once per process.
+/// The shipped scenarios, simulated once per process on `threads` workers (RunContext::threads
+/// of the first claim that asks; the runs do not depend on the thread count).
 struct Section4 {
   Scenario sim1, sim2;
   ScenarioResult res1, res2;
 };
 
-const Section4& section4() {
+const Section4& section4(unsigned threads) {
   static std::once_flag once;
   static Section4 s;
   static std::exception_ptr error;
-  std::call_once(once, [] {
+  std::call_once(once, [threads] {
     try {
       const char* env = std::getenv("PPFXT_SCENARIO_DIR");
       const std::filesystem::path dir = env ? env : PPFXT_SCENARIO_DIR;
       s.sim1 = load_scenario(dir / "sim1.toml");
       s.sim2 = load_scenario(dir / "sim2.toml");
-      s.res1 = run_scenario(s.sim1);
-      s.res2 = run_scenario(s.sim2);
+      s.res1 = run_scenario(s.sim1, threads);
+      s.res2 = run_scenario(s.sim2, threads);
     } catch (...) {
       error = std::current_exception();
     }
@@ -307,8 +308,8 @@ void register_closed_loop_claims(Registry& r) {
          "runs as: K_l < e1 < K_u at every step, e1 in [-e_inf, ebar_inf] for t >= Ts, and every "
          "signal finite to the horizon (finiteness, not a stated bound)",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.FunnelCheckerCatchesExit",
-         [](const RunContext&) {
-           const auto& s = section4();
+         [](const RunContext& ctx) {
+           const auto& s = section4(ctx.threads);
            std::vector<RunEvidence> runs = proposed_runs(s.sim1, s.res1, false);
            for (const auto& e : proposed_runs(s.sim2, s.res2, true)) runs.push_back(e);
            return check_funnel_runs(runs);
@@ -318,8 +319,8 @@ void register_closed_loop_claims(Registry& r) {
          "diminish the consumption of the control input energy caused by the introduction of "
          "constraints",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.EffortCheckerFailsWithoutGain",
-         [](const RunContext&) {
-           const auto& s = section4();
+         [](const RunContext& ctx) {
+           const auto& s = section4(ctx.threads);
            std::optional<RunEvidence> classical;
            for (const auto& e : proposed_runs(s.sim1, s.res1, true)) {
              if (e.spec->proposed.ubf == lemmas::UbfVariant::ppc) classical = e;
@@ -331,8 +332,8 @@ void register_closed_loop_claims(Registry& r) {
          "w_i, zeta_i converge to the residual set (41) within a fixed time (T1 of (5) with mu1, "
          "mu2 of (40))",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.SettlingCheckerCatchesLateRun",
-         [](const RunContext&) {
-           const auto& s = section4();
+         [](const RunContext& ctx) {
+           const auto& s = section4(ctx.threads);
            return check_settling_bound(proposed_runs(s.sim1, s.res1, false), s.sim1.plant.d_amp,
                                        kSettlingTau, kResidualTail);
          }});
