@@ -187,7 +187,8 @@ numeric::ClaimRecord record_from_json(const numeric::ClaimSpec& spec, const nloh
 }  // namespace
 
 MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
-                                  const numeric::Registry& registry, unsigned threads) {
+                                  const numeric::Registry& registry, unsigned threads,
+                                  bool rerun_unmergeable) {
   const std::vector<const ShardReport*> sorted = complete_shards(shards);
   using ptr = nlohmann::json::json_pointer;
   require_same(shards, ptr("/tool"), "tool");
@@ -233,15 +234,27 @@ MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
                       "version?)",
                       id));
     }
+    bool unmergeable = false;
+    for (const ShardReport* s : sorted) {
+      unmergeable = unmergeable || s->report.at("shard_state").at(id).at("unmergeable").get<bool>();
+    }
+    if (unmergeable && rerun_unmergeable) {
+      fmt::print(stderr,
+                 "ppfxt: claim {} keeps no state to merge: run whole on the writing process\n", id);
+      numeric::RunContext whole = ctx;
+      whole.states = nullptr;
+      out.records.push_back(numeric::Registry::run_one(*spec, whole));
+      continue;
+    }
+    if (unmergeable) {
+      throw UsageError(
+          fmt::format("claim {} cannot be merged from shards: its campaign keeps no state to merge "
+                      "(numeric/engine/campaign_state.hpp); run it unsharded, e.g. --only '{}'",
+                      id, id));
+    }
     std::vector<std::vector<nlohmann::json>> campaigns;
     for (const ShardReport* s : sorted) {
       const auto& st = s->report.at("shard_state").at(id);
-      if (st.at("unmergeable").get<bool>()) {
-        throw UsageError(fmt::format(
-            "claim {} cannot be merged from shards: its campaign keeps no state to merge "
-            "(numeric/engine/campaign_state.hpp); run it unsharded, e.g. --only '{}'",
-            id, id));
-      }
       const auto& mine = st.at("campaigns");
       if (s == sorted.front()) campaigns.assign(mine.size(), {});
       if (mine.size() != campaigns.size()) {

@@ -136,7 +136,7 @@ int run_verify(const VerifyOptions& o) {
     for (std::size_t r = 0; r < parts.size(); ++r) {
       shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
     }
-    MergedVerify merged = merge_verify_reports(shards, registry, ctx.threads);
+    MergedVerify merged = merge_verify_reports(shards, registry, ctx.threads, true);
     records = std::move(merged.records);
     run.shard = numeric::Shard{};
     run.check_seconds =

@@ -11,6 +11,7 @@ PACKAGES=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libflint-arb-dev libflint-dev libmpfr-dev libgmp-dev
   gnuplot-nox fonts-dejavu-core
+  libopenmpi-dev openmpi-bin  # ppfxt-mpi (app/mpi_main.cpp) and its test
   # clang-14 with compiler-rt: the asan preset (AddressSanitizer + UBSan) and the libFuzzer
   # targets of fuzz/ that CI builds after the default build (.ci/run); always installed.
   clang-14 libclang-rt-14-dev

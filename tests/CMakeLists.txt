@@ -29,6 +29,14 @@ if(TARGET ppfxt_app_tests)
   target_compile_definitions(ppfxt_app_tests PRIVATE PPFXT_EXE="$<TARGET_FILE:ppfxt>"
                                                      PPFXT_C_COMPILER="${CMAKE_C_COMPILER}")
 endif()
+if(TARGET ppfxt-mpi)
+  # ppfxt-mpi with 2 ranks against the single run (label mpi: `ctest -LE mpi` skips it).
+  add_test(NAME ppfxt_mpi_equals_single_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/mpi_equals_single_run.sh
+                   $<TARGET_FILE:ppfxt> $<TARGET_FILE:ppfxt-mpi> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ppfxt_mpi_equals_single_run PROPERTIES LABELS mpi TIMEOUT 600)
+endif()
 # libFuzzer targets (fuzz/, clang only): the asan preset turns them on.
 option(PPFXT_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 if(PPFXT_BUILD_FUZZERS)
