@@ -30,8 +30,16 @@ struct MeasurementNoise {
   void at(double t, double& n1, double& n2) const noexcept {
     n1 = n2 = 0;
     if (!active()) return;
+    draw(interval(t), n1, n2);
+  }
+
+  /// The hold interval k of time t (t < 0 is interval 0). active() only.
+  std::uint64_t interval(double t) const noexcept {
     const double k = std::floor(t / period);
-    const auto index = static_cast<std::uint64_t>(k < 0 ? 0 : k);
+    return static_cast<std::uint64_t>(k < 0 ? 0 : k);
+  }
+  /// n1, n2 on hold interval `index`. active() only.
+  void draw(std::uint64_t index, double& n1, double& n2) const noexcept {
     SampleStream s(seed, stream_key("montecarlo.noise") ^ mix64(run), index);
     n1 = sd_x1 * standard_normal(s.uniform01());
     n2 = sd_x2 * standard_normal(s.uniform01());
@@ -44,6 +52,34 @@ struct MeasurementNoise {
                          evaluation_error<ignore_error>>;
     return -std::sqrt(2.0) * boost::math::erfc_inv(2 * u, quiet());
   }
+};
+
+/// MeasurementNoise::at with the last hold interval's draw kept: the Runge-Kutta stages of one
+/// run evaluate the measurement 4 times per step, i.e. 4 period/step times per interval (40 for
+/// Sim II's 1e-4 s step and 1 ms period), and each draw costs two inverse error functions. The
+/// values are those of MeasurementNoise::at bit for bit, in any order of t (a retried step goes
+/// back in time). One per run: not to be shared between threads.
+class HeldNoise {
+ public:
+  HeldNoise(const MeasurementNoise& noise) noexcept : noise_(noise) {}
+  void at(double t, double& n1, double& n2) noexcept {
+    n1 = n2 = 0;
+    if (!noise_.active()) return;
+    const std::uint64_t k = noise_.interval(t);
+    if (!held_ || k != index_) {
+      noise_.draw(k, n1_, n2_);
+      index_ = k;
+      held_ = true;
+    }
+    n1 = n1_;
+    n2 = n2_;
+  }
+
+ private:
+  const MeasurementNoise& noise_;
+  bool held_ = false;
+  std::uint64_t index_ = 0;
+  double n1_ = 0, n2_ = 0;
 };
 
 }  // namespace ppfxt::numeric

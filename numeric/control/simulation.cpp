@@ -22,7 +22,8 @@ constexpr std::size_t kCost = 7;
 /// Law-specific packing of the controller state into State[2..6] and one evaluation.
 struct ProposedAdapter {
   const ProposedController& law;
-  const MeasurementNoise& noise;
+  /// Per run (the adapter belongs to one Runner): eval is const, the held draw is not.
+  mutable HeldNoise noise;
   void init(State& x) const {
     const ProposedState s = law.initial_state(x[0], x[1]);
     x[2] = s.x1f, x[3] = s.x2f, x[4] = s.zeta1, x[5] = s.zeta2, x[6] = s.omega_hat;
@@ -49,7 +50,8 @@ struct ProposedAdapter {
 
 struct CfbAdapter {
   const CfbController& law;
-  const MeasurementNoise& noise;
+  /// Per run (the adapter belongs to one Runner): eval is const, the held draw is not.
+  mutable HeldNoise noise;
   void init(State& x) const {
     const CfbState s = law.initial_state(x[0], x[1]);
     x[2] = s.x1c, x[3] = s.x2c, x[4] = s.xi1, x[5] = 0, x[6] = 0;
