@@ -304,7 +304,8 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
     std::ofstream(dir.path / "old_rep" / "verification.json") << "{}\n";
     std::ofstream(dir.path / "short.toml") << scenario;
     for (int k = 0; k < 2; ++k) {
-      const fs::path shard = dir.path / ("mc_s" + std::to_string(k));
+      const std::string index = std::to_string(k);
+      const fs::path shard = dir.path / std::string("mc_s").append(index);
       fs::create_directories(shard);
       std::ofstream(shard / "montecarlo.json") << nlohmann::json{
           {"tool", "ppfxt"},
@@ -315,7 +316,7 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
           {"seed", k + 1},
           {"runs", 2},
           {"laws", {"proposed"}},
-          {"shard", std::to_string(k) + "/2"}}.dump();
+          {"shard", std::string(index).append("/2")}}.dump();
     }
     std::string expect_line;
     if (!bad.from.empty()) {

@@ -19,6 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace exe_test;
 
+/// a + b (GCC 12's -Wrestrict misfires on `"literal" + std::string&&`).
+std::string cat(std::string a, const std::string& b) {
+  a += b;
+  return a;
+}
+
 /// Sampled claims whose campaigns keep a MarginTally (mergeable), and a claim computed whole on
 /// every shard (no campaign).
 const std::string kMergeable = "lemma?.valid_bound";
@@ -38,7 +44,8 @@ std::string untimed_markdown(const fs::path& file) {
   std::string line, out;
   while (std::getline(in, line)) {
     if (line.rfind("| wall time", 0) == 0 || line.rfind("Verdict **", 0) == 0) continue;
-    out += line + "\n";
+    out += line;
+    out += '\n';
   }
   return out;
 }
@@ -61,12 +68,12 @@ std::vector<std::string> verify_args(const std::string& only, const std::string&
   return {"verify", "--only", only, "--samples", "3000", "--seed", "11", "--out", out};
 }
 
-void expect_merged_verify_equals_single(const std::string& only) {
+void expect_merged_verify_equals_single(const std::string& only, bool sampled) {
   TempDir dir;
   run_ok(verify_args(only, "single"), dir.path);
   for (int k = 0; k < 3; ++k) {
-    auto args = verify_args(only, "s" + std::to_string(k));
-    args.insert(args.end(), {"--shard", std::to_string(k) + "/3"});
+    auto args = verify_args(only, cat("s", std::to_string(k)));
+    args.insert(args.end(), {"--shard", cat(std::to_string(k), "/3")});
     run_ok(args, dir.path);
   }
   // Given out of order: the merge sorts the shards.
@@ -76,20 +83,18 @@ void expect_merged_verify_equals_single(const std::string& only) {
   EXPECT_EQ(untimed_markdown(dir.path / "merged" / "verification.md"),
             untimed_markdown(dir.path / "single" / "verification.md"));
   EXPECT_EQ(files_below(dir.path / "merged"), files_below(dir.path / "single"));
-  // The shards themselves are not the whole: each holds a third of the samples.
+  // A sampled claim's shard is not the whole: it holds a third of the samples.
   const auto s0 = nlohmann::json::parse(slurp(dir.path / "s0" / "verification.json"));
   const auto single = nlohmann::json::parse(slurp(dir.path / "single" / "verification.json"));
-  if (single["claims"][0]["samples"].get<int>() > 1) {
-    EXPECT_LT(s0["claims"][0]["samples"], single["claims"][0]["samples"]);
-  }
+  if (sampled) EXPECT_LT(s0["claims"][0]["samples"], single["claims"][0]["samples"]);
 }
 
 TEST(CmdMerge, ThreeVerifyShardsOfSampledClaimsMergeToTheSingleRun) {
-  expect_merged_verify_equals_single(kMergeable);
+  expect_merged_verify_equals_single(kMergeable, true);
 }
 
 TEST(CmdMerge, ThreeVerifyShardsOfAWholeClaimMergeToTheSingleRun) {
-  expect_merged_verify_equals_single(kWhole);
+  expect_merged_verify_equals_single(kWhole, false);
 }
 
 /// sim2.toml with a 1.5 s horizon written into `dir` as mc.toml.
@@ -110,8 +115,8 @@ TEST(CmdMerge, ThreeMonteCarloShardsMergeToTheSingleRunByteForByte) {
   write_short_scenario(dir.path);
   run_ok(mc_args("single"), dir.path);
   for (int k = 0; k < 3; ++k) {
-    auto args = mc_args("s" + std::to_string(k));
-    args.insert(args.end(), {"--shard", std::to_string(k) + "/3"});
+    auto args = mc_args(cat("s", std::to_string(k)));
+    args.insert(args.end(), {"--shard", cat(std::to_string(k), "/3")});
     run_ok(args, dir.path);
   }
   run_ok({"merge", "s0", "s1", "s2", "--out", "merged"}, dir.path);
@@ -132,8 +137,8 @@ struct Shards {
   Shards() {
     write_short_scenario(dir.path);
     for (int k = 0; k < 2; ++k) {
-      auto args = mc_args("m" + std::to_string(k), "2");
-      args.insert(args.end(), {"--shard", std::to_string(k) + "/2"});
+      auto args = mc_args(cat("m", std::to_string(k)), "2");
+      args.insert(args.end(), {"--shard", cat(std::to_string(k), "/2")});
       run_ok(args, dir.path);
     }
     run_ok({"montecarlo", "mc.toml", "--runs", "2", "--seed", "10", "--shard", "1/2", "--out",
@@ -146,8 +151,8 @@ struct Shards {
             "m1_of3"},
            dir.path);
     for (int k = 0; k < 2; ++k) {
-      auto args = verify_args(kMergeable, "v" + std::to_string(k));
-      args.insert(args.end(), {"--shard", std::to_string(k) + "/2"});
+      auto args = verify_args(kMergeable, cat("v", std::to_string(k)));
+      args.insert(args.end(), {"--shard", cat(std::to_string(k), "/2")});
       run_ok(args, dir.path);
     }
     run_ok({"verify", "--only", kMergeable, "--samples", "2000", "--seed", "11", "--shard", "1/2",
@@ -188,8 +193,8 @@ TEST(CmdMerge, ShardsThatAreNotOneCampaignAreRefusedNamingThem) {
   std::ofstream(s.dir.path / "other.toml") << slurp(s.dir.path / "mc.toml") << "\n# edited\n";
   for (const auto& c : cases) {
     std::string line;
-    for (const auto& a : c.args) line += " " + a;
-    SCOPED_TRACE("ppfxt" + line);
+    for (const auto& a : c.args) line.append(" ").append(a);
+    SCOPED_TRACE(cat("ppfxt", line));
     const auto res = run_ppfxt(c.args, s.dir.path);
     EXPECT_EQ(res.exit_code, 2) << res.err;
     for (const auto& e : c.expect) EXPECT_NE(res.err.find(e), std::string::npos) << res.err;
