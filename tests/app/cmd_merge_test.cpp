@@ -86,7 +86,9 @@ void expect_merged_verify_equals_single(const std::string& only, bool sampled) {
   // A sampled claim's shard is not the whole: it holds a third of the samples.
   const auto s0 = nlohmann::json::parse(slurp(dir.path / "s0" / "verification.json"));
   const auto single = nlohmann::json::parse(slurp(dir.path / "single" / "verification.json"));
-  if (sampled) EXPECT_LT(s0["claims"][0]["samples"], single["claims"][0]["samples"]);
+  if (sampled) {
+    EXPECT_LT(s0["claims"][0]["samples"], single["claims"][0]["samples"]);
+  }
 }
 
 TEST(CmdMerge, ThreeVerifyShardsOfSampledClaimsMergeToTheSingleRun) {
