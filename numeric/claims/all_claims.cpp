@@ -4,6 +4,7 @@
 #include "numeric/claims/inequality_lemma5_6.hpp"
 #include "numeric/claims/inequality_lemma7.hpp"
 #include "numeric/claims/inequality_lemma8.hpp"
+#include "numeric/claims/robustness.hpp"
 #include "numeric/claims/settling_lemma1.hpp"
 #include "numeric/claims/settling_lemma2_3.hpp"
 #include "numeric/claims/settling_lemma4.hpp"
@@ -33,6 +34,7 @@ Registry build_registry() {
   register_closed_loop_claims(r);
   theorem1::register_theorem1_proof_claims(r);
   register_theorem1_statement_claims(r);
+  register_robustness_claims(r);
   return r;
 }
 

@@ -324,23 +324,24 @@ ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double db
 
 namespace {
 
-/// The shipped scenarios, simulated once per process.
+/// The shipped scenarios, simulated once per process on `threads` workers (RunContext::threads
+/// of the first claim that asks; the runs do not depend on the thread count).
 struct Section4 {
   Scenario sim1, sim2;
   ScenarioResult res1, res2;
 };
 
-const Section4& section4() {
+const Section4& section4(unsigned threads) {
   static std::once_flag once;
   static Section4 s;
   static std::exception_ptr error;
-  std::call_once(once, [] {
+  std::call_once(once, [threads] {
     try {
       const std::filesystem::path dir = shipped_scenario_dir();
       s.sim1 = load_scenario(dir / "sim1.toml");
       s.sim2 = load_scenario(dir / "sim2.toml");
-      s.res1 = run_scenario(s.sim1);
-      s.res2 = run_scenario(s.sim2);
+      s.res1 = run_scenario(s.sim1, threads);
+      s.res2 = run_scenario(s.sim2, threads);
     } catch (...) {
       error = std::current_exception();
     }
@@ -422,8 +423,8 @@ void register_closed_loop_claims(Registry& r) {
          "runs as: K_l < e1 < K_u at every step, e1 in [-e_inf, ebar_inf] for t >= Ts, and every "
          "signal finite to the horizon (finiteness, not a stated bound)",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.FunnelCheckerCatchesExit",
-         [](const RunContext&) {
-           const auto& s = section4();
+         [](const RunContext& ctx) {
+           const auto& s = section4(ctx.threads);
            std::vector<RunEvidence> runs = proposed_runs(s.sim1, s.res1, false);
            for (const auto& e : proposed_runs(s.sim2, s.res2, true)) runs.push_back(e);
            return check_funnel_runs(runs);
@@ -433,8 +434,8 @@ void register_closed_loop_claims(Registry& r) {
          "diminish the consumption of the control input energy caused by the introduction of "
          "constraints",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.EffortCheckerFailsWithoutGain",
-         [](const RunContext&) {
-           const auto& s = section4();
+         [](const RunContext& ctx) {
+           const auto& s = section4(ctx.threads);
            std::optional<RunEvidence> classical;
            for (const auto& e : proposed_runs(s.sim1, s.res1, true)) {
              if (e.spec->proposed.ubf == lemmas::UbfVariant::ppc) classical = e;
@@ -449,7 +450,7 @@ void register_closed_loop_claims(Registry& r) {
          "law than for each comparison law",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.OvershootCheckerCatchesLarger",
          [](const RunContext&) {
-           const auto& s = section4();
+           const auto& s = section4(ctx.threads);
            std::optional<RunEvidence> mine;
            std::vector<RunEvidence> others;
            for (const auto& e : evidence(s.sim2, s.res2)) {
@@ -467,7 +468,7 @@ void register_closed_loop_claims(Registry& r) {
          "mu2 of (40))",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.SettlingCheckerCatchesLateRun",
          [](const RunContext& ctx) {
-           const auto& s = section4();
+           const auto& s = section4(ctx.threads);
            const auto runs = proposed_runs(s.sim1, s.res1, false);
            return check_settling_bound(runs, s.sim1.plant.d_amp, kSettlingTau, kResidualTail,
                                        mu3_of_runs(runs, plants_of(s, runs), ctx.seed));
@@ -478,7 +479,7 @@ void register_closed_loop_claims(Registry& r) {
        "Sim I and Sim II run of the proposed law, at every recorded step)",
        "tests/numeric/claims/theorem1_proof_test.cpp:Theorem1Proof.AlongRunsFailsWithSmallMu3",
        [](const RunContext& ctx) {
-         const auto& s = section4();
+         const auto& s = section4(ctx.threads);
          const auto runs = all_proposed_runs(s);
          const auto plants = plants_of(s, runs);
          return theorem1::check_40_along_runs(runs, plants, mu3_of_runs(runs, plants, ctx.seed),
@@ -489,7 +490,7 @@ void register_closed_loop_claims(Registry& r) {
          "mu1))^(2/(1+p))), sqrt(2 (mu3/((1-tau) mu2))^(2/(1+q)))}",
          "tests/numeric/claims/theorem1_proof_test.cpp:Theorem1Proof.Residual41FailsForLateRun",
          [](const RunContext& ctx) {
-           const auto& s = section4();
+           const auto& s = section4(ctx.threads);
            const auto runs = all_proposed_runs(s);
            const auto plants = plants_of(s, runs);
            return theorem1::check_41(runs, plants, mu3_of_runs(runs, plants, ctx.seed),

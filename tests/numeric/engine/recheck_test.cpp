@@ -121,6 +121,9 @@ TEST(MarginTally, AnUnresolvedNearMissIsNeitherAViolationNorAWitness) {
   EXPECT_EQ(strict.unresolved(), 1u);
   EXPECT_EQ(strict.violations(), 1u);
   EXPECT_EQ(strict.witness()["point"]["k"], 8);  // the confirmed one, not the unresolved one
+  MarginTally reloaded(Strictness::strict);      // a shard's stored state keeps the count
+  reloaded.load_state(strict.state());
+  EXPECT_EQ(reloaded.unresolved(), 1u);
 }
 
 }  // namespace
