@@ -11,6 +11,8 @@ PACKAGES=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libflint-arb-dev libflint-dev libmpfr-dev libgmp-dev
   gnuplot-nox fonts-dejavu-core
+  # SLEEF (the vector math of the batch eta kernels) and SymPy (bench/sympy_peer.py).
+  libsleef-dev python3-sympy
   # clang-14 with compiler-rt: the asan preset (AddressSanitizer + UBSan) and the libFuzzer
   # targets of fuzz/ that CI builds after the default build (.ci/run); always installed.
   clang-14 libclang-rt-14-dev

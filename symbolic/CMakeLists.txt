@@ -39,6 +39,21 @@ add_library(ppfxt_generated INTERFACE)
 add_library(ppfxt::generated ALIAS ppfxt_generated)
 target_include_directories(ppfxt_generated INTERFACE ${PPFXT_GENERATED_DIR})
 target_link_libraries(ppfxt_generated INTERFACE ppfxt::lemmas)
+# The vector math of the batch kernels (ppfxt_eta_<UBF>_<PF>_n, the SIMD layer in the generated
+# headers): SLEEF's 1-ulp functions (measured faster than libmvec here: bench/README.md), glibc's
+# libmvec, or OFF (the batch functions loop over the scalar kernel).
+set(PPFXT_ETA_SIMD "SLEEF" CACHE STRING "Vector math of the batch eta kernels: SLEEF, LIBMVEC or OFF")
+set_property(CACHE PPFXT_ETA_SIMD PROPERTY STRINGS SLEEF LIBMVEC OFF)
+if(PPFXT_ETA_SIMD STREQUAL "SLEEF")
+  find_library(PPFXT_SLEEF_LIBRARY sleef REQUIRED)
+  target_compile_definitions(ppfxt_generated INTERFACE PPFXT_ETA_SIMD=2)
+  target_link_libraries(ppfxt_generated INTERFACE ${PPFXT_SLEEF_LIBRARY})
+elseif(PPFXT_ETA_SIMD STREQUAL "LIBMVEC")
+  target_compile_definitions(ppfxt_generated INTERFACE PPFXT_ETA_SIMD=1)
+  target_link_libraries(ppfxt_generated INTERFACE m)
+elseif(NOT PPFXT_ETA_SIMD STREQUAL "OFF")
+  message(FATAL_ERROR "PPFXT_ETA_SIMD must be SLEEF, LIBMVEC or OFF, not '${PPFXT_ETA_SIMD}'")
+endif()
 add_dependencies(ppfxt_generated ppfxt_generated_files)
 
 # Installed package: the generated kernels as header-only targets, installed under
