@@ -40,10 +40,11 @@ add_library(ppfxt::generated ALIAS ppfxt_generated)
 target_include_directories(ppfxt_generated INTERFACE ${PPFXT_GENERATED_DIR})
 target_link_libraries(ppfxt_generated INTERFACE ppfxt::lemmas)
 # The vector math of the batch kernels (ppfxt_eta_<UBF>_<PF>_n, the SIMD layer in the generated
-# headers): SLEEF's 1-ulp functions (measured faster than libmvec here: bench/README.md), glibc's
-# libmvec, or OFF (the batch functions loop over the scalar kernel).
-set(PPFXT_ETA_SIMD "SLEEF" CACHE STRING "Vector math of the batch eta kernels: SLEEF, LIBMVEC or OFF")
-set_property(CACHE PPFXT_ETA_SIMD PROPERTY STRINGS SLEEF LIBMVEC OFF)
+# headers): glibc's libmvec (4-ulp functions; measured 10-25% faster than SLEEF here, and within
+# the kernels' bound: bench/README.md, tests/symbolic/codegen_batch_test.cpp), SLEEF's 1-ulp
+# functions, or OFF (the batch functions loop over the scalar kernel).
+set(PPFXT_ETA_SIMD "LIBMVEC" CACHE STRING "Vector math of the batch eta kernels: LIBMVEC, SLEEF or OFF")
+set_property(CACHE PPFXT_ETA_SIMD PROPERTY STRINGS LIBMVEC SLEEF OFF)
 if(PPFXT_ETA_SIMD STREQUAL "SLEEF")
   find_library(PPFXT_SLEEF_LIBRARY sleef REQUIRED)
   target_compile_definitions(ppfxt_generated INTERFACE PPFXT_ETA_SIMD=2)
@@ -52,7 +53,7 @@ elseif(PPFXT_ETA_SIMD STREQUAL "LIBMVEC")
   target_compile_definitions(ppfxt_generated INTERFACE PPFXT_ETA_SIMD=1)
   target_link_libraries(ppfxt_generated INTERFACE m)
 elseif(NOT PPFXT_ETA_SIMD STREQUAL "OFF")
-  message(FATAL_ERROR "PPFXT_ETA_SIMD must be SLEEF, LIBMVEC or OFF, not '${PPFXT_ETA_SIMD}'")
+  message(FATAL_ERROR "PPFXT_ETA_SIMD must be LIBMVEC, SLEEF or OFF, not '${PPFXT_ETA_SIMD}'")
 endif()
 add_dependencies(ppfxt_generated ppfxt_generated_files)
 

@@ -55,27 +55,34 @@ using Batch = std::size_t (*)(int, const ppfxt_pf_params&, const ppfxt_ubf_param
                               int*) noexcept;
 using Scalar = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, double, double,
                        generated::EtaOut&) noexcept;
+using Lanes = void (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, const double*,
+                       const double*, double*, double*, double*, long long*) noexcept;
 struct Kernel {
   const char* name;
   Batch batch;
   Scalar scalar;
   UbfVariant u;
   PfCase pf;
+  Lanes lanes4, lanes8;  // the vector lane functions (nullptr without PPFXT_ETA_SIMD)
 };
-#define PPFXT_KERNEL(U, P, V, AP)                                                           \
-  Kernel {                                                                                  \
-#U "_" #P, &generated::eta_##U##_##P##_n_isa, &generated::eta_##U##_##P, UbfVariant::U, \
-        PfCase {                                                                            \
-      PfVariant::V, AP                                                                      \
-    }                                                                                       \
-  }
-#define PPFXT_KERNELS_OF(U)                                                   \
-  PPFXT_KERNEL(U, exp, exp, false), PPFXT_KERNEL(U, sech, sech, false),       \
-      PPFXT_KERNEL(U, csch, csch, false), PPFXT_KERNEL(U, coth, coth, false), \
-      PPFXT_KERNEL(U, coth_as_printed, coth, true)
+// clang-format off
+#ifdef PPFXT_ETA_SIMD_X86
+#define PPFXT_LANES(U, P) &generated::eta_##U##_##P##_v4, &generated::eta_##U##_##P##_v8
+#else
+#define PPFXT_LANES(U, P) nullptr, nullptr
+#endif
+#define PPFXT_KERNEL(U, P, V, AP)                                                         \
+  Kernel{#U "_" #P, &generated::eta_##U##_##P##_n_isa, &generated::eta_##U##_##P,          \
+         UbfVariant::U, PfCase{PfVariant::V, AP}, PPFXT_LANES(U, P)}
+#define PPFXT_KERNELS_OF(U)                                                               \
+  PPFXT_KERNEL(U, exp, exp, false), PPFXT_KERNEL(U, sech, sech, false),                   \
+  PPFXT_KERNEL(U, csch, csch, false), PPFXT_KERNEL(U, coth, coth, false),                 \
+  PPFXT_KERNEL(U, coth_as_printed, coth, true)
+// clang-format on
 const Kernel kKernels[] = {PPFXT_KERNELS_OF(ubf29), PPFXT_KERNELS_OF(ubf30), PPFXT_KERNELS_OF(ppc)};
 #undef PPFXT_KERNELS_OF
 #undef PPFXT_KERNEL
+#undef PPFXT_LANES
 static_assert(std::size(kKernels) == 15, "3 UBFs x 5 PFs");
 
 /// The instruction sets this processor runs (the scalar one always).
@@ -278,6 +285,39 @@ TEST(BatchKernels, CodesIdenticalToScalarKernelAtEdgePointsEveryIsa) {
     }
   }
   EXPECT_EQ(sets, std::size(kKernels) * std::size(kSets));
+}
+
+// The vector lanes take interior points (else the batch would silently be the scalar loop) and
+// refuse the edge ones: t = 0, e1 on the lower edge, NaN t, e1 next to the upper edge.
+TEST(BatchKernels, VectorLanesTakeInteriorPointsAndLeaveEdgePointsToTheScalarKernel) {
+  const std::vector<int> sets = isas();
+  if (sets.size() == 1) GTEST_SKIP() << "no vector instruction set here (or PPFXT_ETA_SIMD off)";
+  const ParamSet& ps = kSets[0];
+  for (const Kernel& k : kKernels) {
+    double t[8], e1[8], z1[8], eta1[8], eta2[8];
+    long long clean[8];
+    for (int i = 0; i < 8; ++i) {
+      t[i] = ps.pf.Ts * (i + 0.5) / 8;
+      generated::PfOut o{};
+      generated::pf_eval(k.pf.v, ps.pf, t[i], o, k.pf.as_printed);
+      e1[i] = o.Kl + (o.Ku - o.Kl) * (0.1 + 0.1 * i);
+    }
+    for (int w : {4, 8}) {
+      if (w == 8 && sets.back() != PPFXT_ISA_AVX512) continue;
+      (w == 4 ? k.lanes4 : k.lanes8)(ps.pf, ps.ubf, t, e1, z1, eta1, eta2, clean);
+      for (int i = 0; i < w; ++i) EXPECT_NE(clean[i], 0) << k.name << " lane " << i << " of " << w;
+    }
+    double te[4] = {0.0, ps.pf.Ts / 2, NAN, ps.pf.Ts / 3}, ee[4];
+    generated::PfOut o{};
+    generated::pf_eval(k.pf.v, ps.pf, te[1], o, k.pf.as_printed);
+    ee[0] = ps.pf.e0;
+    ee[1] = o.Kl;
+    ee[2] = ps.pf.e0;
+    generated::pf_eval(k.pf.v, ps.pf, te[3], o, k.pf.as_printed);
+    ee[3] = std::nextafter(o.Ku, -INFINITY);
+    k.lanes4(ps.pf, ps.ubf, te, ee, z1, eta1, eta2, clean);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(clean[i], 0) << k.name << " edge lane " << i;
+  }
 }
 
 TEST(BatchKernels, EmptyBatchWritesNothing) {
