@@ -40,9 +40,9 @@ add_library(ppfxt::generated ALIAS ppfxt_generated)
 target_include_directories(ppfxt_generated INTERFACE ${PPFXT_GENERATED_DIR})
 target_link_libraries(ppfxt_generated INTERFACE ppfxt::lemmas)
 # The vector math of the batch kernels (ppfxt_eta_<UBF>_<PF>_n, the SIMD layer in the generated
-# headers): glibc's libmvec (4-ulp functions; measured faster than SLEEF here in 11 of 12 pairs,
-# and within the kernels' bound: bench/README.md, tests/symbolic/codegen_batch_test.cpp), SLEEF's 1-ulp
-# functions, or OFF (the batch functions loop over the scalar kernel).
+# headers): glibc's libmvec (4-ulp functions; measured faster than SLEEF here in 11 of 12
+# pairs, and within the kernels' bound: bench/README.md, tests/symbolic/codegen_batch_test.cpp),
+# SLEEF's 1-ulp functions, or OFF (the batch functions loop over the scalar kernel).
 set(PPFXT_ETA_SIMD "LIBMVEC" CACHE STRING "Vector math of the batch eta kernels: LIBMVEC, SLEEF or OFF")
 set_property(CACHE PPFXT_ETA_SIMD PROPERTY STRINGS LIBMVEC SLEEF OFF)
 if(PPFXT_ETA_SIMD STREQUAL "SLEEF")
