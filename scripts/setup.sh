@@ -12,6 +12,8 @@ PACKAGES=(
   libflint-arb-dev libflint-dev libmpfr-dev libgmp-dev
   gnuplot-nox fonts-dejavu-core
   libopenmpi-dev openmpi-bin  # ppfxt-mpi (app/mpi_main.cpp) and its test
+  # SLEEF (the vector math of the batch eta kernels) and SymPy (bench/sympy_peer.py).
+  libsleef-dev python3-sympy
   # clang-14 with compiler-rt: the asan preset (AddressSanitizer + UBSan) and the libFuzzer
   # targets of fuzz/ that CI builds after the default build (.ci/run); always installed.
   clang-14 libclang-rt-14-dev
