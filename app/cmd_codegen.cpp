@@ -2,8 +2,9 @@
 // kernels of (31): ppfxt_eta.h (self-contained C99/C++, --lang c, the default),
 // eta_kernels.hpp (the C++ header ppfxt itself uses, --lang cpp), or the MEX source
 // ppfxt_eta_mex.c for MATLAB / GNU Octave together with the ppfxt_eta.h it includes (--lang
-// mex, symbolic/mex_codegen.hpp). Each file is written to a temporary name and renamed only
-// when every file is complete. Requires ppfxt::symbolic.
+// mex, symbolic/mex_codegen.hpp). With --model MODEL.toml, the kernel of that model file
+// instead (ppfxt_eta_model_<name>.h or .hpp, symbolic/model_codegen.hpp). Each file is written to a
+// temporary name and renamed only when every file is complete. Requires ppfxt::symbolic.
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,13 +23,14 @@
 #ifdef PPFXT_HAVE_SYMBOLIC
 #include "symbolic/codegen.hpp"
 #include "symbolic/mex_codegen.hpp"
+#include "symbolic/model_codegen.hpp"
 #endif
 
 namespace ppfxt::app {
 
 namespace {
 struct CodegenOptions {
-  std::string out, lang = "c";
+  std::string out, lang = "c", model;
   bool json = false;
 };
 
@@ -46,6 +49,16 @@ int run_codegen(const CodegenOptions& o) {
     throw UsageError("--lang: must be c, cpp or mex; got '" + o.lang + "'");
   }
 #ifdef PPFXT_HAVE_SYMBOLIC
+  // A model file is read (and refused when malformed) before anything is written.
+  std::optional<symbolic::Model> model;
+  if (!o.model.empty()) {
+    if (o.lang == "mex") throw UsageError("--lang mex: not available with --model (use c or cpp)");
+    try {
+      model = symbolic::read_model_file(o.model);
+    } catch (const symbolic::ModelError& e) {
+      throw UsageError(e.what());
+    }
+  }
   // The location is checked (and the temporary files opened) before the kernels are generated.
   const std::filesystem::path dir(o.out);
   std::error_code ec;
@@ -55,7 +68,10 @@ int run_codegen(const CodegenOptions& o) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("--out: cannot create directory '" + o.out + "': " + ec.message());
   std::vector<std::string> names;
-  if (o.lang == "mex") {
+  if (model) {
+    names = {symbolic::model_header_file(*model,
+                                         o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp)};
+  } else if (o.lang == "mex") {
     names = {std::string(symbolic::kMexSourceFile), std::string(symbolic::kMexHeaderFile)};
   } else {
     names = {o.lang == "c" ? "ppfxt_eta.h" : "eta_kernels.hpp"};
@@ -80,7 +96,10 @@ int run_codegen(const CodegenOptions& o) {
     }
   }
   try {
-    if (o.lang == "mex") {
+    if (model) {
+      files[0].text = symbolic::generate_model_header(
+          *model, o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
+    } else if (o.lang == "mex") {
       files[1].text = symbolic::generate_eta_header(symbolic::Lang::c);
       files[0].text = symbolic::generate_mex_source(files[1].text);
     } else {
@@ -124,6 +143,9 @@ Command add_codegen_command(CLI::App& root) {
                 "c (ppfxt_eta.h, default), cpp (eta_kernels.hpp) or mex (ppfxt_eta_mex.c and "
                 "the ppfxt_eta.h it includes)")
       ->capture_default_str();
+  c->add_option("--model", o->model,
+                "a model file (TOML): write the kernel ppfxt_eta_model_<name> of its funnel and "
+                "barrier instead");
   c->add_flag("--json", o->json, "one JSON object on stdout");
   return Command{c, [o] { return run_codegen(*o); }};
 }

@@ -516,6 +516,8 @@ std::string generate_eta_header(Lang lang) {
   return os.str();
 }
 
+std::string eta_types_text() { return types_text(); }
+
 std::string generate_naive_header() {
   const auto& s = syms();
   std::ostringstream os;

@@ -23,6 +23,11 @@ enum class Lang { c, cpp };
 /// ppfxt_eta.h (Lang::c) or ppfxt/generated/eta_kernels.hpp (Lang::cpp).
 std::string generate_eta_header(Lang lang);
 
+/// The types block every generated header shares (guarded by PPFXT_ETA_TYPES_DEFINED): the
+/// parameter structs, ppfxt_eta, the codes PPFXT_OK .. PPFXT_NOT_REPRESENTABLE, the box and
+/// PPFXT_TINY, ppfxt_finite, ppfxt_fits; C99 (also valid C++).
+std::string eta_types_text();
+
 /// ppfxt/generated/naive_eta_kernels.hpp: GiNaC's print_csrc_double of the full expressions.
 std::string generate_naive_header();
 

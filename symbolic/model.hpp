@@ -1,0 +1,67 @@
+// A user's funnel and barrier read from a model file (TOML), the input of `ppfxt codegen
+// --model` and `ppfxt model check`. Schema (every key required unless marked; any other key is
+// an error naming its file and line):
+//   name          = "myexp"     C identifier; the generated kernel is ppfxt_eta_model_<name>
+//   parameters    = ["e0", ...] the parameter names (C identifiers), the order of params[]
+//   settling_time = "Ts"        the parameter that is Ts (> 0: K = K_settled for t >= Ts)
+//   initial_error = "e0"        the parameter that is e1(0)
+//   lower, upper                K_l(t), K_u(t) on 0 <= t < Ts (must depend on t)
+//   lower_settled, upper_settled  K_l, K_u for t >= Ts (must not depend on t)
+//   barrier                     z1(s_l, s_u), s_l = e1 - K_l > 0, s_u = K_u - e1 > 0 (it may
+//                               also read e1 itself, as (30) does)
+//   [values]                    one entry per parameter: a number, an exact ratio string
+//                               ("1/7"), or a range [lo, hi] (numbers or ratio strings, lo <= hi)
+// Expressions are read by GiNaC's parser (its syntax: + - * / ^, parentheses, integer and ratio
+// constants, exp, log, sqrt, tanh, cosh, sinh) with the symbols t, s_l, s_u and the parameters;
+// decimal constants are refused (write 1/20, not 0.05: the expressions are exact). The funnel
+// expressions may use t and the parameters, the barrier s_l, s_u, e1 and the parameters.
+// Throws ModelError ("FILE:LINE[:COLUMN]: key: what") on every malformed input.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ppfxt::symbolic {
+
+/// A malformed model file; what() starts with "FILE:LINE:" (and the column for expressions).
+struct ModelError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// The value of one parameter in [values]: exact rationals lo = hi, or a range lo < hi.
+struct ModelValue {
+  GiNaC::numeric lo, hi;
+  bool is_range() const { return lo != hi; }
+};
+
+struct Model {
+  std::string name;    ///< C identifier
+  std::string source;  ///< the file name used in messages
+  std::vector<std::string> parameters;
+  std::vector<GiNaC::realsymbol> param_syms;  ///< one per parameter, same order
+  std::vector<ModelValue> values;             ///< one per parameter, same order
+  std::size_t settling = 0;                   ///< index of Ts in parameters
+  std::size_t initial = 0;                    ///< index of e1(0) in parameters
+  GiNaC::realsymbol t{"t"}, s_l{"s_l"}, s_u{"s_u"}, e1{"e1"};
+  GiNaC::ex lower, upper, lower_settled, upper_settled, barrier;
+  /// The expressions as written in the file (for messages and the generated header's comment:
+  /// GiNaC's own printing order may differ run to run).
+  std::string lower_text, upper_text, lower_settled_text, upper_settled_text, barrier_text;
+  /// The symbol of Ts and of e1(0).
+  const GiNaC::realsymbol& Ts() const { return param_syms[settling]; }
+  const GiNaC::realsymbol& e0() const { return param_syms[initial]; }
+  /// Every parameter symbol mapped to the midpoint (lo + hi)/2 of its value.
+  GiNaC::exmap midpoint_values() const;
+};
+
+/// Reads a model from TOML text; `source` names it in messages. Throws ModelError.
+Model parse_model(const std::string& text, const std::string& source);
+
+/// Reads the model file at `path`. Throws ModelError (also when it cannot be read).
+Model read_model_file(const std::string& path);
+
+}  // namespace ppfxt::symbolic

@@ -1,0 +1,231 @@
+// `codegen --model` end to end: the model files of models/ that restate the exponential PF
+// (21)/(22) with each barrier (parameters named as the fields of ppfxt_pf_params /
+// ppfxt_ubf_params) generate a kernel (symbolic/model_codegen.hpp) that, compiled by the build's C
+// compiler beside the built-in ppfxt_eta.h, returns the built-in kernel's code and z1, eta1, eta2
+// within 1 ulp at the points of the accuracy test (codegen_test.cpp: its seed, parameter sets,
+// exponents and rules for t and e1, with e1 placed against the double K of the built-in PF instead
+// of the 60-digit one). Also: the output is byte-identical when generated twice, and compiles as
+// C99 with -Wall -Wextra -Werror. (models/sech_ubf29.toml is not in the table: its kernel prints K
+// with a different CSE grouping and dK/dt by the plain rule d/dt - d/dtau instead of the built-in's
+// chain rule through x = a t/tau, so K differs by an ulp and z1 near an edge by far more.)
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "numeric/engine/sampler.hpp"
+#include "ppfxt/generated/eta_kernels.hpp"
+#include "symbolic/model.hpp"
+#include "symbolic/model_codegen.hpp"
+#include "tests/symbolic/kernel_cases.hpp"
+#include "tests/temp_dir.hpp"
+
+namespace ppfxt::symbolic {
+namespace {
+
+using lemmas::PfVariant;
+using lemmas::UbfVariant;
+
+/// The agreement the issue asks of a model kernel with the built-in one.
+constexpr std::int64_t kMaxUlps = 1;
+/// Points drawn (the accuracy test draws 10^4 per pair).
+constexpr int kPoints = 10000;
+
+struct Pair {
+  const char* model;  // models/<model>.toml
+  UbfVariant u;
+  PfVariant v;
+};
+const Pair kPairs[] = {{"exp_ubf29", UbfVariant::ubf29, PfVariant::exp},
+                       {"exp_ubf30", UbfVariant::ubf30, PfVariant::exp},
+                       {"exp_ppc", UbfVariant::ppc, PfVariant::exp}};
+
+// The parameter sets of codegen_test.cpp.
+struct ParamSet {
+  ppfxt_pf_params pf;
+  ppfxt_ubf_params ubf;
+};
+const ParamSet kSets[] = {
+    {{-7 * M_PI / 90, 0.05, 0.05, 0.03, 0.03, 1.2, 1.0, 0.5, 1.0, 0.5}, {1, 1, 1, 1}},
+    {{0.5, 0.2, 0.1, 0.01, 0.02, 2.0, 1.0, 1.5, 0.5, 1.5}, {0.2, 0.2, 1, 1}},
+    {{-1.0, 0.5, 0.3, 0.05, 0.04, 0.5, 0.3, 2.0, 3.0, 0.1}, {2.0, 0.5, 1, 1}},
+};
+
+std::string model_path(const char* name) {
+  return std::string(PPFXT_SOURCE_DIR) + "/models/" + name + ".toml";
+}
+
+// Distance in units in the last place between two finite doubles of any sign.
+std::int64_t ulps(double a, double b) {
+  auto ordered = [](double x) {
+    std::int64_t i;
+    std::memcpy(&i, &x, sizeof i);
+    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
+  };
+  const std::int64_t d = ordered(a) - ordered(b);
+  return d < 0 ? -d : d;
+}
+
+// The C driver: reads "pair pf-fields ubf-fields t e1" (hex floats), prints both kernels' codes
+// and z1, eta1, eta2.
+std::string driver(const std::vector<Model>& models) {
+  std::ostringstream os;
+  os << "#include <stdio.h>\n#include \"" << PPFXT_GENERATED_C_HEADER << "\"\n";
+  for (const Model& m : models) os << "#include \"" << model_header_file(m, Lang::c) << "\"\n";
+  os << "int main(void) {\n  ppfxt_pf_params pf;\n  ppfxt_ubf_params ubf;\n"
+     << "  double t, e1, params[32];\n  int k;\n  while (scanf(\"%d";
+  const std::size_t nf = lemmas::kPfParameters.size() + lemmas::kUbfParameters.size() + 2;
+  for (std::size_t i = 0; i < nf; ++i) os << " %la";
+  os << "\", &k";
+  for (const auto& p : lemmas::kPfParameters) os << ", &pf." << p.name;
+  for (const auto& p : lemmas::kUbfParameters) os << ", &ubf." << p.name;
+  os << ", &t, &e1) == " << nf + 1 << ") {\n"
+     << "    ppfxt_eta a = {0, 0, 0}, b = {0, 0, 0};\n    int ra = -1, rb = -1;\n"
+     << "    switch (k) {\n";
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const Model& m = models[i];
+    os << "      case " << i << ":\n";
+    for (std::size_t j = 0; j < m.parameters.size(); ++j) {
+      bool pf = false;
+      for (const auto& p : lemmas::kPfParameters) pf = pf || p.name == m.parameters[j];
+      os << "        params[" << j << "] = " << (pf ? "pf." : "ubf.") << m.parameters[j] << ";\n";
+    }
+    os << "        ra = ppfxt_eta_" << lemmas::ubf_name(kPairs[i].u) << "_"
+       << lemmas::pf_name(kPairs[i].v) << "(&pf, &ubf, t, e1, &a);\n"
+       << "        rb = ppfxt_eta_model_" << m.name << "(params, t, e1, &b);\n"
+       << "        break;\n";
+  }
+  os << "      default:\n        break;\n    }\n"
+     << "    printf(\"%d %d %d %a %a %a %a %a %a %a %a\\n\", k, ra, rb, t, e1, a.z1, a.eta1, "
+        "a.eta2, b.z1, b.eta1, "
+        "b.eta2);\n  }\n  return 0;\n}\n";
+  return os.str();
+}
+
+TEST(ModelCodegen, OutputIsByteIdenticalRunToRun) {
+  for (const Pair& p : kPairs) {
+    const Model a = read_model_file(model_path(p.model));
+    const Model b = read_model_file(model_path(p.model));
+    EXPECT_EQ(generate_model_header(a, Lang::c), generate_model_header(b, Lang::c)) << p.model;
+    EXPECT_EQ(generate_model_header(a, Lang::cpp), generate_model_header(b, Lang::cpp)) << p.model;
+  }
+}
+
+TEST(ModelCodegen, ModelFilesReproduceTheBuiltInKernelsWithinOneUlp) {
+  test::TempDir dir;
+  std::vector<Model> models;
+  for (const Pair& p : kPairs) {
+    models.push_back(read_model_file(model_path(p.model)));
+    std::ofstream(dir.path / model_header_file(models.back(), Lang::c))
+        << generate_model_header(models.back(), Lang::c);
+  }
+  std::ofstream(dir.path / "driver.c") << driver(models);
+  const std::string exe = (dir.path / "driver").string();
+  const std::string cc = std::string(PPFXT_C_COMPILER) + " -std=c99 -O2 -fno-fast-math -Wall " +
+                         "-Wextra -Werror -I" + dir.path.string() + " " +
+                         (dir.path / "driver.c").string() + " -o " + exe + " -lm";
+  ASSERT_EQ(std::system(cc.c_str()), 0) << cc;
+
+  // The points of codegen_test.cpp.
+  std::ostringstream in;
+  long written = 0;
+  for (int i = 0; i < kPoints; ++i) {
+    ppfxt::numeric::SampleStream rs(20261212, "symbolic.codegen.accuracy",
+                                    static_cast<std::uint64_t>(i));
+    ParamSet ps = kSets[rs.integer(0, std::size(kSets) - 1)];
+    ps.ubf.m = kernel_test::kExponents[rs.integer(0, std::size(kernel_test::kExponents) - 1)];
+    ps.ubf.n = kernel_test::kExponents[rs.integer(0, std::size(kernel_test::kExponents) - 1)];
+    const double Ts = ps.pf.Ts;
+    double t = 0;
+    switch (i % 10) {
+      case 5:
+        t = Ts * (1 - std::pow(10.0, -rs.uniform(1, 15)));
+        break;
+      case 6:
+        t = i % 20 == 6 ? 0.0 : Ts * std::pow(10.0, -rs.uniform(1, 15));
+        break;
+      case 7:
+        t = Ts;
+        break;
+      case 8:
+        t = Ts * (1 + std::pow(10.0, rs.uniform(-15, 3)));
+        break;
+      default:
+        t = rs.uniform(0, Ts);
+        break;
+    }
+    if (t > Ts && t < Ts * (1 + 1e-15)) t = Ts;
+    for (const auto& c : kernel_test::kPfCases) {
+      generated::PfOut po{};
+      generated::pf_eval(c.v, ps.pf, t, po, c.as_printed);
+      for (std::size_t u = 0; u < 3; ++u) {
+        if (!(po.Kl < po.Ku)) continue;
+        const double pick = rs.uniform01();
+        const double gap = std::pow(10.0, rs.uniform(-13, -9));
+        const double e1 = pick < 0.6   ? rs.uniform(po.Kl, po.Ku)
+                          : pick < 0.8 ? po.Kl + std::fabs(po.Kl) * gap
+                                       : po.Ku - std::fabs(po.Ku) * gap;
+        if (c.as_printed) continue;
+        for (std::size_t k = 0; k < std::size(kPairs); ++k) {
+          if (kPairs[k].v != c.v || kPairs[k].u != all_ubf_variants()[u]) continue;
+          char buf[64];
+          in << k;
+          constexpr auto pfv = lemmas::pf_members<ppfxt_pf_params>();
+          constexpr auto ubv = lemmas::ubf_members<ppfxt_ubf_params>();
+          for (auto f : pfv) std::snprintf(buf, sizeof buf, " %a", ps.pf.*f), in << buf;
+          for (auto f : ubv) std::snprintf(buf, sizeof buf, " %a", ps.ubf.*f), in << buf;
+          std::snprintf(buf, sizeof buf, " %a %a\n", t, e1);
+          in << buf;
+          ++written;
+        }
+      }
+    }
+  }
+  std::ofstream(dir.path / "points.txt") << in.str();
+  const std::string run =
+      exe + " < " + (dir.path / "points.txt").string() + " > " + (dir.path / "values.txt").string();
+  ASSERT_EQ(std::system(run.c_str()), 0) << run;
+
+  std::ifstream out(dir.path / "values.txt");
+  std::string line;
+  long n = 0, ok = 0, code_diff = 0;
+  std::int64_t worst = 0;
+  while (std::getline(out, line)) {
+    ++n;
+    int k = 0, ra = 0, rb = 0;
+    double t = 0, e1 = 0, a[3], b[3];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d %d %d %la %la %la %la %la %la %la %la", &k, &ra, &rb,
+                          &t, &e1, &a[0], &a[1], &a[2], &b[0], &b[1], &b[2]),
+              11)
+        << line;
+    if (ra != rb) {
+      ++code_diff;
+      ADD_FAILURE() << "codes differ: " << line;
+      continue;
+    }
+    if (ra != PPFXT_OK) continue;
+    ++ok;
+    for (int j = 0; j < 3; ++j) {
+      const std::int64_t d = ulps(a[j], b[j]);
+      worst = std::max(worst, d);
+      EXPECT_LE(d, kMaxUlps) << "output " << j << ": " << line;
+    }
+  }
+  EXPECT_EQ(n, written);
+  EXPECT_GT(ok, written / 2);
+  std::printf(
+      "model kernels vs built-in: %ld points, %ld ok, %ld code differences, worst %lld ulp\n", n,
+      ok, code_diff, static_cast<long long>(worst));
+}
+
+}  // namespace
+}  // namespace ppfxt::symbolic
