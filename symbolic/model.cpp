@@ -139,6 +139,67 @@ numeric parse_ratio(const Reader& r, const toml::node& n, const std::string& key
   r.fail(line_of(n), key, "must be a number, an exact ratio string or a range [lo, hi]");
 }
 
+// GiNaC's message without its "GiNaC: parse error at line 0, column 0: " prefix and its
+// "[function (file:line)]" suffix; an unknown symbol named as such.
+std::string parse_message(const std::string& what) {
+  std::string w = what;
+  const std::size_t bracket = w.find("\n[");
+  if (bracket != std::string::npos) w.erase(bracket);
+  const std::size_t col = w.find("column ");
+  if (w.rfind("GiNaC: parse error", 0) == 0 && col != std::string::npos) {
+    const std::size_t colon = w.find(": ", col);
+    if (colon != std::string::npos) w.erase(0, colon + 2);
+  }
+  const std::size_t q1 = w.find("symbol \""), q2 = w.find("\" not found");
+  if (q1 != std::string::npos && q2 != std::string::npos && q2 > q1) {
+    w = "unknown symbol '" + w.substr(q1 + 8, q2 - q1 - 8) +
+        "' (not t, s_l, s_u, e1 or a listed parameter)";
+  }
+  while (!w.empty() && (w.back() == '\n' || w.back() == ' ')) w.pop_back();
+  return w;
+}
+
+bool try_parse(const GiNaC::symtab& table, const std::string& txt, ex& e, std::string& why) {
+  GiNaC::parser reader(table, true);
+  try {
+    e = reader(txt);
+    return true;
+  } catch (const std::exception& x) {
+    why = parse_message(x.what());
+    return false;
+  }
+}
+
+// The token a parse error is about ("got: \"*\"", "symbol \"y\""), or "" (end of input).
+std::string offending_token(const std::string& why) {
+  for (const char* tag : {"got: \"", "symbol '"}) {
+    const std::size_t a = why.find(tag);
+    if (a == std::string::npos) continue;
+    const std::size_t from = a + std::string(tag).size();
+    const std::size_t b = why.find_first_of("\"'", from);
+    if (b != std::string::npos) return why.substr(from, b - from);
+  }
+  return "";
+}
+
+// 1-based column of the token where parsing `txt` fails: the end of the shortest prefix whose
+// error is about a token it contains (not its end), minus that token's length; one past the
+// end when only the end of the input is unexpected.
+long error_column(const GiNaC::symtab& table, const std::string& txt) {
+  for (std::size_t len = 1; len <= txt.size(); ++len) {
+    ex e;
+    std::string why;
+    if (try_parse(table, txt.substr(0, len), e, why)) continue;
+    const std::string tok = offending_token(why);
+    if (tok.empty() || tok == "EOF") continue;
+    // A symbol cut by the prefix ("c" of "c3") is not the offending one.
+    if (len < txt.size() && (std::isalnum(static_cast<unsigned char>(txt[len])) || txt[len] == '_'))
+      continue;
+    return static_cast<long>(len + 1 > tok.size() ? len + 1 - tok.size() : 1);
+  }
+  return static_cast<long>(txt.size()) + 1;
+}
+
 }  // namespace
 
 GiNaC::exmap Model::midpoint_values() const {
@@ -223,25 +284,14 @@ Model parse_model(const std::string& text, const std::string& source) {
   auto expression = [&](const char* key, const std::set<std::string>& allowed) {
     const std::string txt = r.string(key);
     const toml::node& n = r.get(key);
-    GiNaC::parser reader(table, true);
     ex e;
-    try {
-      e = reader(txt);
-    } catch (const GiNaC::parse_error& pe) {
-      // GiNaC's message is "GiNaC: parse error at line L, column C: what"; keep the what.
-      std::string what = pe.what();
-      const std::size_t colon = what.find(": ", what.find("column"));
-      if (colon != std::string::npos) what = what.substr(colon + 2);
-      while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
-      // The string starts after its opening quote (single-line strings).
-      r.fail_at(line_of(n) + static_cast<long>(pe.line) - 1,
-                column_of(n) + 1 + static_cast<long>(pe.column) - 1, key,
-                "cannot parse '" + txt + "' (column " + std::to_string(pe.column) +
-                    " of the expression): " + what);
-    } catch (const std::exception& ex_) {
-      std::string what = ex_.what();
-      while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
-      r.fail(line_of(n), key, "cannot parse '" + txt + "': " + what);
+    std::string why;
+    if (!try_parse(table, txt, e, why)) {
+      // GiNaC reports no position: the column is where the shortest failing prefix ends.
+      const long col = error_column(table, txt);
+      r.fail_at(line_of(n), column_of(n) + col, key,
+                "cannot parse '" + txt + "' (column " + std::to_string(col) +
+                    " of the expression): " + why);
     }
     const std::string bad = first_disallowed(e, allowed);
     if (!bad.empty()) r.fail(line_of(n), key, "'" + txt + "' uses " + bad);
