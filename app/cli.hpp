@@ -83,5 +83,6 @@ Command add_eta_command(CLI::App& root);
 Command add_codegen_command(CLI::App& root);
 Command add_certify_command(CLI::App& root);
 Command add_montecarlo_command(CLI::App& root);
+Command add_model_command(CLI::App& root);
 
 }  // namespace ppfxt::app

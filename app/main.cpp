@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     commands.push_back(add_codegen_command(root));
     commands.push_back(add_certify_command(root));
     commands.push_back(add_montecarlo_command(root));
+    commands.push_back(add_model_command(root));
   } catch (const std::exception& e) {
     fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", e.what());
     return kInternalError;
