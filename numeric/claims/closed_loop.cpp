@@ -449,7 +449,7 @@ void register_closed_loop_claims(Registry& r) {
          "checked as: the far-side peak of e1 past 0 in the approach is smaller for the proposed "
          "law than for each comparison law",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.OvershootCheckerCatchesLarger",
-         [](const RunContext&) {
+         [](const RunContext& ctx) {
            const auto& s = section4(ctx.threads);
            std::optional<RunEvidence> mine;
            std::vector<RunEvidence> others;
