@@ -48,7 +48,8 @@ TEST(SymbolicClaims, EveryClaimNamesAnExistingTestAndPrintsItsEvidence) {
   for (const auto& spec : registry().specs()) {
     const auto& id = spec.id;
     const auto& rec = result(id);
-    EXPECT_EQ(rec.spec->test.rfind("tests/symbolic/claims_test.cpp:", 0), 0u) << id;
+    // A test of the symbolic suite (ClaimTests.EveryClaimNamesATestThatExists checks it exists).
+    EXPECT_EQ(rec.spec->test.rfind("tests/symbolic/", 0), 0u) << id;
     std::printf("%-32s %-10s %s\n", id.c_str(),
                 std::string(ppfxt::numeric::verdict_name(rec.verdict())).c_str(),
                 rec.result.evidence.substr(0, 160).c_str());
