@@ -145,13 +145,20 @@ inline constexpr double kFunnelGapRoundingUlps = 64;
 /// relative to Ts beyond that.
 inline constexpr int kFunnelOrderMaxDepth = 48;
 
-/// Decides K_l(t) < K_u(t) for every t in [0, Ts) in double: `crosses` with the earliest t found
-/// where K_u - K_l <= the rounding margin (a funnel not resolved in double is refused too),
-/// `ordered` when every interval's lower bound is above the margin, `unresolved` only if the
-/// depth limit is reached without either (a tangency within rounding). Throws
-/// std::invalid_argument if Ts is not > 0.
+/// Decides K_l(t) < K_u(t) for every t in [0, Ts) in double: `ordered` at once when the
+/// sufficient condition funnel_order_condition holds (a theorem, not a computation in double:
+/// a gap that shrinks to e_inf + ebar_inf below the rounding margin near Ts is no crossing);
+/// else `crosses` with the earliest t found where K_u - K_l <= the rounding margin (a funnel not
+/// resolved in double is refused too), `ordered` when every interval's lower bound is above the
+/// margin, `unresolved` only if the depth limit is reached without either (a tangency within
+/// rounding). Throws std::invalid_argument if Ts is not > 0.
 inline FunnelOrder funnel_order(PfVariant v, const PfParams<double>& p, bool as_printed = false) {
   if (!(p.Ts > 0)) throw std::invalid_argument("funnel_order: Ts must be > 0");
+  if (funnel_order_condition(v, p, as_printed)) {
+    FunnelOrder ordered;
+    ordered.outcome = FunnelOrder::Outcome::ordered;
+    return ordered;
+  }
   const double Au = funnel_amplitude(PfSide::upper, p), Al = funnel_amplitude(PfSide::lower, p);
   const double E = p.einf_l + p.einf_u;
   const double margin = kFunnelGapRoundingUlps * std::numeric_limits<double>::epsilon() *

@@ -66,8 +66,12 @@ bool starts_with_any(const std::string& s, std::initializer_list<std::string_vie
 /// A hit that defines its symbol: followed by "=", ":=", "\triangleq", "\le", "\ge", "<", ">",
 /// "is", "denotes" or "\in" (after normalisation).
 bool defines(const TextHit& h) {
-  return starts_with_any(h.after, {"=", ":=", "\\triangleq", "\\le", "\\ge", "<", ">", "is",
-                                   "denotes", "\\in", "\\buildrel"});
+  // "${t_1}$ denotes ...": the closing $ of the symbol's math stands between it and the verb.
+  const std::string after = h.after.substr(h.after.find_first_not_of('$') == std::string::npos
+                                               ? h.after.size()
+                                               : h.after.find_first_not_of('$'));
+  return starts_with_any(after, {"=", ":=", "\\triangleq", "\\le", "\\ge", "<", ">", "is", "denote",
+                                 "\\in", "\\buildrel"});
 }
 
 /// Shared end of the "is it defined" claims.
@@ -93,7 +97,7 @@ ClaimResult defined_or_unstated(const std::vector<TextHit>& hits, const std::str
   r.verdict = Verdict::unstated;
   r.evidence = fmt::format(
       "{} occurs {} times, in {} (lines {}), never followed by '=', '<', '>', '\\le', '\\ge', "
-      "'\\in', 'is' or 'denotes': the paper never defines it",
+      "'\\in', 'is' or 'denote(s)': the paper never defines it",
       symbol, hits.size(), places(hits), lines_of(hits));
   r.findings.push_back(
       {where, symbol + " is used but never defined; ppfxt reads it as " + reading, r.evidence});
