@@ -239,6 +239,13 @@ int run_eta(const EtaOptions& o) {
         "--e1: z1, eta1 or eta2 does not fit a double (magnitude above 1.8e308) at these "
         "inputs: e1 is too close to the funnel's edge for these c1, c2, m, n");
   }
+  if (rc == generated::kFunnelCrossed) {
+    throw UsageError(fmt::format(
+        "--t: K_l(t) >= K_u(t) as computed in double at t = {}: the funnel of these parameters is "
+        "ordered on the exact values only by less than the rounding of K, and no e1 is inside "
+        "it in double",
+        o.t));
+  }
   if (rc != generated::kOk) throw std::logic_error("eta: unknown kernel return code");
   const nlohmann::json j{{"z1", out.z1}, {"eta1", out.eta1}, {"eta2", out.eta2}, {"Kl", out.Kl},
                          {"Ku", out.Ku}, {"dKl", out.dKl},   {"dKu", out.dKu}};

@@ -66,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                              kSentinel, kSentinel, kSentinel};
   const int rcpp = ppfxt::generated::eta(uv[u], pv[v], pf, ubf, t, e1, o, v == 4);
   // The C++ kernel also returns K and dK/dt: it may say 3 where C (z1, eta1, eta2 only) says 0.
-  if (rc < 0 || rc > 3 || !(rc == rcpp || (rc == PPFXT_OK && rcpp == PPFXT_NOT_REPRESENTABLE))) {
+  if (rc < 0 || rc > PPFXT_FUNNEL_CROSSED ||
+      !(rc == rcpp || (rc == PPFXT_OK && rcpp == PPFXT_NOT_REPRESENTABLE))) {
     std::abort();
   }
   if ((rc == PPFXT_INVALID_PARAMETER) != !in_domain(f, u, v)) std::abort();

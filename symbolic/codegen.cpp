@@ -220,6 +220,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
        << amp << "dKu);\n"
        << "  const " << ld << " sl = (long double)e1 - Kl;\n"
        << "  const " << ld << " su = Ku - (long double)e1;\n"
+       << "  if (Kl >= Ku) return PPFXT_FUNNEL_CROSSED;\n"
        << "  if (!(sl > 0.0L) || !(su > 0.0L)) return PPFXT_OUTSIDE_FUNNEL;\n";
     if (u == UbfVariant::ppc) os << "  (void)ubf;\n";
     os << p.str("  ");
@@ -272,6 +273,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
      << "  {\n"
      << "    const double sl = e1 - Kl;\n"
      << "    const double su = Ku - e1;\n"
+     << "    if (Kl >= Ku) return PPFXT_FUNNEL_CROSSED;\n"
      << "    if (!(sl > 0.0) || !(su > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
   if (u == UbfVariant::ppc) os << "    (void)ubf;\n";
   os << p.str("    ") << "  }\n";
@@ -325,6 +327,7 @@ const char* const kTypesRest =
     "#define PPFXT_OUTSIDE_FUNNEL 1    /* e1 not strictly inside (K_l(t), K_u(t)) */\n"
     "#define PPFXT_INVALID_PARAMETER 2 /* an input outside the domain (the _invalid function names it) */\n"
     "#define PPFXT_NOT_REPRESENTABLE 3 /* inside, but an output is beyond +-DBL_MAX */\n"
+    "#define PPFXT_FUNNEL_CROSSED 4    /* K_l(t) >= K_u(t): these parameters give no funnel at t */\n"
     "\n"
     "/* The box of the double evaluation: every positive field a kernel reads in\n"
     " * [PPFXT_BOX_MIN, PPFXT_BOX_MAX] = [2^-16, 2^16] and |e0| <= PPFXT_BOX_MAX. There, and when\n"
@@ -740,6 +743,10 @@ std::string generate_eta_header(Lang lang) {
           "where\n"
        << " *                         K = e0 - delta_l, e0 + delta_u, and at t >= Ts, where\n"
        << " *                         K = -einf_l, einf_u; elsewhere within rounding of K),\n"
+       << " *   PPFXT_FUNNEL_CROSSED  when K_l(t) >= K_u(t) (computed): the parameters give no\n"
+       << " *                         funnel at t (sech, csch, coth with some a, b: `ppfxt eta`\n"
+       << " *                         and the scenario reader refuse such parameters with the\n"
+       << " *                         crossing time; lemmas/funnel_order.hpp),\n"
        << " *   PPFXT_NOT_REPRESENTABLE when z1, eta1 or eta2 (evaluated in long double) is "
           "beyond\n"
        << " *                         +-DBL_MAX (the C++ header: also K_l, K_u, dK_l/dt, "
@@ -768,11 +775,13 @@ std::string generate_eta_header(Lang lang) {
      << simd_prelude() << "namespace ppfxt::generated {\n\n"
      << "/// z1 (29)/(30)/ppc, eta1, eta2 (31), and the funnel K_l, K_u with dK/dt.\n"
      << "struct EtaOut {\n  double z1, eta1, eta2, Kl, Ku, dKl, dKu;\n};\n\n"
-     << "/// Return codes (ppfxt_eta.h): 0, outside the funnel, invalid input, not representable.\n"
+     << "/// Return codes (ppfxt_eta.h): 0, outside the funnel, invalid input, not representable,\n"
+     << "/// funnel crossed (K_l(t) >= K_u(t)).\n"
      << "inline constexpr int kOk = PPFXT_OK;\n"
      << "inline constexpr int kOutsideFunnel = PPFXT_OUTSIDE_FUNNEL;\n"
      << "inline constexpr int kInvalidParameter = PPFXT_INVALID_PARAMETER;\n"
-     << "inline constexpr int kNotRepresentable = PPFXT_NOT_REPRESENTABLE;\n\n"
+     << "inline constexpr int kNotRepresentable = PPFXT_NOT_REPRESENTABLE;\n"
+     << "inline constexpr int kFunnelCrossed = PPFXT_FUNNEL_CROSSED;\n\n"
      << all_kernels(st)
      << "using EtaKernel = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, double, "
         "double,\n"
@@ -781,7 +790,8 @@ std::string generate_eta_header(Lang lang) {
      << "inline EtaKernel eta_kernel(lemmas::UbfVariant u, lemmas::PfVariant v,\n"
      << "                            bool as_printed = false) noexcept {\n";
   os << dispatch("&", "") << "  return nullptr;\n}\n\n"
-     << "/// Evaluates one pair: kOk, kOutsideFunnel, kInvalidParameter or kNotRepresentable\n"
+     << "/// Evaluates one pair: kOk, kOutsideFunnel, kInvalidParameter, kNotRepresentable or\n"
+     << "/// kFunnelCrossed\n"
      << "/// (out written only with kOk).\n"
      << "inline int eta(lemmas::UbfVariant u, lemmas::PfVariant v, const ppfxt_pf_params& pf,\n"
      << "               const ppfxt_ubf_params& ubf, double t, double e1, EtaOut& out,\n"

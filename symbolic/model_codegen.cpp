@@ -151,6 +151,7 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
        << "  {\n"
        << "    const long double sl = (long double)e1 - Kl;\n"
        << "    const long double su = Ku - (long double)e1;\n"
+       << "    if (Kl >= Ku) return PPFXT_FUNNEL_CROSSED;\n"
        << "    if (!(sl > 0.0L) || !(su > 0.0L)) return PPFXT_OUTSIDE_FUNNEL;\n"
        << ubf_decl << p.str("    ") << "  }\n"
        << "  if (ppfxt_model_nan(z1) || ppfxt_model_nan(eta1) || ppfxt_model_nan(eta2))\n"
@@ -168,8 +169,8 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
   ubf_outputs(p, L);
   os << "/* z1, eta1 = dz1/de1, eta2 = dz1/dt of the model " << m.name
      << " at (t, e1): PPFXT_OK, PPFXT_OUTSIDE_FUNNEL,\n"
-     << " * PPFXT_INVALID_PARAMETER or PPFXT_NOT_REPRESENTABLE (*out written only with "
-        "PPFXT_OK). */\n"
+     << " * PPFXT_INVALID_PARAMETER, PPFXT_NOT_REPRESENTABLE or PPFXT_FUNNEL_CROSSED (*out "
+        "written\n * only with PPFXT_OK). */\n"
      << f.pre() << "int " << k << "(const double *params, double t, double e1,\n"
      << "    ppfxt_eta *out)" << f.nx() << " {\n"
      << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2;\n"
@@ -182,6 +183,7 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
      << "  {\n"
      << "    const double sl = e1 - Kl;\n"
      << "    const double su = Ku - e1;\n"
+     << "    if (Kl >= Ku) return PPFXT_FUNNEL_CROSSED;\n"
      << "    if (!(sl > 0.0) || !(su > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n"
      << ubf_decl << p.str("    ") << "  }\n"
      << "  {\n"

@@ -71,12 +71,16 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
     generated::EtaOut k;
     const int rc = K(c.kernel_pf_, c.kernel_ubf_, t, e1, k);
     if (rc != generated::kOk) {
-      // kOutsideFunnel: e1 left the funnel. kInvalidParameter (the parameters are checked by
-      // the constructor, so: a NaN/Inf e1 or t) and kNotRepresentable (z1, eta1 or eta2 beyond
+      // kOutsideFunnel: e1 left the funnel; kFunnelCrossed: there is no funnel at t for e1 to
+      // be in (the scenario reader refuses crossing parameters, so only a funnel ordered
+      // within rounding can meet it). kInvalidParameter (the parameters are checked by the
+      // constructor, so: a NaN/Inf e1 or t) and kNotRepresentable (z1, eta1 or eta2 beyond
       // the range of double): no finite law at this state.
       out = ProposedEval{};
       out.e1 = e1;
-      return rc == generated::kOutsideFunnel ? StepStatus::outside_funnel : StepStatus::non_finite;
+      return rc == generated::kOutsideFunnel || rc == generated::kFunnelCrossed
+                 ? StepStatus::outside_funnel
+                 : StepStatus::non_finite;
     }
     f = {k.z1, k.eta1, k.eta2};
     Kl = k.Kl, Ku = k.Ku;

@@ -272,7 +272,8 @@ numeric magnitude(const ex& e, const GiNaC::exmap& m) {
 }
 
 struct Counts {
-  long calls = 0, ok = 0, outside = 0, invalid = 0, too_big = 0, edge_band = 0, no_ref = 0;
+  long calls = 0, ok = 0, outside = 0, invalid = 0, too_big = 0, crossed = 0, edge_band = 0,
+       no_ref = 0;
   long values_checked = 0, values_skipped = 0, overflow_confirmed = 0, slow_fields = 0;
 };
 
@@ -337,6 +338,30 @@ TEST(GeneratedKernelDomain, KnownEdgeCases) {
   ASSERT_EQ(generated::eta(U::ppc, V::exp, pf, ubf, 0.0, -5.9848350672170921e+242, o),
             generated::kOk);
   EXPECT_TRUE(all_finite(o));
+  // A crossing funnel (sech with a_l = 2, b_l = b_u = a_u = 1 on Sim II's e0: K_u - K_l =
+  // -0.0202 at t = 0.6, tests/lemmas/funnel_order_test.cpp) has no e1 inside at t = 0.6: code
+  // 4 for any e1, from C and C++ alike; at t = 0.3 (gap +0.0246) the midpoint is inside.
+  {
+    ppfxt_pf_params crossing = base;
+    crossing.e0 = -2 * M_PI / 15 + M_PI / 18;
+    crossing.delta_l = crossing.delta_u = 0.05;
+    crossing.einf_l = crossing.einf_u = 0.01;
+    crossing.Ts = 1.2;
+    crossing.a_l = 2, crossing.b_l = 1, crossing.a_u = 1, crossing.b_u = 1;
+    generated::PfOut k{};
+    generated::pf_eval(V::sech, crossing, 0.6, k);
+    ASSERT_GT(k.Kl, k.Ku);
+    for (U u : {U::ubf29, U::ubf30, U::ppc}) {
+      for (double e1 : {k.Ku, 0.5 * (k.Kl + k.Ku), k.Kl, 0.0}) {
+        EXPECT_EQ(generated::eta(u, V::sech, crossing, ubf, 0.6, e1, o), generated::kFunnelCrossed)
+            << e1;
+      }
+      generated::pf_eval(V::sech, crossing, 0.3, k);
+      EXPECT_EQ(generated::eta(u, V::sech, crossing, ubf, 0.3, 0.5 * (k.Kl + k.Ku), o),
+                generated::kOk);
+      generated::pf_eval(V::sech, crossing, 0.6, k);
+    }
+  }
   // An unused field may hold anything: exp ignores a_l..b_u, ppc ignores c1..n.
   generated::PfOut po{};
   generated::pf_eval(V::exp, base, 0.5, po);
@@ -410,7 +435,7 @@ TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
                                out.eta2 == kSentinel && out.Kl == kSentinel &&
                                out.Ku == kSentinel && out.dKl == kSentinel && out.dKu == kSentinel;
         const int want_invalid = first_invalid(p, kPfCases[c], u);
-        if (rc < 0 || rc > 3) {
+        if (rc < 0 || rc > generated::kFunnelCrossed) {
           fail("unknown code", p, c, u, rc);
           continue;
         }
@@ -438,6 +463,7 @@ TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
         }
         if (rc == generated::kOutsideFunnel) ++n.outside;
         if (rc == generated::kNotRepresentable) ++n.too_big;
+        if (rc == generated::kFunnelCrossed) ++n.crossed;
         // The funnel test against the long double templates.
         if (rf.ok) {
           const long double sl = e1 - rf.Kl, su = rf.Ku - e1;
@@ -449,8 +475,13 @@ TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
             ++n.edge_band;
           } else if (inside && rc == generated::kOutsideFunnel) {
             fail("inside (long double) but code 1", p, c, u, rc);
-          } else if (outside && rc != generated::kOutsideFunnel) {
-            fail("outside (long double) but not code 1", p, c, u, rc);
+          } else if (outside && rc != generated::kOutsideFunnel &&
+                     rc != generated::kFunnelCrossed) {
+            fail("outside (long double) but neither code 1 nor 4", p, c, u, rc);
+          }
+          // Code 4 only where the funnel itself is crossed (within rounding of K).
+          if (rc == generated::kFunnelCrossed && !(rf.Kl >= rf.Ku - band)) {
+            fail("code 4 but K_l < K_u (long double)", p, c, u, rc);
           }
         } else {
           ++n.no_ref;
@@ -575,11 +606,12 @@ TEST(GeneratedKernelDomain, MillionCallsAgainstTheCodesDefinitions) {
     ++n.overflow_confirmed;
   }
   std::printf(
-      "calls %ld: ok %ld, outside %ld, invalid %ld, not representable %ld; edge band %ld, no "
+      "calls %ld: ok %ld, outside %ld, invalid %ld, not representable %ld, funnel crossed %ld; "
+      "edge band %ld, no "
       "long double reference %ld; 60-digit values checked %ld (worst rel %.3g), code 3 "
       "confirmed %ld, skipped %ld\n",
-      n.calls, n.ok, n.outside, n.invalid, n.too_big, n.edge_band, n.no_ref, n.values_checked,
-      worst_rel, n.overflow_confirmed, n.values_skipped);
+      n.calls, n.ok, n.outside, n.invalid, n.too_big, n.crossed, n.edge_band, n.no_ref,
+      n.values_checked, worst_rel, n.overflow_confirmed, n.values_skipped);
   EXPECT_EQ(failures, 0);
   EXPECT_GE(n.calls, 1000000);
   EXPECT_GE(n.values_checked, kValuePoints / 2);
