@@ -3,7 +3,8 @@
 // eta_kernels.hpp (the C++ header ppfxt itself uses, --lang cpp), or the MEX source
 // ppfxt_eta_mex.c for MATLAB / GNU Octave together with the ppfxt_eta.h it includes (--lang
 // mex, symbolic/mex_codegen.hpp). With --model MODEL.toml, the kernel of that model file
-// instead (ppfxt_eta_model_<name>.h or .hpp, symbolic/model_codegen.hpp). Each file is written to a
+// instead (ppfxt_eta_model_<name>.h or .hpp, symbolic/model_codegen.hpp; with --lang mex its
+// MEX source ppfxt_eta_model_<name>_mex.c and the .h it includes). Each file is written to a
 // temporary name and renamed only when every file is complete. Requires ppfxt::symbolic.
 #include <unistd.h>
 
@@ -52,7 +53,6 @@ int run_codegen(const CodegenOptions& o) {
   // A model file is read (and refused when malformed) before anything is written.
   std::optional<symbolic::Model> model;
   if (!o.model.empty()) {
-    if (o.lang == "mex") throw UsageError("--lang mex: not available with --model (use c or cpp)");
     try {
       model = symbolic::read_model_file(o.model);
     } catch (const symbolic::ModelError& e) {
@@ -68,7 +68,10 @@ int run_codegen(const CodegenOptions& o) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("--out: cannot create directory '" + o.out + "': " + ec.message());
   std::vector<std::string> names;
-  if (model) {
+  if (model && o.lang == "mex") {
+    names = {symbolic::model_mex_source_file(*model),
+             symbolic::model_header_file(*model, symbolic::Lang::c)};
+  } else if (model) {
     names = {symbolic::model_header_file(*model,
                                          o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp)};
   } else if (o.lang == "mex") {
@@ -96,7 +99,10 @@ int run_codegen(const CodegenOptions& o) {
     }
   }
   try {
-    if (model) {
+    if (model && o.lang == "mex") {
+      files[1].text = symbolic::generate_model_header(*model, symbolic::Lang::c);
+      files[0].text = symbolic::generate_model_mex_source(*model, files[1].text);
+    } else if (model) {
       files[0].text = symbolic::generate_model_header(
           *model, o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
     } else if (o.lang == "mex") {
@@ -145,7 +151,7 @@ Command add_codegen_command(CLI::App& root) {
       ->capture_default_str();
   c->add_option("--model", o->model,
                 "a model file (TOML): write the kernel ppfxt_eta_model_<name> of its funnel and "
-                "barrier instead");
+                "barrier instead (with --lang mex: ppfxt_eta_model_<name>_mex.c and its .h)");
   c->add_flag("--json", o->json, "one JSON object on stdout");
   return Command{c, [o] { return run_codegen(*o); }};
 }

@@ -11,7 +11,10 @@
 #      (Debian liboctave-dev, installed here: Octave is for CI only) and called from
 #      examples/mex/check_eta_mex.m, which checks its values and codes against the C example
 #      and `ppfxt eta --json` (bit for bit), a point outside the funnel, an invalid parameter
-#      and malformed calls.
+#      and malformed calls;
+#   5. the MEX source of `ppfxt codegen --lang mex --model models/exp_ubf29.toml`, built the
+#      same way and checked by examples/mex/check_model_mex.m against the built-in kernel's
+#      MEX (codes equal, values within 4 ulp), with its vector form and malformed calls.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -95,5 +98,11 @@ cmp "$work/mex/ppfxt_eta.h" "$inc/ppfxt_eta.h" || fail "the MEX's ppfxt_eta.h is
 (cd "$work/mex" && CFLAGS="-std=c99 -O2 -Wall -Wextra -Werror" mkoctfile --mex ppfxt_eta_mex.c)
 octave-cli --norc --no-history --quiet examples/mex/check_eta_mex.m "$work/mex" \
   "$work/c_example.txt" "$prefix/bin/ppfxt"
+
+step "a model's MEX source under GNU Octave"
+"$prefix/bin/ppfxt" codegen --lang mex --model models/exp_ubf29.toml --out "$work/model_mex"
+(cd "$work/model_mex" &&
+  CFLAGS="-std=c99 -O2 -Wall -Wextra -Werror" mkoctfile --mex ppfxt_eta_model_exp_ubf29_mex.c)
+octave-cli --norc --no-history --quiet examples/mex/check_model_mex.m "$work/model_mex" "$work/mex"
 
 step "done"

@@ -195,6 +195,24 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
      << "  }\n"
      << "  " << out << "z1 = z1;\n  " << out << "eta1 = eta1;\n  " << out << "eta2 = eta2;\n"
      << "  return PPFXT_OK;\n}\n\n";
+
+  // Batch form: the scalar kernel at every point (no SIMD path for models).
+  const std::string size_t_ = f.c ? "size_t" : "std::size_t";
+  os << "/* The batch form of " << k << ": code[i] = " << k << "(params, t[i], e1[i], ...) for\n"
+     << " * i < n, z1[i], eta1[i], eta2[i] written only where code[i] == PPFXT_OK; returns the\n"
+     << " * number of such points. Each point is the scalar kernel's call (the same bits; models\n"
+     << " * have no SIMD path). */\n"
+     << f.pre() << size_t_ << " " << k << "_n(const double *params, " << size_t_
+     << " n, const double *t,\n    const double *e1, double *z1, double *eta1, double *eta2, "
+        "int *code)"
+     << f.nx() << " {\n"
+     << "  " << size_t_ << " i, ok = 0;\n"
+     << "  for (i = 0; i < n; ++i) {\n"
+     << "    ppfxt_eta o;\n"
+     << "    code[i] = " << k << "(params, t[i], e1[i], &o);\n"
+     << "    if (code[i] == PPFXT_OK) {\n"
+     << "      z1[i] = o.z1;\n      eta1[i] = o.eta1;\n      eta2[i] = o.eta2;\n      ++ok;\n"
+     << "    }\n  }\n  return ok;\n}\n\n";
   return os.str();
 }
 
@@ -244,17 +262,22 @@ std::string generate_model_header(const Model& m, Lang lang) {
      << "   (t >= Ts)\n"
      << " *   z1 = " << m.barrier_text << ", s_l = e1 - K_l, s_u = K_u - e1\n"
      << " * params[] = {" << join(m.parameters) << "}; Ts = " << m.parameters[m.settling] << ".\n"
+     << " * ppfxt_eta_model_" << m.name
+     << "_n(params, n, t, e1, z1, eta1, eta2, code): the same at\n"
+     << " * n points (code[i] per point, outputs written where it is PPFXT_OK).\n"
      << " * Codes (ppfxt_eta.h): PPFXT_INVALID_PARAMETER when a parameter, t or e1 is not finite,\n"
      << " *   Ts <= 0 or t < 0 (ppfxt_eta_model_" << m.name << "_invalid names it), or an\n"
      << " *   expression is undefined there (NaN in long double);\n"
      << " * PPFXT_OUTSIDE_FUNNEL unless K_l(t) < e1 < K_u(t) (computed, within rounding of K);\n"
+     << " * PPFXT_FUNNEL_CROSSED when K_l(t) >= K_u(t) (computed): no funnel at t;\n"
      << " * PPFXT_NOT_REPRESENTABLE when K, z1, eta1 or eta2 (long double) is beyond +-DBL_MAX;\n"
      << " * PPFXT_OK with z1, eta1, eta2 finite (never NaN or Inf); *out written only then.\n"
      << " * The double evaluation is returned when every value is finite and, for t < Ts,\n"
      << " * |dK/dt| >= PPFXT_TINY; otherwise the same expressions in long double.\n"
      << " * -ffinite-math-only (in -ffast-math) drops the NaN/Inf checks. */\n"
      << "#ifndef " << guard << "\n#define " << guard << "\n\n"
-     << (f.c ? "#include <math.h>\n\n" : "#include <cmath>\n\nextern \"C++\" {\n")
+     << (f.c ? "#include <math.h>\n#include <stddef.h>\n\n"
+             : "#include <cmath>\n#include <cstddef>\n\nextern \"C++\" {\n")
      << eta_types_text() << (f.c ? "" : "}\n") << "\n"
      << "#ifndef PPFXT_MODEL_HELPERS_DEFINED\n#define PPFXT_MODEL_HELPERS_DEFINED\n"
      << "/* 1 when x is NaN (an expression evaluated outside its domain). */\n"

@@ -5,11 +5,16 @@
 // and the fault, and write nothing; a good model exits 0 and writes exactly its header.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "symbolic/codegen.hpp"
+#include "symbolic/mex_codegen.hpp"
+#include "symbolic/model.hpp"
+#include "symbolic/model_codegen.hpp"
 #include "tests/app/run_exe.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -130,6 +135,47 @@ TEST(CodegenModel, TheGoodModelWritesItsHeader) {
   EXPECT_NE(h.find("static inline int ppfxt_eta_model_myexp(const double *params, double t, "
                    "double e1,\n    ppfxt_eta *out)"),
             std::string::npos);
+}
+
+TEST(CodegenModel, TheGoodModelWritesItsMexSourceThatCompilesAsC99) {
+  test::TempDir dir;
+  std::string s;
+  for (const auto& l : kGood) s += l + "\n";
+  std::ofstream(dir.path / "model.toml") << s;
+  const ExeResult r =
+      run_ppfxt({"codegen", "--model", "model.toml", "--lang", "mex", "--out", "out"}, dir.path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::filesystem::path src = dir.path / "out" / "ppfxt_eta_model_myexp_mex.c";
+  ASSERT_TRUE(std::filesystem::exists(src));
+  ASSERT_TRUE(std::filesystem::exists(dir.path / "out" / "ppfxt_eta_model_myexp.h"));
+  const std::string mex = slurp(src);
+  for (const char* want :
+       {"#include \"ppfxt_eta_model_myexp.h\"", "void mexFunction(",
+        "ppfxt_eta_model_myexp(params, ti, ei, &o)", "#define PPFXT_MEX_PARAM_COUNT 10",
+        "[z1, eta1, eta2, code, invalid] = ppfxt_eta_model_myexp_mex(params, t, e1)"}) {
+    EXPECT_NE(mex.find(want), std::string::npos) << want;
+  }
+  // Against the MEX API as declared by the stub (CI builds and calls it under GNU Octave).
+  const std::string stub = std::string(PPFXT_SOURCE_DIR) + "/tests/app/data/mex_stub";
+  const std::string cmd = std::string(PPFXT_C_COMPILER) +
+                          " -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only -I " +
+                          exe_test::shell_quote(stub) + " " + exe_test::shell_quote(src.string()) +
+                          " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+TEST(CodegenModel, TheModelMexRefusesAHeaderWithoutTheModelsKernel) {
+  std::string s;
+  for (const auto& l : kGood) s += l + "\n";
+  const symbolic::Model m = symbolic::parse_model(s, "model.toml");
+  const std::string h = symbolic::generate_model_header(m, symbolic::Lang::c);
+  EXPECT_NO_THROW(symbolic::generate_model_mex_source(m, h));
+  EXPECT_THROW(
+      symbolic::generate_model_mex_source(m, symbolic::generate_eta_header(symbolic::Lang::c)),
+      std::logic_error);
+  EXPECT_THROW(symbolic::generate_model_mex_source(
+                   m, symbolic::generate_model_header(m, symbolic::Lang::cpp)),
+               std::logic_error);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 // compiler beside the built-in ppfxt_eta.h, returns the built-in kernel's code and z1, eta1, eta2
 // within 1 ulp at the points of the accuracy test (codegen_test.cpp: its seed, parameter sets,
 // exponents and rules for t and e1, with e1 placed against the double K of the built-in PF instead
-// of the 60-digit one). Also: the output is byte-identical when generated twice, and compiles as
+// of the 60-digit one), and the batch form _n gives the scalar call's code and bits at each of
+// them. Also: the output is byte-identical when generated twice, and compiles as
 // C99 with -Wall -Wextra -Werror. (models/sech_ubf29.toml is not in the table: its kernel prints K
 // with a different CSE grouping and dK/dt by the plain rule d/dt - d/dtau instead of the built-in's
 // chain rule through x = a t/tau, so K differs by an ulp and z1 near an edge by far more.)
@@ -39,6 +40,9 @@ using lemmas::UbfVariant;
 constexpr std::int64_t kMaxUlps = 1;
 /// Points drawn (the accuracy test draws 10^4 per pair).
 constexpr int kPoints = 10000;
+/// The driver's code for a point where the batch form ppfxt_eta_model_<name>_n differs from the
+/// scalar call (no kernel returns it: the comparison with the built-in code then fails).
+constexpr int kBatchMismatch = 99;
 
 struct Pair {
   const char* model;  // models/<model>.toml
@@ -101,7 +105,16 @@ std::string driver(const std::vector<Model>& models) {
     }
     os << "        ra = ppfxt_eta_" << lemmas::ubf_name(kPairs[i].u) << "_"
        << lemmas::pf_name(kPairs[i].v) << "(&pf, &ubf, t, e1, &a);\n"
-       << "        rb = ppfxt_eta_model_" << m.name << "(params, t, e1, &b);\n"
+       << "        rb = ppfxt_eta_model_" << m.name
+       << "(params, t, e1, &b);\n"
+       // The batch form at this one point must give the scalar call's code and bits; else the
+       // code printed is kBatchMismatch, which no built-in kernel returns.
+       << "        {\n          double z, h1, h2;\n          int c = -1;\n"
+       << "          const size_t ok = ppfxt_eta_model_" << m.name
+       << "_n(params, 1, &t, &e1, &z, &h1, &h2, &c);\n"
+       << "          if (c != rb || ok != (size_t)(rb == 0) ||\n"
+       << "              (rb == 0 && (z != b.z1 || h1 != b.eta1 || h2 != b.eta2)))\n"
+       << "            rb = " << kBatchMismatch << ";\n        }\n"
        << "        break;\n";
   }
   os << "      default:\n        break;\n    }\n"
