@@ -11,12 +11,18 @@
 //                     depend on dx_{1,f}/dt, x1, dx1d/dt, eta2 or the model constants
 //   remainder   (39)  for t > t1, dV/dt equals the sum (39) bounds term by term
 //   (theorem1_remainder)
+//   q_equality  (39)  where zeta_i = w_i, the corrected B2 is exactly minus the |x|^(1+q) terms
+//                     of that sum (the equality case of Young's inequality, Lemma 5, whose mu3
+//                     is 0): the margin of theorem1.bound39.q_bracket is 0 identically there,
+//                     which no finite precision can decide (numeric/claims/theorem1_proof.cpp
+//                     counts such samples as equalities by this claim)
 // Each check takes the dV/dt under test, so tests/symbolic/theorem1_claims_test.cpp can hand it a
 // wrong one (the z2 := w1 reading, a wrong coefficient) and see it fail.
 #pragma once
 
 #include <ginac/ginac.h>
 
+#include "lemmas/theorem1_bound.hpp"
 #include "numeric/engine/claim.hpp"
 
 namespace ppfxt::symbolic {
@@ -52,6 +58,10 @@ ppfxt::numeric::ClaimResult check_theorem1_zeta_cross(const Theorem1Vdot& v = th
 ppfxt::numeric::ClaimResult check_theorem1_w_cross(const Theorem1Vdot& v = theorem1_vdot());
 ppfxt::numeric::ClaimResult check_theorem1_eps_f(const Theorem1Vdot& v = theorem1_vdot());
 ppfxt::numeric::ClaimResult check_theorem1_remainder(const Theorem1Vdot& v = theorem1_vdot());
+/// The q_equality claim with the B2 coefficients of `form` (the printed form leaves
+/// -|zeta1|^(1+q)/2: the check fails there, as tests/symbolic/theorem1_claims_test.cpp shows).
+ppfxt::numeric::ClaimResult check_theorem1_q_equality(
+    lemmas::Bound39Form form = lemmas::Bound39Form::corrected);
 
 void register_theorem1_claims(ppfxt::numeric::Registry& registry);
 

@@ -400,9 +400,14 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
     /// lowest-index one rechecked after the campaign (no 50-digit recheck of each).
     std::uint64_t clear = 0, clear_index = UINT64_MAX;
     StatePoint clear_point;
+    /// Corrected q-bracket samples on Young's equality case zeta_i = w_i (both i), where the
+    /// margin is 0 identically (theorem1.bound39.q_equality, symbolic): no precision decides
+    /// its sign, the identity does.
+    std::uint64_t equalities = 0;
     void merge(const Acc& o) {
       printed.merge(o.printed);
       corrected.merge(o.corrected);
+      equalities += o.equalities;
       clear += o.clear;
       if (o.clear_index < clear_index) {
         clear_index = o.clear_index;
@@ -425,7 +430,14 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         const StatePoint pt = draw_state(rng, c.dbar1);
         const double part = vdot_part<double>(c, b, pt);
         const double mu3 = mu3_young(c, b), sc = scale_of(c, b, pt);
+        const bool young_equality =
+            b == Bracket::q_terms && pt.x[lemmas::kZeta1] == pt.x[lemmas::kW1] &&
+            pt.x[lemmas::kZeta2] == pt.x[lemmas::kW2] && k.cq == CoefficientScale{}.cq;
         for (Bound39Form form : {Bound39Form::printed, Bound39Form::corrected}) {
+          if (form == Bound39Form::corrected && young_equality) {
+            ++a.equalities;
+            continue;
+          }
           const double margin = mu3 - (part + bracket_value<double>(c, b, form, pt, k));
           if (form == Bound39Form::printed && margin < -kClearViolationRel * sc) {
             ++a.clear;
@@ -454,7 +466,7 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         }
       });
   ClaimResult r;
-  r.samples = acc.corrected.samples();
+  r.samples = acc.corrected.samples() + acc.equalities;
   r.rechecks = acc.printed.rechecks() + acc.corrected.rechecks();
   // The located supremum for the given (scenario) cases.
   nlohmann::json located = nlohmann::json::array();
@@ -471,7 +483,13 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
   r.worst = {{"printed", acc.printed.worst()},
              {"corrected", acc.corrected.worst()},
              {"located_sup", located}};
-  const std::string what = bracket_name(b);
+  std::string what = bracket_name(b);
+  if (acc.equalities > 0) {
+    what += fmt::format(
+        " ({} samples on zeta_i = w_i, where the corrected margin is 0 identically: "
+        "theorem1.bound39.q_equality)",
+        acc.equalities);
+  }
   // The clear printed violations: the lowest-index one rechecked in mp50 stands for them.
   std::uint64_t printed_violations = acc.printed.violations();
   nlohmann::json printed_witness = acc.printed.witness();

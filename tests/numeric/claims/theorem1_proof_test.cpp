@@ -58,6 +58,31 @@ TEST(Theorem1Proof, BracketFailsWithWrongCoefficient) {
   ASSERT_EQ(om.findings.size(), 1u);
 }
 
+TEST(Theorem1Proof, QBracketEqualityCasesAreDecidedByYoungsIdentityNotByPrecision) {
+  const auto& cases = scenario_cases();
+  const auto ctx = ctx_for("theorem1.test.q_bracket");
+  // On zeta_i = w_i the corrected margin is 0 identically: at 50 digits it is a rounding-level
+  // residue of terms of size 4e8 (200 digits give one of 1e-190; its sign means nothing) ...
+  const LawCase c = cases.at(0);
+  StatePoint pt;
+  pt.x = {-0.6922522985581644, 466.0313584184458, -0.6922522985581644, 466.0313584184458,
+          -0.2786138057257363};
+  pt.eta1 = 0.10312779096604163, pt.eta2 = 4.973031184492035, pt.x1 = -1.4886975257319333;
+  pt.x1d_rate = -0.4150619782082884, pt.dx1f = -0.013225310291593725, pt.d1 = 0.3;
+  const double m = to_double(excess_mp50(c, Bracket::q_terms, lemmas::Bound39Form::corrected, pt));
+  EXPECT_LT(std::fabs(m), 1e-35);
+  // ... and the campaign, which samples that case on purpose, counts it as an equality by the
+  // identity (theorem1.bound39.q_equality) instead of leaving the claim undecided.
+  const auto r = check_bracket(ctx, Bracket::q_terms, cases, 2, 2000);
+  EXPECT_EQ(r.verdict, Verdict::holds) << r.evidence;
+  EXPECT_NE(r.evidence.find("where the corrected margin is 0 identically"), std::string::npos)
+      << r.evidence;
+  // A wrong coefficient is not covered by the identity: it fails there as elsewhere.
+  CoefficientScale k;
+  k.cq[lemmas::kW1] = 1.5;
+  EXPECT_EQ(check_bracket(ctx, Bracket::q_terms, cases, 2, 2000, k).verdict, Verdict::fails);
+}
+
 TEST(Theorem1Proof, TotalFindsMu3AndPrintedGrowth) {
   const auto r = check_total(ctx_for("theorem1.test.total"), scenario_cases(), 5000);
   EXPECT_EQ(r.verdict, Verdict::misprint);
