@@ -1,6 +1,8 @@
 // ppfxt simulate SCENARIO.toml --out DIR [--json] [--threads N] (DESIGN.md section 4): runs every
 // [[run]] of the scenario (numeric/control/section4.hpp) and writes DIR/<run>.csv, DIR/summary.json
-// and the scenario's figures DIR/<figure>.png. A bad scenario (unknown key, out-of-range value: the
+// and the scenario's figures DIR/<figure>.png, with DIR/lyapunov_40.png (V of (38), dV/dt and the
+// right side of (40) of the runs of the proposed law; their CSVs carry the columns V, dVdt, rhs40:
+// numeric/control/section4.hpp). A bad scenario (unknown key, out-of-range value: the
 // message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
 // on stdout instead of the table.
 // Before any simulation: --out is checked (app/output_dir.hpp: the folder is written as a whole
@@ -41,10 +43,10 @@ constexpr std::uint64_t kMaxThreads = 4096;
 /// samples are held in memory until written, about a third of the CSV size).
 constexpr std::uint64_t kMaxOutputBytes = 1'000'000'000;
 
-/// Characters of one CSV row: 19 columns of at most 24 characters each ("-1.2345678901234567e-100"
-/// with 17 significant digits), the commas and the newline. An upper bound per row, so the
-/// estimate does not understate the output.
-constexpr std::uint64_t kCsvBytesPerRow = 19 * 24 + 19;
+/// Characters of one CSV row: 22 columns (the 19 samples and V, dVdt, rhs40 of the proposed law)
+/// of at most 24 characters each ("-1.2345678901234567e-100" with 17 significant digits), the
+/// commas and the newline. An upper bound per row, so the estimate does not understate the output.
+constexpr std::uint64_t kCsvBytesPerRow = 22 * 24 + 22;
 
 struct SimulateOptions {
   std::string scenario;
@@ -156,11 +158,17 @@ int run_simulate(const SimulateOptions& o) {
     res = numeric::run_scenario(sc, threads, reached.data());
   }
   output.write([&] {
-    for (const auto& r : res.runs) numeric::write_run_csv(dir / (r.spec->name + ".csv"), r.result);
+    for (const auto& r : res.runs) {
+      numeric::write_run_csv(dir / (r.spec->name + ".csv"), r.result,
+                             r.lyapunov ? &*r.lyapunov : nullptr);
+    }
   });
   std::vector<std::filesystem::path> figures;
   if (numeric::gnuplot_available()) {
-    output.write([&] { figures = numeric::draw_scenario_figures(sc, res, dir); });
+    output.write([&] {
+      figures = numeric::draw_scenario_figures(sc, res, dir);
+      if (const auto f = numeric::draw_lyapunov_figure(sc, res, dir)) figures.push_back(*f);
+    });
   } else {
     fmt::print(stderr, "ppfxt simulate: gnuplot not available, figures skipped\n");
   }

@@ -742,45 +742,26 @@ struct RunTrace {
 
 RunTrace trace_run(const RunEvidence& ev, const PlantParams& plant,
                    const lemmas::SettlingParams<double>& s40, double T1, double tail) {
-  const auto& law = ev.spec->proposed;
   const auto& samples = ev.result->samples;
+  // mu1, mu2 of s40 are those of the trace (bound40_rates_of: both from the corrected (39)).
+  const LyapunovTrace lt = lyapunov_trace(ev.spec->proposed, plant, *ev.result, s40.tau);
   RunTrace tr;
-  const double dbar1 = plant.d_amp;
-  for (const auto& smp : samples) {
-    if (std::fabs(smp.x1f - smp.alpha1) > kEpsFLevel) tr.t1 = smp.t;
-  }
-  const auto pw = lemmas::law_exponents<double>(law.p, law.q);
-  const lemmas::ControlModel<double> m{law.model.J_alpha, law.model.L_a, law.model.m_e,
-                                       law.model.g};
-  const auto lc = lemmas::law_constants<double>(law, pw, m);
+  tr.t1 = lt.t1;
+  tr.mu3_run = lt.mu3_run;
+  tr.t_worst = lt.t_of_mu3_run;
+  tr.max_eps_after_t1 = lt.max_abs_eps_f_after_t1;
+  tr.steps = lt.steps_after_t1;
   const double R = lemmas::residual_bound_lemma1(s40);
   const double t_end = samples.empty() ? 0 : samples.back().t;
-  for (const auto& smp : samples) {
-    const lemmas::ErrorState<double> st{smp.w1, smp.w2, smp.zeta1, smp.zeta2, smp.omega_hat};
-    const double V = lemmas::lyapunov_function(st, dbar1, law.lambda1);
-    if (&smp == &samples.front()) tr.V0 = V;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& smp = samples[i];
+    const double V = lt.at[i].V;
+    if (i == 0) tr.V0 = V;
     if (V > R) tr.t_enter = smp.t;
     const double xmax = std::max(
         {std::fabs(smp.w1), std::fabs(smp.w2), std::fabs(smp.zeta1), std::fabs(smp.zeta2)});
     if (smp.t >= T1) tr.max_state_after_T1 = std::max(tr.max_state_after_T1, xmax);
     if (smp.t >= (1 - tail) * t_end) tr.max_state_tail = std::max(tr.max_state_tail, xmax);
-    if (smp.t <= tr.t1) continue;
-    lemmas::ClosedLoopInputs<double> in;
-    in.eta1 = smp.eta1, in.eta2 = smp.eta2, in.x1 = smp.x1, in.x1d_rate = law.reference.rate(smp.t);
-    in.z2 = lemmas::z2_of(law.z2, smp.z1, smp.w1);
-    in.eps_f = smp.x1f - smp.alpha1;
-    in.dx1f =
-        lemmas::differentiator_rates(law.k1f, law.k2f, law.mu_f, smp.x1f, smp.x2f, smp.alpha1).x1f;
-    in.d1 = disturbance(plant, smp.t);
-    const double vdot =
-        lemmas::lyapunov_rate(st, lemmas::closed_loop_rates(lc, m, st, in), dbar1, law.lambda1);
-    const double need = vdot + lemmas::bound40_decay(s40, V);
-    ++tr.steps;
-    tr.max_eps_after_t1 = std::max(tr.max_eps_after_t1, std::fabs(in.eps_f));
-    if (need > tr.mu3_run) {
-      tr.mu3_run = need;
-      tr.t_worst = smp.t;
-    }
   }
   return tr;
 }
@@ -960,10 +941,7 @@ void register_theorem1_proof_claims(Registry& r) {
 }
 
 lemmas::SettlingParams<double> rates_40(const LawCase& c, double mu3, double tau) {
-  const double p = c.p.value<double>(), q = c.q.value<double>();
-  const auto co = lemmas::bound39_coefficients(c.gains, p, q, Bound39Form::corrected);
-  return lemmas::bound40_rates(co, c.gains.lambda1, p, q, tau, mu3,
-                               lemmas::power_mean_constant((1 + q) / 2));
+  return bound40_rates_of(c.gains, c.p, c.q, mu3, tau);
 }
 
 }  // namespace ppfxt::numeric::theorem1

@@ -26,6 +26,7 @@
 #include "lemmas/settling_params.hpp"
 #include "lemmas/theorem1_bound.hpp"
 #include "numeric/claims/closed_loop.hpp"
+#include "numeric/control/lyapunov_trace.hpp"
 #include "numeric/control/plant.hpp"
 #include "numeric/engine/claim.hpp"
 #include "numeric/engine/sampler.hpp"
@@ -120,13 +121,8 @@ const std::vector<LawCase>& scenario_cases();
 double mu3_39(const LawCase& c, std::uint64_t seed);
 inline constexpr std::uint64_t kMu3Samples = 20000;
 
-/// mu1, mu2 of (40) from the corrected (39), mu3 as given.
+/// mu1, mu2 of (40) from the corrected (39), mu3 as given (numeric::bound40_rates_of).
 lemmas::SettlingParams<double> rates_40(const LawCase& c, double mu3, double tau);
-
-/// t1: the differentiator error |x1f - alpha1| stays below this from t1 on [rad/s]: 1e-6 is
-/// above the level the Sim I / II runs reach after 0.1 s (< 4e-7, scenarios/sim1.toml) and far
-/// below every other term of dV/dt.
-inline constexpr double kEpsFLevel = 1e-6;
 
 /// Local maximisation starts from this many of the worst samples.
 inline constexpr int kLocalStarts = 8;

@@ -1,7 +1,9 @@
 #include "numeric/control/section4.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -40,6 +42,10 @@ const char* controller_name(LawKind k) {
   return "?";
 }
 
+/// The Lyapunov figure shows t up to this many times the largest Ts of its runs: the transient
+/// (over by Ts, the funnel's settling time) and then the residual regime that mu3 sets.
+constexpr double kLyapunovFigureTs = 3;
+
 template <class F>
 std::vector<double> column(const RunResult& r, F f) {
   std::vector<double> v;
@@ -66,6 +72,10 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
     SimOptions options = sc.sim;
     if (time_reached) options.time_reached = &time_reached[i];
     out.runs[i].result = simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
+    if (sc.runs[i].kind != LawKind::cfb) {
+      out.runs[i].lyapunov =
+          lyapunov_trace(sc.runs[i].proposed, sc.plant, out.runs[i].result, kLyapunovTraceTau);
+    }
     out.runs[i].seconds = seconds_since(t1);
   });
   out.seconds = seconds_since(t0);
@@ -120,16 +130,52 @@ nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, do
 
 nlohmann::json scenario_summary_json(const Scenario& sc, const ScenarioResult& res) {
   nlohmann::json runs = nlohmann::json::array();
-  for (const auto& r : res.runs) runs.push_back(run_summary_json(*r.spec, r.result, r.seconds));
+  for (const auto& r : res.runs) {
+    runs.push_back(run_summary_json(*r.spec, r.result, r.seconds));
+    if (r.lyapunov) runs.back()["lyapunov_40"] = lyapunov_summary_json(*r.lyapunov);
+  }
+  nlohmann::json columns = sample_columns();
+  for (const auto& c : lyapunov_columns()) columns.push_back(c);
   const char* integrator = sc.sim.integrator == Integrator::rk4 ? "rk4" : "dopri5";
-  return nlohmann::json{{"scenario", sc.name},   {"description", sc.description},
-                        {"source", sc.source},   {"integrator", integrator},
-                        {"step", sc.sim.step},   {"horizon", sc.sim.horizon},
-                        {"m_e", sc.plant.m_e},   {"runs", runs},
-                        {"seconds", res.seconds}};
+  return nlohmann::json{{"scenario", sc.name},    {"description", sc.description},
+                        {"source", sc.source},    {"integrator", integrator},
+                        {"step", sc.sim.step},    {"horizon", sc.sim.horizon},
+                        {"m_e", sc.plant.m_e},    {"runs", runs},
+                        {"csv_columns", columns}, {"seconds", res.seconds}};
 }
 
-void write_run_csv(const std::filesystem::path& path, const RunResult& result) {
+const std::vector<std::string>& lyapunov_columns() {
+  static const std::vector<std::string> cols{"V", "dVdt", "rhs40"};
+  return cols;
+}
+
+nlohmann::json lyapunov_summary_json(const LyapunovTrace& tr) {
+  const bool defined = tr.steps_after_t1 > 0;
+  return nlohmann::json{
+      {"columns", lyapunov_columns()},
+      {"V", "(38): (Omega_hat - dbar1)^2/(2 lambda1) + (w1^2 + zeta1^2 + w2^2 + zeta2^2)/2"},
+      {"dVdt", "dV/dt of (38) along the plant (1) under the law (32)-(37), at the recorded state"},
+      {"rhs40", "(40): -mu1 V^p_40 - mu2 V^q_40 + mu3"},
+      {"mu1", tr.s40.mu1},
+      {"mu2", tr.s40.mu2},
+      {"p_40", tr.s40.p},
+      {"q_40", tr.s40.q},
+      {"mu3", defined ? nlohmann::json(tr.mu3_run) : nlohmann::json(nullptr)},
+      {"mu3_is",
+       "the smallest mu3 making (40) hold at every recorded step after t1 (as "
+       "theorem1.bound40.along_runs finds it); mu1, mu2 from the corrected (39) with Lemma 6"},
+      {"t1", tr.t1},
+      {"eps_f_level", kEpsFLevel},
+      {"t_of_mu3", defined ? nlohmann::json(tr.t_of_mu3_run) : nlohmann::json(nullptr)},
+      {"steps_after_t1", tr.steps_after_t1},
+      {"max_abs_eps_f_after_t1", tr.max_abs_eps_f_after_t1}};
+}
+
+void write_run_csv(const std::filesystem::path& path, const RunResult& result,
+                   const LyapunovTrace* lyapunov) {
+  if (lyapunov && lyapunov->at.size() != result.samples.size()) {
+    throw std::logic_error("write_run_csv: the Lyapunov trace is not that of the run");
+  }
   std::FILE* f = std::fopen(path.string().c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
   const auto fail = [&](int err) {
@@ -142,13 +188,23 @@ void write_run_csv(const std::filesystem::path& path, const RunResult& result) {
     for (std::size_t i = 0; i < cols.size(); ++i) {
       fmt::print(f, "{}{}", i ? "," : "", cols[i]);
     }
+    if (lyapunov) {
+      for (const auto& c : lyapunov_columns()) fmt::print(f, ",{}", c);
+    }
     fmt::print(f, "\n");
-    for (const auto& s : result.samples) {
+    for (std::size_t row = 0; row < result.samples.size(); ++row) {
+      const Sample& s = result.samples[row];
       fmt::print(f,
                  "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                 "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}",
                  s.t, s.x1, s.x2, s.x1d, s.e1, s.Kl, s.Ku, s.z1, s.u1, s.omega_hat, s.zeta1,
                  s.zeta2, s.x1f, s.x2f, s.alpha1, s.w1, s.w2, s.eta1, s.eta2);
+      if (lyapunov) {
+        const LyapunovPoint& pt = lyapunov->at[row];
+        fmt::print(f, ",{:.17g},{:.17g},", pt.V, pt.vdot);
+        if (lyapunov->steps_after_t1 > 0) fmt::print(f, "{:.17g}", lyapunov->rhs40(row));
+      }
+      fmt::print(f, "\n");
     }
   } catch (const std::system_error& e) {  // fmt::print: a write failed (full disk)
     fail(e.code().value());
@@ -203,6 +259,46 @@ std::vector<std::filesystem::path> draw_scenario_figures(const Scenario& sc,
     written.push_back(png);
   }
   return written;
+}
+
+std::optional<std::filesystem::path> draw_lyapunov_figure(const Scenario& sc,
+                                                          const ScenarioResult& res,
+                                                          const std::filesystem::path& dir) {
+  Figure fig;
+  fig.name = "lyapunov_40";
+  fig.title = sc.name + ": V of (38), dV/dt and the right side of (40) (mu3 of the run after t1)";
+  fig.x.label = "t [s]";
+  fig.y.label = "V [V], dV/dt and rhs40 [V/s]";
+  fig.key_position = "bottom right";
+  std::size_t traced = 0;
+  double Ts = 0;
+  for (const auto& r : res.runs) {
+    if (!r.lyapunov) continue;
+    ++traced;
+    Ts = std::max(Ts, r.spec->funnel.params.Ts);
+  }
+  fig.x.max = std::min(sc.sim.horizon, kLyapunovFigureTs * Ts);
+  for (const auto& r : res.runs) {
+    if (!r.lyapunov) continue;
+    const LyapunovTrace& tr = *r.lyapunov;
+    const auto t = column(r.result, [](const Sample& s) { return s.t; });
+    const std::string suffix = traced > 1 ? " (" + r.spec->name + ")" : "";
+    std::vector<double> V, vdot, rhs;
+    for (std::size_t i = 0; i < tr.at.size(); ++i) {
+      V.push_back(tr.at[i].V);
+      vdot.push_back(tr.at[i].vdot);
+      rhs.push_back(tr.steps_after_t1 > 0 ? tr.rhs40(i) : std::nan(""));
+    }
+    fig.series.push_back({"V" + suffix, t, V});
+    fig.series.push_back({"dV/dt" + suffix, t, vdot});
+    const std::string mu3 = tr.steps_after_t1 > 0 ? fmt::format("mu3 = {:.4g}", tr.mu3_run)
+                                                  : std::string("no step after t1");
+    fig.series.push_back({"rhs40, " + mu3 + suffix, t, rhs, PlotStyle::dashed_lines});
+  }
+  if (fig.series.empty()) return std::nullopt;
+  const auto png = dir / (fig.name + ".png");
+  render_png(fig, png);
+  return png;
 }
 
 }  // namespace ppfxt::numeric
