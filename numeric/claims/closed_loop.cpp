@@ -382,10 +382,19 @@ std::vector<PlantParams> plants_of(const Section4& s, const std::vector<RunEvide
   return out;
 }
 
-/// mu3 of (39) for each run's gains (theorem1::mu3_39), computed once per distinct gain set.
+/// mu3 of (39) for each run's gains (theorem1::mu3_39: 2e4 samples and local searches), computed
+/// once per distinct gain set and seed in the process: theorem1.settling_bound,
+/// theorem1.bound40.along_runs and theorem1.residual41 ask for the same Section IV gains; the memo
+/// lives beside the runs.
 std::vector<double> mu3_of_runs(const std::vector<RunEvidence>& runs,
                                 const std::vector<PlantParams>& plants, std::uint64_t seed) {
-  std::vector<std::pair<theorem1::LawCase, double>> done;
+  struct Done {
+    std::uint64_t seed;
+    theorem1::LawCase c;
+    double mu3;
+  };
+  static std::mutex mutex;
+  static std::vector<Done> done;
   const auto same = [](const theorem1::LawCase& a, const theorem1::LawCase& b) {
     const auto& x = a.gains;
     const auto& y = b.gains;
@@ -394,17 +403,21 @@ std::vector<double> mu3_of_runs(const std::vector<RunEvidence>& runs,
            x.epsilon2 == y.epsilon2 && x.lambda1 == y.lambda1 && x.lambda2 == y.lambda2 &&
            x.lambda3 == y.lambda3 && a.p == b.p && a.q == b.q && a.dbar1 == b.dbar1;
   };
+  // Held while a missing mu3 is located: a claim asking for the same gains meanwhile waits for
+  // it instead of locating it again.
+  std::lock_guard lock(mutex);
   std::vector<double> out;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     auto c = theorem1::law_case("gains", runs[i].spec->proposed, plants[i].d_amp);
-    const auto it =
-        std::find_if(done.begin(), done.end(), [&](const auto& d) { return same(d.first, c); });
+    const auto it = std::find_if(done.begin(), done.end(),
+                                 [&](const Done& d) { return d.seed == seed && same(d.c, c); });
     if (it != done.end()) {
-      out.push_back(it->second);
+      out.push_back(it->mu3);
       continue;
     }
-    done.emplace_back(c, theorem1::mu3_39(c, seed));
-    out.push_back(done.back().second);
+    const double mu3 = theorem1::mu3_39(c, seed);
+    done.push_back({seed, std::move(c), mu3});
+    out.push_back(mu3);
   }
   return out;
 }
