@@ -4,13 +4,15 @@
 # headers, fmt and toml++: no claim, no Arb, no GiNaC, so a downstream program can link it from
 # the installed package. The Section IV runner (control/section4.cpp) draws figures through
 # numeric/report and stays in ppfxt::numeric.
-set(PPFXT_CONTROL_SOURCES control/cfb_controller.cpp control/controller.cpp control/plant.cpp
-                          control/scenario.cpp control/simulation.cpp)
+set(PPFXT_CONTROL_SOURCES
+    control/cfb_controller.cpp control/controller.cpp control/montecarlo_range.cpp
+    control/plant.cpp control/scenario.cpp control/simulation.cpp)
 # measurement_noise.hpp draws through the header-only part of engine/sampler.hpp (SampleStream).
 set(PPFXT_CONTROL_HEADERS
     control/cfb_controller.hpp control/controller.hpp control/differentiator.hpp
-    control/measurement_noise.hpp control/montecarlo_spec.hpp control/plant.hpp
-    control/reference.hpp control/scenario.hpp control/signed_power.hpp control/simulation.hpp
+    control/measurement_noise.hpp control/montecarlo_range.hpp control/montecarlo_spec.hpp
+    control/plant.hpp control/reference.hpp control/scenario.hpp control/signed_power.hpp
+    control/simulation.hpp
     engine/sampler.hpp)
 add_library(ppfxt_control STATIC ${PPFXT_CONTROL_SOURCES})
 add_library(ppfxt::control ALIAS ppfxt_control)

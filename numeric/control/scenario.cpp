@@ -14,6 +14,7 @@
 
 #include "lemmas/funnel_order.hpp"
 #include "lemmas/parameter_list.hpp"
+#include "numeric/control/montecarlo_range.hpp"
 
 namespace ppfxt::numeric {
 
@@ -493,6 +494,15 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     }
   }
   sc.montecarlo = read_montecarlo(top, source, run_names);
+  if (sc.montecarlo && sc.montecarlo->x1) {
+    const std::string why = x1_range_funnel_problem(*sc.montecarlo->x1, sc.reference.value(0.0),
+                                                    sc.runs, sc.montecarlo->runs);
+    if (!why.empty()) {
+      const toml::table* mt = subtable("montecarlo", top);
+      Section(mt, "montecarlo", source, false, line_of_table(mt))
+          .fail(line_of_table(mt->get("x1")->as_table()), "x1", why);
+    }
+  }
   top.finish();
   return sc;
 }

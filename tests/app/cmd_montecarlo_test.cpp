@@ -103,5 +103,28 @@ TEST(CmdMonteCarlo, BadInputIsExit2AndWritesNothing) {
   }
 }
 
+TEST(CmdMonteCarlo, X1RangeWhereTheFunnelCrossesIsExit2NamingTheKey) {
+  TempDir dir;
+  std::string t = slurp(dir.path / short_scenario(dir.path));
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto pos = t.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    t.replace(pos, from.size(), to);
+  };
+  // The sech funnel (23)-(24) with a_l = 0.1, a_u = 50 is ordered at Sim II's e1(0) = -0.244 rad
+  // but crosses at x1(0) = 0 (e1(0) = 0.1745 rad), which the range reaches.
+  replace("pf = \"exp\"", "pf = \"sech\"");
+  replace("a_l = 1.0", "a_l = 0.1");
+  replace("a_u = 1.0", "a_u = 50.0");
+  replace("lo = -0.52, hi = -0.32", "lo = -0.52, hi = 0.0");
+  std::ofstream(dir.path / "cross.toml") << t;
+  const auto res = run_ppfxt({"montecarlo", "cross.toml", "--runs", "2", "--out", "x"}, dir.path);
+  EXPECT_EQ(res.exit_code, 2) << res.err;
+  EXPECT_NE(res.err.find("montecarlo.x1"), std::string::npos) << res.err;
+  EXPECT_NE(res.err.find("[-0.52, 0]"), std::string::npos) << res.err;
+  EXPECT_NE(res.err.find("the funnel crosses"), std::string::npos) << res.err;
+  EXPECT_FALSE(fs::exists(dir.path / "x"));
+}
+
 }  // namespace
 }  // namespace ppfxt::app

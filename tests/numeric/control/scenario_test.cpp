@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include "lemmas/parameter_list.hpp"
@@ -158,6 +159,55 @@ TEST(Scenario, FigureMustNameExistingRuns) {
   ASSERT_NE(pos, std::string::npos);
   text.replace(pos, 19, "runs = [\"nope\"]");
   EXPECT_NE(parse_error(text).find("'nope' is not the name of a [[run]]"), std::string::npos);
+}
+
+std::string sim2_text() {
+  return read_text(std::string(PPFXT_SOURCE_DIR) + "/scenarios/sim2.toml");
+}
+
+/// Sim II with the sech funnel (23)-(24) of a slow lower and a fast upper shape (a_l = 0.1,
+/// a_u = 50): ordered at the scenario's e1(0) = -0.244 rad (A_l, A_u < 0 and g_u <= g_l), but at
+/// e1(0) > Delta + ebar_inf (A_l, A_u > 0) K_u - K_l ~ -e1(0) + Delta + ebar_inf < 0 in mid-funnel.
+std::string sim2_sech_text(const std::string& x1_range) {
+  std::string t = replace_line(sim2_text(), "pf = ", "pf = \"sech\"");
+  t = replace_line(t, "a_l = ", "a_l = 0.1");
+  t = replace_line(t, "a_u = ", "a_u = 50.0");
+  return replace_line(t, "x1 = { dist", "x1 = " + x1_range);
+}
+
+TEST(Scenario, MonteCarloX1RangeWhoseFunnelCrossesIsRefused) {
+  const std::string inside = sim2_sech_text("{ dist = \"uniform\", lo = -0.52, hi = -0.32 }");
+  EXPECT_EQ(parse_error(inside), "");
+  // x1(0) = 0: e1(0) = pi/18 = 0.1745 rad, where this funnel crosses.
+  const std::string text = sim2_sech_text("{ dist = \"uniform\", lo = -0.52, hi = 0.0 }");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find(fmt::format("test.toml:{}: montecarlo.x1:", line_of(text, "x1 = { dist"))),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("[-0.52, 0]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the funnel crosses"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(21)-(28)"), std::string::npos) << msg;
+  // The normal distribution is truncated to [lo, hi]: the same range is refused.
+  EXPECT_NE(parse_error(sim2_sech_text(
+                "{ dist = \"normal\", mean = -0.4, sd = 0.01, lo = -0.52, hi = 0.0 }")),
+            "");
+}
+
+TEST(Scenario, MonteCarloX1RangeOutsideTheFunnelAtZeroIsRefused) {
+  // Delta = e_inf = 1e-300, below the rounding of e1(0) ~ -0.2 rad: K_l(0) = e1(0) - Delta
+  // rounds to e1(0), which is then not inside the open funnel. The nominal funnel is ordered
+  // (A_l, A_u < 0, exp shapes equal), so only the range check can refuse it.
+  std::string text = replace_line(sim2_text(), "delta_l = ", "delta_l = 1e-300");
+  text = replace_line(text, "einf_l = ", "einf_l = 1e-300");
+  const std::string msg = parse_error(text);
+  EXPECT_NE(msg.find(fmt::format("test.toml:{}: montecarlo.x1:", line_of(text, "x1 = { dist"))),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("[-0.52, -0.32]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("outside the open funnel (K_l(0), K_u(0))"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("K_l(0) < e1(0) < K_u(0)"), std::string::npos) << msg;
+  // Without the [montecarlo] x1 range the scenario parses (the check is on the drawn range).
+  EXPECT_EQ(parse_error(replace_line(text, "x1 = { dist", "")), "");
 }
 
 TEST(Scenario, TomlSyntaxErrorHasLine) {
