@@ -62,24 +62,40 @@ TEST(LyapunovTrace, VIsThatOf38AtEverySample) {
 }
 
 TEST(LyapunovTrace, DerivativeIntegratesToTheChangeOfV) {
-  // Every step recorded (h = 1e-4 s): the trapezoid of dV/dt between consecutive samples against
-  // V(t_{i+1}) - V(t_i), after t1 (before it the differentiator's start-up makes dx1f/dt of (36)
-  // jump with sgn).
+  // Every step recorded (h = 1e-4 s): the trapezoid integral of dV/dt over (t1, 3 s] against
+  // V(3 s) - V(t1+), in windows of kWindow samples. Before t1 the differentiator's start-up
+  // makes dx1f/dt of (36) jump with sgn.
   const SimI s(1);
   const LyapunovTrace tr = lyapunov_trace(s.spec.proposed, s.sc.plant, s.run, kTau);
-  double worst = 0, scale = 0;
-  for (std::size_t i = 0; i + 1 < tr.at.size(); ++i) {
-    if (s.run.samples[i].t <= tr.t1) continue;
-    const double h = s.run.samples[i + 1].t - s.run.samples[i].t;
-    const double dV = tr.at[i + 1].V - tr.at[i].V;
-    const double trap = h * (tr.at[i].vdot + tr.at[i + 1].vdot) / 2;
-    worst = std::max(worst, std::fabs(dV - trap));
-    scale = std::max(scale, std::fabs(dV));
+  // 0.1 s windows: long enough that the local errors at the sgn switchings of (34) (V'' jumps
+  // there, so a step's trapezoid error is h^2 |jump|, not h^3) average out, short enough that a
+  // wrong term of dV/dt cannot cancel over the run.
+  constexpr std::size_t kWindow = 1000;
+  std::size_t first = 0;
+  while (first < tr.at.size() && s.run.samples[first].t <= tr.t1) ++first;
+  ASSERT_LT(first + kWindow, tr.at.size());
+  // The check must be able to fail: dV/dt off by 1 % is caught in some window.
+  constexpr double kWrongFactor = 0.99;
+  std::size_t windows = 0, caught = 0;
+  for (std::size_t w = first; w + kWindow < tr.at.size(); w += kWindow) {
+    double integral = 0, variation = 0, wrong = 0;
+    for (std::size_t i = w; i < w + kWindow; ++i) {
+      const double h = s.run.samples[i + 1].t - s.run.samples[i].t;
+      const double trap = h * (tr.at[i].vdot + tr.at[i + 1].vdot) / 2;
+      integral += trap;
+      wrong += kWrongFactor * trap;
+      variation += std::fabs(trap);
+    }
+    const double dV = tr.at[w + kWindow].V - tr.at[w].V;
+    // The trapezoid's error is O(h^2) of the variation; a wrong dV/dt (a sign, a missing term)
+    // is off by a fraction of the variation itself. 1e-3 of it separates the two.
+    EXPECT_LE(std::fabs(dV - integral), 1e-3 * variation)
+        << "window at t = " << s.run.samples[w].t << ": dV = " << dV << ", integral " << integral;
+    if (std::fabs(dV - wrong) > 1e-3 * variation) ++caught;
+    ++windows;
   }
-  ASSERT_GT(scale, 0);
-  // The trapezoid's error is h^3/12 |V'''| per step; a wrong dV/dt (a sign, a missing term) is
-  // off by a fraction of |dV| itself. 1e-3 of the largest step change separates the two.
-  EXPECT_LT(worst, 1e-3 * scale) << "worst " << worst << " against the largest |dV| " << scale;
+  EXPECT_GE(windows, 20u);
+  EXPECT_GT(caught, 0u);
 }
 
 TEST(LyapunovTrace, Bound40HoldsAfterT1WithTheRunsMu3AndFailsWithoutIt) {
