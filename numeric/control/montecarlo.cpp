@@ -109,15 +109,17 @@ std::vector<const RunSpec*> campaign_laws(const Scenario& sc) {
 }
 
 void Envelope::add(const RunResult& r) {
-  for (const auto& s : r.samples) {
-    const auto k = static_cast<std::size_t>(std::llround(s.t / dt));
-    if (k >= e1_min.size()) {
-      e1_min.resize(k + 1, std::numeric_limits<double>::infinity());
-      e1_max.resize(k + 1, -std::numeric_limits<double>::infinity());
-    }
-    e1_min[k] = std::min(e1_min[k], s.e1);
-    e1_max[k] = std::max(e1_max[k], s.e1);
+  for (const auto& s : r.samples) add(s.t, s.e1);
+}
+
+void Envelope::add(double t, double e1) {
+  const auto k = static_cast<std::size_t>(std::llround(t / dt));
+  if (k >= e1_min.size()) {
+    e1_min.resize(k + 1, std::numeric_limits<double>::infinity());
+    e1_max.resize(k + 1, -std::numeric_limits<double>::infinity());
   }
+  e1_min[k] = std::min(e1_min[k], e1);
+  e1_max[k] = std::max(e1_max[k], e1);
 }
 
 void Envelope::merge(const Envelope& o) {
@@ -188,9 +190,12 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     const RunSpec spec = run_spec_for(sc, law, d);
     SimOptions so = sc.sim;
     so.noise = d.noise;
-    const RunResult r = simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so);
+    // Only e1 of the stored rows is kept (in the run's own envelope, merged below).
+    Envelope own{dt_out, {}, {}};
+    const SampleSink to_envelope = [&own](const Sample& s) { own.add(s.t, s.e1); };
+    const RunMetrics m =
+        simulate_metrics(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so, to_envelope);
     MonteCarloRecord& rec = records[j];
-    const RunMetrics& m = r.metrics;
     rec.index = jobs[j].index;
     rec.law = law.name;
     rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
@@ -206,7 +211,7 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     rec.draw = d;
     {
       std::lock_guard lock(envelope_lock[jobs[j].law]);
-      res.envelopes[jobs[j].law].add(r);
+      res.envelopes[jobs[j].law].merge(own);
     }
     const std::uint64_t finished = ++done;
     if (o.progress) o.progress->update("montecarlo", finished, jobs.size());

@@ -65,6 +65,8 @@ struct Envelope {
   double dt = 0;
   std::vector<double> e1_min, e1_max;
   void add(const RunResult& r);
+  /// One sample (t, e1) of a run, on the grid point nearest t.
+  void add(double t, double e1);
   void merge(const Envelope& o);
 };
 

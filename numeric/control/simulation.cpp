@@ -77,8 +77,10 @@ struct CfbAdapter {
 template <class Adapter>
 class Runner {
  public:
-  Runner(const Adapter& a, const PlantParams& plant, const FunnelSpec& funnel, const SimOptions& o)
-      : a_(a), plant_(plant), funnel_(funnel), o_(o) {}
+  /// `sink`, if set, receives the rows instead of RunResult::samples.
+  Runner(const Adapter& a, const PlantParams& plant, const FunnelSpec& funnel, const SimOptions& o,
+         const SampleSink* sink = nullptr)
+      : a_(a), plant_(plant), funnel_(funnel), o_(o), sink_(sink) {}
 
   /// The closed-loop right-hand side; records the first failing evaluation.
   void rhs(const State& x, State& dx, double t) {
@@ -103,13 +105,18 @@ class Runner {
     x[0] = x1_0, x[1] = x2_0;
     a_.init(x);
     double t = 0;
+    if (o_.integrator == Integrator::rk4) {
+      const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));
+      if (!sink_) res_.samples.reserve(n / o_.output_every + 2);
+    }
     if (!record(t, x)) return finish(t);
     if (o_.integrator == Integrator::rk4) {
       odeint::runge_kutta4<State> stepper;
       const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));
       for (std::uint64_t i = 0; i < n; ++i) {
         const double t_next = static_cast<double>(i + 1) * o_.step;
-        if (!advance_rk4(stepper, x, t, t_next - t, 0)) return finish(t);
+        // record(t, x) evaluated the right-hand side at (t, x): the step's first stage.
+        if (!advance_rk4(stepper, x, t, t_next - t, 0, &dxdt_at_record_)) return finish(t);
         t = t_next;
         if (!record(t, x)) return finish(t);
       }
@@ -170,11 +177,21 @@ class Runner {
  private:
   bool law_has_funnel() const;
 
+  /// One RK4 step of size h from (t, x), retried as two halves while a stage fails. `dxdt`, if
+  /// set, is the right-hand side at (t, x) already evaluated (and ok): the first stage, counted
+  /// in rhs_calls as if evaluated here (the same function of the same arguments).
   template <class Stepper>
-  bool advance_rk4(Stepper& stepper, State& x, double t, double h, unsigned depth) {
+  bool advance_rk4(Stepper& stepper, State& x, double t, double h, unsigned depth,
+                   const State* dxdt) {
     const State x_old = x;
     stage_failed_ = false;
-    stepper.do_step([this](const State& xx, State& dd, double tt) { rhs(xx, dd, tt); }, x, t, h);
+    auto sys = [this](const State& xx, State& dd, double tt) { rhs(xx, dd, tt); };
+    if (dxdt) {
+      ++res_.metrics.rhs_calls;
+      stepper.do_step(sys, x, *dxdt, t, h);
+    } else {
+      stepper.do_step(sys, x, t, h);
+    }
     if (!stage_failed_) return true;
     x = x_old;
     if (depth >= o_.max_halvings) {
@@ -182,8 +199,8 @@ class Runner {
       return false;
     }
     ++res_.metrics.halvings;
-    return advance_rk4(stepper, x, t, h / 2, depth + 1) &&
-           advance_rk4(stepper, x, t + h / 2, h / 2, depth + 1);
+    return advance_rk4(stepper, x, t, h / 2, depth + 1, dxdt) &&
+           advance_rk4(stepper, x, t + h / 2, h / 2, depth + 1, nullptr);
   }
 
   RunResult& fail_stage(double /*t*/) {
@@ -210,6 +227,10 @@ class Runner {
     Sample row{};
     State dx{};
     const StepStatus st = a_.eval(t, x, dx, &row);
+    if (st == StepStatus::ok) {  // the full right-hand side at (t, x), as rhs() forms it
+      plant_rhs(plant_, t, x[0], x[1], row.u1, dx[0], dx[1]);
+      dxdt_at_record_ = dx;
+    }
     row.t = t, row.x1 = x[0], row.x2 = x[1];
     row.x1d = reference().value(t);
     row.e1 = x[0] - row.x1d;
@@ -257,7 +278,13 @@ class Runner {
     m.integral_u1_sq = x[kCost];
     m.t_end = t;
     if (o_.time_reached) o_.time_reached->store(t, std::memory_order_relaxed);
-    if (steps_ % o_.output_every == 0) res_.samples.push_back(row);
+    if (steps_ % o_.output_every == 0) {
+      if (sink_) {
+        (*sink_)(row);
+      } else {
+        res_.samples.push_back(row);
+      }
+    }
     ++steps_;
     return inside || !law_has_funnel();
   }
@@ -273,7 +300,9 @@ class Runner {
   const PlantParams& plant_;
   const FunnelSpec& funnel_;
   const SimOptions& o_;
+  const SampleSink* sink_;
   RunResult res_;
+  State dxdt_at_record_{};  ///< the right-hand side at the last accepted step point
   std::uint64_t steps_ = 0;
   bool failed_ = false;
   bool after_Ts_ = false;
@@ -318,22 +347,38 @@ const std::vector<std::string>& sample_columns() {
   return cols;
 }
 
-RunResult simulate(const Law& law, const PlantParams& plant, const FunnelSpec& funnel, double x1_0,
-                   double x2_0, const SimOptions& options) {
+namespace {
+
+RunResult run_law(const Law& law, const PlantParams& plant, const FunnelSpec& funnel, double x1_0,
+                  double x2_0, const SimOptions& options, const SampleSink* sink) {
   validate(options);
   validate(plant);
   return std::visit(
       [&](const auto& l) -> RunResult {
         using L = std::decay_t<decltype(l)>;
         if constexpr (std::is_same_v<L, ProposedController>) {
-          Runner<ProposedAdapter> r(ProposedAdapter{l, options.noise}, plant, funnel, options);
+          Runner<ProposedAdapter> r(ProposedAdapter{l, options.noise}, plant, funnel, options,
+                                    sink);
           return r.run(x1_0, x2_0);
         } else {
-          Runner<CfbAdapter> r(CfbAdapter{l, options.noise}, plant, funnel, options);
+          Runner<CfbAdapter> r(CfbAdapter{l, options.noise}, plant, funnel, options, sink);
           return r.run(x1_0, x2_0);
         }
       },
       law);
+}
+
+}  // namespace
+
+RunResult simulate(const Law& law, const PlantParams& plant, const FunnelSpec& funnel, double x1_0,
+                   double x2_0, const SimOptions& options) {
+  return run_law(law, plant, funnel, x1_0, x2_0, options, nullptr);
+}
+
+RunMetrics simulate_metrics(const Law& law, const PlantParams& plant, const FunnelSpec& funnel,
+                            double x1_0, double x2_0, const SimOptions& options,
+                            const SampleSink& sink) {
+  return run_law(law, plant, funnel, x1_0, x2_0, options, &sink).metrics;
 }
 
 }  // namespace ppfxt::numeric

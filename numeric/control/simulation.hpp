@@ -20,6 +20,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
@@ -98,5 +99,15 @@ struct RunResult {
 /// Simulates the closed loop from (x1_0, x2_0) at t = 0.
 RunResult simulate(const Law& law, const PlantParams& plant, const FunnelSpec& funnel, double x1_0,
                    double x2_0, const SimOptions& options);
+
+/// Receives the rows simulate() stores (every output_every-th accepted step point), in time order.
+using SampleSink = std::function<void(const Sample&)>;
+
+/// simulate() without storing the samples: the same computation, so the metrics are bit for bit
+/// those of simulate(); `sink` receives each row simulate() would have stored, in time order
+/// (Monte Carlo campaigns keep only what their metrics and envelopes need).
+RunMetrics simulate_metrics(const Law& law, const PlantParams& plant, const FunnelSpec& funnel,
+                            double x1_0, double x2_0, const SimOptions& options,
+                            const SampleSink& sink);
 
 }  // namespace ppfxt::numeric

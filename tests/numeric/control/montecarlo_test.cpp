@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -178,6 +179,41 @@ TEST(MonteCarloCampaign, TheWorstRunIsReSimulatedToTheSameMetrics) {
     const RunResult again = resimulate(sc, proposed, o.seed, rec.index);
     EXPECT_EQ(again.metrics.integral_u1_sq, rec.integral_u1_sq);
     EXPECT_EQ(again.metrics.max_abs_e1_after_Ts, rec.max_abs_e1_after_Ts);
+  }
+}
+
+TEST(MonteCarloCampaign, EveryRecordAndEnvelopeIsThatOfTheFullSimulationOfItsRun) {
+  // The campaign keeps no samples (simulate_metrics streams e1 into the envelopes) and runs its
+  // jobs on two threads; each record must still be, bit for bit, the full simulate() of its own
+  // run: a record that took another run's draw (plant, disturbance, start or noise) would differ.
+  const Scenario sc = short_sim2();
+  MonteCarloOptions o;
+  o.runs = 4;
+  o.seed = 5;
+  o.threads = 2;
+  const MonteCarloResult r = run_montecarlo(sc, o);
+  const auto laws = campaign_laws(sc);
+  ASSERT_EQ(r.records.size(), o.runs * laws.size());
+  std::vector<Envelope> env(laws.size(), Envelope{r.envelopes.at(0).dt, {}, {}});
+  for (const auto& rec : r.records) {
+    const auto l =
+        static_cast<std::size_t>(std::find(r.laws.begin(), r.laws.end(), rec.law) - r.laws.begin());
+    ASSERT_LT(l, laws.size());
+    SCOPED_TRACE(rec.law + " run " + std::to_string(rec.index));
+    const RunResult full = resimulate(sc, *laws[l], o.seed, rec.index);
+    const RunMetrics& m = full.metrics;
+    EXPECT_EQ(rec.in_funnel, m.completed && !m.funnel_exit && !m.law_failure);
+    EXPECT_EQ(rec.exit_time.has_value(), m.funnel_exit.has_value() || m.law_failure.has_value());
+    if (rec.exit_time && m.funnel_exit) EXPECT_EQ(*rec.exit_time, m.funnel_exit->t);
+    EXPECT_EQ(rec.integral_u1_sq, m.integral_u1_sq);
+    EXPECT_EQ(rec.peak_abs_u1, m.peak_abs_u1);
+    EXPECT_EQ(rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts);
+    EXPECT_EQ(rec.t_enter_residual, m.t_enter_residual);
+    env[l].add(full);
+  }
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    EXPECT_EQ(r.envelopes[l].e1_min, env[l].e1_min) << r.laws[l];
+    EXPECT_EQ(r.envelopes[l].e1_max, env[l].e1_max) << r.laws[l];
   }
 }
 

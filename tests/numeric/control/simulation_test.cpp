@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -65,6 +67,75 @@ TEST(Simulation, BadGainSetIsCaughtLeavingTheFunnel) {
   // The recorded state is the one at which e1 is outside (K_l, K_u).
   EXPECT_NEAR(f.e1, f.x1 - sc.reference.value(f.t), 1e-15);
   EXPECT_FALSE(f.Kl < f.e1 && f.e1 < f.Ku) << f.cause << " t=" << f.t;
+}
+
+/// Every field of two runs' metrics, compared bit for bit.
+void expect_same_metrics(const RunMetrics& a, const RunMetrics& b) {
+  EXPECT_EQ(a.completed, b.completed);
+  EXPECT_EQ(a.funnel_exit.has_value(), b.funnel_exit.has_value());
+  if (a.funnel_exit && b.funnel_exit) {
+    EXPECT_EQ(a.funnel_exit->t, b.funnel_exit->t);
+    EXPECT_EQ(a.funnel_exit->x1, b.funnel_exit->x1);
+    EXPECT_EQ(a.funnel_exit->cause, b.funnel_exit->cause);
+  }
+  EXPECT_EQ(a.law_failure.has_value(), b.law_failure.has_value());
+  EXPECT_EQ(a.max_abs_e1_after_Ts, b.max_abs_e1_after_Ts);
+  EXPECT_EQ(a.min_e1_after_Ts, b.min_e1_after_Ts);
+  EXPECT_EQ(a.max_e1_after_Ts, b.max_e1_after_Ts);
+  EXPECT_EQ(a.max_e1, b.max_e1);
+  EXPECT_EQ(a.integral_u1_sq, b.integral_u1_sq);
+  EXPECT_EQ(a.peak_abs_u1, b.peak_abs_u1);
+  EXPECT_EQ(a.t_enter_residual, b.t_enter_residual);
+  EXPECT_EQ(a.max_abs_x2, b.max_abs_x2);
+  EXPECT_EQ(a.max_abs_x2f, b.max_abs_x2f);
+  EXPECT_EQ(a.max_abs_omega_hat, b.max_abs_omega_hat);
+  EXPECT_EQ(a.t_end, b.t_end);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.rhs_calls, b.rhs_calls);
+  EXPECT_EQ(a.halvings, b.halvings);
+}
+
+TEST(SimulateMetrics, AreThoseOfSimulateBitForBitAndTheSinkGetsEveryStoredRow) {
+  Scenario sc = load("sim2.toml");
+  SimOptions o = sc.sim;
+  o.horizon = 1.5;  // past Ts = 1.2 s and the no-PF law's funnel exit
+  o.noise = MeasurementNoise{1e-4, 1e-3, 1e-3, 7, 3};
+  RunSpec bad = sc.runs.at(0);  // the gain set of BadGainSet...: halved steps, then a stage exit
+  bad.proposed.k1f = bad.proposed.k2f = bad.proposed.mu_f = 0.01;
+  bad.proposed.k21 = bad.proposed.k22 = 0.05;
+  SimOptions long_o = o;
+  long_o.horizon = sc.sim.horizon;
+  PlantParams limited = sc.plant;  // the thrust limit of ThrustLimit...: stages leave the funnel
+  limited.saturate = true;
+  limited.V_max = 3.0;
+  struct Case {
+    RunSpec law;
+    SimOptions o;
+    PlantParams plant;
+  };
+  const std::vector<Case> cases{{sc.runs.at(0), o, sc.plant},
+                                {sc.runs.at(1), o, sc.plant},
+                                {sc.runs.at(2), o, sc.plant},
+                                {bad, long_o, sc.plant},
+                                {sc.runs.at(0), o, limited}};
+  bool some_halving = false;
+  for (const auto& [r, opt, plant] : cases) {
+    SCOPED_TRACE(r.name);
+    const RunResult full = simulate(make_law(r), plant, r.funnel, sc.x1_0, sc.x2_0, opt);
+    std::vector<Sample> rows;
+    const SampleSink sink = [&rows](const Sample& s) { rows.push_back(s); };
+    const RunMetrics m =
+        simulate_metrics(make_law(r), plant, r.funnel, sc.x1_0, sc.x2_0, opt, sink);
+    expect_same_metrics(m, full.metrics);
+    some_halving = some_halving || m.halvings > 0;
+    ASSERT_EQ(rows.size(), full.samples.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      ASSERT_EQ(rows[k].t, full.samples[k].t) << k;
+      ASSERT_EQ(rows[k].e1, full.samples[k].e1) << k;
+      ASSERT_EQ(rows[k].u1, full.samples[k].u1) << k;
+    }
+  }
+  EXPECT_TRUE(some_halving) << "no case exercised the halved steps";
 }
 
 TEST(Simulation, ThrustLimitMakesTheLawLeaveTheFunnel) {
