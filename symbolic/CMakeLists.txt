@@ -13,8 +13,8 @@ add_library(ppfxt_derivation STATIC ${PPFXT_SYMBOLIC_SOURCES})
 ppfxt_set_warnings(ppfxt_derivation)
 target_link_libraries(ppfxt_derivation PUBLIC ppfxt::lemmas PkgConfig::GINAC
                                               nlohmann_json::nlohmann_json)
-# model.cpp reads model files (TOML).
-target_link_libraries(ppfxt_derivation PRIVATE tomlplusplus::tomlplusplus)
+# model.cpp reads model files (TOML); model_runtime.cpp loads compiled kernels (dlopen).
+target_link_libraries(ppfxt_derivation PRIVATE tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
 add_library(ppfxt_symbolic STATIC ${PPFXT_CLAIM_SOURCES})
 add_library(ppfxt::symbolic ALIAS ppfxt_symbolic)
 ppfxt_set_warnings(ppfxt_symbolic)

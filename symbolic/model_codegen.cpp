@@ -97,14 +97,10 @@ void ubf_outputs(CsePrinter& p, const ModelLayers& L) {
   p.add_output("eta2", L.eta2);
 }
 
-std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
+// The parameter names, the domain check and the PF layer in double and long double.
+std::string prologue(const Model& m, const ModelLayers& L, const Flavour& f) {
   const std::string k = "ppfxt_eta_model_" + m.name;
-  const std::string pfk = "ppfxt_pf_model_" + m.name;
-  const std::string amp = f.c ? "&" : "";
-  const std::string out = "out->";
-  const std::string fabs = f.math() + "fabs";
   const std::string ts = "params[" + std::to_string(m.settling) + "]";
-  const std::string ubf_decl = declare(m, "u_", {L.z1}, "    ");
   std::ostringstream os;
 
   // Parameter names and the domain check.
@@ -130,6 +126,24 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
      << "  return 0;\n}\n\n";
 
   os << pf_function(m, L, Flavour{f.c, false}) << pf_function(m, L, Flavour{f.c, true});
+  return os.str();
+}
+
+// The slow and hot paths of the kernel. With `bounds` (C only), the variant
+// ppfxt_eta_model_<name>_bounds(params, t, e1, out, K) that also writes K[0] = K_l(t),
+// K[1] = K_u(t) with PPFXT_OK (the kernel the ppfxt simulation compiles at run time).
+std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, bool bounds) {
+  const std::string k = "ppfxt_eta_model_" + m.name + (bounds ? "_bounds" : "");
+  const std::string check = "ppfxt_eta_model_" + m.name + "_invalid";
+  const std::string pfk = "ppfxt_pf_model_" + m.name;
+  const std::string amp = f.c ? "&" : "";
+  const std::string out = "out->";
+  const std::string fabs = f.math() + "fabs";
+  const std::string ts = "params[" + std::to_string(m.settling) + "]";
+  const std::string ubf_decl = declare(m, "u_", {L.z1}, "    ");
+  const std::string karg = bounds ? ", double *K" : "";
+  const std::string kpass = bounds ? ", K" : "";
+  std::ostringstream os;
 
   // Slow path.
   {
@@ -139,7 +153,7 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
     os << "/* " << k << " in long double (used when the double evaluation is not finite or dK/dt "
        << "is tiny). keep: z1, eta1 are the double ones. */\n"
        << f.pre() << "int " << k << "_slow(const double *params, double t, double e1, int keep,\n"
-       << "    double z1d, double eta1d, ppfxt_eta *out)" << f.nx() << " {\n"
+       << "    double z1d, double eta1d, ppfxt_eta *out" << karg << ")" << f.nx() << " {\n"
        << "  long double Kl, dKl, Ku, dKu, z1, eta1, eta2;\n"
        << "  " << pfk << "_wide(params, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, "
        << amp << "dKu);\n"
@@ -160,6 +174,7 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
        << "  " << out << "z1 = keep ? z1d : (double)z1;\n"
        << "  " << out << "eta1 = keep ? eta1d : (double)eta1;\n"
        << "  " << out << "eta2 = (double)eta2;\n"
+       << (bounds ? "  K[0] = (double)Kl;\n  K[1] = (double)Ku;\n" : "")
        << "  return PPFXT_OK;\n}\n\n";
   }
 
@@ -171,14 +186,14 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
      << " * PPFXT_INVALID_PARAMETER or PPFXT_NOT_REPRESENTABLE (*out written only with "
         "PPFXT_OK). */\n"
      << f.pre() << "int " << k << "(const double *params, double t, double e1,\n"
-     << "    ppfxt_eta *out)" << f.nx() << " {\n"
+     << "    ppfxt_eta *out" << karg << ")" << f.nx() << " {\n"
      << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2;\n"
-     << "  if (" << k << "_invalid(params, t, e1)) return PPFXT_INVALID_PARAMETER;\n"
+     << "  if (" << check << "(params, t, e1)) return PPFXT_INVALID_PARAMETER;\n"
      << "  " << pfk << "(params, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, " << amp
      << "dKu);\n"
      << "  if (!(ppfxt_finite(Kl) && ppfxt_finite(Ku) && ppfxt_finite(dKl) && "
         "ppfxt_finite(dKu)))\n"
-     << "    return " << k << "_slow(params, t, e1, 0, 0.0, 0.0, out);\n"
+     << "    return " << k << "_slow(params, t, e1, 0, 0.0, 0.0, out" << kpass << ");\n"
      << "  {\n"
      << "    const double sl = e1 - Kl;\n"
      << "    const double su = Ku - e1;\n"
@@ -189,10 +204,10 @@ std::string kernel(const Model& m, const ModelLayers& L, const Flavour& f) {
      << "    const int dk = !(t < " << ts << ") || (" << fabs << "(dKl) >= PPFXT_TINY && " << fabs
      << "(dKu) >= PPFXT_TINY);\n"
      << "    if (!(keep && dk && ppfxt_finite(eta2)))\n"
-     << "      return " << k << "_slow(params, t, e1, keep, z1, eta1, out);\n"
+     << "      return " << k << "_slow(params, t, e1, keep, z1, eta1, out" << kpass << ");\n"
      << "  }\n"
      << "  " << out << "z1 = z1;\n  " << out << "eta1 = eta1;\n  " << out << "eta2 = eta2;\n"
-     << "  return PPFXT_OK;\n}\n\n";
+     << (bounds ? "  K[0] = Kl;\n  K[1] = Ku;\n" : "") << "  return PPFXT_OK;\n}\n\n";
   return os.str();
 }
 
@@ -258,7 +273,43 @@ std::string generate_model_header(const Model& m, Lang lang) {
      << "/* 1 when x is NaN (an expression evaluated outside its domain). */\n"
      << f.pre() << "int ppfxt_model_nan(long double x)" << f.nx() << " { return !(x == x); }\n"
      << "#endif\n\n"
-     << kernel(m, L, f) << "#endif /* " << guard << " */\n";
+     << prologue(m, L, f) << kernel_body(m, L, f, false) << "#endif /* " << guard << " */\n";
+  return os.str();
+}
+
+std::string generate_model_runtime_source(const Model& m) {
+  const Flavour f{true, false};
+  const ModelLayers L = model_layers(m);
+  const std::string k = "ppfxt_eta_model_" + m.name;
+  std::ostringstream os;
+  os << "/* Generated by ppfxt from the model '" << m.name << "' for the closed-loop simulation;\n"
+     << " * compiled at run time into a shared object (symbolic/model_runtime.hpp). */\n"
+     << generate_model_header(m, Lang::c) << "\n"
+     << kernel_body(m, L, f, true) << "/* The runtime ABI (numeric/control/model_law.hpp). */\n"
+     << "int ppfxt_runtime_parameters(void) { return " << m.parameters.size() << "; }\n\n"
+     << "const char *ppfxt_runtime_invalid(const double *params, double t, double e1) {\n"
+     << "  return " << k << "_invalid(params, t, e1);\n}\n\n"
+     << "/* out[0..4] = z1, eta1, eta2, K_l(t), K_u(t), written only with PPFXT_OK. */\n"
+     << "int ppfxt_runtime_eta(const double *params, double t, double e1, double *out) {\n"
+     << "  ppfxt_eta o;\n  double K[2];\n"
+     << "  const int rc = " << k << "_bounds(params, t, e1, &o, K);\n"
+     << "  if (rc != PPFXT_OK) return rc;\n"
+     << "  out[0] = o.z1;\n  out[1] = o.eta1;\n  out[2] = o.eta2;\n"
+     << "  out[3] = K[0];\n  out[4] = K[1];\n  return PPFXT_OK;\n}\n\n"
+     << "/* K[0] = K_l(t), K[1] = K_u(t): PPFXT_OK, PPFXT_INVALID_PARAMETER (a parameter or t "
+        "outside\n"
+     << " * the domain, or an expression undefined there) or PPFXT_NOT_REPRESENTABLE. */\n"
+     << "int ppfxt_runtime_funnel(const double *params, double t, double *K) {\n"
+     << "  double Kl, dKl, Ku, dKu;\n"
+     << "  if (" << k << "_invalid(params, t, 0.0)) return PPFXT_INVALID_PARAMETER;\n"
+     << "  ppfxt_pf_model_" << m.name << "(params, t, &Kl, &dKl, &Ku, &dKu);\n"
+     << "  if (!(ppfxt_finite(Kl) && ppfxt_finite(Ku))) {\n"
+     << "    long double wl, wdl, wu, wdu;\n"
+     << "    ppfxt_pf_model_" << m.name << "_wide(params, t, &wl, &wdl, &wu, &wdu);\n"
+     << "    if (ppfxt_model_nan(wl) || ppfxt_model_nan(wu)) return PPFXT_INVALID_PARAMETER;\n"
+     << "    if (!ppfxt_fits(wl) || !ppfxt_fits(wu)) return PPFXT_NOT_REPRESENTABLE;\n"
+     << "    Kl = (double)wl;\n    Ku = (double)wu;\n  }\n"
+     << "  K[0] = Kl;\n  K[1] = Ku;\n  return PPFXT_OK;\n}\n";
   return os.str();
 }
 

@@ -31,6 +31,19 @@ std::string model_header_file(const Model& m, Lang lang);
 /// The self-contained header of the model's kernel (C99, or C++ with std:: and noexcept).
 std::string generate_model_header(const Model& m, Lang lang);
 
+/// The C99 source the simulation compiles at run time (symbolic/model_runtime.hpp): the C header
+/// of the model, its variant ppfxt_eta_model_<name>_bounds that also writes K_l(t), K_u(t), and
+/// the runtime ABI, four functions with external linkage and fixed names:
+///   int ppfxt_runtime_parameters(void)                       the length of params[]
+///   const char *ppfxt_runtime_invalid(params, t, e1)         as ppfxt_eta_model_<name>_invalid
+///   int ppfxt_runtime_eta(params, t, e1, double out[5])      the kernel's code; with PPFXT_OK
+///                                                            out = z1, eta1, eta2, K_l, K_u
+///   int ppfxt_runtime_funnel(params, t, double K[2])         K_l(t), K_u(t); PPFXT_OK,
+///                                                            PPFXT_INVALID_PARAMETER or
+///                                                            PPFXT_NOT_REPRESENTABLE
+/// The values are those of ppfxt_eta_model_<name> (the same printed expressions).
+std::string generate_model_runtime_source(const Model& m);
+
 /// The PF and UBF layers the kernel prints: K_l, K_u, dK_l/dt, dK_u/dt in syms().t, syms().tau
 /// and the model's parameters; z1, eta1, eta2 in syms().sl, su, dKl, dKu and the parameters.
 struct ModelLayers {
