@@ -9,7 +9,7 @@ set(PPFXT_CONTROL_SOURCES control/cfb_controller.cpp control/controller.cpp cont
 # measurement_noise.hpp draws through the header-only part of engine/sampler.hpp (SampleStream).
 set(PPFXT_CONTROL_HEADERS
     control/cfb_controller.hpp control/controller.hpp control/differentiator.hpp
-    control/measurement_noise.hpp control/montecarlo_spec.hpp control/plant.hpp
+    control/measurement_noise.hpp control/model_law.hpp control/montecarlo_spec.hpp control/plant.hpp
     control/reference.hpp control/scenario.hpp control/signed_power.hpp control/simulation.hpp
     engine/sampler.hpp)
 add_library(ppfxt_control STATIC ${PPFXT_CONTROL_SOURCES})

@@ -37,7 +37,17 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
   validate(p_.model);
   kernel_pf_ = kernel_pf(p_.pf_params);
   kernel_ubf_ = kernel_ubf(p_.ubf_params);
-  if (p_.funnel) {
+  if (p_.funnel && p_.model_law) {
+    const ModelLaw& m = *p_.model_law;
+    if (!m.kernel || !m.kernel->eta || !m.kernel->invalid || m.initial >= m.params.size()) {
+      throw std::logic_error("ProposedController: a model law without its kernel");
+    }
+    model_params_ = m.with_e0(p_.pf_params.e0);
+    if (const char* f = m.kernel->invalid(model_params_.data(), 0.0, p_.pf_params.e0)) {
+      throw std::invalid_argument(std::string(f) + " of the model " + m.kernel->name +
+                                  " must be finite (Ts > 0) per " + m.kernel->file);
+    }
+  } else if (p_.funnel) {
     lemmas::validate_pf(p_.pf_params, p_.pf);
     if (p_.ubf != lemmas::UbfVariant::ppc) {
       need_positive(p_.ubf_params.c1, "c1", "(29)");
@@ -52,7 +62,7 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
                                   " must be finite and > 0 (finite for e0) per (21)-(29)");
     }
   }
-  step_ = select_step(p_.ubf, p_.pf, p_.funnel);
+  step_ = p_.funnel && p_.model_law ? &step_model : select_step(p_.ubf, p_.pf, p_.funnel);
   const auto& m = p_.model;
   law_ = lemmas::law_constants(gains, lemmas::law_exponents<double>(p_.p, p_.q),
                                lemmas::ControlModel<double>{m.J_alpha, m.L_a, m.m_e, m.g});
@@ -88,6 +98,34 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
   out.e1 = e1, out.z1 = f.z1, out.eta1 = f.eta1, out.eta2 = f.eta2, out.Kl = Kl, out.Ku = Ku;
   out.alpha1 = o.alpha1, out.w1 = o.w1, out.w2 = o.w2, out.sigma_f = o.sigma_f;
   // One sum is non-finite iff some term is (or their sum overflows, which is as unusable).
+  const ProposedState& d = o.dot;
+  if (!std::isfinite(o.u1 + d.x1f + d.x2f + d.zeta1 + d.zeta2 + d.omega_hat + o.alpha1)) {
+    out = ProposedEval{};
+    out.e1 = e1;
+    return StepStatus::non_finite;
+  }
+  return StepStatus::ok;
+}
+
+/// step_impl with the model's kernel called through its pointer (the same codes).
+StepStatus ProposedController::step_model(const ProposedController& c, double t, double x1,
+                                          double x2, const ProposedState& s,
+                                          ProposedEval& out) noexcept {
+  const double e1 = x1 - c.p_.reference.value(t);
+  double k[ModelKernel::kEtaOutputs];
+  const int rc = c.p_.model_law->kernel->eta(c.model_params_.data(), t, e1, k);
+  if (rc != generated::kOk) {
+    out = ProposedEval{};
+    out.e1 = e1;
+    return rc == generated::kOutsideFunnel ? StepStatus::outside_funnel : StepStatus::non_finite;
+  }
+  lemmas::LawOutput<double> o;
+  lemmas::proposed_law(c.law_, c.p_.z2, lemmas::FunnelTerms<double>{k[0], k[1], k[2]},
+                       c.p_.reference.rate(t), x1, x2, s, o);
+  out.u1 = o.u1;
+  out.dot = o.dot;
+  out.e1 = e1, out.z1 = k[0], out.eta1 = k[1], out.eta2 = k[2], out.Kl = k[3], out.Ku = k[4];
+  out.alpha1 = o.alpha1, out.w1 = o.w1, out.w2 = o.w2, out.sigma_f = o.sigma_f;
   const ProposedState& d = o.dot;
   if (!std::isfinite(o.u1 + d.x1f + d.x2f + d.zeta1 + d.zeta2 + d.omega_hat + o.alpha1)) {
     out = ProposedEval{};

@@ -12,6 +12,11 @@
 // symbolic/derivation.cpp), never from a re-typed formula. funnel == false is the "without PF"
 // comparison law of Sim II (no transformation at all).
 //
+// With params.model_law set (a model file's funnel and barrier, numeric/control/model_law.hpp),
+// the kernel is the model's, compiled at run time and called through a function pointer; its
+// codes map to StepStatus as the built-in kernels' do, and pf, ubf, pf_params (but e0) and
+// ubf_params are not read.
+//
 // Hot path: evaluate() is noexcept, allocates nothing, and returns StepStatus::outside_funnel when
 // K_l(t) < e1 < K_u(t) fails (kernel code kOutsideFunnel) and StepStatus::non_finite when an
 // output would be inf or NaN (a kernel result beyond the range of double, kNotRepresentable; a
@@ -20,12 +25,16 @@
 // constraint and throws std::invalid_argument naming it.
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include <ppfxt/generated/eta_kernels.hpp>
 
 #include "lemmas/barrier_function.hpp"
 #include "lemmas/control_law.hpp"
 #include "lemmas/performance_function.hpp"
 #include "lemmas/rational.hpp"
+#include "numeric/control/model_law.hpp"
 #include "numeric/control/plant.hpp"
 #include "numeric/control/reference.hpp"
 
@@ -51,6 +60,8 @@ struct ProposedLawParams : lemmas::ControlGains<double> {
   PlantParams model{};                     ///< J_alpha, L_a, m_e, g the law uses (36)
   double zeta1_0 = 0, zeta2_0 = 0;         ///< zeta1(0), zeta2(0) (35)
   double omega_hat_0 = 0;                  ///< Omega_hat(0) (37)
+  /// A model file's funnel and barrier in place of (pf, ubf); null: the built-in pair.
+  std::shared_ptr<const ModelLaw> model_law;
 };
 
 /// The controller's own state: x1f, x2f (33), zeta1, zeta2 (35), Omega_hat (37).
@@ -88,6 +99,9 @@ class ProposedController {
   template <generated::EtaKernel K>
   static StepStatus step_impl(const ProposedController& c, double t, double x1, double x2,
                               const ProposedState& s, ProposedEval& out) noexcept;
+  /// The step with the model law's runtime kernel (params.model_law).
+  static StepStatus step_model(const ProposedController& c, double t, double x1, double x2,
+                               const ProposedState& s, ProposedEval& out) noexcept;
   /// The step specialised for the generated kernel of (ubf, pf) (or the law without PF).
   static StepFn select_step(lemmas::UbfVariant u, lemmas::PfVariant v, bool funnel);
 
@@ -96,6 +110,7 @@ class ProposedController {
   lemmas::LawConstants<double> law_;  ///< the constants of (35)-(37), formed once
   ppfxt_pf_params kernel_pf_{};       ///< p_.pf_params in the kernels' C layout
   ppfxt_ubf_params kernel_ubf_{};     ///< p_.ubf_params in the kernels' C layout
+  std::vector<double> model_params_;  ///< the model law's params[] with this run's e1(0)
 };
 
 }  // namespace ppfxt::numeric

@@ -171,12 +171,16 @@ class Section {
   std::set<std::string> used_;
 };
 
-void read_funnel(Section& s, FunnelSpec& f) {
-  s.choice("pf", f.pf,
-           {{"exp", lemmas::PfVariant::exp},
-            {"sech", lemmas::PfVariant::sech},
-            {"csch", lemmas::PfVariant::csch},
-            {"coth", lemmas::PfVariant::coth}});
+/// `pf_line` is the line of the pf key, 0 when absent (pf may be left out with law.model).
+void read_funnel(Section& s, FunnelSpec& f, long& pf_line) {
+  if (const toml::node* n = s.get_optional("pf")) {
+    pf_line = Section::line_of(n);
+    s.choice("pf", f.pf,
+             {{"exp", lemmas::PfVariant::exp},
+              {"sech", lemmas::PfVariant::sech},
+              {"csch", lemmas::PfVariant::csch},
+              {"coth", lemmas::PfVariant::coth}});
+  }
   // The keys of lemmas::kPfParameters (e0 has none: e1(0) = x1(0) - x1d(0)), all > 0.
   constexpr auto fields = lemmas::pf_members<lemmas::PfParams<double>>();
   for (std::size_t i = 0; i < lemmas::kPfParameters.size(); ++i) {
@@ -190,14 +194,32 @@ struct LawKeys {
   ProposedLawParams law;
   /// The exact odd ratios of the odd_ratio keys (m, n); the other fields are unused.
   lemmas::UbfParams<lemmas::Ratio> exact{{1, 1}, {1, 1}, {1, 1}, {1, 1}};
+  std::string model;    ///< law.model resolved against the scenario's folder; empty: ubf
+  long model_line = 0;  ///< its line
 };
 
-void read_law(Section& s, LawKeys& k) {
+/// law.model (a path relative to `dir`) or law.ubf: exactly one in a table that has either.
+void read_law(Section& s, LawKeys& k, const std::filesystem::path& dir) {
   auto& l = k.law;
-  s.choice("ubf", l.ubf,
-           {{"ubf29", lemmas::UbfVariant::ubf29},
-            {"ubf30", lemmas::UbfVariant::ubf30},
-            {"ppc", lemmas::UbfVariant::ppc}});
+  if (const toml::node* mn = s.get_optional("model")) {
+    const auto path = mn->value_exact<std::string>();
+    if (!path || path->empty()) {
+      s.fail(Section::line_of(mn), "model", "must be the path of a model file (a string)");
+    }
+    if (const toml::node* un = s.get_optional("ubf")) {
+      s.fail(Section::line_of(un), "ubf",
+             fmt::format("conflicts with model (line {}): the model file gives the barrier",
+                         Section::line_of(mn)));
+    }
+    k.model = (dir / *path).lexically_normal().string();
+    k.model_line = Section::line_of(mn);
+  } else if (s.get_optional("ubf") != nullptr || k.model.empty()) {
+    s.choice("ubf", l.ubf,
+             {{"ubf29", lemmas::UbfVariant::ubf29},
+              {"ubf30", lemmas::UbfVariant::ubf30},
+              {"ppc", lemmas::UbfVariant::ppc}});
+    k.model.clear();
+  }
   // The keys of lemmas::kUbfParameters: numbers > 0, or exact odd ratios.
   constexpr auto numbers = lemmas::ubf_members<lemmas::UbfParams<double>>();
   constexpr auto ratios = lemmas::ubf_members<lemmas::UbfParams<lemmas::Ratio>>();
@@ -382,10 +404,19 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     s.num("rel_tol", o.rel_tol, positive("tolerance > 0"));
     s.count("max_halvings", o.max_halvings, 0, 40);
   });
-  FunnelSpec base_funnel;
-  read_section("funnel", [&](Section& s) { read_funnel(s, base_funnel); });
+  const std::filesystem::path dir = std::filesystem::path(source).parent_path();
   LawKeys base_law;
-  read_section("law", [&](Section& s) { read_law(s, base_law); });
+  read_section("law", [&](Section& s) { read_law(s, base_law, dir); });
+  FunnelSpec base_funnel;
+  long base_pf_line = 0;
+  read_section("funnel", [&](Section& s) {
+    read_funnel(s, base_funnel, base_pf_line);
+    if (!base_law.model.empty() && base_pf_line != 0) {
+      s.fail(base_pf_line, "pf",
+             fmt::format("conflicts with law.model (line {}): the model file gives the funnel",
+                         base_law.model_line));
+    }
+  });
   CfbParams base_cfb;
   read_section("cfb", [&](Section& s) { read_cfb(s, base_cfb); });
   const double e0 = sc.x1_0 - sc.reference.value(0.0);
@@ -415,16 +446,28 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       LawKeys law = base_law;
       run.cfb = base_cfb;
       const toml::table* ft = subtable("funnel", s);
-      if (ft) {
-        Section f(ft, "run." + run.name + ".funnel", source, false, line_of_table(ft));
-        read_funnel(f, run.funnel);
-        f.finish();
-      }
+      long run_pf_line = 0;
       if (const toml::table* lt = subtable("law", s)) {
         Section f(lt, "run." + run.name + ".law", source, false, line_of_table(lt));
-        read_law(f, law);
+        read_law(f, law, dir);
         f.finish();
       }
+      if (ft) {
+        Section f(ft, "run." + run.name + ".funnel", source, false, line_of_table(ft));
+        read_funnel(f, run.funnel, run_pf_line);
+        if (!law.model.empty() && run_pf_line != 0) {
+          f.fail(run_pf_line, "pf",
+                 fmt::format("conflicts with law.model (line {}): the model file gives the funnel",
+                             law.model_line));
+        }
+        f.finish();
+      }
+      if (law.model.empty() && run_pf_line == 0 && base_pf_line == 0) {
+        s.fail(line_of_table(rt), "funnel.pf",
+               "is missing: the run uses a built-in ubf, and [funnel] has no pf (law.model)");
+      }
+      run.model_file = law.model;
+      run.model_line = law.model_line;
       if (const toml::table* ct = subtable("cfb", s)) {
         Section f(ct, "run." + run.name + ".cfb", source, false, line_of_table(ct));
         read_cfb(f, run.cfb);
@@ -433,8 +476,9 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       s.finish();
       run.funnel.params.e0 = e0;
       const auto& fp = run.funnel.params;
+      // A model's funnel is checked by its axioms when its kernel is bound (app/model_scenario).
       if (const auto o = lemmas::funnel_order(run.funnel.pf, fp);
-          o.outcome != lemmas::FunnelOrder::Outcome::ordered) {
+          run.model_file.empty() && o.outcome != lemmas::FunnelOrder::Outcome::ordered) {
         // The line of the run's [run.funnel] if it has one, else of [funnel].
         s.fail(line_of_table(ft ? ft : table("funnel")), "funnel",
                lemmas::funnel_crossing_message(run.funnel.pf, fp, o));
@@ -506,6 +550,10 @@ Scenario load_scenario(const std::filesystem::path& path) {
 }
 
 Law make_law(const RunSpec& run) {
+  if (!run.model_file.empty() && !(run.funnel.model && run.proposed.model_law)) {
+    throw std::invalid_argument("run " + run.name + ": law.model " + run.model_file +
+                                " needs its kernel compiled (ppfxt simulate, ppfxt montecarlo)");
+  }
   if (run.kind == LawKind::cfb) return Law{std::in_place_type<CfbController>, run.cfb};
   return Law{std::in_place_type<ProposedController>, run.proposed};
 }

@@ -12,7 +12,7 @@
 //   [funnel]      pf ("exp" | "sech" | "csch" | "coth"), Ts, delta_l, delta_u, einf_l, einf_u,
 //                 a_l, b_l, a_u, b_u
 //                 (the TOML keys of lemmas::kPfParameters, lemmas/parameter_list.hpp)
-//   [law]         ubf ("ubf29" | "ubf30" | "ppc"), c1, c2, m, n (the keys of
+//   [law]         ubf ("ubf29" | "ubf30" | "ppc") or model (a model file), c1, c2, m, n (the keys of
 //                 lemmas::kUbfParameters; m, n exact ratios "a/b"), p, q (exact ratios "a/b"),
 //                 k11, k12, k21, k22, delta1, epsilon1, delta2, epsilon2, lambda1, lambda2,
 //                 lambda3, omega_hat_0, k1f, k2f, mu_f, zeta1_0, zeta2_0,
@@ -26,7 +26,17 @@
 //   [montecarlo]  optional: the ranges of a robustness campaign
 //                 (numeric/control/montecarlo_spec.hpp)
 // Every key of [plant] ... [cfb] is required (the paper leaves most of them open; the file says
-// why each value was chosen). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
+// why each value was chosen), but for the choice of law below.
+// law.model = "PATH" (a model file, symbolic/model.hpp; PATH relative to the scenario file's
+// folder) replaces the built-in pair (funnel.pf, law.ubf) by the model's funnel and barrier, in
+// [law] for every run or in [run.law] for one; ubf in the same table, or pf in [funnel] (with
+// [law] model) or in [run.funnel] (with a model for that run), is a conflict. [run.law] ubf
+// returns a run to the built-in pair (with funnel.pf then from [run.funnel]). The model's
+// parameters: the one named by initial_error is the run's e1(0); one named as a key of [funnel]
+// (Ts, delta_l, ..., b_u) or of the barrier in [law] (c1, c2, m, n) takes the run's value of that
+// key (so per-run overrides apply); every other one takes its model [values] value, which must
+// then be a single value, not a range. The model's axioms are checked at those values when the
+// kernel is compiled (app/model_scenario.hpp). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
 // The plant's m_e is derived from the masses (numeric/control/plant.hpp, derive_effective_mass).
 // Errors: std::invalid_argument with "FILE:LINE: section.key: what" for unknown keys, missing
 // keys, wrong types and out-of-range values (the range and the paper's equation named).
@@ -58,6 +68,10 @@ struct RunSpec {
   ProposedLawParams proposed;      ///< complete when kind != cfb
   CfbParams cfb;                   ///< complete when kind == cfb
   lemmas::Ratio m{1, 1}, n{1, 1};  ///< exact m, n of (29) (for the report)
+  /// law.model of the run, resolved against the scenario file's folder; empty: (pf, ubf). The
+  /// kernel is bound into proposed.model_law and funnel.model by app/model_scenario.hpp.
+  std::string model_file;
+  long model_line = 0;  ///< the line of law.model in the scenario file
 };
 
 struct FigureSpec {

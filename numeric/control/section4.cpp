@@ -115,6 +115,11 @@ nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, do
     j["c2"] = spec.proposed.ubf_params.c2;
     j["z2_reading"] = spec.proposed.z2 == Z2Reading::z1 ? "z1" : "w1";
   }
+  if (spec.funnel.model) {  // law.model: the model file's funnel (and barrier)
+    j["pf"] = "model " + spec.funnel.model->kernel->name;
+    j["model_file"] = spec.model_file;
+    if (spec.kind == LawKind::proposed) j["ubf"] = j["pf"];
+  }
   return j;
 }
 

@@ -78,7 +78,7 @@ template <class Adapter>
 class Runner {
  public:
   Runner(const Adapter& a, const PlantParams& plant, const FunnelSpec& funnel, const SimOptions& o)
-      : a_(a), plant_(plant), funnel_(funnel), o_(o) {}
+      : a_(a), plant_(plant), funnel_(funnel), bounds_(funnel), o_(o) {}
 
   /// The closed-loop right-hand side; records the first failing evaluation.
   void rhs(const State& x, State& dx, double t) {
@@ -190,8 +190,7 @@ class Runner {
     FunnelExit f;
     f.t = stage_t_, f.x1 = stage_x_[0], f.x2 = stage_x_[1];
     f.e1 = stage_x_[0] - reference().value(stage_t_);
-    f.Kl = lemmas::pf(funnel_.pf, lemmas::PfSide::lower, stage_t_, funnel_.params);
-    f.Ku = lemmas::pf(funnel_.pf, lemmas::PfSide::upper, stage_t_, funnel_.params);
+    bounds_.at(stage_t_, f.Kl, f.Ku);
     f.cause = stage_status_ == StepStatus::outside_funnel ? "stage_outside_funnel" : "non_finite";
     res_.metrics.law_failure = f;
     if (stage_status_ == StepStatus::outside_funnel && !res_.metrics.funnel_exit) {
@@ -213,8 +212,7 @@ class Runner {
     row.t = t, row.x1 = x[0], row.x2 = x[1];
     row.x1d = reference().value(t);
     row.e1 = x[0] - row.x1d;
-    row.Kl = lemmas::pf(funnel_.pf, lemmas::PfSide::lower, t, funnel_.params);
-    row.Ku = lemmas::pf(funnel_.pf, lemmas::PfSide::upper, t, funnel_.params);
+    bounds_.at(t, row.Kl, row.Ku);
     m.steps = steps_;
     const bool inside = row.Kl < row.e1 && row.e1 < row.Ku;
     if (!inside && !m.funnel_exit) {
@@ -272,6 +270,7 @@ class Runner {
   Adapter a_;
   const PlantParams& plant_;
   const FunnelSpec& funnel_;
+  FunnelBounds bounds_;
   const SimOptions& o_;
   RunResult res_;
   std::uint64_t steps_ = 0;
@@ -293,6 +292,25 @@ bool Runner<CfbAdapter>::law_has_funnel() const {
 }
 
 }  // namespace
+
+FunnelBounds::FunnelBounds(const FunnelSpec& f) : f_(f) {
+  if (f.model) model_params_ = f.model->with_e0(f.params.e0);
+}
+
+bool FunnelBounds::at(double t, double& Kl, double& Ku) const noexcept {
+  if (!f_.model) {
+    Kl = lemmas::pf(f_.pf, lemmas::PfSide::lower, t, f_.params);
+    Ku = lemmas::pf(f_.pf, lemmas::PfSide::upper, t, f_.params);
+    return true;
+  }
+  double K[2];
+  if (f_.model->kernel->funnel(model_params_.data(), t, K) != 0) {
+    Kl = Ku = 0;
+    return false;
+  }
+  Kl = K[0], Ku = K[1];
+  return true;
+}
 
 void validate(const SimOptions& o) {
   auto need = [](bool ok, const char* what) {

@@ -20,6 +20,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -55,6 +56,22 @@ void validate(const SimOptions& o);
 struct FunnelSpec {
   lemmas::PfVariant pf = lemmas::PfVariant::exp;
   lemmas::PfParams<double> params{};
+  /// A model file's funnel in place of pf (numeric/control/model_law.hpp; e1(0) = params.e0);
+  /// params.Ts, einf_l = -K_l(Ts), einf_u = K_u(Ts) then hold the model's values.
+  std::shared_ptr<const ModelLaw> model;
+};
+
+/// K_l(t), K_u(t) of a FunnelSpec: the PF (21)-(28), or the model's funnel.
+class FunnelBounds {
+ public:
+  explicit FunnelBounds(const FunnelSpec& f);
+  /// False, with K_l = K_u = 0 (no e1 is inside), when the model's funnel has no finite value
+  /// at t (its code is not PPFXT_OK).
+  bool at(double t, double& Kl, double& Ku) const noexcept;
+
+ private:
+  const FunnelSpec& f_;
+  std::vector<double> model_params_;
 };
 
 using Law = std::variant<ProposedController, CfbController>;
