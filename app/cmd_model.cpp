@@ -15,6 +15,7 @@
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/model_scenario.hpp"
 #include "numeric/claims/model_axioms.hpp"
 #include "numeric/report/report.hpp"
 #ifdef PPFXT_HAVE_SYMBOLIC
@@ -138,6 +139,8 @@ bool every_term_positive(const ex& e, const symbolic::Model& m) {
   return true;
 }
 
+}  // namespace
+
 numeric::AxiomModel axiom_model(const symbolic::Model& m) {
   std::map<std::string, int> index;
   const int P = static_cast<int>(m.parameters.size());
@@ -175,6 +178,8 @@ numeric::AxiomModel axiom_model(const symbolic::Model& m) {
   }
   return a;
 }
+
+namespace {
 #endif
 
 int run_model_check(const ModelOptions& o) {

@@ -19,6 +19,7 @@
 #include "app/cli.hpp"
 #include "app/distribution.hpp"
 #include "app/merge.hpp"
+#include "app/model_scenario.hpp"
 #include "app/montecarlo_output.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
@@ -213,7 +214,7 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
 CampaignScenario load_campaign_scenario(const std::string& path) {
   CampaignScenario out;
   try {
-    out.scenario = numeric::load_scenario(path);
+    out.scenario = load_scenario_with_models(path);
     for (const auto& r : out.scenario.runs) (void)numeric::make_law(r);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());

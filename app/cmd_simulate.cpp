@@ -21,6 +21,7 @@
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/model_scenario.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "numeric/control/montecarlo.hpp"
@@ -115,7 +116,7 @@ int run_simulate(const SimulateOptions& o) {
   }
   numeric::Scenario sc;
   try {
-    sc = numeric::load_scenario(o.scenario);
+    sc = load_scenario_with_models(o.scenario);
     for (const auto& r : sc.runs) (void)numeric::make_law(r);  // validate every law first
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
