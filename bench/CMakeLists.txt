@@ -7,10 +7,18 @@ if(NOT PPFXT_SLEEF_LIBRARY)
   list(REMOVE_ITEM PPFXT_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/eta_batch_sleef_bench.cpp)
   message(STATUS "ppfxt_bench: no libsleef: the SLEEF batch benchmarks are left out")
 endif()
+# model_kernel_bench.cpp: a model file's kernel compiled at run time (app/model_scenario.hpp),
+# which needs ppfxt::symbolic (GiNaC); left out without it.
+if(NOT TARGET ppfxt::symbolic)
+  list(REMOVE_ITEM PPFXT_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model_kernel_bench.cpp)
+endif()
 if(PPFXT_BENCH_SOURCES)
   add_executable(ppfxt_bench ${PPFXT_BENCH_SOURCES})
   ppfxt_set_warnings(ppfxt_bench)
   target_link_libraries(ppfxt_bench PRIVATE ppfxt::numeric benchmark::benchmark_main)
+  if(TARGET ppfxt::symbolic)
+    target_link_libraries(ppfxt_bench PRIVATE ppfxt::app)
+  endif()
   # The shipped scenarios the closed-loop benchmarks run (bench/controller_bench.cpp).
   target_compile_definitions(ppfxt_bench PRIVATE
                              PPFXT_BENCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
