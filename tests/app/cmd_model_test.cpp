@@ -26,7 +26,8 @@ std::map<std::string, std::string> verdicts(const nlohmann::json& j) {
 }
 
 TEST(ModelCheck, TheShippedModelsSatisfyEveryAxiom) {
-  for (const char* m : {"exp_ubf29", "exp_ubf30", "exp_ppc", "sech_ubf29"}) {
+  for (const char* m :
+       {"exp_ubf29", "exp_ubf30", "exp_ppc", "sech_ubf29", "csch_ubf29", "coth_ubf29"}) {
     const std::string path = std::string(PPFXT_SOURCE_DIR) + "/models/" + m + ".toml";
     const ExeResult r = run_ppfxt({"model", "check", path, "--json"}, PPFXT_SOURCE_DIR);
     ASSERT_EQ(r.exit_code, 0) << m << ": " << r.err << r.out;
