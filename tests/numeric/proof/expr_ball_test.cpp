@@ -1,0 +1,131 @@
+// numeric/proof/expr_ball: every node kind against known values (30 digits from mpmath, see the
+// comment of each), the interval semantics over a non-degenerate ball, the "no bound" results
+// (a pole, log or a fractional power of a ball reaching 0 or below), and the malformed trees
+// it refuses.
+#include "numeric/proof/expr_ball.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ppfxt::proof {
+namespace {
+
+/// The half-width given to a 30-digit known value: above its rounding (5e-31) and far below
+/// every enclosure's distance to a wrong value.
+const char* const kKnownRadius = "1e-29";
+
+/// A tree built node by node; each call returns the node's index.
+struct Builder {
+  ExprTree t;
+  int push(ExprNode n) {
+    t.nodes.push_back(std::move(n));
+    return t.root = static_cast<int>(t.nodes.size()) - 1;
+  }
+  int constant(const std::string& num, const std::string& den = "1") {
+    ExprNode n;
+    n.num = num, n.den = den;
+    return push(n);
+  }
+  int var(int i) {
+    ExprNode n;
+    n.op = ExprOp::var, n.var = i;
+    return push(n);
+  }
+  int op(ExprOp o, std::vector<int> kids) {
+    ExprNode n;
+    n.op = o, n.kids = std::move(kids);
+    return push(n);
+  }
+};
+
+Ball known(const std::string& digits) {
+  return Ball::from_string("[" + digits + " +/- " + kKnownRadius + "]");
+}
+
+/// f applied to the constant num/den, enclosed.
+Ball unary(ExprOp f, const std::string& num, const std::string& den = "1") {
+  Builder b;
+  b.op(f, {b.constant(num, den)});
+  return eval_ball(b.t, {});
+}
+
+TEST(ExprBall, ElementaryFunctionsEncloseTheirKnownValues) {
+  // mpmath, mp.dps = 30: exp(1), log(2), tanh(1/2), cosh(1), sinh(1).
+  EXPECT_TRUE(known("2.71828182845904523536028747135").contains(unary(ExprOp::exp, "1")));
+  EXPECT_TRUE(known("0.693147180559945309417232121458").contains(unary(ExprOp::log, "2")));
+  EXPECT_TRUE(known("0.462117157260009758502318483644").contains(unary(ExprOp::tanh, "1", "2")));
+  EXPECT_TRUE(known("1.54308063481524377847790562076").contains(unary(ExprOp::cosh, "1")));
+  EXPECT_TRUE(known("1.1752011936438014568823818506").contains(unary(ExprOp::sinh, "1")));
+}
+
+TEST(ExprBall, ArithmeticAndPowersOfVariables) {
+  // (x + 2) * y - exact at x = 1.5, y = -2: -7.
+  Builder b;
+  const int x = b.var(0), y = b.var(1);
+  b.op(ExprOp::mul, {b.op(ExprOp::add, {x, b.constant("2")}), y});
+  const Ball v = eval_ball(b.t, {Ball(1.5), Ball(-2.0)});
+  EXPECT_TRUE(v.contains(-7.0));
+  EXPECT_LT(v.radius(), 1e-25);
+  // x^3 at 0.5 = 1/8, x^-2 at 0.25 = 16 (integer exponents, exact in Arb).
+  Builder c;
+  c.op(ExprOp::pow, {c.var(0), c.constant("3")});
+  EXPECT_TRUE(eval_ball(c.t, {Ball(0.5)}).contains(0.125));
+  Builder d;
+  d.op(ExprOp::pow, {d.var(0), d.constant("-2")});
+  EXPECT_TRUE(eval_ball(d.t, {Ball(0.25)}).contains(16.0));
+  // Rational exponents: 2^(1/2) = sqrt 2, 7^(1/3) (mpmath, 30 digits).
+  Builder e;
+  e.op(ExprOp::pow, {e.var(0), e.constant("1", "2")});
+  EXPECT_TRUE(known("1.41421356237309504880168872421").contains(eval_ball(e.t, {Ball(2.0)})));
+  Builder f;
+  f.op(ExprOp::pow, {f.var(0), f.constant("1", "3")});
+  EXPECT_TRUE(known("1.91293118277238910119911683955").contains(eval_ball(f.t, {Ball(7.0)})));
+  // The constant 1/7 as a ratio: 7 * (1/7) contains 1, 1/7 is not a double.
+  Builder g;
+  g.op(ExprOp::mul, {g.constant("7"), g.constant("1", "7")});
+  EXPECT_TRUE(eval_ball(g.t, {}).contains(1.0));
+}
+
+TEST(ExprBall, EnclosesTheRangeOverABall) {
+  // x * x - 3 x over x in [1, 2]: the true range is [-9/4, -2]; the ball must contain it.
+  Builder b;
+  const int x = b.var(0);
+  b.op(ExprOp::add, {b.op(ExprOp::mul, {x, x}), b.op(ExprOp::mul, {b.constant("-3"), x})});
+  const Ball v = eval_ball(b.t, {Ball::interval(1.0, 2.0)});
+  EXPECT_LE(v.lower(), -2.25);
+  EXPECT_GE(v.upper(), -2.0);
+  EXPECT_TRUE(v.contains(-2.25) && v.contains(-2.0) && v.contains(-2.1));
+}
+
+TEST(ExprBall, PolesAndDomainEdgesGiveNoBound) {
+  // log of a ball reaching 0, x^(1/2) of a negative ball, x^-1 at a ball containing 0.
+  Builder a;
+  a.op(ExprOp::log, {a.var(0)});
+  EXPECT_FALSE(eval_ball(a.t, {Ball::interval(-1.0, 1.0)}).is_finite());
+  Builder b;
+  b.op(ExprOp::pow, {b.var(0), b.constant("1", "2")});
+  EXPECT_FALSE(eval_ball(b.t, {Ball(-4.0)}).is_finite());
+  Builder c;
+  c.op(ExprOp::pow, {c.var(0), c.constant("-1")});
+  EXPECT_FALSE(eval_ball(c.t, {Ball::interval(-0.5, 0.5)}).is_finite());
+}
+
+TEST(ExprBall, MalformedTreesAreRefused) {
+  ExprTree empty;  // root = -1
+  EXPECT_THROW(eval_ball(empty, {}), std::invalid_argument);
+  Builder b;
+  b.var(3);
+  EXPECT_THROW(eval_ball(b.t, {Ball(1.0)}), std::invalid_argument);  // no variable 3
+  Builder c;
+  c.op(ExprOp::exp, {});
+  EXPECT_THROW(eval_ball(c.t, {}), std::invalid_argument);  // exp without its operand
+  Builder d;
+  d.op(ExprOp::add, {7});
+  EXPECT_THROW(eval_ball(d.t, {}), std::invalid_argument);  // a kid that is not a node
+}
+
+}  // namespace
+}  // namespace ppfxt::proof
