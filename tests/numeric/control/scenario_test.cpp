@@ -152,6 +152,41 @@ TEST(Scenario, EveryListedKeyIsRequiredAndCheckedWithItsEquation) {
   EXPECT_EQ(keys, 13);  // 9 [funnel] keys (all but e0) and 4 [law] keys
 }
 
+TEST(Scenario, LawModelReplacesThePairAndIsResolvedAgainstTheScenarioFolder) {
+  std::string text = replace_line(sim1_text(), "ubf = \"ubf29\"", "model = \"../m/x.toml\"");
+  text = replace_line(text, "pf = \"exp\"", "# pf: the model's");
+  // The classical run returns to the built-in pair, with a pf of its own.
+  text = replace_line(text, "ubf = \"ppc\"", "ubf = \"ppc\"\n[run.funnel]\npf = \"exp\"");
+  const Scenario sc = parse_scenario(text, "/a/scenarios/s.toml");
+  ASSERT_EQ(sc.runs.size(), 5u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(sc.runs[i].model_file, "/a/m/x.toml") << i;
+    EXPECT_EQ(sc.runs[i].model_line, line_of(text, "model = "));
+    // Unbound (no compiled kernel): refused, not run with a default PF.
+    EXPECT_THROW((void)make_law(sc.runs[i]), std::invalid_argument);
+  }
+  EXPECT_TRUE(sc.runs[4].model_file.empty());
+  EXPECT_EQ(sc.runs[4].proposed.ubf, lemmas::UbfVariant::ppc);
+  EXPECT_NO_THROW((void)make_law(sc.runs[4]));
+  // Without its [run.funnel] pf, the classical run has no PF at all.
+  std::string no_pf = replace_line(sim1_text(), "ubf = \"ubf29\"", "model = \"x.toml\"");
+  no_pf = replace_line(no_pf, "pf = \"exp\"", "# pf: the model's");
+  EXPECT_NE(parse_error(no_pf).find("funnel.pf: is missing"), std::string::npos)
+      << parse_error(no_pf);
+  // model beside ubf, and pf beside a model, are conflicts naming the line.
+  const std::string both =
+      replace_line(sim1_text(), "ubf = \"ubf29\"", "ubf = \"ubf29\"\nmodel = \"x.toml\"");
+  EXPECT_NE(parse_error(both).find("test.toml:" + std::to_string(line_of(both, "ubf = ")) +
+                                   ": law.ubf: conflicts with model"),
+            std::string::npos)
+      << parse_error(both);
+  const std::string pf = replace_line(sim1_text(), "ubf = \"ubf29\"", "model = \"x.toml\"");
+  EXPECT_NE(parse_error(pf).find("test.toml:" + std::to_string(line_of(pf, "pf = ")) +
+                                 ": funnel.pf: conflicts with law.model"),
+            std::string::npos)
+      << parse_error(pf);
+}
+
 TEST(Scenario, FigureMustNameExistingRuns) {
   std::string text = sim1_text();
   const auto pos = text.find("runs = [\"ubf_m1_7\"]");
