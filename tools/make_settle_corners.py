@@ -23,6 +23,8 @@ Writes tests/app/data/settle_corners.inc: one C++ initializer per point with the
 on the command line and every value as the decimal text of its natural logarithm (T_exact, which
 may be 0, as a plain decimal).
 Usage: python3 tools/make_settle_corners.py   (mpmath 1.x; about 40 min on two idle cores)
+       python3 tools/make_settle_corners.py --update-missing
+           recomputes T_exact only where the table has "?", keeping everything else
 """
 import multiprocessing
 import os
@@ -86,6 +88,47 @@ def stable(f, label, g=None):
         return b
     print(f"  {label}: {nstr(a, 20)} vs {nstr(b, 20)}: dropped", file=sys.stderr)
     return DROPPED
+
+
+kSplitDepth = 48  # bisections aquad may make of one interval (a factor 2^48 in width)
+kQuadBudget = 300  # quad calls one refined integral may make before it is dropped
+_quad_calls = [0]
+
+
+def aquad(f, lo, hi, tol, depth=0):
+    """int_lo^hi f by mpmath.quad, bisected until quad's own error estimate is at most tol (an
+    absolute error; None: one quad, no bisection). An integrand that grows or falls by e^1000
+    across a breakpoint interval defeats a single tanh-sinh rule: it returns 4 digits and no
+    complaint."""
+    if tol is None:
+        return quad(f, [lo, hi])
+    # mpmath's error estimate is on an absolute scale (10^-prec at best): the integrand is
+    # scaled to O(1) on the interval first (1e-329 would be "exact" after one level)
+    _quad_calls[0] += 1
+    if _quad_calls[0] > kQuadBudget:
+        raise ValueError(f"more than {kQuadBudget} bisections: dropped")
+    w = abs(quad(f, [lo, hi]))
+    if w == 0:
+        return w
+    v, err = quad(lambda x: f(x) / w, [lo, hi], error=True)
+    v, err = v * w, err * w
+    if err <= tol:
+        return v
+    if depth >= kSplitDepth:
+        raise ValueError(f"quadrature on [{nstr(lo, 8)}, {nstr(hi, 8)}] does not converge")
+    mid = (lo + hi) / 2
+    return aquad(f, lo, mid, tol, depth + 1) + aquad(f, mid, hi, tol, depth + 1)
+
+
+def refined(integral):
+    """integral(tol) with tol = None (one quad per breakpoint interval) gives the size of the
+    result; integral(tol) again with every interval bisected to an error of 10^-(kAgreeDigits + 5)
+    of it (the two methods must then agree to kAgreeDigits)."""
+    rough = integral(None)
+    if rough == 0:
+        return rough
+    _quad_calls[0] = 0
+    return integral(abs(rough) * mpf(10) ** -(kAgreeDigits + 5))
 
 
 def case(pt, qt, m1t, m2t, m3t, tat, V0t):
@@ -218,6 +261,9 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
         out["lemma3"] = stable(lemma3, "log lemma3")
 
     def texact():
+        return refined(texact_at)
+
+    def texact_at(tol):
         p, q, tau, omp, qm1, omt, qmp, l, m, L1, L2, L3, Lt, Lomt = base()
         l6, l7 = logs()
         yres = min(l6, l7)
@@ -242,17 +288,13 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
         for k in range(0, 400, 3):
             for sgn in (-1, 1):
                 pts.add(sgn * mpf(10) ** k)
+        if yend != inf:
+            # the layer below a finite V0, where the integrand peaks when it grows with V
+            for k in range(-40, 4, 2):
+                pts.add(yend - mpf(10) ** k)
+                pts.add(yend - mpf(10) ** k / qmp)
         pts = sorted(x for x in pts if yres <= x < yend)
         pts = [x for i, x in enumerate(pts) if i == 0 or x != pts[i - 1]]
-        # Beyond the crossover the integrand falls like e^{-(q-1) y}: the rest from a point y is
-        # below f(y) (y - yc + 1/(q-1)) there; once that is negligible next to the integrand's
-        # size the rest is dropped (saves the empty decades up to 1e400).
-        fmax = max(f(x) for x in pts)
-        for i, x in enumerate(pts):
-            # never before the second breakpoint: the first is the lower limit itself
-            if i >= 1 and x > yc + 2 / qm1 and f(x) * (x - yc + 1 / qm1) < fmax * mpf(10) ** -(mp.dps + 5):
-                pts, yend = pts[:i], x
-                break
         # mpmath's quad stops on an absolute error of epsilon: scale the integrand to O(1) by its
         # largest value at the breakpoints (1e-300 for mu = 1e300 would stop after one level).
         scale = max(f(x) for x in pts[1:] + [pts[0] + (pts[1] - pts[0]) / 2 if len(pts) > 1 else pts[0] + 1])
@@ -265,10 +307,20 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
                 # the fall beyond: substitute y = lo + t/(q-1)
                 total += quad(lambda t: f(lo + t / qm1) / qm1, [0, 1, 10, 100, inf])
             else:
-                total += quad(f, [lo, hi])
+                total += aquad(f, lo, hi, None if tol is None else tol / scale)
+                # Beyond the crossover the integrand falls like e^{-(q-1) y}: the rest from hi is
+                # below f(hi) (hi - yc + 1/(q-1)); once that is negligible next to the integral
+                # so far, the rest is dropped (saves the empty decades up to 1e400). Measured
+                # against the integral, not against the integrand's peak: the residual layer
+                # may be 1e-315 wide in ln V (q = 1e300, tau = 1e-15).
+                if hi > yc + 2 / qm1 and f(hi) * (hi - yc + 1 / qm1) < abs(total) * mpf(10) ** -(mp.dps + 5):
+                    break
         return total * scale
 
     def texact_beta():
+        return refined(texact_beta_at)
+
+    def texact_beta_at(tol):
         """The same integral in the Beta variable s = ln(mu2/mu1) + (q-p) ln V, d = s - s_res:
         T = C int_{s_res}^{s_end} e^{l s - softplus(s)} / (1 - rho) ds,
         rho = rho_r e^{-kappa d - D(d)}, D(d) = softplus(s) - softplus(s_res),
@@ -297,16 +349,22 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
                 return mpf(0)
             return exp(lead) / -expm1(log_rho_r - kappa * d - (sp - sp_res))
 
+        log_C = l * (L1 - L2) - L1 - log(qmp)
+        tol_s = None if tol is None else tol / exp(log_C)
         # stretch next to s_res, in d
         d_split = -s_res / 2 if s_res < 0 else inf
         d_end = min(d_split, s_end - s_res)
-        pts = sorted({mpf(0)} | {mpf(10) ** k for k in range(-40, 400, 2) if mpf(10) ** k < d_end})
+        pts = {mpf(0)} | {mpf(10) ** k for k in range(-40, 400, 2) if mpf(10) ** k < d_end}
+        if d_end != inf:
+            # the layer below the upper limit, where e^{l s} peaks for a finite V0
+            pts |= {d_end - mpf(10) ** k for k in range(-40, 400, 2) if mpf(10) ** k < d_end}
+        pts = sorted(pts)
         total = mpf(0)
         for lo, hi in zip(pts, pts[1:] + [d_end]):
             if hi == inf:
                 total += quad(lambda t: h(s_res + lo + t / m, lo + t / m) / m, [0, 1, 10, 100, inf])
             else:
-                total += quad(lambda d: h(s_res + d, d), [lo, hi])
+                total += aquad(lambda d: h(s_res + d, d), lo, hi, tol_s)
                 # s_res >= 0: the integrand falls like e^{-m d} from the start (beyond the
                 # layer); stop once the rest is negligible
                 if d_split == inf and hi > 2 / m and \
@@ -318,18 +376,19 @@ def case(pt, qt, m1t, m2t, m3t, tat, V0t):
             pts = {lo_s, mpf(0)}
             for k in range(-2, 400, 2):
                 pts |= {-mpf(10) ** k, mpf(10) ** k}
+            if s_end != inf:
+                pts |= {s_end - mpf(10) ** k for k in range(-40, 400, 2)}
             pts = sorted(x for x in pts if lo_s <= x < s_end)
             for lo, hi in zip(pts, pts[1:] + [s_end]):
                 if hi == inf:
                     total += quad(lambda t: h(lo + t / m, lo + t / m - s_res) / m,
                                   [0, 1, 10, 100, inf])
                     break
-                total += quad(lambda s: h(s, s - s_res), [lo, hi])
+                total += aquad(lambda s: h(s, s - s_res), lo, hi, tol_s)
                 # past the crossover the integrand falls like e^{-m s}: stop once the rest is
                 # negligible
                 if hi > 2 / m and h(hi, hi - s_res) * (hi + 1 / m) < total * mpf(10) ** -(mp.dps + 5):
                     break
-        log_C = l * (L1 - L2) - L1 - log(qmp)
         return total * exp(log_C)
 
     def softplus(x):
@@ -380,9 +439,37 @@ def text(v, digits=kAgreeDigits):
     return '""' if v is None else '"' + nstr(v, digits, min_fixed=-1, max_fixed=-1) + '"'
 
 
+def t_exact_only(*c):
+    return text(case(*c)["T_exact"])
+
+
+def update_missing(path):
+    """Recomputes T_exact where the table has "?" (the rest of each row, and every other row,
+    as it is): the same case() as a full run, on the rows a full run would change when only the
+    T_exact quadrature has improved."""
+    with open(path) as fh:
+        lines = fh.read().split("\n")
+    rows = [i for i, l in enumerate(lines) if l.startswith("{") and l.endswith('"?"},')]
+    cs = []
+    for i in rows:
+        cells = lines[i][1:-2].split(", ")
+        cs.append(tuple(x.strip('"') for x in cells[:7]))
+    with multiprocessing.Pool(kProcesses) as pool:
+        texts = pool.starmap(t_exact_only, cs)
+    for i, t in zip(rows, texts):
+        lines[i] = lines[i][: -len('"?"},')] + t + "},"
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines))
+    tabulated = sum(t != text(DROPPED) for t in texts)
+    print(f"{len(rows)} rows recomputed, {tabulated} now tabulated", file=sys.stderr)
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     path = os.path.join(here, "..", "tests", "app", "data", "settle_corners.inc")
+    if sys.argv[1:] == ["--update-missing"]:
+        update_missing(path)
+        return
     lines = [f"// Generated by tools/make_settle_corners.py (mpmath {kDps} and {kDps + kDpsCheck} "
              f"digits, agreeing to {kAgreeDigits}); do not edit.",
              "// p, q, mu1, mu2, mu3, tau, V0 (\"\" = infinity); ln T1, ln T2, ln residual_V, ln lemma2,",

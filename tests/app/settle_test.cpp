@@ -276,9 +276,9 @@ constexpr std::size_t kMaxCornersRefused = 0;
 constexpr std::size_t kMaxTExactDisagree = 0;
 constexpr std::size_t kMaxBoundDisagree = 0;
 /// T_exact is tabulated only where the tool's two quadratures (in ln V and in the Beta variable)
-/// agree to 30 digits: 154 of the 217 corners (tools/make_settle_corners.py at e454754; the 63
-/// others are "?", listed on the tool's stderr). Fewer checked corners means a changed table.
-constexpr std::size_t kMinTExactCorners = 154;
+/// agree to 30 digits: 207 of the 217 corners (the 10 others are "?", listed on the tool's
+/// stderr: its bisection budget runs out there). Fewer checked corners means a changed table.
+constexpr std::size_t kMinTExactCorners = 207;
 /// The generator tabulates Lemma 3 only for a <= 50 (I_a sums a/2 terms at 80 digits).
 constexpr long kTableMaxLemma3A = 50;
 /// Beyond this magnitude a logarithm is printed itself ("exp(L)"), so it is compared relatively.
