@@ -564,10 +564,12 @@ std::string generate_model_mex_source(const Model& m, std::string_view c_header)
   const std::string kernel = "ppfxt_eta_model_" + m.name;
   const std::string h(c_header);
   for (const std::string& sig :
-       {"int " + kernel + "(const double *params, double t, double e1,",
-        "const char *" + kernel + "_invalid(const double *params, double t, double e1)"}) {
+       {"static inline int " + kernel + "(const double *params, double t, double e1,",
+        "static inline const char *" + kernel +
+            "_invalid(const double *params, double t, double e1)"}) {
     if (h.find(sig) == std::string::npos) {
-      throw std::logic_error("generate_model_mex_source: the header does not define '" + sig + "'");
+      throw std::logic_error("generate_model_mex_source: the header does not define '" + sig +
+                             "' (the C header of the model)");
     }
   }
   if (m.parameters.empty()) throw std::logic_error("generate_model_mex_source: no parameters");

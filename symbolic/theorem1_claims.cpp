@@ -123,26 +123,35 @@ ClaimResult check_theorem1_remainder(const Theorem1Vdot& v) {
                         "terms that the brackets of (39) bound (no eta1, eta2, x1f_dot, gravity)");
 }
 
-ClaimResult check_theorem1_q_equality(lemmas::Bound39Form form) {
+ClaimResult check_theorem1_q_equality(const ex& b2_offset) {
   const auto& s = theorem1_symbols();
   // The |x|^(1+q) terms of the remainder: the rest vanishes with k11 = k21 = 0 and d1 =
-  // Omega_hat = dbar1 = 0. The symbols stand for |w_i| = |zeta_i| > 0 with equal signs (the
+  // Omega_hat = dbar1 = 0. The symbols stand for |w_i| = |zeta_i| >= 0 with equal signs (the
   // signed powers of the law make w zeta^q = |w| |zeta|^q then).
   const ex q_terms = theorem1_remainder().subs(
       GiNaC::lst{s.k11 == 0, s.k21 == 0, s.d1 == 0, s.omega_hat == 0, s.dbar1 == 0});
   lemmas::ControlGains<ex> g;
   g.k11 = s.k11, g.k12 = s.k12, g.k21 = s.k21, g.k22 = s.k22, g.lambda2 = s.lambda2;
   g.lambda3 = s.lambda3;
-  const auto c = lemmas::bound39_coefficients<ex>(g, ex(s.p), ex(s.q), form);
   const ex x[] = {s.zeta1, s.zeta2, s.w1, s.w2};
-  ex b2 = 0;
-  for (std::size_t j = 0; j < 4; ++j) b2 += c.cq[j] * GiNaC::pow(x[j], 1 + s.q);
+  const auto b2 = [&](lemmas::Bound39Form form) {
+    const auto c = lemmas::bound39_coefficients<ex>(g, ex(s.p), ex(s.q), form);
+    ex b = b2_offset;
+    for (std::size_t j = 0; j < 4; ++j) b += c.cq[j] * GiNaC::pow(x[j], 1 + s.q);
+    return b;
+  };
   const GiNaC::lst on_equality{s.zeta1 == s.w1, s.zeta2 == s.w2};
+  // The margin mu3 - (q terms + B2) with mu3 = 0: 0 (corrected) and |zeta1|^(1+q)/2 (printed).
   return from_residuals(
-      {{"(q terms of dV/dt + B2) at zeta_i = w_i", residual((q_terms + b2).subs(on_equality))}},
-      "(39), Lemma 5: where zeta_i = w_i, B2 is exactly minus the |x|^(1+q) terms of dV/dt for "
-      "t > t1 (Young's inequality holds with equality), so the margin of "
-      "theorem1.bound39.q_bracket is 0 there identically");
+      {{"(q terms of dV/dt + corrected B2) at zeta_i = w_i",
+        residual((q_terms + b2(lemmas::Bound39Form::corrected)).subs(on_equality))},
+       {"(q terms of dV/dt + printed B2) + |zeta1|^(1+q)/2 at zeta_i = w_i",
+        residual((q_terms + b2(lemmas::Bound39Form::printed) + GiNaC::pow(s.zeta1, 1 + s.q) / 2)
+                     .subs(on_equality))}},
+      "(39), Lemma 5: where zeta_i = w_i, the corrected B2 is exactly minus the |x|^(1+q) terms "
+      "of dV/dt for t > t1 (Young's inequality holds with equality) and the printed one leaves "
+      "|zeta1|^(1+q)/2, so the margins of theorem1.bound39.q_bracket are 0 and |zeta1|^(1+q)/2 "
+      "there identically");
 }
 
 void register_theorem1_claims(ppfxt::numeric::Registry& reg) {
@@ -170,7 +179,7 @@ void register_theorem1_claims(ppfxt::numeric::Registry& reg) {
   reg.add(ClaimSpec{"theorem1.bound39.q_equality", "(39)",
                     "where zeta_i = w_i, the corrected B2 equals minus the |x|^(1+q) terms of "
                     "dV/dt (Young's equality case): the q bracket's margin is 0 there",
-                    test("Theorem1Claims.QEqualityFailsForThePrintedB2"),
+                    test("Theorem1Claims.QEqualityFailsForAWrongB2Coefficient"),
                     [](const RunContext&) { return check_theorem1_q_equality(); }});
 }
 

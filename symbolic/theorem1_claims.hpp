@@ -13,9 +13,10 @@
 //   (theorem1_remainder)
 //   q_equality  (39)  where zeta_i = w_i, the corrected B2 is exactly minus the |x|^(1+q) terms
 //                     of that sum (the equality case of Young's inequality, Lemma 5, whose mu3
-//                     is 0): the margin of theorem1.bound39.q_bracket is 0 identically there,
-//                     which no finite precision can decide (numeric/claims/theorem1_proof.cpp
-//                     counts such samples as equalities by this claim)
+//                     is 0) and the printed B2 leaves |zeta1|^(1+q)/2: the margins of
+//                     theorem1.bound39.q_bracket are known in closed form there (0 identically
+//                     for the corrected form, which no finite precision can decide;
+//                     numeric/claims/theorem1_proof.cpp takes such samples from this claim)
 // Each check takes the dV/dt under test, so tests/symbolic/theorem1_claims_test.cpp can hand it a
 // wrong one (the z2 := w1 reading, a wrong coefficient) and see it fail.
 #pragma once
@@ -58,10 +59,10 @@ ppfxt::numeric::ClaimResult check_theorem1_zeta_cross(const Theorem1Vdot& v = th
 ppfxt::numeric::ClaimResult check_theorem1_w_cross(const Theorem1Vdot& v = theorem1_vdot());
 ppfxt::numeric::ClaimResult check_theorem1_eps_f(const Theorem1Vdot& v = theorem1_vdot());
 ppfxt::numeric::ClaimResult check_theorem1_remainder(const Theorem1Vdot& v = theorem1_vdot());
-/// The q_equality claim with the B2 coefficients of `form` (the printed form leaves
-/// -|zeta1|^(1+q)/2: the check fails there, as tests/symbolic/theorem1_claims_test.cpp shows).
-ppfxt::numeric::ClaimResult check_theorem1_q_equality(
-    lemmas::Bound39Form form = lemmas::Bound39Form::corrected);
+/// The q_equality claim: at zeta_i = w_i the q terms of dV/dt plus B2 are 0 (corrected) and
+/// -|zeta1|^(1+q)/2 (printed). `b2_offset` is added to both B2 (tests pass a wrong term and see
+/// the check fail).
+ppfxt::numeric::ClaimResult check_theorem1_q_equality(const GiNaC::ex& b2_offset = 0);
 
 void register_theorem1_claims(ppfxt::numeric::Registry& registry);
 

@@ -400,9 +400,9 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
     /// lowest-index one rechecked after the campaign (no 50-digit recheck of each).
     std::uint64_t clear = 0, clear_index = UINT64_MAX;
     StatePoint clear_point;
-    /// Corrected q-bracket samples on Young's equality case zeta_i = w_i (both i), where the
-    /// margin is 0 identically (theorem1.bound39.q_equality, symbolic): no precision decides
-    /// its sign, the identity does.
+    /// q-bracket samples on Young's equality case zeta_i = w_i (both i), where the margins are
+    /// 0 (corrected) and |zeta1|^(1+q)/2 (printed) identically (theorem1.bound39.q_equality,
+    /// symbolic): no precision decides the sign of the first, the identity does.
     std::uint64_t equalities = 0;
     void merge(const Acc& o) {
       printed.merge(o.printed);
@@ -430,14 +430,14 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         const StatePoint pt = draw_state(rng, c.dbar1);
         const double part = vdot_part<double>(c, b, pt);
         const double mu3 = mu3_young(c, b), sc = scale_of(c, b, pt);
-        const bool young_equality =
-            b == Bracket::q_terms && pt.x[lemmas::kZeta1] == pt.x[lemmas::kW1] &&
-            pt.x[lemmas::kZeta2] == pt.x[lemmas::kW2] && k.cq == CoefficientScale{}.cq;
+        // Young's equality case (both i): the margins are 0 (corrected) and |zeta1|^(1+q)/2 >= 0
+        // (printed) identically (theorem1.bound39.q_equality), no near miss to recheck.
+        if (b == Bracket::q_terms && pt.x[lemmas::kZeta1] == pt.x[lemmas::kW1] &&
+            pt.x[lemmas::kZeta2] == pt.x[lemmas::kW2] && k.cq == CoefficientScale{}.cq) {
+          ++a.equalities;
+          return;
+        }
         for (Bound39Form form : {Bound39Form::printed, Bound39Form::corrected}) {
-          if (form == Bound39Form::corrected && young_equality) {
-            ++a.equalities;
-            continue;
-          }
           const double margin = mu3 - (part + bracket_value<double>(c, b, form, pt, k));
           if (form == Bound39Form::printed && margin < -kClearViolationRel * sc) {
             ++a.clear;
@@ -486,8 +486,8 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
   std::string what = bracket_name(b);
   if (acc.equalities > 0) {
     what += fmt::format(
-        " ({} samples on zeta_i = w_i, where the corrected margin is 0 identically: "
-        "theorem1.bound39.q_equality)",
+        " ({} samples on zeta_i = w_i, where the corrected margin is 0 and the printed one "
+        "|zeta1|^(1+q)/2 identically: theorem1.bound39.q_equality)",
         acc.equalities);
   }
   // The clear printed violations: the lowest-index one rechecked in mp50 stands for them.

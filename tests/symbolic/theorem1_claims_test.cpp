@@ -50,11 +50,13 @@ TEST(Theorem1Claims, RemainderFailsWithWrongCoefficient) {
   EXPECT_EQ(check_theorem1_remainder(v).verdict, Verdict::fails);
 }
 
-TEST(Theorem1Claims, QEqualityFailsForThePrintedB2) {
-  // Corrected: B2 + the q terms of dV/dt vanish at zeta_i = w_i; printed: -1/2 |zeta1|^(1+q) is
-  // left (the printed d_z1 = k12/(1+q) - 1/2), so there the margin is positive, not 0.
+TEST(Theorem1Claims, QEqualityFailsForAWrongB2Coefficient) {
+  // Corrected: B2 + the q terms of dV/dt vanish at zeta_i = w_i; printed: |zeta1|^(1+q)/2 is
+  // left. A B2 with k22/(1+q) |zeta2|^(1+q) doubled breaks both identities.
+  const auto& s = theorem1_symbols();
   EXPECT_EQ(check_theorem1_q_equality().verdict, Verdict::certified);
-  EXPECT_EQ(check_theorem1_q_equality(lemmas::Bound39Form::printed).verdict, Verdict::fails);
+  const GiNaC::ex extra = s.k22 / (1 + s.q) * GiNaC::pow(s.zeta2, 1 + s.q);
+  EXPECT_EQ(check_theorem1_q_equality(extra).verdict, Verdict::fails);
 }
 
 TEST(Theorem1Claims, EveryEta1TermCancelsInTheTotal) {

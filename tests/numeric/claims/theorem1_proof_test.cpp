@@ -69,13 +69,15 @@ TEST(Theorem1Proof, QBracketEqualityCasesAreDecidedByYoungsIdentityNotByPrecisio
           -0.2786138057257363};
   pt.eta1 = 0.10312779096604163, pt.eta2 = 4.973031184492035, pt.x1 = -1.4886975257319333;
   pt.x1d_rate = -0.4150619782082884, pt.dx1f = -0.013225310291593725, pt.d1 = 0.3;
-  const double m = to_double(excess_mp50(c, Bracket::q_terms, lemmas::Bound39Form::corrected, pt));
+  const double m =
+      static_cast<double>(excess_mp50(c, Bracket::q_terms, lemmas::Bound39Form::corrected, pt));
   EXPECT_LT(std::fabs(m), 1e-35);
   // ... and the campaign, which samples that case on purpose, counts it as an equality by the
   // identity (theorem1.bound39.q_equality) instead of leaving the claim undecided.
   const auto r = check_bracket(ctx, Bracket::q_terms, cases, 2, 2000);
   EXPECT_EQ(r.verdict, Verdict::holds) << r.evidence;
-  EXPECT_NE(r.evidence.find("where the corrected margin is 0 identically"), std::string::npos)
+  EXPECT_NE(r.evidence.find("samples on zeta_i = w_i, where the corrected margin is 0"),
+            std::string::npos)
       << r.evidence;
   // A wrong coefficient is not covered by the identity: it fails there as elsewhere.
   CoefficientScale k;

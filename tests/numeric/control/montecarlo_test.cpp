@@ -204,7 +204,9 @@ TEST(MonteCarloCampaign, EveryRecordAndEnvelopeIsThatOfTheFullSimulationOfItsRun
     const RunMetrics& m = full.metrics;
     EXPECT_EQ(rec.in_funnel, m.completed && !m.funnel_exit && !m.law_failure);
     EXPECT_EQ(rec.exit_time.has_value(), m.funnel_exit.has_value() || m.law_failure.has_value());
-    if (rec.exit_time && m.funnel_exit) EXPECT_EQ(*rec.exit_time, m.funnel_exit->t);
+    if (rec.exit_time && m.funnel_exit) {
+      EXPECT_EQ(*rec.exit_time, m.funnel_exit->t);
+    }
     EXPECT_EQ(rec.integral_u1_sq, m.integral_u1_sq);
     EXPECT_EQ(rec.peak_abs_u1, m.peak_abs_u1);
     EXPECT_EQ(rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts);
