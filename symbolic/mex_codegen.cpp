@@ -352,6 +352,8 @@ typedef struct {
 static void ppfxt_mex_begin(const mxArray *t, const mxArray *e1, ppfxt_mex_call *c) {
   const mxArray *shape;
   int j;
+  /* Every field set before any error: mexErrMsgIdAndTxt is not declared noreturn. */
+  memset(c, 0, sizeof *c);
   ppfxt_mex_points(t, "t");
   ppfxt_mex_points(e1, "e1");
   c->nt = mxGetNumberOfElements(t);

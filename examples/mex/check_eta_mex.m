@@ -19,29 +19,7 @@
 % Exits 1 if any check fails.
 1;
 
-function r = check(ok, what)
-  if ok
-    printf('ok   %s\n', what);
-  else
-    printf('FAIL %s\n', what);
-  end
-  r = !ok;
-end
-
-function r = same_bits(a, b)
-  r = isequal(size(a), size(b)) && all(typecast(a(:), 'uint64') == typecast(b(:), 'uint64'));
-end
-
-function r = expect_error(id, f, what)
-  try
-    f();
-    r = check(false, sprintf('%s: no error (expected %s)', what, id));
-  catch err
-    r = check(strcmp(err.identifier, id), ...
-              sprintf('%s: error %s (%s)', what, err.identifier, err.message));
-  end
-end
-
+addpath(fileparts(mfilename('fullpath')));  % ppfxt_check, ppfxt_same_bits, ppfxt_expect_error
 args = argv();
 if numel(args) != 3
   error('usage: octave-cli check_eta_mex.m MEX_DIR C_EXAMPLE_OUTPUT PPFXT_EXE');
@@ -68,7 +46,7 @@ for i = 1:numel(lines)
     tab(end + 1, :) = str2double(parts);
   end
 end
-failures += check(tab(end, 3) == 2 && any(tab(:, 3) == 1) && any(tab(:, 3) == 0), ...
+failures += ppfxt_check(tab(end, 3) == 2 && any(tab(:, 3) == 1) && any(tab(:, 3) == 0), ...
                   sprintf('the C example printed %d points with codes 0, 1 and 2', size(tab, 1)));
 
 % Sim I's funnel and barrier, as in examples/c/eta_example.c; exp reads no a_l, b_l, a_u, b_u.
@@ -78,33 +56,33 @@ ubf = struct('c1', 1, 'c2', 1, 'm', 1/7, 'n', 1/7);
 t = tab(:, 1)';
 e1 = tab(:, 2)';
 [z1, eta1, eta2, code, invalid] = ppfxt_eta_mex('ubf29', 'exp', pf, ubf, t, e1);
-failures += check(isa(code, 'int32') && isequal(double(code), tab(:, 3)'), ...
+failures += ppfxt_check(isa(code, 'int32') && isequal(double(code), tab(:, 3)'), ...
                   sprintf('codes [%s] equal the C kernel''s', num2str(double(code))));
 ok = code == 0;
-failures += check(same_bits(z1(ok), tab(ok, 4)') && same_bits(eta1(ok), tab(ok, 5)') && ...
-                  same_bits(eta2(ok), tab(ok, 6)'), ...
+failures += ppfxt_check(ppfxt_same_bits(z1(ok), tab(ok, 4)') && ppfxt_same_bits(eta1(ok), tab(ok, 5)') && ...
+                  ppfxt_same_bits(eta2(ok), tab(ok, 6)'), ...
                   sprintf('z1, eta1, eta2 at the %d points inside equal the C kernel''s bit for bit', sum(ok)));
-failures += check(all(isnan([z1(!ok), eta1(!ok), eta2(!ok)])), ...
+failures += ppfxt_check(all(isnan([z1(!ok), eta1(!ok), eta2(!ok)])), ...
                   'NaN where the code is not 0 (outside the funnel, t < 0)');
-failures += check(strcmp(invalid, 't'), sprintf('the invalid input of t < 0 is named: ''%s''', invalid));
+failures += ppfxt_check(strcmp(invalid, 't'), sprintf('the invalid input of t < 0 is named: ''%s''', invalid));
 printf('     e.g. t = %g, e1 = %g: z1 = %.17g, eta1 = %.17g, eta2 = %.17g\n', t(3), e1(3), ...
        z1(3), eta1(3), eta2(3));
 
 % The same through the vector forms, and with a scalar t.
 pfv = [-0.2443, 0.05, 0.05, 0.03, 0.03, 1.2, 1, 1, 1, 1];
 [z1v, eta1v, eta2v, codev] = ppfxt_eta_mex('ubf29', 'exp', pfv, [1, 1, 1/7, 1/7], t, e1);
-failures += check(same_bits(z1v(ok), z1(ok)) && same_bits(eta1v(ok), eta1(ok)) && ...
-                  same_bits(eta2v(ok), eta2(ok)) && isequal(codev, code), ...
+failures += ppfxt_check(ppfxt_same_bits(z1v(ok), z1(ok)) && ppfxt_same_bits(eta1v(ok), eta1(ok)) && ...
+                  ppfxt_same_bits(eta2v(ok), eta2(ok)) && isequal(codev, code), ...
                   'parameter vectors give the same results as structs');
 [z1s, ~, ~, codes] = ppfxt_eta_mex('ubf29', 'exp', pf, ubf, t(3), e1');
-failures += check(isequal(size(z1s), size(e1')) && codes(3) == code(3) && ...
-                  same_bits(z1s(3), z1(3)), 'a scalar t is taken at every e1 (the shape of e1)');
+failures += ppfxt_check(isequal(size(z1s), size(e1')) && codes(3) == code(3) && ...
+                  ppfxt_same_bits(z1s(3), z1(3)), 'a scalar t is taken at every e1 (the shape of e1)');
 
 % An invalid parameter: every point gets code 2 and the kernel names Ts, as in C.
 bad = pf;
 bad.Ts = 0;
 [z1b, ~, ~, codeb, invalidb] = ppfxt_eta_mex('ubf29', 'exp', bad, ubf, [0.5, 1], -0.2443);
-failures += check(all(codeb == 2) && codeb(1) == c_invalid_code && ...
+failures += ppfxt_check(all(codeb == 2) && codeb(1) == c_invalid_code && ...
                   strcmp(invalidb, c_invalid_name) && all(isnan(z1b)), ...
                   sprintf('Ts = 0: codes [%s], invalid ''%s'' (C: %d, %s)', num2str(double(codeb)), ...
                           invalidb, c_invalid_code, c_invalid_name));
@@ -126,38 +104,38 @@ for c = 1:size(cases, 1)
     [a, b, d, cd] = ppfxt_eta_mex(cases{c, 1}, cases{c, 3}, full, ubf, points(p, 1), points(p, 2));
     if status == 2 && !isempty(strfind(out, 'outside the funnel'))
       % ppfxt eta refuses a point outside the funnel (exit 2): the kernel's code is 1 there.
-      failures += check(cd == 1 && isnan(a), ...
+      failures += ppfxt_check(cd == 1 && isnan(a), ...
                         sprintf('%s: outside the funnel for both (code %d)', what, cd));
     elseif status == 0
       ref = cellfun(@(k) str2double(regexp(out, ['"' k '":\s*([-+0-9.eE]+)'], 'tokens', 'once'){1}), ...
                     {'z1', 'eta1', 'eta2'});
-      failures += check(cd == 0 && same_bits([a, b, d], ref), ...
+      failures += ppfxt_check(cd == 0 && ppfxt_same_bits([a, b, d], ref), ...
                         sprintf('%s: MEX equals ppfxt eta bit for bit (z1 = %.17g)', what, a));
     else
-      failures += check(false, sprintf('%s: ppfxt eta exit %d: %s', what, status, out));
+      failures += ppfxt_check(false, sprintf('%s: ppfxt eta exit %d: %s', what, status, out));
     end
   end
 end
 
 % Malformed calls.
-failures += expect_error('ppfxt:unknownKernel', @() ppfxt_eta_mex('ubf31', 'exp', pf, ubf, 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:unknownKernel', @() ppfxt_eta_mex('ubf31', 'exp', pf, ubf, 0, 0), ...
                          'unknown UBF');
-failures += expect_error('ppfxt:missingField', @() ppfxt_eta_mex('ubf29', 'sech', pf, ubf, 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:missingField', @() ppfxt_eta_mex('ubf29', 'sech', pf, ubf, 0, 0), ...
                          'sech without a_l');
-failures += expect_error('ppfxt:unknownField', ...
+failures += ppfxt_expect_error('ppfxt:unknownField', ...
                          @() ppfxt_eta_mex('ubf29', 'exp', setfield(pf, 'delta1', 1), ubf, 0, 0), ...
                          'unknown field delta1');
-failures += expect_error('ppfxt:badParams', @() ppfxt_eta_mex('ubf29', 'exp', pfv(1:9), ubf, 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:badParams', @() ppfxt_eta_mex('ubf29', 'exp', pfv(1:9), ubf, 0, 0), ...
                          'a pf vector of 9 values');
-failures += expect_error('ppfxt:sizeMismatch', @() ppfxt_eta_mex('ubf29', 'exp', pf, ubf, [0, 1], [0, 1, 2]), ...
+failures += ppfxt_expect_error('ppfxt:sizeMismatch', @() ppfxt_eta_mex('ubf29', 'exp', pf, ubf, [0, 1], [0, 1, 2]), ...
                          't and e1 of different sizes');
-failures += expect_error('ppfxt:missingField', @() ppfxt_eta_mex('ubf29', 'exp', pf, [], 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:missingField', @() ppfxt_eta_mex('ubf29', 'exp', pf, [], 0, 0), ...
                          'ubf29 with ubf = []');
 [~, ~, ~, cp] = ppfxt_eta_mex('ppc', 'exp', pf, [], 0.6, -0.05);
-failures += check(cp == 0, 'ppc reads no barrier parameter: ubf = [] is accepted');
+failures += ppfxt_check(cp == 0, 'ppc reads no barrier parameter: ubf = [] is accepted');
 
 if failures
-  printf('%d check(s) failed\n', failures);
+  printf('%d ppfxt_check(s) failed\n', failures);
   exit(1);
 end
 printf('all checks passed\n');

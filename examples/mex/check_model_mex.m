@@ -18,29 +18,7 @@
 
 kUlps = 4;
 
-function r = check(ok, what)
-  if ok
-    printf('ok   %s\n', what);
-  else
-    printf('FAIL %s\n', what);
-  end
-  r = !ok;
-end
-
-function r = same_bits(a, b)
-  r = isequal(size(a), size(b)) && all(typecast(a(:), 'uint64') == typecast(b(:), 'uint64'));
-end
-
-function r = expect_error(id, f, what)
-  try
-    f();
-    r = check(false, sprintf('%s: no error (expected %s)', what, id));
-  catch err
-    r = check(strcmp(err.identifier, id), ...
-              sprintf('%s: error %s (%s)', what, err.identifier, err.message));
-  end
-end
-
+addpath(fileparts(mfilename('fullpath')));  % ppfxt_check, ppfxt_same_bits, ppfxt_expect_error
 args = argv();
 if numel(args) != 2
   error('usage: octave-cli check_model_mex.m MODEL_MEX_DIR PAIR_MEX_DIR');
@@ -62,44 +40,44 @@ t = [0, 0.3, 0.6, 0.9, 1.2, 2, 0.3, -1];
 e1 = [-0.2443, -0.13, -0.045, -0.02, 0, 0.01, 0.5, 0];
 [z1, eta1, eta2, code, invalid] = ppfxt_eta_model_exp_ubf29_mex(params, t, e1);
 [z1b, eta1b, eta2b, codeb] = ppfxt_eta_mex('ubf29', 'exp', pf, ubf, t, e1);
-failures += check(isa(code, 'int32') && isequal(code, codeb), ...
+failures += ppfxt_check(isa(code, 'int32') && isequal(code, codeb), ...
                   sprintf('codes [%s] equal the built-in kernel''s', num2str(double(code))));
-failures += check(isequal(double(code), [0, 0, 0, 0, 0, 0, 1, 2]), ...
+failures += ppfxt_check(isequal(double(code), [0, 0, 0, 0, 0, 0, 1, 2]), ...
                   'six points inside, one outside (code 1), t < 0 (code 2)');
 ok = code == 0;
 ulps = @(a, b) max(abs(a - b) ./ eps(max(abs(a), abs(b))));
 worst = max([ulps(z1(ok), z1b(ok)), ulps(eta1(ok), eta1b(ok)), ulps(eta2(ok), eta2b(ok))]);
-failures += check(worst <= kUlps, ...
+failures += ppfxt_check(worst <= kUlps, ...
                   sprintf('z1, eta1, eta2 at the %d points inside within %d ulp of the built-in (worst %g)', ...
                           sum(ok), kUlps, worst));
-failures += check(all(isnan([z1(!ok), eta1(!ok), eta2(!ok)])), 'NaN where the code is not 0');
-failures += check(strcmp(invalid, 't'), sprintf('the invalid input of t < 0 is named: ''%s''', invalid));
+failures += ppfxt_check(all(isnan([z1(!ok), eta1(!ok), eta2(!ok)])), 'NaN where the code is not 0');
+failures += ppfxt_check(strcmp(invalid, 't'), sprintf('the invalid input of t < 0 is named: ''%s''', invalid));
 printf('     e.g. t = %g, e1 = %g: z1 = %.17g, eta1 = %.17g, eta2 = %.17g\n', t(2), e1(2), ...
        z1(2), eta1(2), eta2(2));
 
 % The vector form.
 pv = [-0.2443, 0.05, 0.05, 0.03, 0.03, 1.2, 1, 1, 1/7, 1/7];
 [z1v, eta1v, eta2v, codev] = ppfxt_eta_model_exp_ubf29_mex(pv, t, e1);
-failures += check(same_bits(z1v(ok), z1(ok)) && same_bits(eta1v(ok), eta1(ok)) && ...
-                  same_bits(eta2v(ok), eta2(ok)) && isequal(codev, code), ...
+failures += ppfxt_check(ppfxt_same_bits(z1v(ok), z1(ok)) && ppfxt_same_bits(eta1v(ok), eta1(ok)) && ...
+                  ppfxt_same_bits(eta2v(ok), eta2(ok)) && isequal(codev, code), ...
                   'a parameter vector gives the same results as the struct');
 
 % Malformed calls.
 missing = rmfield(params, 'Ts');
-failures += expect_error('ppfxt:missingField', @() ppfxt_eta_model_exp_ubf29_mex(missing, 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:missingField', @() ppfxt_eta_model_exp_ubf29_mex(missing, 0, 0), ...
                          'a struct without Ts');
 extra = params;
 extra.a_l = 1;
-failures += expect_error('ppfxt:unknownField', @() ppfxt_eta_model_exp_ubf29_mex(extra, 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:unknownField', @() ppfxt_eta_model_exp_ubf29_mex(extra, 0, 0), ...
                          'a field the model does not have');
-failures += expect_error('ppfxt:badParams', @() ppfxt_eta_model_exp_ubf29_mex(pv(1:9), 0, 0), ...
+failures += ppfxt_expect_error('ppfxt:badParams', @() ppfxt_eta_model_exp_ubf29_mex(pv(1:9), 0, 0), ...
                          'a vector of 9 values');
-failures += expect_error('ppfxt:usage', @() ppfxt_eta_model_exp_ubf29_mex(pv, 0), 'two arguments');
-failures += expect_error('ppfxt:sizeMismatch', @() ppfxt_eta_model_exp_ubf29_mex(pv, [0, 1], [0, 1, 2]), ...
+failures += ppfxt_expect_error('ppfxt:usage', @() ppfxt_eta_model_exp_ubf29_mex(pv, 0), 'two arguments');
+failures += ppfxt_expect_error('ppfxt:sizeMismatch', @() ppfxt_eta_model_exp_ubf29_mex(pv, [0, 1], [0, 1, 2]), ...
                          't and e1 of different sizes');
 
 if failures
-  printf('%d check(s) failed\n', failures);
+  printf('%d ppfxt_check(s) failed\n', failures);
   exit(1);
 end
 printf('all model MEX checks passed\n');

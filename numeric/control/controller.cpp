@@ -80,6 +80,28 @@ StepStatus status_of_kernel_code(int rc) noexcept {
              ? StepStatus::outside_funnel
              : StepStatus::non_finite;
 }
+
+/// The law (32)-(37) at (t, x1, x2, s) from the funnel terms f of the step's kernel (K_l, K_u its
+/// funnel at t) into `out`: both kernel paths of the step end here.
+StepStatus law_from_funnel_terms(const lemmas::LawConstants<double>& law, Z2Reading z2,
+                                 const lemmas::FunnelTerms<double>& f, double x1d_rate, double e1,
+                                 double Kl, double Ku, double x1, double x2, const ProposedState& s,
+                                 ProposedEval& out) noexcept {
+  lemmas::LawOutput<double> o;
+  lemmas::proposed_law(law, z2, f, x1d_rate, x1, x2, s, o);
+  out.u1 = o.u1;
+  out.dot = o.dot;
+  out.e1 = e1, out.z1 = f.z1, out.eta1 = f.eta1, out.eta2 = f.eta2, out.Kl = Kl, out.Ku = Ku;
+  out.alpha1 = o.alpha1, out.w1 = o.w1, out.w2 = o.w2, out.sigma_f = o.sigma_f;
+  // One sum is non-finite iff some term is (or their sum overflows, which is as unusable).
+  const ProposedState& d = o.dot;
+  if (!std::isfinite(o.u1 + d.x1f + d.x2f + d.zeta1 + d.zeta2 + d.omega_hat + o.alpha1)) {
+    out = ProposedEval{};
+    out.e1 = e1;
+    return StepStatus::non_finite;
+  }
+  return StepStatus::ok;
+}
 }  // namespace
 
 /// The law with the eta kernel K fixed at compile time (inlined into the step); K = nullptr is
@@ -102,20 +124,8 @@ StepStatus ProposedController::step_impl(const ProposedController& c, double t, 
     f = {k.z1, k.eta1, k.eta2};
     Kl = k.Kl, Ku = k.Ku;
   }
-  lemmas::LawOutput<double> o;
-  lemmas::proposed_law(c.law_, c.p_.z2, f, c.p_.reference.rate(t), x1, x2, s, o);
-  out.u1 = o.u1;
-  out.dot = o.dot;
-  out.e1 = e1, out.z1 = f.z1, out.eta1 = f.eta1, out.eta2 = f.eta2, out.Kl = Kl, out.Ku = Ku;
-  out.alpha1 = o.alpha1, out.w1 = o.w1, out.w2 = o.w2, out.sigma_f = o.sigma_f;
-  // One sum is non-finite iff some term is (or their sum overflows, which is as unusable).
-  const ProposedState& d = o.dot;
-  if (!std::isfinite(o.u1 + d.x1f + d.x2f + d.zeta1 + d.zeta2 + d.omega_hat + o.alpha1)) {
-    out = ProposedEval{};
-    out.e1 = e1;
-    return StepStatus::non_finite;
-  }
-  return StepStatus::ok;
+  return law_from_funnel_terms(c.law_, c.p_.z2, f, c.p_.reference.rate(t), e1, Kl, Ku, x1, x2, s,
+                               out);
 }
 
 /// step_impl with the model's kernel called through its pointer (the same codes).
@@ -130,20 +140,8 @@ StepStatus ProposedController::step_model(const ProposedController& c, double t,
     out.e1 = e1;
     return status_of_kernel_code(rc);
   }
-  lemmas::LawOutput<double> o;
-  lemmas::proposed_law(c.law_, c.p_.z2, lemmas::FunnelTerms<double>{k[0], k[1], k[2]},
-                       c.p_.reference.rate(t), x1, x2, s, o);
-  out.u1 = o.u1;
-  out.dot = o.dot;
-  out.e1 = e1, out.z1 = k[0], out.eta1 = k[1], out.eta2 = k[2], out.Kl = k[3], out.Ku = k[4];
-  out.alpha1 = o.alpha1, out.w1 = o.w1, out.w2 = o.w2, out.sigma_f = o.sigma_f;
-  const ProposedState& d = o.dot;
-  if (!std::isfinite(o.u1 + d.x1f + d.x2f + d.zeta1 + d.zeta2 + d.omega_hat + o.alpha1)) {
-    out = ProposedEval{};
-    out.e1 = e1;
-    return StepStatus::non_finite;
-  }
-  return StepStatus::ok;
+  return law_from_funnel_terms(c.law_, c.p_.z2, lemmas::FunnelTerms<double>{k[0], k[1], k[2]},
+                               c.p_.reference.rate(t), e1, k[3], k[4], x1, x2, s, out);
 }
 
 ProposedController::StepFn ProposedController::select_step(lemmas::UbfVariant u,

@@ -93,7 +93,7 @@ TEST(CodegenMex, CompilesAsC99AgainstTheMexApi) {
   testing::internal::GetCapturedStdout();
   const std::string stub = std::string(PPFXT_SOURCE_DIR) + "/tests/app/data/mex_stub";
   const std::string cmd = std::string(PPFXT_C_COMPILER) +
-                          " -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only -I " +
+                          " -std=c99 -pedantic -O2 -Wall -Wextra -Werror -c -o /dev/null -I " +
                           exe_test::shell_quote(stub) + " " +
                           exe_test::shell_quote((dir.path / "ppfxt_eta_mex.c").string()) + " 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
