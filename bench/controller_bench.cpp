@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench/controller_by_hand.hpp"
+#include "bench/simulation_throughput.hpp"
 #include "numeric/control/controller.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/section4.hpp"
@@ -104,18 +105,7 @@ void BM_ControllerStep_by_hand(benchmark::State& state) { run_step(state, &hand_
 BENCHMARK(BM_ControllerStep_by_hand)->Name("BM_ControllerStep/by_hand");
 
 void BM_SimulationThroughput(benchmark::State& state) {
-  const Scenario sc = load_scenario(scenario_path("sim2.toml"));
-  SimOptions o = sc.sim;
-  o.horizon = 2.0;
-  std::uint64_t steps = 0;
-  for (auto _ : state) {
-    const RunResult r =
-        simulate(make_law(sc.runs.at(0)), sc.plant, sc.runs.at(0).funnel, sc.x1_0, sc.x2_0, o);
-    steps += r.metrics.steps;
-    benchmark::DoNotOptimize(r.metrics.integral_u1_sq);
-  }
-  state.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  bench::simulate_first_run(state, load_scenario(scenario_path("sim2.toml")));
 }
 BENCHMARK(BM_SimulationThroughput)->Unit(benchmark::kMillisecond);
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/model_scenario.hpp"
+#include "bench/simulation_throughput.hpp"
 #include "numeric/control/controller.hpp"
 #include "numeric/control/scenario.hpp"
 
@@ -90,27 +91,15 @@ BENCHMARK(BM_ModelStep_builtin)->Name("BM_ModelStep/builtin");
 void BM_ModelStep_model(benchmark::State& state) { run_step(state, scenarios().model); }
 BENCHMARK(BM_ModelStep_model)->Name("BM_ModelStep/model");
 
-void run_simulation(benchmark::State& state, const Scenario& sc) {
-  SimOptions o = sc.sim;
-  o.horizon = 2.0;
-  std::uint64_t steps = 0;
-  for (auto _ : state) {
-    const RunResult r =
-        simulate(make_law(sc.runs.at(0)), sc.plant, sc.runs.at(0).funnel, sc.x1_0, sc.x2_0, o);
-    steps += r.metrics.steps;
-    benchmark::DoNotOptimize(r.metrics.integral_u1_sq);
-  }
-  state.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
-}
-
 void BM_ModelSimulation_builtin(benchmark::State& state) {
-  run_simulation(state, scenarios().builtin);
+  bench::simulate_first_run(state, scenarios().builtin);
 }
 BENCHMARK(BM_ModelSimulation_builtin)
     ->Name("BM_ModelSimulation/builtin")
     ->Unit(benchmark::kMillisecond);
-void BM_ModelSimulation_model(benchmark::State& state) { run_simulation(state, scenarios().model); }
+void BM_ModelSimulation_model(benchmark::State& state) {
+  bench::simulate_first_run(state, scenarios().model);
+}
 BENCHMARK(BM_ModelSimulation_model)
     ->Name("BM_ModelSimulation/model")
     ->Unit(benchmark::kMillisecond);

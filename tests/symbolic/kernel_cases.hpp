@@ -1,13 +1,17 @@
-// The setup the generated-kernel tests share (codegen_test.cpp, codegen_domain_test.cpp): the PF
-// cases every kernel test runs (each PF of (21)-(28) and the printed (28)), the exponents m, n
-// they draw, and the map from a point's parameters to the GiNaC symbols of
-// symbolic/derivation.hpp, field by field from the lists of lemmas/parameter_list.hpp.
+// The setup the generated-kernel tests share (codegen_test.cpp, codegen_domain_test.cpp,
+// model_codegen_test.cpp, model_runtime_test.cpp): the PF cases every kernel test runs (each PF
+// of (21)-(28) and the printed (28)), the exponents m, n they draw, the map from a point's
+// parameters to the GiNaC symbols of symbolic/derivation.hpp, field by field from the lists of
+// lemmas/parameter_list.hpp, and the distance of two doubles in ulps.
 #pragma once
 
 #include <ginac/ginac.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -16,6 +20,17 @@
 #include "symbolic/derivation.hpp"
 
 namespace ppfxt::symbolic::kernel_test {
+
+/// Distance in units in the last place between two finite doubles of any sign.
+inline std::int64_t ulps(double a, double b) {
+  auto ordered = [](double x) {
+    std::int64_t i;
+    std::memcpy(&i, &x, sizeof i);
+    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
+  };
+  const std::int64_t d = ordered(a) - ordered(b);
+  return d < 0 ? -d : d;
+}
 
 /// One PF kernel: a variant, and for coth the printed (28) or the corrected one.
 struct PfCase {

@@ -68,16 +68,7 @@ std::string model_path(const char* name) {
   return std::string(PPFXT_SOURCE_DIR) + "/models/" + name + ".toml";
 }
 
-// Distance in units in the last place between two finite doubles of any sign.
-std::int64_t ulps(double a, double b) {
-  auto ordered = [](double x) {
-    std::int64_t i;
-    std::memcpy(&i, &x, sizeof i);
-    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
-  };
-  const std::int64_t d = ordered(a) - ordered(b);
-  return d < 0 ? -d : d;
-}
+using kernel_test::ulps;
 
 // The C driver: reads "pair pf-fields ubf-fields t e1" (hex floats), prints both kernels' codes
 // and z1, eta1, eta2.

@@ -24,6 +24,7 @@
 #include "symbolic/model.hpp"
 #include "symbolic/model_codegen.hpp"
 #include "symbolic/model_runtime.hpp"
+#include "tests/symbolic/kernel_cases.hpp"
 #include "tests/temp_dir.hpp"
 
 namespace ppfxt::symbolic {
@@ -44,15 +45,7 @@ std::string source_of(const char* model) {
       read_model_file(std::string(PPFXT_SOURCE_DIR) + "/models/" + model + ".toml"));
 }
 
-std::int64_t ulps(double a, double b) {
-  auto ordered = [](double x) {
-    std::int64_t i;
-    std::memcpy(&i, &x, sizeof i);
-    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
-  };
-  const std::int64_t d = ordered(a) - ordered(b);
-  return d < 0 ? -d : d;
-}
+using kernel_test::ulps;
 
 fs::path only_object(const fs::path& cache) {
   fs::path found;
