@@ -352,7 +352,9 @@ const Section4& section4(unsigned threads) {
 
 std::vector<RunEvidence> evidence(const Scenario& sc, const ScenarioResult& res) {
   std::vector<RunEvidence> out;
-  for (const auto& r : res.runs) out.push_back({sc.name, r.spec, &r.result});
+  for (const auto& r : res.runs) {
+    out.push_back({sc.name, r.spec, &r.result, r.lyapunov ? &*r.lyapunov : nullptr});
+  }
   return out;
 }
 

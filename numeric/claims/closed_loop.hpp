@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "lemmas/settling_params.hpp"
+#include "numeric/control/lyapunov_trace.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/simulation.hpp"
 #include "numeric/engine/claim.hpp"
@@ -35,6 +36,9 @@ struct RunEvidence {
   std::string scenario;
   const RunSpec* spec = nullptr;
   const RunResult* result = nullptr;
+  /// V, dV/dt and (40) along the run as run_scenario traced it (its scenario's plant), or null:
+  /// the Theorem 1 checkers then trace the run themselves on the plant they are given.
+  const LyapunovTrace* lyapunov = nullptr;
 };
 
 /// theorem1.funnel on the given runs: fails with the first offending run as witness.

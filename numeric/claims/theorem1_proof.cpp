@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -761,8 +762,11 @@ struct RunTrace {
 RunTrace trace_run(const RunEvidence& ev, const PlantParams& plant,
                    const lemmas::SettlingParams<double>& s40, double T1, double tail) {
   const auto& samples = ev.result->samples;
-  // mu1, mu2 of s40 are those of the trace (bound40_rates_of: both from the corrected (39)).
-  const LyapunovTrace lt = lyapunov_trace(ev.spec->proposed, plant, *ev.result, s40.tau);
+  // mu1, mu2 of s40 are those of the trace (bound40_rates_of: both from the corrected (39));
+  // tau enters neither them nor V, dV/dt, t1 or mu3_run, so run_scenario's trace serves.
+  std::optional<LyapunovTrace> own;
+  if (!ev.lyapunov) own = lyapunov_trace(ev.spec->proposed, plant, *ev.result, s40.tau);
+  const LyapunovTrace& lt = ev.lyapunov ? *ev.lyapunov : *own;
   RunTrace tr;
   tr.t1 = lt.t1;
   tr.mu3_run = lt.mu3_run;

@@ -6,12 +6,21 @@
 
 namespace ppfxt::numeric {
 
-LyapunovPoint lyapunov_at(const ProposedLawParams& law, const PlantParams& plant, const Sample& s) {
+namespace {
+
+/// What lyapunov_at needs of a law that does not change along a run, formed once per run.
+struct LawTerms {
+  lemmas::ControlModel<double> model;
+  lemmas::LawConstants<double> constants;
+  explicit LawTerms(const ProposedLawParams& law)
+      : model{law.model.J_alpha, law.model.L_a, law.model.m_e, law.model.g},
+        constants(lemmas::law_constants<double>(law, lemmas::law_exponents<double>(law.p, law.q),
+                                                model)) {}
+};
+
+LyapunovPoint lyapunov_at(const ProposedLawParams& law, const LawTerms& lt,
+                          const PlantParams& plant, const Sample& s) {
   const double dbar1 = plant.d_amp;
-  const auto pw = lemmas::law_exponents<double>(law.p, law.q);
-  const lemmas::ControlModel<double> m{law.model.J_alpha, law.model.L_a, law.model.m_e,
-                                       law.model.g};
-  const auto lc = lemmas::law_constants<double>(law, pw, m);
   const lemmas::ErrorState<double> st{s.w1, s.w2, s.zeta1, s.zeta2, s.omega_hat};
   lemmas::ClosedLoopInputs<double> in;
   in.eta1 = s.eta1, in.eta2 = s.eta2, in.x1 = s.x1, in.x1d_rate = law.reference.rate(s.t);
@@ -21,10 +30,16 @@ LyapunovPoint lyapunov_at(const ProposedLawParams& law, const PlantParams& plant
   in.d1 = disturbance(plant, s.t);
   LyapunovPoint out;
   out.V = lemmas::lyapunov_function(st, dbar1, law.lambda1);
-  out.vdot =
-      lemmas::lyapunov_rate(st, lemmas::closed_loop_rates(lc, m, st, in), dbar1, law.lambda1);
+  out.vdot = lemmas::lyapunov_rate(st, lemmas::closed_loop_rates(lt.constants, lt.model, st, in),
+                                   dbar1, law.lambda1);
   out.eps_f = in.eps_f;
   return out;
+}
+
+}  // namespace
+
+LyapunovPoint lyapunov_at(const ProposedLawParams& law, const PlantParams& plant, const Sample& s) {
+  return lyapunov_at(law, LawTerms(law), plant, s);
 }
 
 lemmas::SettlingParams<double> bound40_rates_of(const lemmas::ControlGains<double>& gains,
@@ -50,8 +65,9 @@ LyapunovTrace lyapunov_trace(const ProposedLawParams& law, const PlantParams& pl
     if (std::fabs(s.x1f - s.alpha1) > kEpsFLevel) tr.t1 = s.t;
   }
   tr.at.reserve(samples.size());
+  const LawTerms terms(law);
   for (const auto& s : samples) {
-    tr.at.push_back(lyapunov_at(law, plant, s));
+    tr.at.push_back(lyapunov_at(law, terms, plant, s));
     if (s.t <= tr.t1) continue;
     const LyapunovPoint& pt = tr.at.back();
     const double need = pt.vdot + lemmas::bound40_decay(tr.s40, pt.V);

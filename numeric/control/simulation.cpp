@@ -105,14 +105,13 @@ class Runner {
     x[0] = x1_0, x[1] = x2_0;
     a_.init(x);
     double t = 0;
-    if (o_.integrator == Integrator::rk4) {
-      const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));
-      if (!sink_) res_.samples.reserve(n / o_.output_every + 2);
+    const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));  // RK4 steps
+    if (o_.integrator == Integrator::rk4 && !sink_) {
+      res_.samples.reserve(n / o_.output_every + 2);
     }
     if (!record(t, x)) return finish(t);
     if (o_.integrator == Integrator::rk4) {
       odeint::runge_kutta4<State> stepper;
-      const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));
       for (std::uint64_t i = 0; i < n; ++i) {
         const double t_next = static_cast<double>(i + 1) * o_.step;
         // record(t, x) evaluated the right-hand side at (t, x): the step's first stage.
