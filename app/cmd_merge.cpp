@@ -37,8 +37,8 @@ namespace fs = std::filesystem;
 
 /// The keys montecarlo.json carries besides the campaign (app/montecarlo_output.hpp) that all
 /// shards of one campaign share; the merged report has them as they are.
-constexpr const char* kMonteCarloCommonKeys[] = {"tool",           "version", "scenario", "source",
-                                                 "scenario_fnv1a", "seed",    "runs",     "laws"};
+constexpr const char* kMonteCarloCommonKeys[] = {
+    "tool", "version", "scenario", "source", "scenario_fnv1a", "seed", "runs", "laws", "lanes"};
 
 std::string show(const nlohmann::json& j) {
   return j.is_string() ? j.get<std::string>() : j.dump();

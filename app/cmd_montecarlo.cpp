@@ -1,4 +1,5 @@
-// ppfxt montecarlo SCENARIO.toml --runs N [--seed S] [--shard K/N] [--threads T] --out DIR [--json]
+// ppfxt montecarlo SCENARIO.toml --runs N [--seed S] [--shard K/N] [--threads T] [--lanes ISA]
+//                  --out DIR [--json]
 // (DESIGN.md section 4): the robustness campaign of the scenario's [montecarlo] section
 // (numeric/control/montecarlo.hpp). Writes DIR/montecarlo.json (summary per law, every run's
 // record and the e1 envelopes; the shards' files merge exactly), DIR/runs.csv (one row per run
@@ -49,7 +50,7 @@ constexpr std::uint64_t kBytesPerRecord = 1000;
 
 struct MonteCarloCliOptions {
   std::string scenario, out, runs, seed = std::to_string(numeric::MonteCarloOptions{}.seed),
-                                   shard = "0/1", threads = "0";
+                                   shard = "0/1", threads = "0", lanes = "auto";
   bool json = false;
   bool allow_large_output = false;
 };
@@ -161,6 +162,11 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
   mo.shard = parse_shard(o.shard);
   mo.threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
+  try {
+    mo.lanes = numeric::resolve_lane_isa(numeric::parse_lane_isa(o.lanes, "--lanes"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   Distribution* dist = distribution();
   if (dist) {
     if (mo.shard.count != 1) {
@@ -242,6 +248,9 @@ nlohmann::json montecarlo_report(const CampaignScenario& cs, const numeric::Mont
   j["seed"] = mo.seed;
   j["runs"] = mo.runs;
   j["shard"] = fmt::format("{}/{}", mo.shard.index, mo.shard.count);
+  // The arithmetic of the runs (the lane step's instruction set, or off): shards merge only
+  // with the same one, as a run's last digits depend on it.
+  j["lanes"] = std::string(numeric::lane_isa_name(numeric::resolve_lane_isa(mo.lanes)));
   return j;
 }
 
@@ -250,13 +259,15 @@ void write_montecarlo_output(const numeric::Scenario& sc, const nlohmann::json& 
                              const std::filesystem::path& dir) {
   const auto laws = numeric::campaign_laws(sc);
   const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
+  // The worst runs' CSVs by the step the campaign's records came from.
+  const numeric::LaneIsa lanes = numeric::parse_lane_isa(j.at("lanes").get<std::string>(), "lanes");
   write_runs_csv(dir / "runs.csv", res);
   for (const auto& s : j.at("summary")) {
     for (const numeric::RunSpec* l : laws) {
       if (l->name != s["name"]) continue;
       numeric::write_run_csv(
           dir / ("worst_" + l->name + ".csv"),
-          numeric::resimulate(sc, *l, seed, s["worst_run"].get<std::uint64_t>()));
+          numeric::resimulate(sc, *l, seed, s["worst_run"].get<std::uint64_t>(), lanes));
     }
   }
   if (numeric::gnuplot_available()) draw_figures(sc, res, dir);
@@ -303,6 +314,9 @@ Command add_montecarlo_command(CLI::App& root) {
   app->add_option("--shard", options->shard, "run the runs i with i mod N = K (K/N)")
       ->capture_default_str();
   app->add_option("--threads", options->threads, "worker threads (0 = all cores)")
+      ->capture_default_str();
+  app->add_option("--lanes", options->lanes,
+                  "runs stepped together in SIMD lanes: auto, avx512 (8), avx2 (4) or off")
       ->capture_default_str();
   app->add_option("--out", options->out, "output directory")->required();
   app->add_flag("--json", options->json, "print the summary per law as JSON on stdout");

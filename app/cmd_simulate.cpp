@@ -4,7 +4,9 @@
 // right side of (40) of the runs of the proposed law; their CSVs carry the columns V, dVdt, rhs40:
 // numeric/control/section4.hpp). A bad scenario (unknown key, out-of-range value: the
 // message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
-// on stdout instead of the table.
+// on stdout instead of the table. --montecarlo-run I [--seed S] simulates run I of the
+// scenario's campaign instead, by the campaign's step (--lanes, default auto as `montecarlo`), so
+// its numbers are the campaign record's bit for bit.
 // Before any simulation: --out is checked (app/output_dir.hpp: the folder is written as a whole
 // through a staging folder, so an error or a signal leaves the previous output whole), and a
 // scenario whose CSVs would exceed kMaxOutputBytes is refused with the estimate unless
@@ -55,6 +57,7 @@ struct SimulateOptions {
   std::string threads = "0";
   std::string montecarlo_run;  ///< empty: the scenario itself; else run I of its campaign
   std::string seed = std::to_string(numeric::MonteCarloOptions{}.seed);
+  std::string lanes;  ///< empty: off, with --montecarlo-run auto (the campaign's default)
   bool json = false;
   bool allow_large_output = false;
 };
@@ -137,6 +140,14 @@ int run_simulate(const SimulateOptions& o) {
   }
   const auto threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
+  numeric::LaneIsa lanes = numeric::LaneIsa::off;
+  try {
+    const std::string text =
+        o.lanes.empty() ? (o.montecarlo_run.empty() ? "off" : "auto") : o.lanes;
+    lanes = numeric::resolve_lane_isa(numeric::parse_lane_isa(text, "--lanes"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   const std::uint64_t estimate = estimated_csv_bytes(sc);
   if (estimate > kMaxOutputBytes && !o.allow_large_output) {
     throw UsageError(fmt::format(
@@ -156,7 +167,7 @@ int run_simulate(const SimulateOptions& o) {
   {
     std::unique_ptr<SimulationProgress> progress;
     if (stderr_is_terminal()) progress = std::make_unique<SimulationProgress>(sc, reached);
-    res = numeric::run_scenario(sc, threads, reached.data());
+    res = numeric::run_scenario(sc, threads, reached.data(), lanes);
   }
   output.write([&] {
     for (const auto& r : res.runs) {
@@ -223,6 +234,10 @@ Command add_simulate_command(CLI::App& root) {
       ->type_name("I");
   app->add_option("--seed", options->seed, "seed of the Monte Carlo campaign (--montecarlo-run)")
       ->capture_default_str();
+  app->add_option("--lanes", options->lanes,
+                  "the campaigns' lane step: auto, avx512, avx2 or off (default off; with "
+                  "--montecarlo-run auto, as montecarlo, so the run is the campaign's bit for bit)")
+      ->type_name("ISA");
   app->add_flag("--json", options->json, "print the summary JSON on stdout");
   app->add_flag(
       "--allow-large-output", options->allow_large_output,

@@ -1,8 +1,11 @@
 // Google Benchmark of Monte Carlo campaign throughput (numeric/control/montecarlo.hpp), Sim II
 // with its [montecarlo] section, the three laws of its runs list, on one thread (runs per second
 // per core; a run = every law once):
-//   - BM_MonteCarloCampaignOneThread: run_montecarlo, the campaign's own path (simulate_metrics:
-//     no stored samples, e1 streamed into the envelopes);
+//   - BM_MonteCarloCampaignOneThread/lanes:0: run_montecarlo with the scalar step (lanes off:
+//     simulate_metrics, no stored samples, e1 streamed into the envelopes), one run at a time;
+//   - BM_MonteCarloCampaignOneThread/lanes:1: the same campaign with the lane step
+//     (numeric/control/lane_simulation.hpp: the runs of one law stepped together in SIMD lanes,
+//     the widest instruction set the processor has), the campaign's default;
 //   - BM_MonteCarloOneRunAtATimeFullSimulation: the same runs one at a time through simulate()
 //     with every stored sample and the envelope built from them afterwards (the path the campaign
 //     took before simulate_metrics).
@@ -22,8 +25,8 @@ namespace {
 
 using namespace ppfxt::numeric;
 
-/// Runs per benchmark iteration.
-constexpr std::uint64_t kRuns = 4;
+/// Runs per benchmark iteration: one full group of 8 lanes (AVX-512) per law.
+constexpr std::uint64_t kRuns = 8;
 /// The cut horizon [s] (see the file comment).
 constexpr const char* kHorizon = "horizon = 2.0";
 
@@ -42,6 +45,8 @@ void BM_MonteCarloCampaignOneThread(benchmark::State& state) {
   MonteCarloOptions o;
   o.runs = kRuns;
   o.threads = 1;
+  o.lanes = state.range(0) ? LaneIsa::automatic : LaneIsa::off;
+  state.SetLabel(std::string(lane_isa_name(resolve_lane_isa(o.lanes))));
   for (auto _ : state) {
     const MonteCarloResult r = run_montecarlo(sc, o);
     benchmark::DoNotOptimize(r.records.data());
@@ -49,7 +54,12 @@ void BM_MonteCarloCampaignOneThread(benchmark::State& state) {
   state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * kRuns),
                                                     benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_MonteCarloCampaignOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MonteCarloCampaignOneThread)
+    ->ArgName("lanes")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_MonteCarloOneRunAtATimeFullSimulation(benchmark::State& state) {
   const Scenario sc = sim2_short();

@@ -70,6 +70,17 @@ struct ControlGains {
   T mu_f{};                           ///< > 0, weight of the uniform (fixed-time) terms (34)
 };
 
+/// The gains g in the scalar type T (T(x) of each field).
+template <class T, class U>
+ControlGains<T> gains_as(const ControlGains<U>& g) {
+  ControlGains<T> r;
+  r.k11 = T(g.k11), r.k12 = T(g.k12), r.k21 = T(g.k21), r.k22 = T(g.k22);
+  r.delta1 = T(g.delta1), r.epsilon1 = T(g.epsilon1), r.delta2 = T(g.delta2);
+  r.epsilon2 = T(g.epsilon2), r.lambda1 = T(g.lambda1), r.lambda2 = T(g.lambda2);
+  r.lambda3 = T(g.lambda3), r.k1f = T(g.k1f), r.k2f = T(g.k2f), r.mu_f = T(g.mu_f);
+  return r;
+}
+
 /// The controller's model of the elevation channel of (1) (the law cancels its gravity term).
 template <class T>
 struct ControlModel {
@@ -258,7 +269,7 @@ LawState<T> differentiator_rates(const T& k1f, const T& k2f, const T& mu_f, cons
   static_assert(is_numeric_scalar_v<T>, "(34) has sgn: numeric types only");
   const T sigma = x1f - input;
   const T root = sqrt(abs(sigma));
-  const T sgn = sigma > 0 ? T(1) : (sigma < 0 ? T(-1) : T(0));
+  const T sgn = sign_of(sigma);
   const T half = T(1) / T(2), three_halves = T(3) / T(2);
   const T phi1 = sgn * root + mu_f * sigma * root;
   const T phi2 = half * sgn + T(2) * mu_f * sigma + three_halves * mu_f * mu_f * sigma * abs(sigma);

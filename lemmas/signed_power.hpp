@@ -28,10 +28,18 @@
 namespace ppfxt::lemmas {
 
 /// Types with real values and a total order (double, mp50): sign(x)|x|^r can be evaluated. Other
-/// scalar types (GiNaC::ex) get the formal power.
+/// scalar types (GiNaC::ex) get the formal power. A numeric type of several values (the lanes of
+/// numeric/control/lane_step_isa.cpp) specialises it to true and SignedPowerOps for itself.
 template <class T>
 inline constexpr bool is_numeric_scalar_v =
     std::is_floating_point_v<T> || boost::multiprecision::is_number<T>::value;
+
+/// sgn(x): 1, -1 or 0 (numeric types; a lane type of several values overloads it, found by
+/// argument-dependent lookup).
+template <class T>
+T sign_of(const T& x) noexcept(std::is_floating_point_v<T>) {
+  return x > 0 ? T(1) : (x < 0 ? T(-1) : T(0));
+}
 
 /// x -> x^r for a positive rational r with odd denominator, in the convention above.
 template <class T>

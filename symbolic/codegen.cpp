@@ -555,7 +555,9 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
     for (const Parameter& f : kPfParameters) {
       const std::string n(f.name);
       const bool always = n == "Ts" || n == "einf_l" || n == "einf_u";
-      if (always || uses_identifier(body, "p_" + n))
+      if (n == "e0") {  // per lane: a campaign steps runs with their own e1(0) in the lanes
+        params << "  " << vt << " p_e0;\n  __builtin_memcpy(&p_e0, e0p, sizeof p_e0);\n";
+      } else if (always || uses_identifier(body, "p_" + n))
         params << "  const " << vt << " p_" << n << " = " << vt << "_set1(" << st.pf << n << ");\n";
     }
     for (const Parameter& f : kUbfParameters) {
@@ -566,11 +568,12 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
     }
     const std::string z = vt + "_set1(0.0)";
     os << "/* Lanes [0, " << w << ") of " << name << " (the hot path) in " << l.w
-       << "-lane SIMD; clean[k] != 0 where lane k's result is\n * returned with code 0 "
-          "(kSimdHead above PPFXT_ISA_SCALAR). */\n"
+       << "-lane SIMD, lane k with e0 = e0p[k] in place of pf's e0;\n * clean[k] != 0 where lane "
+          "k's result is returned with code 0 (kSimdHead above PPFXT_ISA_SCALAR). */\n"
        << pre << l.attr << " void " << name << "_v" << w << "(" << pfa << ", " << ubfa
-       << ",\n    const double *tp, const double *e1p, double *z1p, double *eta1p, double *eta2p,\n"
-       << "    long long *cleanp)" << nx << " {\n"
+       << ",\n    const double *e0p, const double *tp, const double *e1p, double *z1p, double "
+          "*eta1p,\n    double *eta2p,"
+       << " long long *cleanp)" << nx << " {\n"
        << "  " << vt << " t, e1, Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu = " << vt
        << "_set1(1.0);\n"
        << "  __builtin_memcpy(&t, tp, sizeof t);\n"
@@ -588,11 +591,10 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
        << "  {\n"
        << ubf_body << "  }\n"
        << "  {\n"
-       << "    const double size = " << st.fabs() << "(" << st.pf << "e0) + " << st.pf
-       << "delta_l + " << st.pf << "delta_u + " << st.pf << "einf_l +\n      " << st.pf
-       << "einf_u;\n"
-       << "    const " << vt << " edge = (" << vt << "_abs(Kl) + " << vt << "_abs(Ku) + " << vt
-       << "_set1(size)) * PPFXT_BATCH_EDGE;\n"
+       << "    const " << vt << " size = " << vt << "_abs(p_e0) + " << st.pf << "delta_l + "
+       << st.pf << "delta_u + " << st.pf << "einf_l +\n      " << st.pf << "einf_u;\n"
+       << "    const " << vt << " edge = (" << vt << "_abs(Kl) + " << vt << "_abs(Ku) + size) * "
+       << "PPFXT_BATCH_EDGE;\n"
        << "    const " << vt << " tiny = " << vt << "_set1(PPFXT_TINY * PPFXT_BATCH_GUARD);\n"
        << "    const " << vt << " big = " << vt << "_set1(PPFXT_DBL_MAX / PPFXT_BATCH_GUARD);\n"
        << "    const " << vi << " dk = ~before | ((" << vi << ")(" << vt << "_abs(dKl) >= tiny) & ("
@@ -623,10 +625,11 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
        << ubfa << ", " << size << " n,\n    " << arrays << ", " << size << " *ok)" << nx << " {\n"
        << "  " << size << " i = 0;\n"
        << "  for (; i + " << w << " <= n; i += " << w << ") {\n"
-       << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "];\n"
+       << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "], e0v[" << w << "];\n"
        << "    long long clean[" << w << "];\n"
        << "    int k;\n"
-       << "    " << name << "_v" << w << "(pf, ubf, t + i, e1 + i, zv, e1v, e2v, clean);\n"
+       << "    for (k = 0; k < " << w << "; ++k) e0v[k] = " << st.pf << "e0;\n"
+       << "    " << name << "_v" << w << "(pf, ubf, e0v, t + i, e1 + i, zv, e1v, e2v, clean);\n"
        << "    for (k = 0; k < " << w << "; ++k) {\n"
        << "      if (clean[k]) {\n"
        << "        z1[i + k] = zv[k];\n        eta1[i + k] = e1v[k];\n"

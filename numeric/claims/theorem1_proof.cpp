@@ -62,22 +62,12 @@ constexpr double kClearViolationRel = 1e-6;
 /// factor per decade of |Om| between 1e5 and 1e6 (a bounded excess grows by 1).
 constexpr double kUnboundedGrowthPerDecade = 10;
 
-template <class T>
-lemmas::ControlGains<T> gains_as(const lemmas::ControlGains<double>& g) {
-  lemmas::ControlGains<T> r;
-  r.k11 = T(g.k11), r.k12 = T(g.k12), r.k21 = T(g.k21), r.k22 = T(g.k22);
-  r.delta1 = T(g.delta1), r.epsilon1 = T(g.epsilon1), r.delta2 = T(g.delta2);
-  r.epsilon2 = T(g.epsilon2), r.lambda1 = T(g.lambda1), r.lambda2 = T(g.lambda2);
-  r.lambda3 = T(g.lambda3), r.k1f = T(g.k1f), r.k2f = T(g.k2f), r.mu_f = T(g.mu_f);
-  return r;
-}
-
 /// The part of dV/dt of (38) that bracket b matches: dV/dt along lemmas::closed_loop_rates with
 /// the gains of the other brackets set to 0 (dV/dt is affine in k11, k12, k21, k22 and in the
 /// adaptive terms; the eta1 terms, which cancel, are in every part).
 template <class T>
 T vdot_part(const LawCase& c, Bracket b, const StatePoint& pt) {
-  auto g = gains_as<T>(c.gains);
+  auto g = lemmas::gains_as<T>(c.gains);
   T dbar(c.dbar1), d1(pt.d1);
   T om = T(pt.x[lemmas::kOmega]) + dbar;
   if (b == Bracket::p_terms || b == Bracket::q_terms) {
@@ -111,7 +101,7 @@ template <class T>
 T bracket_value(const LawCase& c, Bracket b, Bound39Form form, const StatePoint& pt,
                 const CoefficientScale& k) {
   const T p = c.p.value<T>(), q = c.q.value<T>();
-  auto co = lemmas::bound39_coefficients(gains_as<T>(c.gains), p, q, form);
+  auto co = lemmas::bound39_coefficients(lemmas::gains_as<T>(c.gains), p, q, form);
   if (form == Bound39Form::corrected) {
     for (std::size_t j = 0; j < lemmas::kLyapunovTerms; ++j) {
       co.cp[j] *= T(k.cp[j]);
@@ -134,8 +124,8 @@ T bracket_value(const LawCase& c, Bracket b, Bound39Form form, const StatePoint&
 
 template <class T>
 T mu3_young_t(const LawCase& c, Bracket b) {
-  const auto m =
-      lemmas::bound39_mu3_young(gains_as<T>(c.gains), c.p.value<T>(), c.q.value<T>(), T(c.dbar1));
+  const auto m = lemmas::bound39_mu3_young(lemmas::gains_as<T>(c.gains), c.p.value<T>(),
+                                           c.q.value<T>(), T(c.dbar1));
   switch (b) {
     case Bracket::p_terms:
       return m.b1;
@@ -640,7 +630,8 @@ namespace {
 template <class T>
 std::array<T, 4> sides_40(const LawCase& c, const StatePoint& pt, const T& constant) {
   const T p = c.p.value<T>(), q = c.q.value<T>(), l1(c.gains.lambda1);
-  const auto co = lemmas::bound39_coefficients(gains_as<T>(c.gains), p, q, Bound39Form::corrected);
+  const auto co =
+      lemmas::bound39_coefficients(lemmas::gains_as<T>(c.gains), p, q, Bound39Form::corrected);
   const auto st = error_state<T>(c, pt);
   const auto br = lemmas::bound39_brackets(co, st, T(c.dbar1), p, q);
   const T om = abs(st.omega_hat - T(c.dbar1));

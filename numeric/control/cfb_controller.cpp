@@ -17,23 +17,19 @@ CfbController::CfbController(const CfbParams& params) : p_(params) {
   need(p_.omega_c, "omega_c");
   need(p_.zeta_c, "zeta_c");
   validate(p_.model);
+  const auto& m = p_.model;
+  c_ = CfbConstants<double>{
+      p_.k1, p_.k2, p_.omega_c, p_.zeta_c, m.J_alpha / m.L_a, m.g / m.J_alpha * m.m_e * m.L_a};
 }
 
 StepStatus CfbController::evaluate(double t, double x1, double x2, const CfbState& s,
                                    CfbEval& out) const noexcept {
   const double e1 = x1 - p_.reference.value(t);
-  const double alpha1 = -p_.k1 * e1 + p_.reference.rate(t);
-  const double filt_err = s.x1c - alpha1;
-  const double v1 = e1 - s.xi1;
-  const double e2 = x2 - s.x1c;
-  const auto& m = p_.model;
-  const double u1 = m.J_alpha / m.L_a *
-                    (-p_.k2 * e2 - v1 + s.x2c + m.g / m.J_alpha * m.m_e * m.L_a * std::cos(x1));
+  const CfbTerms<double> o = cfb_law(c_, e1, p_.reference.rate(t), x1, x2, s.x1c, s.x2c, s.xi1);
+  const double u1 = o.u1;
   out.u1 = u1;
-  out.dot =
-      CfbState{s.x2c, -2 * p_.zeta_c * p_.omega_c * s.x2c - p_.omega_c * p_.omega_c * filt_err,
-               -p_.k1 * s.xi1 + filt_err};
-  out.e1 = e1, out.alpha1 = alpha1, out.v1 = v1, out.e2 = e2;
+  out.dot = CfbState{o.dx1c, o.dx2c, o.dxi1};
+  out.e1 = e1, out.alpha1 = o.alpha1, out.v1 = o.v1, out.e2 = o.e2;
   if (!(std::isfinite(u1) && std::isfinite(out.dot.x1c) && std::isfinite(out.dot.x2c) &&
         std::isfinite(out.dot.xi1))) {
     out = CfbEval{};

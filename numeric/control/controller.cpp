@@ -18,11 +18,11 @@ void need_positive(double v, const char* name, const char* eq) {
 
 /// The funnel and barrier parameters in the layout of the generated kernels' C API, copied
 /// through the one parameter list (lemmas/parameter_list.hpp).
-ppfxt_pf_params kernel_pf(const lemmas::PfParams<double>& f) {
+ppfxt_pf_params to_kernel_pf(const lemmas::PfParams<double>& f) {
   return lemmas::pf_convert<ppfxt_pf_params>(f);
 }
 
-ppfxt_ubf_params kernel_ubf(const lemmas::UbfParams<double>& u) {
+ppfxt_ubf_params to_kernel_ubf(const lemmas::UbfParams<double>& u) {
   return lemmas::ubf_convert<ppfxt_ubf_params>(u);
 }
 
@@ -35,8 +35,8 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
     throw std::invalid_argument("zeta1_0, zeta2_0, omega_hat_0 must be finite");
   }
   validate(p_.model);
-  kernel_pf_ = kernel_pf(p_.pf_params);
-  kernel_ubf_ = kernel_ubf(p_.ubf_params);
+  kernel_pf_ = to_kernel_pf(p_.pf_params);
+  kernel_ubf_ = to_kernel_ubf(p_.ubf_params);
   if (p_.funnel && p_.model_law) {
     const ModelLaw& m = *p_.model_law;
     if (!m.kernel || !m.kernel->eta || !m.kernel->invalid || m.initial >= m.params.size()) {
@@ -68,7 +68,6 @@ ProposedController::ProposedController(const ProposedLawParams& params) : p_(par
                                lemmas::ControlModel<double>{m.J_alpha, m.L_a, m.m_e, m.g});
 }
 
-namespace {
 /// The step status of a kernel's non-zero code (built-in and model kernels alike).
 /// kOutsideFunnel: e1 left the funnel; kFunnelCrossed: there is no funnel at t for e1 to be in
 /// (the scenario reader refuses crossing parameters, so only a funnel ordered within rounding
@@ -80,6 +79,8 @@ StepStatus status_of_kernel_code(int rc) noexcept {
              ? StepStatus::outside_funnel
              : StepStatus::non_finite;
 }
+
+namespace {
 
 /// The law (32)-(37) at (t, x1, x2, s) from the funnel terms f of the step's kernel (K_l, K_u its
 /// funnel at t) into `out`: both kernel paths of the step end here.

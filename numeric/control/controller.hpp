@@ -45,6 +45,10 @@ using Z2Reading = lemmas::Z2Reading;
 
 enum class StepStatus { ok = 0, outside_funnel = 1, non_finite = 2 };
 
+/// The step status of a non-zero code of an eta kernel (built-in and model kernels alike):
+/// kOutsideFunnel and kFunnelCrossed give outside_funnel, every other code non_finite.
+StepStatus status_of_kernel_code(int rc) noexcept;
+
 /// Every parameter of (21)-(37) plus the controller's model of the plant: the gains of (33)-(37)
 /// are the fields of lemmas::ControlGains (unit and range per field there).
 struct ProposedLawParams : lemmas::ControlGains<double> {
@@ -81,6 +85,11 @@ class ProposedController {
   explicit ProposedController(const ProposedLawParams& params);
 
   const ProposedLawParams& params() const noexcept { return p_; }
+  /// The constants of (35)-(37) the step uses.
+  const lemmas::LawConstants<double>& law_constants() const noexcept { return law_; }
+  /// params().pf_params and ubf_params in the generated kernels' C layout.
+  const ppfxt_pf_params& kernel_pf() const noexcept { return kernel_pf_; }
+  const ppfxt_ubf_params& kernel_ubf() const noexcept { return kernel_ubf_; }
 
   /// The law (32)-(37) at time t for the plant state (x1, x2).
   StepStatus evaluate(double t, double x1, double x2, const ProposedState& s,

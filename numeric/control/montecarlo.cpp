@@ -13,6 +13,7 @@
 #include <boost/math/special_functions/beta.hpp>
 #include <boost/math/special_functions/erf.hpp>
 
+#include "numeric/control/lane_simulation.hpp"
 #include "numeric/engine/workers.hpp"
 
 namespace ppfxt::numeric {
@@ -158,12 +159,12 @@ Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64
 }
 
 RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
-                     std::uint64_t index) {
+                     std::uint64_t index, LaneIsa lanes) {
   const MonteCarloDraw d = draw_run(sc, seed, index);
   const RunSpec spec = run_spec_for(sc, law, d);
   SimOptions o = sc.sim;
   o.noise = d.noise;
-  return simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, o);
+  return simulate_in_lane(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, o, lanes);
 }
 
 MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) {
@@ -177,6 +178,19 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     if (!o.shard.owns(i)) continue;
     for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
   }
+  // Tasks: up to lane_width runs of one law, stepped together (lane_simulation.hpp); a run's
+  // result does not depend on the runs it is grouped with, so neither do the records.
+  const auto width = static_cast<std::size_t>(lane_width(resolve_lane_isa(o.lanes)));
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      if (jobs[j].law != l) continue;
+      if (groups.empty() || groups.back().size() == width || jobs[groups.back()[0]].law != l) {
+        groups.emplace_back();
+      }
+      groups.back().push_back(j);
+    }
+  }
   const double dt_out = sc.sim.step * sc.sim.output_every;
   std::vector<MonteCarloRecord> records(jobs.size());
   // min and max are exact and commutative, so the envelopes do not depend on the order in which
@@ -184,37 +198,57 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
   res.envelopes.assign(laws.size(), Envelope{dt_out, {}, {}});
   std::vector<std::mutex> envelope_lock(laws.size());
   std::atomic<std::uint64_t> done{0};
-  run_tasks(worker_count(o.threads, jobs.size()), jobs.size(), [&](std::uint64_t j) {
-    const RunSpec& law = *laws[jobs[j].law];
-    const MonteCarloDraw d = draw_run(sc, o.seed, jobs[j].index);
-    const RunSpec spec = run_spec_for(sc, law, d);
-    SimOptions so = sc.sim;
-    so.noise = d.noise;
-    // Only e1 of the stored rows is kept (in the run's own envelope, merged below).
-    Envelope own{dt_out, {}, {}};
-    const SampleSink to_envelope = [&own](const Sample& s) { own.add(s.t, s.e1); };
-    const RunMetrics m =
-        simulate_metrics(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so, to_envelope);
-    MonteCarloRecord& rec = records[j];
-    rec.index = jobs[j].index;
-    rec.law = law.name;
-    rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
-    if (m.funnel_exit) {
-      rec.exit_time = m.funnel_exit->t;
-    } else if (m.law_failure) {
-      rec.exit_time = m.law_failure->t;
+  run_tasks(worker_count(o.threads, groups.size()), groups.size(), [&](std::uint64_t gi) {
+    const std::vector<std::size_t>& group = groups[gi];
+    const std::size_t law_index = jobs[group[0]].law;
+    const RunSpec& law = *laws[law_index];
+    const std::size_t n = group.size();
+    std::vector<MonteCarloDraw> draws;
+    std::vector<RunSpec> specs;
+    std::vector<Law> made;
+    std::vector<SimOptions> options;
+    std::vector<Envelope> own(n, Envelope{dt_out, {}, {}});
+    std::vector<SampleSink> sinks;
+    draws.reserve(n), specs.reserve(n), made.reserve(n), options.reserve(n), sinks.reserve(n);
+    std::vector<LaneRun> runs(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      draws.push_back(draw_run(sc, o.seed, jobs[group[k]].index));
+      specs.push_back(run_spec_for(sc, law, draws[k]));
+      made.push_back(make_law(specs[k]));
+      options.push_back(sc.sim);
+      options[k].noise = draws[k].noise;
+      // Only e1 of the stored rows is kept (in the run's own envelope, merged below).
+      Envelope* e = &own[k];
+      sinks.emplace_back([e](const Sample& s) { e->add(s.t, s.e1); });
     }
-    rec.integral_u1_sq = m.integral_u1_sq;
-    rec.peak_abs_u1 = m.peak_abs_u1;
-    rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
-    rec.t_enter_residual = m.t_enter_residual;
-    rec.draw = d;
-    {
-      std::lock_guard lock(envelope_lock[jobs[j].law]);
-      res.envelopes[jobs[j].law].merge(own);
+    for (std::size_t k = 0; k < n; ++k) {
+      runs[k] = LaneRun{&made[k],      &draws[k].plant, &specs[k].funnel, draws[k].x1_0,
+                        draws[k].x2_0, &options[k],     &sinks[k]};
     }
-    const std::uint64_t finished = ++done;
-    if (o.progress) o.progress->update("montecarlo", finished, jobs.size());
+    const std::vector<LaneRunResult> results = simulate_metrics_lanes(runs, o.lanes);
+    for (std::size_t k = 0; k < n; ++k) {
+      const RunMetrics& m = results[k].metrics;
+      MonteCarloRecord& rec = records[group[k]];
+      rec.index = jobs[group[k]].index;
+      rec.law = law.name;
+      rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
+      if (m.funnel_exit) {
+        rec.exit_time = m.funnel_exit->t;
+      } else if (m.law_failure) {
+        rec.exit_time = m.law_failure->t;
+      }
+      rec.integral_u1_sq = m.integral_u1_sq;
+      rec.peak_abs_u1 = m.peak_abs_u1;
+      rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
+      rec.t_enter_residual = m.t_enter_residual;
+      rec.draw = draws[k];
+      {
+        std::lock_guard lock(envelope_lock[law_index]);
+        res.envelopes[law_index].merge(own[k]);
+      }
+      const std::uint64_t finished = ++done;
+      if (o.progress) o.progress->update("montecarlo", finished, jobs.size());
+    }
   });
   res.records = std::move(records);
   return res;

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numeric/control/lane_simulation.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/simulation.hpp"
 #include "numeric/engine/claim.hpp"
@@ -75,6 +76,9 @@ struct MonteCarloOptions {
   std::uint64_t seed = 20261212;
   Shard shard{};
   unsigned threads = 0;  ///< 0 = the hardware concurrency
+  /// The lane step (numeric/control/lane_simulation.hpp) for runs of one law; off: every run by
+  /// the scalar simulate_metrics.
+  LaneIsa lanes = LaneIsa::automatic;
   /// If set, told after each (run, law) simulation: update("montecarlo", done, total).
   Progress* progress = nullptr;
 };
@@ -93,9 +97,11 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o);
 /// (`ppfxt simulate SCENARIO --montecarlo-run I`).
 Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64_t index);
 
-/// Re-simulates run `index` of law `law` with its samples (for the CSV of the worst run).
+/// Re-simulates run `index` of law `law` with its samples (for the CSV of the worst run), by the
+/// step the campaign took with `lanes` (off: simulate(); else the lane step where it applies,
+/// so the metrics are the campaign record's bit for bit).
 RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
-                     std::uint64_t index);
+                     std::uint64_t index, LaneIsa lanes = LaneIsa::off);
 
 /// 95% Clopper-Pearson interval of a binomial proportion k / n (n >= 1).
 std::pair<double, double> clopper_pearson_95(std::uint64_t k, std::uint64_t n);

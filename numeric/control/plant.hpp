@@ -53,17 +53,33 @@ inline double applied_thrust(const PlantParams& p, double u1) noexcept {
   return u1 > limit ? limit : (u1 < -limit ? -limit : u1);
 }
 
+/// d1(t) = amp sin(freq t + phase) of Section IV [rad/s^2], in the scalar type T (double here,
+/// several lanes in the campaigns' lane step).
+template <class T>
+T disturbance_at(const T& amp, const T& freq, const T& phase, const T& t) {
+  using std::sin;
+  return amp * sin(freq * t + phase);
+}
+
+/// dx2/dt of (1) for the applied thrust u [N] and the disturbance d1, in the scalar type T.
+template <class T>
+T elevation_acceleration(const T& J_alpha, const T& L_a, const T& m_e, const T& g, const T& u,
+                         const T& x1, const T& d1) {
+  using std::cos;
+  return L_a / J_alpha * u - g / J_alpha * m_e * L_a * cos(x1) + d1;
+}
+
 /// d1(t) of Section IV [rad/s^2].
 inline double disturbance(const PlantParams& p, double t) noexcept {
-  return p.d_amp * std::sin(p.d_freq * t + p.d_phase);
+  return disturbance_at(p.d_amp, p.d_freq, p.d_phase, t);
 }
 
 /// dx1/dt, dx2/dt of (1) for the commanded thrust u1 (saturated if p.saturate).
 inline void plant_rhs(const PlantParams& p, double t, double x1, double x2, double u1, double& dx1,
                       double& dx2) noexcept {
   dx1 = x2;
-  dx2 = p.L_a / p.J_alpha * applied_thrust(p, u1) - p.g / p.J_alpha * p.m_e * p.L_a * std::cos(x1) +
-        disturbance(p, t);
+  dx2 = elevation_acceleration(p.J_alpha, p.L_a, p.m_e, p.g, applied_thrust(p, u1), x1,
+                               disturbance(p, t));
 }
 
 }  // namespace ppfxt::numeric

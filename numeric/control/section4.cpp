@@ -56,8 +56,8 @@ std::vector<double> column(const RunResult& r, F f) {
 
 }  // namespace
 
-ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
-                            std::atomic<double>* time_reached) {
+ScenarioResult run_scenario(const Scenario& sc, unsigned threads, std::atomic<double>* time_reached,
+                            LaneIsa lanes) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioResult out;
   out.runs.resize(sc.runs.size());
@@ -71,7 +71,8 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads,
     out.runs[i].spec = &sc.runs[i];
     SimOptions options = sc.sim;
     if (time_reached) options.time_reached = &time_reached[i];
-    out.runs[i].result = simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
+    out.runs[i].result =
+        simulate_in_lane(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options, lanes);
     if (sc.runs[i].kind != LawKind::cfb) {
       out.runs[i].lyapunov =
           lyapunov_trace(sc.runs[i].proposed, sc.plant, out.runs[i].result, kLyapunovTraceTau);

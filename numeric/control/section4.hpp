@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numeric/control/lane_simulation.hpp"
 #include "numeric/control/lyapunov_trace.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/simulation.hpp"
@@ -48,9 +49,12 @@ struct ScenarioResult {
 
 /// Simulates every run; threads = 0 uses the hardware concurrency. If `time_reached` is given
 /// (an array of sc.runs.size() atomics), run i stores its simulated time in time_reached[i] as it
-/// goes (SimOptions::time_reached), for a progress display.
+/// goes (SimOptions::time_reached), for a progress display. `lanes` other than off simulates each
+/// run by the campaigns' lane step (simulate_in_lane, numeric/control/lane_simulation.hpp): a run
+/// of a campaign replayed (`simulate --montecarlo-run I`) is then that campaign's run bit for bit.
 ScenarioResult run_scenario(const Scenario& sc, unsigned threads = 0,
-                            std::atomic<double>* time_reached = nullptr);
+                            std::atomic<double>* time_reached = nullptr,
+                            LaneIsa lanes = LaneIsa::off);
 
 /// The metrics of one run (keys documented in README.md, "ppfxt simulate").
 nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, double seconds);

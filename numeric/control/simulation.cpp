@@ -1,5 +1,7 @@
 #include "numeric/control/simulation.hpp"
 
+#include "numeric/control/step_recorder.hpp"
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -19,15 +21,22 @@ namespace odeint = boost::numeric::odeint;
 using State = std::array<double, 8>;
 constexpr std::size_t kCost = 7;
 
+/// initial_closed_loop_state for each law.
+State closed_loop_start(const ProposedController& law, double x1_0, double x2_0) {
+  const ProposedState s = law.initial_state(x1_0, x2_0);
+  return {x1_0, x2_0, s.x1f, s.x2f, s.zeta1, s.zeta2, s.omega_hat, 0};
+}
+State closed_loop_start(const CfbController& law, double x1_0, double x2_0) {
+  const CfbState s = law.initial_state(x1_0, x2_0);
+  return {x1_0, x2_0, s.x1c, s.x2c, s.xi1, 0, 0, 0};
+}
+
 /// Law-specific packing of the controller state into State[2..6] and one evaluation.
 struct ProposedAdapter {
   const ProposedController& law;
   /// Per run (the adapter belongs to one Runner): eval is const, the held draw is not.
   mutable HeldNoise noise;
-  void init(State& x) const {
-    const ProposedState s = law.initial_state(x[0], x[1]);
-    x[2] = s.x1f, x[3] = s.x2f, x[4] = s.zeta1, x[5] = s.zeta2, x[6] = s.omega_hat;
-  }
+  void init(State& x) const { x = closed_loop_start(law, x[0], x[1]); }
   StepStatus eval(double t, const State& x, State& dx, Sample* row) const noexcept {
     const ProposedState s{x[2], x[3], x[4], x[5], x[6]};
     ProposedEval ev;
@@ -52,10 +61,7 @@ struct CfbAdapter {
   const CfbController& law;
   /// Per run (the adapter belongs to one Runner): eval is const, the held draw is not.
   mutable HeldNoise noise;
-  void init(State& x) const {
-    const CfbState s = law.initial_state(x[0], x[1]);
-    x[2] = s.x1c, x[3] = s.x2c, x[4] = s.xi1, x[5] = 0, x[6] = 0;
-  }
+  void init(State& x) const { x = closed_loop_start(law, x[0], x[1]); }
   StepStatus eval(double t, const State& x, State& dx, Sample* row) const noexcept {
     const CfbState s{x[2], x[3], x[4]};
     CfbEval ev;
@@ -80,11 +86,15 @@ class Runner {
   /// `sink`, if set, receives the rows instead of RunResult::samples.
   Runner(const Adapter& a, const PlantParams& plant, const FunnelSpec& funnel, const SimOptions& o,
          const SampleSink* sink = nullptr)
-      : a_(a), plant_(plant), funnel_(funnel), bounds_(funnel), o_(o), sink_(sink) {}
+      : a_(a),
+        plant_(plant),
+        o_(o),
+        sink_(sink),
+        rec_(funnel, a.law.params().reference, o, law_has_funnel(), sink, &samples_) {}
 
   /// The closed-loop right-hand side; records the first failing evaluation.
   void rhs(const State& x, State& dx, double t) {
-    ++res_.metrics.rhs_calls;
+    ++rec_.metrics().rhs_calls;
     Sample row{};
     const StepStatus st = a_.eval(t, x, dx, &row);
     if (st != StepStatus::ok) {
@@ -106,9 +116,7 @@ class Runner {
     a_.init(x);
     double t = 0;
     const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));  // RK4 steps
-    if (o_.integrator == Integrator::rk4 && !sink_) {
-      res_.samples.reserve(n / o_.output_every + 2);
-    }
+    if (o_.integrator == Integrator::rk4 && !sink_) samples_.reserve(n / o_.output_every + 2);
     if (!record(t, x)) return finish(t);
     if (o_.integrator == Integrator::rk4) {
       odeint::runge_kutta4<State> stepper;
@@ -134,7 +142,7 @@ class Runner {
       stage_failed_ = false;
       sys(x, dxdt, t);
       if (stage_failed_) {
-        fail_stage(t);
+        fail_stage();
         return finish(t);
       }
       while (t < o_.horizon * (1 - 1e-15)) {
@@ -149,7 +157,7 @@ class Runner {
                        (o_.abs_tol + o_.rel_tol * std::max(std::fabs(x[i]), std::fabs(x_new[i]))));
         }
         if (stage_failed_ || !(err <= 1)) {
-          if (stage_failed_) ++res_.metrics.halvings;
+          if (stage_failed_) ++rec_.metrics().halvings;
           dt = stage_failed_ || !std::isfinite(err) ? dt / 2
                                                     : dt * std::max(0.2, 0.9 * std::pow(err, -0.2));
           if (dt < dt_min) {
@@ -158,7 +166,7 @@ class Runner {
               stage_t_ = t;
               stage_x_ = x;
             }
-            fail_stage(t);
+            fail_stage();
             return finish(t);
           }
           continue;
@@ -186,7 +194,7 @@ class Runner {
     stage_failed_ = false;
     auto sys = [this](const State& xx, State& dd, double tt) { rhs(xx, dd, tt); };
     if (dxdt) {
-      ++res_.metrics.rhs_calls;
+      ++rec_.metrics().rhs_calls;
       stepper.do_step(sys, x, *dxdt, t, h);
     } else {
       stepper.do_step(sys, x, t, h);
@@ -194,34 +202,19 @@ class Runner {
     if (!stage_failed_) return true;
     x = x_old;
     if (depth >= o_.max_halvings) {
-      fail_stage(t);
+      fail_stage();
       return false;
     }
-    ++res_.metrics.halvings;
+    ++rec_.metrics().halvings;
     return advance_rk4(stepper, x, t, h / 2, depth + 1, dxdt) &&
            advance_rk4(stepper, x, t + h / 2, h / 2, depth + 1, nullptr);
   }
 
-  RunResult& fail_stage(double /*t*/) {
-    FunnelExit f;
-    f.t = stage_t_, f.x1 = stage_x_[0], f.x2 = stage_x_[1];
-    f.e1 = stage_x_[0] - reference().value(stage_t_);
-    bounds_.at(stage_t_, f.Kl, f.Ku);
-    f.cause = stage_status_ == StepStatus::outside_funnel ? "stage_outside_funnel" : "non_finite";
-    res_.metrics.law_failure = f;
-    if (stage_status_ == StepStatus::outside_funnel && !res_.metrics.funnel_exit) {
-      res_.metrics.funnel_exit = f;
-    }
-    failed_ = true;
-    return res_;
-  }
+  void fail_stage() { rec_.fail_stage(stage_t_, stage_x_[0], stage_x_[1], stage_status_); }
 
-  const Reference& reference() const { return a_.law.params().reference; }
-
-  /// Metrics and the stored sample at an accepted step point; false (stop) if the law cannot be
-  /// evaluated there, or if it is a funnel law and e1 is outside the funnel.
+  /// The law at an accepted step point and the recorder's metrics and row there; false (stop) if
+  /// the law cannot be evaluated there, or if it is a funnel law and e1 is outside the funnel.
   bool record(double t, const State& x) {
-    auto& m = res_.metrics;
     Sample row{};
     State dx{};
     const StepStatus st = a_.eval(t, x, dx, &row);
@@ -229,81 +222,23 @@ class Runner {
       plant_rhs(plant_, t, x[0], x[1], row.u1, dx[0], dx[1]);
       dxdt_at_record_ = dx;
     }
-    row.t = t, row.x1 = x[0], row.x2 = x[1];
-    row.x1d = reference().value(t);
-    row.e1 = x[0] - row.x1d;
-    bounds_.at(t, row.Kl, row.Ku);
-    m.steps = steps_;
-    const bool inside = row.Kl < row.e1 && row.e1 < row.Ku;
-    if (!inside && !m.funnel_exit) {
-      m.funnel_exit = FunnelExit{t, x[0], x[1], row.e1, row.Kl, row.Ku, "outside_funnel"};
-    }
-    if (st != StepStatus::ok) {
-      m.law_failure =
-          FunnelExit{t,
-                     x[0],
-                     x[1],
-                     row.e1,
-                     row.Kl,
-                     row.Ku,
-                     st == StepStatus::outside_funnel ? "outside_funnel" : "non_finite"};
-      failed_ = true;
-      return false;
-    }
-    const double ae = std::fabs(row.e1);
-    if (t >= funnel_.params.Ts) {
-      m.max_abs_e1_after_Ts = std::max(m.max_abs_e1_after_Ts, ae);
-      m.min_e1_after_Ts = after_Ts_ ? std::min(m.min_e1_after_Ts, row.e1) : row.e1;
-      m.max_e1_after_Ts = after_Ts_ ? std::max(m.max_e1_after_Ts, row.e1) : row.e1;
-      after_Ts_ = true;
-    }
-    m.max_e1 = steps_ == 0 ? row.e1 : std::max(m.max_e1, row.e1);
-    m.overshoot = std::max(0.0, m.max_e1 - funnel_.params.einf_u);
-    m.peak_abs_u1 = std::max(m.peak_abs_u1, std::fabs(row.u1));
-    const bool in_residual = -funnel_.params.einf_l <= row.e1 && row.e1 <= funnel_.params.einf_u;
-    if (!in_residual) {
-      m.t_enter_residual.reset();
-    } else if (!m.t_enter_residual) {
-      m.t_enter_residual = t;
-    }
-    m.max_abs_x2 = std::max(m.max_abs_x2, std::fabs(x[1]));
-    m.max_abs_z1 = std::max(m.max_abs_z1, std::fabs(row.z1));
-    m.max_abs_omega_hat = std::max(m.max_abs_omega_hat, std::fabs(row.omega_hat));
-    m.max_abs_zeta1 = std::max(m.max_abs_zeta1, std::fabs(row.zeta1));
-    m.max_abs_zeta2 = std::max(m.max_abs_zeta2, std::fabs(row.zeta2));
-    m.max_abs_x2f = std::max(m.max_abs_x2f, std::fabs(row.x2f));
-    m.integral_u1_sq = x[kCost];
-    m.t_end = t;
-    if (o_.time_reached) o_.time_reached->store(t, std::memory_order_relaxed);
-    if (steps_ % o_.output_every == 0) {
-      if (sink_) {
-        (*sink_)(row);
-      } else {
-        res_.samples.push_back(row);
-      }
-    }
-    ++steps_;
-    return inside || !law_has_funnel();
+    return rec_.add(t, a_.law.params().reference.value(t), x[0], x[1], x[kCost], row, st);
   }
 
   RunResult finish(double t) {
-    auto& m = res_.metrics;
-    m.steps = steps_;
-    m.completed = !failed_ && t >= o_.horizon * (1 - 1e-12);
-    return std::move(res_);
+    RunResult r;
+    r.metrics = rec_.finish(t);
+    r.samples = std::move(samples_);
+    return r;
   }
 
   Adapter a_;
   const PlantParams& plant_;
-  const FunnelSpec& funnel_;
-  FunnelBounds bounds_;
   const SimOptions& o_;
   const SampleSink* sink_;
-  RunResult res_;
+  std::vector<Sample> samples_;
+  StepRecorder rec_;
   State dxdt_at_record_{};  ///< the right-hand side at the last accepted step point
-  std::uint64_t steps_ = 0;
-  bool failed_ = false;
-  bool after_Ts_ = false;
   bool stage_failed_ = false;
   StepStatus stage_status_ = StepStatus::ok;
   double stage_t_ = 0;
@@ -338,6 +273,10 @@ bool FunnelBounds::at(double t, double& Kl, double& Ku) const noexcept {
   }
   Kl = K[0], Ku = K[1];
   return true;
+}
+
+std::array<double, 8> initial_closed_loop_state(const Law& law, double x1_0, double x2_0) {
+  return std::visit([&](const auto& l) { return closed_loop_start(l, x1_0, x2_0); }, law);
 }
 
 void validate(const SimOptions& o) {

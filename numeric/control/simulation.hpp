@@ -18,6 +18,7 @@
 // Throws std::invalid_argument on bad options (step <= 0, horizon <= 0, ...).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -112,6 +113,11 @@ struct RunResult {
   std::vector<Sample> samples;
   RunMetrics metrics;
 };
+
+/// The closed-loop state at t = 0 in the order every integrator of a Law uses: x1, x2, the law's
+/// controller states (proposed: x1f, x2f, zeta1, zeta2, Omega_hat; cfb: x1c, x2c, xi1, 0, 0),
+/// int u1^2 = 0. Throws std::domain_error where the law's initial_state does.
+std::array<double, 8> initial_closed_loop_state(const Law& law, double x1_0, double x2_0);
 
 /// Simulates the closed loop from (x1_0, x2_0) at t = 0.
 RunResult simulate(const Law& law, const PlantParams& plant, const FunnelSpec& funnel, double x1_0,

@@ -63,6 +63,36 @@ TEST(CmdMonteCarlo, TwoShardsHoldTheRecordsOfTheWholeCampaign) {
   EXPECT_EQ(s0["records"].size() + s1["records"].size(), all["records"].size());
 }
 
+TEST(CmdMonteCarlo, TheLaneStepIsNamedInTheReportAndShardsOfAnotherStepDoNotMerge) {
+  // A run's last digits depend on the step (the lane step's vector functions or libm), so the
+  // report names it and a merge of shards run with different steps is refused.
+  TempDir dir;
+  const std::string sc = short_scenario(dir.path);
+  ASSERT_EQ(run_ppfxt({"montecarlo", sc, "--runs", "2", "--shard", "0/2", "--lanes", "off", "--out",
+                       "s0"},
+                      dir.path)
+                .exit_code,
+            0);
+  ASSERT_EQ(run_ppfxt({"montecarlo", sc, "--runs", "2", "--shard", "1/2", "--out", "s1"}, dir.path)
+                .exit_code,
+            0);
+  const auto s0 = nlohmann::json::parse(slurp(dir.path / "s0" / "montecarlo.json"));
+  const auto s1 = nlohmann::json::parse(slurp(dir.path / "s1" / "montecarlo.json"));
+  EXPECT_EQ(s0["lanes"], "off");
+  EXPECT_NE(s1["lanes"], "auto");  // resolved: avx512, avx2, or off without either
+  const auto merged = run_ppfxt({"merge", "s0", "s1", "--out", "m"}, dir.path);
+  if (s1["lanes"] != "off") {
+    EXPECT_EQ(merged.exit_code, 2) << merged.err;
+    EXPECT_NE(merged.err.find("lanes"), std::string::npos) << merged.err;
+    EXPECT_FALSE(fs::exists(dir.path / "m"));
+  }
+  const auto bad =
+      run_ppfxt({"montecarlo", sc, "--runs", "2", "--lanes", "sse", "--out", "x"}, dir.path);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--lanes"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir.path / "x"));
+}
+
 TEST(CmdMonteCarlo, SimulateReplaysOneRunOfTheCampaign) {
   TempDir dir;
   const std::string sc = short_scenario(dir.path);

@@ -56,7 +56,8 @@ using Batch = std::size_t (*)(int, const ppfxt_pf_params&, const ppfxt_ubf_param
 using Scalar = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, double, double,
                        generated::EtaOut&) noexcept;
 using Lanes = void (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, const double*,
-                       const double*, double*, double*, double*, long long*) noexcept;
+                       const double*, const double*, double*, double*, double*,
+                       long long*) noexcept;
 struct Kernel {
   const char* name;
   Batch batch;
@@ -302,10 +303,41 @@ TEST(BatchKernels, VectorLanesTakeInteriorPointsAndLeaveEdgePointsToTheScalarKer
       generated::pf_eval(k.pf.v, ps.pf, t[i], o, k.pf.as_printed);
       e1[i] = o.Kl + (o.Ku - o.Kl) * (0.1 + 0.1 * i);
     }
+    const double e0[8] = {ps.pf.e0, ps.pf.e0, ps.pf.e0, ps.pf.e0,
+                          ps.pf.e0, ps.pf.e0, ps.pf.e0, ps.pf.e0};
     for (int w : {4, 8}) {
       if (w == 8 && sets.back() != PPFXT_ISA_AVX512) continue;
-      (w == 4 ? k.lanes4 : k.lanes8)(ps.pf, ps.ubf, t, e1, z1, eta1, eta2, clean);
+      (w == 4 ? k.lanes4 : k.lanes8)(ps.pf, ps.ubf, e0, t, e1, z1, eta1, eta2, clean);
       for (int i = 0; i < w; ++i) EXPECT_NE(clean[i], 0) << k.name << " lane " << i << " of " << w;
+    }
+    // Lane i with its own e0 (a campaign's runs, numeric/control/lane_step.hpp) is the scalar
+    // kernel with that e0, within the batch bound; the same t and e1 with the pf's own e0 is not.
+    double own_e0[8], te0[8];
+    for (int i = 0; i < 8; ++i) {
+      own_e0[i] = ps.pf.e0 * (1 + 0.01 * (i + 1));
+      te0[i] = ps.pf.Ts / 4;
+    }
+    double e1_mid[8];
+    for (int i = 0; i < 8; ++i) {
+      ppfxt_pf_params pf = ps.pf;
+      pf.e0 = own_e0[i];
+      generated::PfOut o{};
+      generated::pf_eval(k.pf.v, pf, te0[i], o, k.pf.as_printed);
+      e1_mid[i] = (o.Kl + o.Ku) / 2;
+    }
+    k.lanes4(ps.pf, ps.ubf, own_e0, te0, e1_mid, z1, eta1, eta2, clean);
+    for (int i = 0; i < 4; ++i) {
+      ppfxt_pf_params pf = ps.pf;
+      pf.e0 = own_e0[i];
+      generated::EtaOut s{};
+      ASSERT_EQ(k.scalar(pf, ps.ubf, te0[i], e1_mid[i], s), PPFXT_OK) << k.name << " lane " << i;
+      ASSERT_NE(clean[i], 0) << k.name << " own-e0 lane " << i;
+      EXPECT_LE(std::fabs(eta1[i] - s.eta1), kMaxRelError * std::fabs(s.eta1)) << k.name << i;
+      EXPECT_LE(std::fabs(eta2[i] - s.eta2), kMaxRelError * std::fabs(s.eta2) + kTiny) << k.name;
+      generated::EtaOut nominal{};
+      if (k.scalar(ps.pf, ps.ubf, te0[i], e1_mid[i], nominal) == PPFXT_OK) {
+        EXPECT_GT(std::fabs(nominal.eta1 - s.eta1), kMaxRelError * std::fabs(s.eta1)) << k.name;
+      }
     }
     double te[4] = {0.0, ps.pf.Ts / 2, NAN, ps.pf.Ts / 3}, ee[4];
     generated::PfOut o{};
@@ -315,7 +347,7 @@ TEST(BatchKernels, VectorLanesTakeInteriorPointsAndLeaveEdgePointsToTheScalarKer
     ee[2] = ps.pf.e0;
     generated::pf_eval(k.pf.v, ps.pf, te[3], o, k.pf.as_printed);
     ee[3] = std::nextafter(o.Ku, -INFINITY);
-    k.lanes4(ps.pf, ps.ubf, te, ee, z1, eta1, eta2, clean);
+    k.lanes4(ps.pf, ps.ubf, e0, te, ee, z1, eta1, eta2, clean);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(clean[i], 0) << k.name << " edge lane " << i;
   }
 }

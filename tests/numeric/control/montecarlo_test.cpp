@@ -176,21 +176,29 @@ TEST(MonteCarloCampaign, TheWorstRunIsReSimulatedToTheSameMetrics) {
   const RunSpec& proposed = *campaign_laws(sc).front();
   for (const auto& rec : r.records) {
     if (rec.law != proposed.name) continue;
-    const RunResult again = resimulate(sc, proposed, o.seed, rec.index);
+    const RunResult again = resimulate(sc, proposed, o.seed, rec.index, o.lanes);
     EXPECT_EQ(again.metrics.integral_u1_sq, rec.integral_u1_sq);
     EXPECT_EQ(again.metrics.max_abs_e1_after_Ts, rec.max_abs_e1_after_Ts);
   }
 }
 
-TEST(MonteCarloCampaign, EveryRecordAndEnvelopeIsThatOfTheFullSimulationOfItsRun) {
+/// Every record and envelope of a campaign against the full simulate() of its run: bit for bit
+/// with the scalar step (lanes off), within the lane bounds of lane_simulation_test.cpp with the
+/// lane step (kLaneEnergyRel, kLanePeakRel, kLaneErrorAbs there; the envelopes to 1e-6 rad).
+void expect_records_of_full_runs(LaneIsa lanes) {
   // The campaign keeps no samples (simulate_metrics streams e1 into the envelopes) and runs its
-  // jobs on two threads; each record must still be, bit for bit, the full simulate() of its own
-  // run: a record that took another run's draw (plant, disturbance, start or noise) would differ.
+  // jobs on two threads; each record must still be the full simulate() of its own run: a record
+  // that took another run's draw (plant, disturbance, start or noise) would differ.
+  const bool exact = lanes == LaneIsa::off;
+  const auto near = [exact](double a, double b, double rel, double abs) {
+    return exact ? a == b : std::fabs(a - b) <= std::max(abs, rel * std::fabs(b));
+  };
   const Scenario sc = short_sim2();
   MonteCarloOptions o;
   o.runs = 4;
   o.seed = 5;
   o.threads = 2;
+  o.lanes = lanes;
   const MonteCarloResult r = run_montecarlo(sc, o);
   const auto laws = campaign_laws(sc);
   ASSERT_EQ(r.records.size(), o.runs * laws.size());
@@ -207,16 +215,30 @@ TEST(MonteCarloCampaign, EveryRecordAndEnvelopeIsThatOfTheFullSimulationOfItsRun
     if (rec.exit_time && m.funnel_exit) {
       EXPECT_EQ(*rec.exit_time, m.funnel_exit->t);
     }
-    EXPECT_EQ(rec.integral_u1_sq, m.integral_u1_sq);
-    EXPECT_EQ(rec.peak_abs_u1, m.peak_abs_u1);
-    EXPECT_EQ(rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts);
-    EXPECT_EQ(rec.t_enter_residual, m.t_enter_residual);
+    EXPECT_TRUE(near(rec.integral_u1_sq, m.integral_u1_sq, 5e-5, 0));
+    EXPECT_TRUE(near(rec.peak_abs_u1, m.peak_abs_u1, 1e-4, 0));
+    EXPECT_TRUE(near(rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts, 0, 2e-7));
+    EXPECT_EQ(rec.t_enter_residual.has_value(), m.t_enter_residual.has_value());
+    if (rec.t_enter_residual && m.t_enter_residual) {
+      EXPECT_TRUE(near(*rec.t_enter_residual, *m.t_enter_residual, 0, 2e-4));
+    }
     env[l].add(full);
   }
   for (std::size_t l = 0; l < laws.size(); ++l) {
-    EXPECT_EQ(r.envelopes[l].e1_min, env[l].e1_min) << r.laws[l];
-    EXPECT_EQ(r.envelopes[l].e1_max, env[l].e1_max) << r.laws[l];
+    ASSERT_EQ(r.envelopes[l].e1_min.size(), env[l].e1_min.size()) << r.laws[l];
+    for (std::size_t i = 0; i < env[l].e1_min.size(); ++i) {
+      EXPECT_TRUE(near(r.envelopes[l].e1_min[i], env[l].e1_min[i], 0, 1e-6)) << r.laws[l] << i;
+      EXPECT_TRUE(near(r.envelopes[l].e1_max[i], env[l].e1_max[i], 0, 1e-6)) << r.laws[l] << i;
+    }
   }
+}
+
+TEST(MonteCarloCampaign, EveryRecordAndEnvelopeIsThatOfTheFullSimulationOfItsRun) {
+  expect_records_of_full_runs(LaneIsa::off);
+}
+
+TEST(MonteCarloCampaign, WithTheLaneStepEveryRecordIsItsFullSimulationWithinTheLaneBounds) {
+  expect_records_of_full_runs(LaneIsa::automatic);
 }
 
 TEST(MeasurementNoiseTest, OffIsBitIdenticalAndOnChangesTheRun) {

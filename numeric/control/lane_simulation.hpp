@@ -1,0 +1,75 @@
+// Several closed-loop runs of one law simulated together, one run per SIMD lane (lanes = runs):
+// the campaigns' fast path (numeric/control/montecarlo.hpp). The step is that of
+// numeric/control/lane_step.hpp: the same RK4 step points, the same formulas, libmvec's
+// elementary functions in place of libm's, so a lane's metrics are those of simulate_metrics for
+// its run within rounding (the bounds are stated and tested in
+// tests/numeric/control/lane_simulation_test.cpp); a lane's result depends on its own run only,
+// never on which runs share its group or on its position in it.
+//
+// A run leaves the lanes and is simulated by simulate_metrics (bit for bit the scalar result)
+// where the lane step cannot follow the scalar one: where a Runge-Kutta stage of the run cannot be
+// evaluated (the scalar step retries such a step with halved steps), and for every run the lane
+// step does not cover (lane_step_applies: the Dormand-Prince integrator, actuator saturation, a
+// model file's law). The rows a lane would send to its sink are held until its run is accepted,
+// so a sink sees the rows of one simulation only.
+//
+// Preconditions: the runs of one call share the law's kind and parameters but e1(0) (each run's
+// funnel), the plant, the initial state and the noise, and the simulation options but the noise
+// (a campaign's runs of one law, montecarlo.cpp); std::logic_error otherwise. What the laws and
+// the simulation throw for bad input propagates (std::invalid_argument, std::domain_error).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "numeric/control/simulation.hpp"
+
+namespace ppfxt::numeric {
+
+/// The lane step's instruction set: automatic (the widest the processor has), avx512 (8 lanes),
+/// avx2 (4 lanes, AVX2 and FMA) or off (every run by simulate_metrics).
+enum class LaneIsa { automatic, avx512, avx2, off };
+
+/// "auto", "avx512", "avx2", "off"; throws std::invalid_argument naming `what` otherwise.
+LaneIsa parse_lane_isa(std::string_view text, const std::string& what);
+std::string_view lane_isa_name(LaneIsa isa);
+
+/// The instruction set `requested` resolves to on this processor and build: automatic gives the
+/// widest available (off when neither is); avx512 and avx2 throw std::invalid_argument when the
+/// processor or the build (PPFXT_ETA_SIMD=OFF) lacks them.
+LaneIsa resolve_lane_isa(LaneIsa requested);
+
+/// Runs per call for a resolved instruction set: 8 (avx512), 4 (avx2) or 1 (off).
+int lane_width(LaneIsa resolved) noexcept;
+
+/// Whether the lane step covers a run of `law` on `plant` with `options` (RK4, no saturation, a
+/// built-in funnel and barrier or none, or cfb).
+bool lane_step_applies(const Law& law, const PlantParams& plant, const SimOptions& options);
+
+/// One run of a group: what simulate_metrics takes (each pointer valid during the call).
+struct LaneRun {
+  const Law* law = nullptr;
+  const PlantParams* plant = nullptr;
+  const FunnelSpec* funnel = nullptr;
+  double x1_0 = 0, x2_0 = 0;
+  const SimOptions* options = nullptr;
+  const SampleSink* sink = nullptr;  ///< may be null
+};
+
+struct LaneRunResult {
+  RunMetrics metrics;
+  bool in_lanes = true;  ///< false: simulated by simulate_metrics
+};
+
+/// The runs (at most lane_width(resolve_lane_isa(isa)) of them; every run by simulate_metrics
+/// when isa resolves to off or the lane step does not apply to the group's law).
+std::vector<LaneRunResult> simulate_metrics_lanes(const std::vector<LaneRun>& runs, LaneIsa isa);
+
+/// simulate() of one run by the lane step (one lane), every stored row included: the run of a
+/// campaign with the same `lanes` bit for bit. simulate() itself where isa resolves to off or
+/// the lane step does not apply.
+RunResult simulate_in_lane(const Law& law, const PlantParams& plant, const FunnelSpec& funnel,
+                           double x1_0, double x2_0, const SimOptions& options, LaneIsa isa);
+
+}  // namespace ppfxt::numeric

@@ -1,0 +1,88 @@
+// The campaigns' lane step: up to 8 closed-loop runs of one law advanced together, one run per
+// SIMD lane (lanes = runs), by the classical RK4 of numeric/control/simulation.cpp with the same
+// step points. The formulas are the scalar ones instantiated with a lane type:
+// lemmas::proposed_law (32)-(37) and the generated eta kernels' lane functions (21)-(31), or the
+// law without PF, or cfb_law (numeric/control/cfb_controller.hpp); the plant (1) by
+// elevation_acceleration and disturbance_at (numeric/control/plant.hpp). Only the elementary
+// functions differ from the scalar step: glibc's libmvec (exp, log, sin, cos within 4 ulps) in
+// place of libm. A lane's result depends on its own inputs only, never on the other lanes.
+//
+// This header is the plain-data interface between the driver (numeric/control/lane_simulation.cpp,
+// compiled for the build's target) and lane_step_isa.cpp, compiled once per instruction set
+// (-mavx2 -mfma: 4 lanes; -mavx512f: 8 lanes) and entered only on a processor that has it. The
+// driver keeps every part that is not arithmetic of the step (the measurement noise, the
+// reference (42), the scalar kernel for a lane the vector kernel does not vouch for, the metrics)
+// behind LaneHooks, so that no code shared with the rest of the program is compiled for another
+// instruction set.
+// Preconditions (the driver's): 1 <= lanes <= the entry's width, the law's parameters valid (the
+// controllers' constructors checked them), no actuator saturation. Entries are noexcept.
+#pragma once
+
+#include <cstdint>
+
+#include <ppfxt/generated/eta_kernels.hpp>
+
+#include "lemmas/control_law.hpp"
+#include "numeric/control/cfb_controller.hpp"
+#include "numeric/control/controller.hpp"
+#include "numeric/control/plant.hpp"
+
+namespace ppfxt::numeric::lanes {
+
+inline constexpr int kMaxLanes = 16;
+/// x1, x2, the five controller states, int u1^2: the State of simulation.cpp.
+inline constexpr int kStateSize = 8;
+
+enum class LaneLaw { proposed, no_pf, cfb };
+
+/// One lane at an accepted step point: the plant and cost states, the law's outputs there, and
+/// the worst status of the step's stages (StepStatus::ok when every stage was evaluated).
+/// Trivial (no member initialisers): lane_step_isa.cpp fills it without calling a constructor.
+struct LaneRow {
+  double x1, x2, cost;
+  double z1, u1, omega_hat, zeta1, zeta2, x1f, x2f, alpha1, w1, w2, eta1, eta2;
+  StepStatus status;        ///< of the law at the point
+  StepStatus stage_status;  ///< of the stages since the last point
+};
+
+struct LaneProblem {
+  LaneLaw law = LaneLaw::proposed;
+  lemmas::UbfVariant ubf = lemmas::UbfVariant::ubf29;  ///< LaneLaw::proposed
+  lemmas::PfVariant pf = lemmas::PfVariant::exp;       ///< LaneLaw::proposed
+  lemmas::Z2Reading z2 = lemmas::Z2Reading::z1;        ///< proposed and no_pf
+  lemmas::LawConstants<double> constants{};            ///< proposed and no_pf
+  ppfxt_pf_params pf_params{};    ///< the funnel's parameters; e0 per lane below
+  ppfxt_ubf_params ubf_params{};  ///< the barrier's
+  CfbConstants<double> cfb{};     ///< LaneLaw::cfb
+  int lanes = 0;                  ///< lanes in use
+  double e0[kMaxLanes] = {};      ///< e1(0) of each lane's funnel
+  PlantParams plant[kMaxLanes] = {};
+  double x0[kMaxLanes][kStateSize] = {};  ///< each lane's state at t = 0
+  double step = 0;                        ///< RK4 step [s]
+  std::uint64_t steps = 0;                ///< step points after t = 0
+};
+
+/// What the driver computes for the lane step (ctx is the driver's).
+struct LaneHooks {
+  void* ctx = nullptr;
+  /// The measurement noise n1, n2 of lanes [0, lanes) at time t.
+  void (*measure)(void* ctx, double t, double* n1, double* n2) = nullptr;
+  /// x1d(t) and dx1d/dt of (42).
+  void (*reference)(void* ctx, double t, double* x1d, double* rate) = nullptr;
+  /// The scalar eta kernel of lane k at (t, e1): the StepStatus, and z1, eta1, eta2 in out[3].
+  StepStatus (*scalar_eta)(void* ctx, int k, double t, double e1, double* out) = nullptr;
+  /// The rows of lanes [0, lanes) at the accepted point t (t = 0 first); false: stop stepping.
+  bool (*record)(void* ctx, double t, const LaneRow* rows) = nullptr;
+};
+
+/// The step for 4 lanes (AVX2 and FMA) and 8 lanes (AVX-512F) (lanes_of_* below); false, doing
+/// nothing, when the
+/// build has no vector math for it (PPFXT_ETA_SIMD=OFF). Call only where the processor has the
+/// instruction set.
+bool run_lanes_avx2(const LaneProblem& p, const LaneHooks& h) noexcept;
+bool run_lanes_avx512(const LaneProblem& p, const LaneHooks& h) noexcept;
+/// The runs each entry steps together (at most kMaxLanes); 0 when the build has no vector math.
+int lanes_of_avx2() noexcept;
+int lanes_of_avx512() noexcept;
+
+}  // namespace ppfxt::numeric::lanes
