@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -46,6 +47,9 @@ template <class T>
 struct SignedPower {
   T exponent = T(1);          ///< r (for double: the nearest double to the exact ratio)
   bool odd_numerator = true;  ///< numeric types: true gives sign(x)|x|^r, false |x|^r
+  /// r = num/den exactly, when known (make_signed_power); 0/0 otherwise. A hook may use it (the
+  /// lane type's shared root of two powers); the double and formal hooks do not.
+  std::int64_t num = 0, den = 0;
 
   T operator()(const T& x) const noexcept(std::is_floating_point_v<T>);
 };
@@ -129,7 +133,7 @@ SignedPower<T> make_signed_power(const Ratio& r, const std::string& name) {
     throw std::invalid_argument(name + " = " + r.str() +
                                 " needs an odd denominator (x^r must be real for x < 0)");
   }
-  return SignedPower<T>{r.value<T>(), r.num % 2 != 0};
+  return SignedPower<T>{r.value<T>(), r.num % 2 != 0, r.num, r.den};
 }
 
 }  // namespace ppfxt::lemmas

@@ -29,6 +29,17 @@ if(TARGET ppfxt_app_tests)
   target_compile_definitions(ppfxt_app_tests PRIVATE PPFXT_EXE="$<TARGET_FILE:ppfxt>"
                                                      PPFXT_C_COMPILER="${CMAKE_C_COMPILER}")
 endif()
+# numeric/control/lane_step_isa.cpp's objects share no code with the rest of the program (what
+# the linker could bind a caller to is compiled for AVX2 or AVX-512): checked on the objects
+# themselves, and shown to fail on an object that does.
+if(TARGET ppfxt_lane_step_avx512)
+  add_library(ppfxt_lane_step_offender OBJECT numeric/control/lane_step_offender.cpp)
+  add_test(NAME lane_step_isa_objects_share_nothing
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                   "-DOBJECTS=$<TARGET_OBJECTS:ppfxt_lane_step_avx2>;$<TARGET_OBJECTS:ppfxt_lane_step_avx512>"
+                   "-DOFFENDER=$<TARGET_OBJECTS:ppfxt_lane_step_offender>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/numeric/control/lane_step_symbols.cmake)
+endif()
 if(TARGET ppfxt-mpi)
   # ppfxt-mpi with 2 ranks against the single run (label mpi: `ctest -LE mpi` skips it).
   add_test(NAME ppfxt_mpi_equals_single_run

@@ -156,6 +156,11 @@ class Group {
       return;
     }
     if (shared_period_) {
+      if (held_ && t == held_t_) {  // the RK4 stages at t + h/2 share one time
+        for (std::size_t k = 0; k < n; ++k) n1[k] = held_n1_[k], n2[k] = held_n2_[k];
+        return;
+      }
+      held_t_ = t;
       const std::uint64_t interval = runs_[0].options->noise.interval(t);
       if (held_ && interval == held_interval_) {
         for (std::size_t k = 0; k < n; ++k) n1[k] = held_n1_[k], n2[k] = held_n2_[k];
@@ -245,6 +250,7 @@ class Group {
   std::vector<HeldNoise> noise_;
   bool noise_active_ = false, shared_period_ = true, held_ = false;
   std::uint64_t held_interval_ = 0;
+  double held_t_ = 0;
   std::vector<double> held_n1_, held_n2_;
   RefAt ref_cache_[2];
   int ref_next_ = 0;

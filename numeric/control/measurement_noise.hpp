@@ -48,8 +48,10 @@ struct MeasurementNoise {
   /// The standard normal quantile at u in (0, 1): -sqrt(2) erfc^-1(2u).
   static double standard_normal(double u) noexcept {
     using namespace boost::math::policies;
+    // promote_double<false>: in double (Boost's default promotes to long double, the x87 code
+    // that made the draws a tenth of a campaign's time); erfc^-1 in double is within a few ulps.
     using quiet = policy<domain_error<ignore_error>, overflow_error<ignore_error>,
-                         evaluation_error<ignore_error>>;
+                         evaluation_error<ignore_error>, promote_double<false>>;
     return -std::sqrt(2.0) * boost::math::erfc_inv(2 * u, quiet());
   }
 };
