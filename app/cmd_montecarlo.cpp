@@ -28,6 +28,7 @@
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/section4.hpp"
 #include "numeric/engine/sampler.hpp"
+#include "numeric/engine/workers.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/json_text.hpp"
 
@@ -262,14 +263,18 @@ void write_montecarlo_output(const numeric::Scenario& sc, const nlohmann::json& 
   // The worst runs' CSVs by the step the campaign's records came from.
   const numeric::LaneIsa lanes = numeric::parse_lane_isa(j.at("lanes").get<std::string>(), "lanes");
   write_runs_csv(dir / "runs.csv", res);
+  // One worst run per law, simulated side by side (each file is written by its own task).
+  std::vector<std::pair<const numeric::RunSpec*, std::uint64_t>> worst;
   for (const auto& s : j.at("summary")) {
     for (const numeric::RunSpec* l : laws) {
-      if (l->name != s["name"]) continue;
-      numeric::write_run_csv(
-          dir / ("worst_" + l->name + ".csv"),
-          numeric::resimulate(sc, *l, seed, s["worst_run"].get<std::uint64_t>(), lanes));
+      if (l->name == s["name"]) worst.emplace_back(l, s["worst_run"].get<std::uint64_t>());
     }
   }
+  numeric::run_tasks(numeric::worker_count(0, worst.size()), worst.size(), [&](std::uint64_t k) {
+    const auto& [law, index] = worst[k];
+    numeric::write_run_csv(dir / ("worst_" + law->name + ".csv"),
+                           numeric::resimulate(sc, *law, seed, index, lanes));
+  });
   if (numeric::gnuplot_available()) draw_figures(sc, res, dir);
   std::ofstream out(dir / "montecarlo.json");
   out << dump_json(j) << "\n";
