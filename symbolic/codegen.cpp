@@ -555,8 +555,9 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
     for (const Parameter& f : kPfParameters) {
       const std::string n(f.name);
       const bool always = n == "Ts" || n == "einf_l" || n == "einf_u";
-      if (n == "e0") {  // per lane: a campaign steps runs with their own e1(0) in the lanes
-        params << "  " << vt << " p_e0;\n  __builtin_memcpy(&p_e0, e0p, sizeof p_e0);\n";
+      if (n == "e0") {  // per lane where e0p is set: a campaign's runs have their own e1(0)
+        params << "  " << vt << " p_e0 = " << vt << "_set1(" << st.pf << "e0);\n"
+               << "  if (e0p) __builtin_memcpy(&p_e0, e0p, sizeof p_e0);\n";
       } else if (always || uses_identifier(body, "p_" + n))
         params << "  const " << vt << " p_" << n << " = " << vt << "_set1(" << st.pf << n << ");\n";
     }
@@ -568,8 +569,9 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
     }
     const std::string z = vt + "_set1(0.0)";
     os << "/* Lanes [0, " << w << ") of " << name << " (the hot path) in " << l.w
-       << "-lane SIMD, lane k with e0 = e0p[k] in place of pf's e0;\n * clean[k] != 0 where lane "
-          "k's result is returned with code 0 (kSimdHead above PPFXT_ISA_SCALAR). */\n"
+       << "-lane SIMD, lane k with e0 = e0p[k] in place of pf's e0 where e0p is\n * not null; "
+          "clean[k] != 0 where lane k's result is returned with code 0 (kSimdHead above\n * "
+          "PPFXT_ISA_SCALAR). */\n"
        << pre << l.attr << " void " << name << "_v" << w << "(" << pfa << ", " << ubfa
        << ",\n    const double *e0p, const double *tp, const double *e1p, double *z1p, double "
           "*eta1p,\n    double *eta2p,"
@@ -625,11 +627,11 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
        << ubfa << ", " << size << " n,\n    " << arrays << ", " << size << " *ok)" << nx << " {\n"
        << "  " << size << " i = 0;\n"
        << "  for (; i + " << w << " <= n; i += " << w << ") {\n"
-       << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "], e0v[" << w << "];\n"
+       << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "];\n"
        << "    long long clean[" << w << "];\n"
        << "    int k;\n"
-       << "    for (k = 0; k < " << w << "; ++k) e0v[k] = " << st.pf << "e0;\n"
-       << "    " << name << "_v" << w << "(pf, ubf, e0v, t + i, e1 + i, zv, e1v, e2v, clean);\n"
+       << "    " << name << "_v" << w << "(pf, ubf, (const double *)0, t + i, e1 + i, zv, e1v, e2v, "
+       << "clean);\n"
        << "    for (k = 0; k < " << w << "; ++k) {\n"
        << "      if (clean[k]) {\n"
        << "        z1[i + k] = zv[k];\n        eta1[i + k] = e1v[k];\n"
