@@ -630,7 +630,8 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
        << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "];\n"
        << "    long long clean[" << w << "];\n"
        << "    int k;\n"
-       << "    " << name << "_v" << w << "(pf, ubf, (const double *)0, t + i, e1 + i, zv, e1v, e2v, "
+       << "    " << name << "_v" << w
+       << "(pf, ubf, (const double *)0, t + i, e1 + i, zv, e1v, e2v, "
        << "clean);\n"
        << "    for (k = 0; k < " << w << "; ++k) {\n"
        << "      if (clean[k]) {\n"
