@@ -5,7 +5,9 @@
 // Clopper-Pearson interval, quantiles of int u1^2, peak |u1|, max |e1| after Ts and the entry
 // time into the residual band, the worst run, and the envelope of e1 against the nominal funnel.
 // Shards (`--shard K/N`: run i belongs to shard i mod N) keep their records, so merging the
-// shards' records gives exactly the single-run campaign.
+// shards' records gives exactly the single-run campaign. The runs of one law are stepped together
+// by the lane step (MonteCarloOptions::lanes, numeric/control/lane_simulation.hpp); a run's record
+// depends on its own (seed, index) and on the step only, never on the runs it shares lanes with.
 // Throws std::invalid_argument (naming montecarlo.<key>) when the scenario has no [montecarlo]
 // section or an option is out of range; what the laws and the simulation throw propagates.
 #pragma once
