@@ -82,6 +82,12 @@ bool lane_step_applies(const Law& law, const PlantParams& plant, const SimOption
 
 namespace {
 
+/// simulate_metrics of one run, its rows to its sink if it has one.
+RunMetrics scalar_run(const LaneRun& r) {
+  return simulate_metrics(*r.law, *r.plant, *r.funnel, r.x1_0, r.x2_0, *r.options,
+                          r.sink ? *r.sink : SampleSink([](const Sample&) {}));
+}
+
 /// The driver's side of the lane step: the hooks of lane_step.hpp over the group's runs.
 class Group {
  public:
@@ -131,6 +137,9 @@ class Group {
     };
     h.scalar_eta = [](void* c, int k, double t, double e1, double* out) {
       const auto& g = *static_cast<Group*>(c);
+      // A lane that has stopped goes on being stepped with the others; its values (no longer
+      // inside its funnel) are not looked at, so they need no scalar kernel either.
+      if (!g.active_[k]) return StepStatus::non_finite;
       const auto& law = std::get<ProposedController>(*g.runs_[k].law);
       const auto kernel = generated::eta_kernel(law.params().ubf, law.params().pf, false);
       generated::EtaOut o;
@@ -226,8 +235,7 @@ class Group {
     for (std::size_t k = 0; k < runs_.size(); ++k) {
       const LaneRun& r = runs_[k];
       if (diverted_[k]) {
-        out[k].metrics = simulate_metrics(*r.law, *r.plant, *r.funnel, r.x1_0, r.x2_0, *r.options,
-                                          r.sink ? *r.sink : SampleSink([](const Sample&) {}));
+        out[k].metrics = scalar_run(r);
         out[k].in_lanes = false;
         continue;
       }
@@ -303,9 +311,7 @@ lanes::LaneProblem lane_problem(const std::vector<LaneRun>& runs) {
 std::vector<LaneRunResult> each_by_scalar_step(const std::vector<LaneRun>& runs) {
   std::vector<LaneRunResult> out(runs.size());
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const LaneRun& r = runs[k];
-    out[k].metrics = simulate_metrics(*r.law, *r.plant, *r.funnel, r.x1_0, r.x2_0, *r.options,
-                                      r.sink ? *r.sink : SampleSink([](const Sample&) {}));
+    out[k].metrics = scalar_run(runs[k]);
     out[k].in_lanes = false;
   }
   return out;
