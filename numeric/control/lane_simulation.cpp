@@ -98,12 +98,10 @@ class Group {
     samples_.resize(runs.size());
     for (int k = 0; k < n; ++k) {
       const LaneRun& r = runs[k];
-      noise_.emplace_back(r.options->noise);
+      const MeasurementNoise& m = r.options->noise;
+      noise_.emplace_back(m);
       recorders_.emplace_back(*r.funnel, reference(), *r.options, law_has_funnel(*r.law), nullptr,
                               &samples_[k]);
-    }
-    for (int k = 0; k < n; ++k) {
-      const MeasurementNoise& m = runs[k].options->noise;
       noise_active_ = noise_active_ || m.active();
       shared_period_ = shared_period_ && m.active() && m.period == runs[0].options->noise.period;
     }
@@ -115,16 +113,7 @@ class Group {
     t_stop_.assign(runs.size(), 0);
   }
 
-  static bool law_has_funnel(const Law& law) {
-    const auto* p = std::get_if<ProposedController>(&law);
-    return p && p->params().funnel;
-  }
-
-  const Reference& reference() const {
-    const Law& l = *runs_[0].law;
-    if (const auto* p = std::get_if<ProposedController>(&l)) return p->params().reference;
-    return std::get<CfbController>(l).params().reference;
-  }
+  const Reference& reference() const { return law_reference(*runs_[0].law); }
 
   lanes::LaneHooks hooks() {
     lanes::LaneHooks h;

@@ -31,6 +31,10 @@ State closed_loop_start(const CfbController& law, double x1_0, double x2_0) {
   return {x1_0, x2_0, s.x1c, s.x2c, s.xi1, 0, 0, 0};
 }
 
+/// law_has_funnel for each law: only the proposed law with PF stops where e1 leaves the funnel.
+bool has_funnel(const ProposedController& law) { return law.params().funnel; }
+bool has_funnel(const CfbController&) { return false; }
+
 /// Law-specific packing of the controller state into State[2..6] and one evaluation.
 struct ProposedAdapter {
   const ProposedController& law;
@@ -182,7 +186,7 @@ class Runner {
   }
 
  private:
-  bool law_has_funnel() const;
+  bool law_has_funnel() const { return has_funnel(a_.law); }
 
   /// One RK4 step of size h from (t, x), retried as two halves while a stage fails. `dxdt`, if
   /// set, is the right-hand side at (t, x) already evaluated (and ok): the first stage, counted
@@ -245,15 +249,6 @@ class Runner {
   State stage_x_{};
 };
 
-template <>
-bool Runner<ProposedAdapter>::law_has_funnel() const {
-  return a_.law.params().funnel;
-}
-template <>
-bool Runner<CfbAdapter>::law_has_funnel() const {
-  return false;
-}
-
 }  // namespace
 
 FunnelBounds::FunnelBounds(const FunnelSpec& f) : f_(f) {
@@ -273,6 +268,14 @@ bool FunnelBounds::at(double t, double& Kl, double& Ku) const noexcept {
   }
   Kl = K[0], Ku = K[1];
   return true;
+}
+
+bool law_has_funnel(const Law& law) {
+  return std::visit([](const auto& l) { return has_funnel(l); }, law);
+}
+
+const Reference& law_reference(const Law& law) {
+  return std::visit([](const auto& l) -> const Reference& { return l.params().reference; }, law);
 }
 
 std::array<double, 8> initial_closed_loop_state(const Law& law, double x1_0, double x2_0) {

@@ -114,6 +114,13 @@ struct RunResult {
   RunMetrics metrics;
 };
 
+/// Whether a run of the law stops where e1 leaves the funnel (the proposed law with PF; the law
+/// without PF and cfb are only measured against it).
+bool law_has_funnel(const Law& law);
+
+/// The reference (42) the law tracks.
+const Reference& law_reference(const Law& law);
+
 /// The closed-loop state at t = 0 in the order every integrator of a Law uses: x1, x2, the law's
 /// controller states (proposed: x1f, x2f, zeta1, zeta2, Omega_hat; cfb: x1c, x2c, xi1, 0, 0),
 /// int u1^2 = 0. Throws std::domain_error where the law's initial_state does.
