@@ -65,13 +65,15 @@ bool StepRecorder::add(double t, double x1d, double x1, double x2, double cost, 
   m.integral_u1_sq = cost;
   m.t_end = t;
   if (o_.time_reached) o_.time_reached->store(t, std::memory_order_relaxed);
-  if (steps_ % o_.output_every == 0) {
+  if (until_stored_ == 0) {
     if (sink_) {
       (*sink_)(row);
     } else if (samples_) {
       samples_->push_back(row);
     }
+    until_stored_ = o_.output_every;
   }
+  --until_stored_;
   ++steps_;
   return inside || !law_has_funnel_;
 }

@@ -49,6 +49,8 @@ class StepRecorder {
   std::vector<Sample>* samples_;
   RunMetrics m_;
   std::uint64_t steps_ = 0;
+  /// Accepted points until the next stored row (steps_ % output_every without a division).
+  std::uint64_t until_stored_ = 0;
   bool failed_ = false;
   bool after_Ts_ = false;
 };
