@@ -88,25 +88,34 @@ RunMetrics scalar_run(const LaneRun& r) {
                           r.sink ? *r.sink : SampleSink([](const Sample&) {}));
 }
 
+/// The rows a group holds until its runs are accepted, one buffer per lane, kept from one group
+/// to the next in a thread (a campaign's 1.5 MB per run would otherwise be fresh pages each
+/// time). A thread runs one group at a time.
+std::vector<std::vector<Sample>>& held_rows() {
+  static thread_local std::vector<std::vector<Sample>> rows;
+  return rows;
+}
+
 /// The driver's side of the lane step: the hooks of lane_step.hpp over the group's runs.
 class Group {
  public:
   Group(const std::vector<LaneRun>& runs) : runs_(runs) {
     const int n = static_cast<int>(runs.size());
-    noise_.reserve(runs.size());
     recorders_.reserve(runs.size());
-    samples_.resize(runs.size());
+    std::vector<std::vector<Sample>>& held = held_rows();
+    if (held.size() < runs.size()) held.resize(runs.size());
     for (int k = 0; k < n; ++k) {
       const LaneRun& r = runs[k];
-      const MeasurementNoise& m = r.options->noise;
-      noise_.emplace_back(m);
+      std::vector<Sample>* rows = nullptr;
+      if (r.sink) {
+        rows = &held[k];
+        rows->clear();
+        rows->reserve(r.options->rk4_stored_rows());
+      }
+      samples_.push_back(rows);
       recorders_.emplace_back(*r.funnel, reference(), *r.options, law_has_funnel(*r.law), nullptr,
-                              &samples_[k]);
-      noise_active_ = noise_active_ || m.active();
-      shared_period_ = shared_period_ && m.active() && m.period == runs[0].options->noise.period;
+                              rows);
     }
-    held_n1_.assign(runs.size(), 0);
-    held_n2_.assign(runs.size(), 0);
     active_.assign(runs.size(), 1);
     diverted_.assign(runs.size(), 0);
     steps_.assign(runs.size(), 0);
@@ -119,7 +128,7 @@ class Group {
     lanes::LaneHooks h;
     h.ctx = this;
     h.measure = [](void* c, double t, double* n1, double* n2) {
-      static_cast<Group*>(c)->measure(t, n1, n2);
+      return static_cast<const Group*>(c)->measure(t, n1, n2);
     };
     h.reference = [](void* c, double t, double* x1d, double* rate) {
       static_cast<Group*>(c)->reference_at(t, x1d, rate);
@@ -144,33 +153,24 @@ class Group {
     return h;
   }
 
-  /// The noise of every lane at t. The lanes of a campaign share the hold period, so the held
-  /// draws of the whole group are reused until the hold interval changes (HeldNoise::at per
-  /// lane, bit for bit, at each new interval).
-  void measure(double t, double* n1, double* n2) {
-    const std::size_t n = runs_.size();
-    if (!noise_active_) {
-      for (std::size_t k = 0; k < n; ++k) n1[k] = n2[k] = 0;
-      return;
-    }
-    if (shared_period_) {
-      if (held_ && t == held_t_) {  // the RK4 stages at t + h/2 share one time
-        for (std::size_t k = 0; k < n; ++k) n1[k] = held_n1_[k], n2[k] = held_n2_[k];
-        return;
+  /// The noise of every lane at t (MeasurementNoise::at, from the run's table where it has one)
+  /// and the end of the hold interval, the first time any lane's draw changes after t.
+  double measure(double t, double* n1, double* n2) const {
+    double until = INFINITY;
+    for (std::size_t k = 0; k < runs_.size(); ++k) {
+      const MeasurementNoise& m = runs_[k].options->noise;
+      n1[k] = n2[k] = 0;
+      if (!m.active()) continue;
+      const std::uint64_t interval = m.interval(t);
+      const NoiseTable* table = runs_[k].noise_table;
+      if (!table || !table->at_interval(interval, n1[k], n2[k])) m.draw(interval, n1[k], n2[k]);
+      // Lanes of one period share the interval's end: computed once for them.
+      if (k == 0 || m.period != runs_[k - 1].options->noise.period ||
+          !runs_[k - 1].options->noise.active()) {
+        until = std::min(until, m.interval_start(interval + 1));
       }
-      held_t_ = t;
-      const std::uint64_t interval = runs_[0].options->noise.interval(t);
-      if (held_ && interval == held_interval_) {
-        for (std::size_t k = 0; k < n; ++k) n1[k] = held_n1_[k], n2[k] = held_n2_[k];
-        return;
-      }
-      held_ = true;
-      held_interval_ = interval;
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      noise_[k].at(t, n1[k], n2[k]);
-      held_n1_[k] = n1[k], held_n2_[k] = n2[k];
-    }
+    return until;
   }
 
   /// x1d(t) and its rate, kept for the last two times (the RK4 stages at t + h/2 share one, the
@@ -192,8 +192,6 @@ class Group {
   /// The accepted point t of every lane still running; false when none is.
   bool record(double t, const lanes::LaneRow* rows) {
     bool any = false;
-    double x1d = 0, rate = 0;
-    reference_at(t, &x1d, &rate);  // the step point's own evaluation left it in the cache
     for (std::size_t k = 0; k < runs_.size(); ++k) {
       if (!active_[k]) continue;
       const lanes::LaneRow& r = rows[k];
@@ -207,7 +205,7 @@ class Group {
       row.z1 = r.z1, row.u1 = r.u1, row.omega_hat = r.omega_hat, row.zeta1 = r.zeta1;
       row.zeta2 = r.zeta2, row.x1f = r.x1f, row.x2f = r.x2f, row.alpha1 = r.alpha1;
       row.w1 = r.w1, row.w2 = r.w2, row.eta1 = r.eta1, row.eta2 = r.eta2;
-      if (!recorders_[k].add(t, x1d, r.x1, r.x2, r.cost, row, r.status)) {
+      if (!recorders_[k].add(t, r.x1d, r.x1, r.x2, r.cost, row, r.status)) {
         active_[k] = 0;
         t_stop_[k] = t;
         continue;
@@ -232,7 +230,7 @@ class Group {
       m.rhs_calls = 4 * steps_[k];  // the scalar RK4's count: 4 evaluations per step
       out[k].metrics = recorders_[k].finish(t_stop_[k]);
       if (r.sink) {
-        for (const Sample& s : samples_[k]) (*r.sink)(s);
+        for (const Sample& s : *samples_[k]) (*r.sink)(s);
       }
     }
     return out;
@@ -244,15 +242,10 @@ class Group {
     double t = 0, x1d = 0, rate = 0;
   };
   const std::vector<LaneRun>& runs_;
-  std::vector<HeldNoise> noise_;
-  bool noise_active_ = false, shared_period_ = true, held_ = false;
-  std::uint64_t held_interval_ = 0;
-  double held_t_ = 0;
-  std::vector<double> held_n1_, held_n2_;
   RefAt ref_cache_[2];
   int ref_next_ = 0;
   std::vector<StepRecorder> recorders_;
-  std::vector<std::vector<Sample>> samples_;
+  std::vector<std::vector<Sample>*> samples_;  ///< the held rows of the runs with a sink
   std::vector<char> active_, diverted_;
   std::vector<std::uint64_t> steps_;
   std::vector<double> t_stop_;
@@ -278,7 +271,14 @@ lanes::LaneProblem lane_problem(const std::vector<LaneRun>& runs) {
   }
   p.lanes = static_cast<int>(runs.size());
   p.step = o0.step;
-  p.steps = static_cast<std::uint64_t>(std::llround(o0.horizon / o0.step));
+  p.steps = o0.rk4_steps();
+  if (const ReferenceTable* table = runs[0].reference_table) {
+    if (!(table->reference() == law_reference(law0) && table->step() == o0.step)) {
+      throw std::logic_error("simulate_metrics_lanes: the reference table is not the law's");
+    }
+    p.reference_points = table->points();
+    p.reference_point_count = table->size();
+  }
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const LaneRun& r = runs[k];
     const SimOptions& o = *r.options;
@@ -289,6 +289,12 @@ lanes::LaneProblem lane_problem(const std::vector<LaneRun>& runs) {
                                  prop->params().ubf == prop0->params().ubf &&
                                  prop->params().pf == prop0->params().pf));
     if (!same) throw std::logic_error("simulate_metrics_lanes: the runs do not share one law");
+    if (r.noise_table && !(r.noise_table->noise() == o.noise)) {
+      throw std::logic_error("simulate_metrics_lanes: a run's noise table is another run's");
+    }
+    if (r.reference_table != runs[0].reference_table) {
+      throw std::logic_error("simulate_metrics_lanes: the runs of a group have two references");
+    }
     p.e0[k] = prop ? prop->kernel_pf().e0 : 0;
     p.plant[k] = *r.plant;
     const std::array<double, 8> x = initial_closed_loop_state(*r.law, r.x1_0, r.x2_0);

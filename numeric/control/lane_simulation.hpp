@@ -11,7 +11,9 @@
 // evaluated (the scalar step retries such a step with halved steps), and for every run the lane
 // step does not cover (lane_step_applies: the Dormand-Prince integrator, actuator saturation, a
 // model file's law). The rows a lane would send to its sink are held until its run is accepted,
-// so a sink sees the rows of one simulation only.
+// so a sink sees the rows of one simulation only. A campaign may hand each run its noise drawn
+// in advance and the law's reference tabulated at the stage times (LaneRun's tables); the lane
+// step then reads them instead of computing them, and the results do not change by a bit.
 //
 // Preconditions: the runs of one call share the law's kind and parameters but e1(0) (each run's
 // funnel), the plant, the initial state and the noise, and the simulation options but the noise
@@ -23,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "numeric/control/reference.hpp"
 #include "numeric/control/simulation.hpp"
 
 namespace ppfxt::numeric {
@@ -55,6 +58,12 @@ struct LaneRun {
   double x1_0 = 0, x2_0 = 0;
   const SimOptions* options = nullptr;
   const SampleSink* sink = nullptr;  ///< may be null
+  /// Optional, the campaign's: the run's noise drawn once for every law (its noise() must be
+  /// options->noise), and the law's reference at the step's stage times (its reference() and
+  /// step() must be the law's and options->step; the same for every run of a group).
+  /// std::logic_error where they are not. Values as computed without them, bit for bit.
+  const NoiseTable* noise_table = nullptr;
+  const ReferenceTable* reference_table = nullptr;
 };
 
 struct LaneRunResult {

@@ -26,6 +26,7 @@
 #include "numeric/control/cfb_controller.hpp"
 #include "numeric/control/controller.hpp"
 #include "numeric/control/plant.hpp"
+#include "numeric/control/reference.hpp"
 
 namespace ppfxt::numeric::lanes {
 
@@ -40,6 +41,7 @@ enum class LaneLaw { proposed, no_pf, cfb };
 /// Trivial (no member initialisers): lane_step_isa.cpp fills it without calling a constructor.
 struct LaneRow {
   double x1, x2, cost;
+  double x1d;  ///< x1d(t) of (42) at the point
   double z1, u1, omega_hat, zeta1, zeta2, x1f, x2f, alpha1, w1, w2, eta1, eta2;
   StepStatus status;        ///< of the law at the point
   StepStatus stage_status;  ///< of the stages since the last point
@@ -60,13 +62,19 @@ struct LaneProblem {
   double x0[kMaxLanes][kStateSize] = {};  ///< each lane's state at t = 0
   double step = 0;                        ///< RK4 step [s]
   std::uint64_t steps = 0;                ///< step points after t = 0
+  /// Optional: x1d and its rate at the stage times (point 2i at t_i, 2i + 1 at the midpoint of
+  /// step i); a point whose time is not the stage's exactly is asked of the reference hook.
+  const ReferenceTable::Point* reference_points = nullptr;
+  std::uint64_t reference_point_count = 0;
 };
 
 /// What the driver computes for the lane step (ctx is the driver's).
 struct LaneHooks {
   void* ctx = nullptr;
-  /// The measurement noise n1, n2 of lanes [0, lanes) at time t.
-  void (*measure)(void* ctx, double t, double* n1, double* n2) = nullptr;
+  /// The measurement noise n1, n2 of lanes [0, lanes) at time t, and the first time after t at
+  /// which any of them changes (the end of the hold interval; +inf without noise): the lane step
+  /// keeps them until then (its stage times do not decrease).
+  double (*measure)(void* ctx, double t, double* n1, double* n2) = nullptr;
   /// x1d(t) and dx1d/dt of (42).
   void (*reference)(void* ctx, double t, double* x1d, double* rate) = nullptr;
   /// The scalar eta kernel of lane k at (t, e1): the StepStatus, and z1, eta1, eta2 in out[3].

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 
 #if defined(PPFXT_ETA_SIMD_X86)
 
@@ -147,27 +148,16 @@ struct SignedPowerOps<Lane> {
   static Lane pow1(const Lane& x, const SignedPower<Lane>& r) {
     return with_sign(x, exp(r.exponent * log(abs(x))), r.odd_numerator);
   }
-  /// x^a and x^b of one base. With the exact ratios a = i/d, b = j/d over a common denominator
-  /// d (p = 9/15, q = 25/15, 1 + 2p = 33/15 for the paper's exponents) and i, j <= kMaxRootPower:
-  /// one root s = |x|^(1/d) = exp(ln|x| / d), then s^i and s^j by squarings (one exp where the
-  /// double hook takes two; relative error about (i + 2) times that of s, 1e-14 for i = 33).
-  /// Otherwise exp(a ln|x|) and exp(b ln|x|), the double hook's form.
+  /// x^a and x^b of one base. With the exact ratios a = i/d, b = j/d over one denominator d
+  /// (lane_constants puts p, q, 1 + 2p over theirs: 9/15, 25/15, 33/15 for the paper's) and
+  /// i, j <= kMaxRootPower: one root s = |x|^(1/d) = exp(ln|x| / d), then s^i and s^j by
+  /// squarings (one exp where the double hook takes two; relative error about (i + 2) times that
+  /// of s, 1e-14 for i = 33). Otherwise exp(a ln|x|) and exp(b ln|x|), the double hook's form.
   static void pow2(const Lane& x, const SignedPower<Lane>& a, const SignedPower<Lane>& b, Lane& xa,
                    Lane& xb) {
     const Lane l = log(abs(x));
-    std::int64_t d = 0, i = 0, j = 0;
-    if (a.den > 0 && b.den > 0 && a.den <= kMaxRootPower && b.den <= kMaxRootPower) {
-      std::int64_t g = a.den, h = b.den;  // d = lcm(a.den, b.den)
-      while (h != 0) {
-        const std::int64_t r = g % h;
-        g = h;
-        h = r;
-      }
-      d = a.den / g * b.den;
-      i = a.num * (d / a.den);
-      j = b.num * (d / b.den);
-    }
-    if (d == 0 || i > kMaxRootPower || j > kMaxRootPower) {
+    const std::int64_t d = a.den, i = a.num, j = b.num;
+    if (d <= 0 || b.den != d || i <= 0 || j <= 0 || i > kMaxRootPower || j > kMaxRootPower) {
       xa = with_sign(x, exp(a.exponent * l), a.odd_numerator);
       xb = with_sign(x, exp(b.exponent * l), b.odd_numerator);
       return;
@@ -224,10 +214,21 @@ KernelV lane_kernel(lemmas::UbfVariant u, lemmas::PfVariant v) {
 lemmas::LawConstants<Lane> lane_constants(const lemmas::LawConstants<double>& c) {
   lemmas::LawConstants<Lane> r;
   r.gains = lemmas::gains_as<Lane>(c.gains);
-  const auto power = [](const lemmas::SignedPower<double>& s) {
-    return lemmas::SignedPower<Lane>{Lane(s.exponent), s.odd_numerator, s.num, s.den};
+  // The three exponents over their least common denominator, the one root of
+  // SignedPowerOps<Lane>::pow2 (0/0, its two-exp form, where a ratio is not known).
+  const lemmas::LawExponents<double>& e = c.pow;
+  std::int64_t d = 0;
+  const auto small = [](std::int64_t den) {
+    return den > 0 && den <= lemmas::SignedPowerOps<Lane>::kMaxRootPower;
   };
-  r.pow = {power(c.pow.p), power(c.pow.q), power(c.pow.one_plus_2p)};
+  if (small(e.p.den) && small(e.q.den) && small(e.one_plus_2p.den)) {
+    d = std::lcm(std::lcm(e.p.den, e.q.den), e.one_plus_2p.den);
+  }
+  const auto power = [d](const lemmas::SignedPower<double>& s) {
+    const std::int64_t num = d > 0 ? s.num * (d / s.den) : 0;
+    return lemmas::SignedPower<Lane>{Lane(s.exponent), s.odd_numerator, num, d};
+  };
+  r.pow = {power(e.p), power(e.q), power(e.one_plus_2p)};
   r.delta1_sq = c.delta1_sq, r.epsilon1_sq = c.epsilon1_sq;
   r.delta2_sq = c.delta2_sq, r.epsilon2_sq = c.epsilon2_sq;
   r.input_gain = c.input_gain, r.gravity_coeff = c.gravity_coeff;
@@ -260,15 +261,33 @@ class LaneRhs {
 
   bool ready() const { return p_.law != LaneLaw::proposed || kernel_ != nullptr; }
 
-  /// dx = f(t, x) lane by lane; status[k] of each lane; the law's outputs into rows if set.
-  /// Flattened: every formula it calls is inlined into it (measured 3 % faster than GCC's own
-  /// choice, which kept lemmas::smoothing out of line).
-  [[gnu::flatten]] void eval(double t, const Lane* x, Lane* dx, StepStatus* status,
-                             LaneRow* rows) const {
-    double n1[W] = {}, n2[W] = {}, x1d = 0, rate = 0;
-    h_.measure(h_.ctx, t, n1, n2);
+  /// The measurement at t: the hook's, kept until its hold interval ends.
+  void measure(double t) {
+    if (t >= noise_from_ && t < noise_until_) return;
+    double n1[W] = {}, n2[W] = {};
+    noise_until_ = h_.measure(h_.ctx, t, n1, n2);
+    noise_from_ = t;
+    n1_ = load(n1), n2_ = load(n2);
+  }
+
+  /// x1d and its rate at stage time t, reference point j (lane_step.hpp) if it is t's.
+  void reference(double t, std::uint64_t j, double& x1d, double& rate) const {
+    if (j < p_.reference_point_count && p_.reference_points[j].t == t) {
+      x1d = p_.reference_points[j].x1d, rate = p_.reference_points[j].rate;
+      return;
+    }
     h_.reference(h_.ctx, t, &x1d, &rate);
-    const Lane xm1 = x[0] + load(n1), xm2 = x[1] + load(n2);
+  }
+
+  /// dx = f(t, x) lane by lane at reference point j; status[k] of each lane; the law's outputs
+  /// into rows if set. Flattened: every formula it calls is inlined into it (measured 3 % faster
+  /// than GCC's own choice, which kept lemmas::smoothing out of line).
+  [[gnu::flatten]] void eval(double t, std::uint64_t j, const Lane* x, Lane* dx, StepStatus* status,
+                             LaneRow* rows) {
+    double x1d = 0, rate = 0;
+    measure(t);
+    reference(t, j, x1d, rate);
+    const Lane xm1 = x[0] + n1_, xm2 = x[1] + n2_;
     const Lane e1 = xm1 - Lane(x1d);
     for (int k = 0; k < W; ++k) status[k] = StepStatus::ok;
     Lane u1, sum;
@@ -325,6 +344,9 @@ class LaneRhs {
         }
       }
     }
+    if (rows) {
+      for (int k = 0; k < p_.lanes; ++k) rows[k].x1d = x1d;
+    }
     dx[7] = u1 * u1;
     double sums[W];
     store(sums, sum);
@@ -347,6 +369,8 @@ class LaneRhs {
   KernelV kernel_;
   double e0_[W];
   Lane J_, La_, me_, g_, amp_, freq_, phase_;
+  double noise_from_ = 0, noise_until_ = -1;  ///< the held measurement's times, none at first
+  Lane n1_, n2_;
 };
 
 /// The rows of an accepted point: the state, the outputs eval() wrote, the statuses. The
@@ -366,7 +390,7 @@ void finish_rows(const LaneProblem& p, const Lane* x, const StepStatus* status,
 }
 
 bool run(const LaneProblem& p, const LaneHooks& h) {
-  const LaneRhs f(p, h);
+  LaneRhs f(p, h);
   if (!f.ready()) return false;
   Lane x[kStateSize], k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize],
       xt[kStateSize];
@@ -379,7 +403,7 @@ bool run(const LaneProblem& p, const LaneHooks& h) {
   StepStatus st[W], stage[W], s2[W], s3[W], s4[W];
   for (int k = 0; k < W; ++k) stage[k] = StepStatus::ok;
   double t = 0;
-  f.eval(t, x, k1, st, rows);
+  f.eval(t, 0, x, k1, st, rows);
   finish_rows(p, x, st, stage, rows);
   if (!h.record(h.ctx, t, rows)) return true;
   for (std::uint64_t i = 0; i < p.steps; ++i) {
@@ -388,17 +412,17 @@ bool run(const LaneProblem& p, const LaneHooks& h) {
     const double dt = t_next - t;
     const Lane half(0.5 * dt), sixth(dt * (1.0 / 6.0)), third(dt * (1.0 / 3.0)), full(dt);
     for (int j = 0; j < kStateSize; ++j) xt[j] = x[j] + half * k1[j];
-    f.eval(t + 0.5 * dt, xt, k2, s2, nullptr);
+    f.eval(t + 0.5 * dt, 2 * i + 1, xt, k2, s2, nullptr);
     for (int j = 0; j < kStateSize; ++j) xt[j] = x[j] + half * k2[j];
-    f.eval(t + 0.5 * dt, xt, k3, s3, nullptr);
+    f.eval(t + 0.5 * dt, 2 * i + 1, xt, k3, s3, nullptr);
     for (int j = 0; j < kStateSize; ++j) xt[j] = x[j] + full * k3[j];
-    f.eval(t + dt, xt, k4, s4, nullptr);
+    f.eval(t + dt, 2 * i + 2, xt, k4, s4, nullptr);
     for (int j = 0; j < kStateSize; ++j) {
       x[j] = x[j] + sixth * k1[j] + third * k2[j] + third * k3[j] + sixth * k4[j];
     }
     for (int k = 0; k < W; ++k) stage[k] = worse(s2[k], worse(s3[k], s4[k]));
     t = t_next;
-    f.eval(t, x, k1, st, rows);
+    f.eval(t, 2 * i + 2, x, k1, st, rows);
     finish_rows(p, x, st, stage, rows);
     if (!h.record(h.ctx, t, rows)) break;
   }

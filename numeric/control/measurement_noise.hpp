@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include <boost/math/special_functions/erf.hpp>
 
@@ -25,6 +26,7 @@ struct MeasurementNoise {
   std::uint64_t run = 0;   ///< campaign run index
 
   bool active() const noexcept { return sd_x1 > 0 || sd_x2 > 0; }
+  bool operator==(const MeasurementNoise&) const = default;
 
   /// n1(t), n2(t); both 0 when !active().
   void at(double t, double& n1, double& n2) const noexcept {
@@ -37,6 +39,17 @@ struct MeasurementNoise {
   std::uint64_t interval(double t) const noexcept {
     const double k = std::floor(t / period);
     return static_cast<std::uint64_t>(k < 0 ? 0 : k);
+  }
+  /// The first time of hold interval k >= 1: the least double t with interval(t) >= k (t / period
+  /// rounds, so the nearest double to k period may be either side of it). active() only.
+  double interval_start(std::uint64_t k) const noexcept {
+    double t = static_cast<double>(k) * period;
+    while (interval(t) < k) t = std::nextafter(t, INFINITY);
+    for (double before = std::nextafter(t, -INFINITY); interval(before) >= k;
+         before = std::nextafter(t, -INFINITY)) {
+      t = before;
+    }
+    return t;
   }
   /// n1, n2 on hold interval `index`. active() only.
   void draw(std::uint64_t index, double& n1, double& n2) const noexcept {
@@ -82,6 +95,32 @@ class HeldNoise {
   bool held_ = false;
   std::uint64_t index_ = 0;
   double n1_ = 0, n2_ = 0;
+};
+
+/// MeasurementNoise::draw of every hold interval up to t = horizon, drawn once: a campaign's
+/// laws simulate the same runs, so they share one table per run instead of drawing per law (the
+/// values are bit for bit those of MeasurementNoise::at). Allocates 2 doubles per interval
+/// (320 KB for Sim II's 20 s at 1 kHz); none when the noise is not active.
+class NoiseTable {
+ public:
+  NoiseTable(const MeasurementNoise& noise, double horizon) : noise_(noise) {
+    if (!noise.active()) return;
+    const std::uint64_t last = noise.interval(horizon) + 1;  // the last stage may pass horizon
+    draws_.resize(2 * (last + 1));
+    for (std::uint64_t k = 0; k <= last; ++k) noise.draw(k, draws_[2 * k], draws_[2 * k + 1]);
+  }
+  const MeasurementNoise& noise() const noexcept { return noise_; }
+
+  /// n1, n2 on hold interval k; false (nothing written) past the table. noise() active only.
+  bool at_interval(std::uint64_t k, double& n1, double& n2) const noexcept {
+    if (2 * k + 1 >= draws_.size()) return false;
+    n1 = draws_[2 * k], n2 = draws_[2 * k + 1];
+    return true;
+  }
+
+ private:
+  MeasurementNoise noise_;
+  std::vector<double> draws_;
 };
 
 }  // namespace ppfxt::numeric

@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 
@@ -179,16 +180,47 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
   }
   // Tasks: up to lane_width runs of one law, stepped together (lane_simulation.hpp); a run's
-  // result does not depend on the runs it is grouped with, so neither do the records.
-  const auto width = static_cast<std::size_t>(lane_width(resolve_lane_isa(o.lanes)));
+  // result does not depend on the runs it is grouped with, so neither do the records. Block-major
+  // (the laws of one block of runs one after the other), so the block's noise tables, drawn once
+  // for all its laws, are alive for a few blocks at a time only.
+  const LaneIsa isa = resolve_lane_isa(o.lanes);
+  const auto width = static_cast<std::size_t>(lane_width(isa));
+  const std::size_t owned = jobs.size() / laws.size();
+  const std::size_t blocks = (owned + width - 1) / width;
   std::vector<std::vector<std::size_t>> groups;
-  for (std::size_t l = 0; l < laws.size(); ++l) {
-    for (std::size_t j = 0; j < jobs.size(); ++j) {
-      if (jobs[j].law != l) continue;
-      if (groups.empty() || groups.back().size() == width || jobs[groups.back()[0]].law != l) {
-        groups.emplace_back();
+  for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t l = 0; l < laws.size(); ++l) {
+      groups.emplace_back();
+      for (std::size_t p = b * width; p < std::min(owned, (b + 1) * width); ++p) {
+        groups.back().push_back(p * laws.size() + l);
       }
-      groups.back().push_back(j);
+    }
+  }
+  struct BlockNoise {
+    std::mutex lock;
+    std::vector<NoiseTable> tables;
+    std::size_t laws_left = 0;
+  };
+  std::vector<std::unique_ptr<BlockNoise>> block_noise(blocks);
+  for (auto& b : block_noise) {
+    b = std::make_unique<BlockNoise>();
+    b->laws_left = laws.size();
+  }
+  // Each law's reference (42) at the stage times, one table per distinct reference.
+  std::vector<std::unique_ptr<ReferenceTable>> reference_tables;
+  std::vector<const ReferenceTable*> law_table(laws.size(), nullptr);
+  if (isa != LaneIsa::off && !jobs.empty()) {
+    const MonteCarloDraw d0 = draw_run(sc, o.seed, jobs[0].index);
+    for (std::size_t l = 0; l < laws.size(); ++l) {
+      const Reference& r = law_reference(make_law(run_spec_for(sc, *laws[l], d0)));
+      for (const auto& t : reference_tables) {
+        if (t->reference() == r) law_table[l] = t.get();
+      }
+      if (!law_table[l]) {
+        reference_tables.push_back(
+            std::make_unique<ReferenceTable>(r, sc.sim.step, sc.sim.rk4_steps()));
+        law_table[l] = reference_tables.back().get();
+      }
     }
   }
   const double dt_out = sc.sim.step * sc.sim.output_every;
@@ -221,11 +253,28 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
       Envelope* e = &own[k];
       sinks.emplace_back([e](const Sample& s) { e->add(s.t, s.e1); });
     }
+    BlockNoise& noise = *block_noise[gi / laws.size()];
+    {
+      std::lock_guard lock(noise.lock);
+      if (noise.tables.empty() && isa != LaneIsa::off) {
+        for (std::size_t k = 0; k < n; ++k) {
+          noise.tables.emplace_back(draws[k].noise, sc.sim.horizon);
+        }
+      }
+    }
     for (std::size_t k = 0; k < n; ++k) {
       runs[k] = LaneRun{&made[k],      &draws[k].plant, &specs[k].funnel, draws[k].x1_0,
                         draws[k].x2_0, &options[k],     &sinks[k]};
+      if (isa != LaneIsa::off) {
+        runs[k].noise_table = &noise.tables[k];
+        runs[k].reference_table = law_table[law_index];
+      }
     }
     const std::vector<LaneRunResult> results = simulate_metrics_lanes(runs, o.lanes);
+    {
+      std::lock_guard lock(noise.lock);
+      if (--noise.laws_left == 0) std::vector<NoiseTable>().swap(noise.tables);
+    }
     for (std::size_t k = 0; k < n; ++k) {
       const RunMetrics& m = results[k].metrics;
       MonteCarloRecord& rec = records[group[k]];

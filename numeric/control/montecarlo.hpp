@@ -8,6 +8,9 @@
 // shards' records gives exactly the single-run campaign. The runs of one law are stepped together
 // by the lane step (MonteCarloOptions::lanes, numeric/control/lane_simulation.hpp); a run's record
 // depends on its own (seed, index) and on the step only, never on the runs it shares lanes with.
+// With the lane step a block of runs takes every law in turn: the block's measurement noise is
+// drawn once for all of them (NoiseTable) and the reference once for the campaign
+// (ReferenceTable), the values they would compute, bit for bit.
 // Throws std::invalid_argument (naming montecarlo.<key>) when the scenario has no [montecarlo]
 // section or an option is out of range; what the laws and the simulation throw propagates.
 #pragma once

@@ -119,8 +119,8 @@ class Runner {
     x[0] = x1_0, x[1] = x2_0;
     a_.init(x);
     double t = 0;
-    const auto n = static_cast<std::uint64_t>(std::llround(o_.horizon / o_.step));  // RK4 steps
-    if (o_.integrator == Integrator::rk4 && !sink_) samples_.reserve(n / o_.output_every + 2);
+    const std::uint64_t n = o_.rk4_steps();
+    if (o_.integrator == Integrator::rk4 && !sink_) samples_.reserve(o_.rk4_stored_rows() + 1);
     if (!record(t, x)) return finish(t);
     if (o_.integrator == Integrator::rk4) {
       odeint::runge_kutta4<State> stepper;

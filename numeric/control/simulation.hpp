@@ -20,6 +20,7 @@
 
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -51,6 +52,13 @@ struct SimOptions {
   std::atomic<double>* time_reached = nullptr;
   /// Measurement noise on the states the law sees (Monte Carlo campaigns; off by default).
   MeasurementNoise noise{};
+
+  /// The fixed steps of Integrator::rk4 over the horizon.
+  std::uint64_t rk4_steps() const noexcept {
+    return static_cast<std::uint64_t>(std::llround(horizon / step));
+  }
+  /// The rows the rk4 integrator stores when no step fails (t = 0 and every output_every-th).
+  std::uint64_t rk4_stored_rows() const noexcept { return rk4_steps() / output_every + 1; }
 };
 void validate(const SimOptions& o);
 

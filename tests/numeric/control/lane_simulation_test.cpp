@@ -251,6 +251,45 @@ TEST(LaneSimulation, RunsTheLaneStepDoesNotCoverTakeTheScalarStep) {
   }
 }
 
+TEST(LaneSimulation, TheCampaignsTablesChangeNoRunAndAreCheckedAgainstTheirRuns) {
+  const auto isas = available_isas();
+  if (isas.empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
+  const Scenario sc = sim2_with("0.3");
+  const RunSpec& law = *campaign_laws(sc).front();
+  Runs plain(sc, law, 11, {0, 1, 2}), tabled(sc, law, 11, {0, 1, 2});
+  ASSERT_TRUE(plain.options[0].noise.active()) << "the case needs Sim II's noise";
+  std::vector<NoiseTable> noise;
+  for (const SimOptions& o : tabled.options) noise.emplace_back(o.noise, sc.sim.horizon);
+  const ReferenceTable reference(law_reference(tabled.laws[0]), sc.sim.step, sc.sim.rk4_steps());
+  for (std::size_t k = 0; k < tabled.runs.size(); ++k) {
+    tabled.runs[k].noise_table = &noise[k];
+    tabled.runs[k].reference_table = &reference;
+  }
+  const auto a = simulate_metrics_lanes(plain.runs, isas.front());
+  const auto b = simulate_metrics_lanes(tabled.runs, isas.front());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].metrics.integral_u1_sq, b[k].metrics.integral_u1_sq) << k;
+    EXPECT_EQ(a[k].metrics.peak_abs_u1, b[k].metrics.peak_abs_u1) << k;
+    ASSERT_EQ(plain.rows[k].size(), tabled.rows[k].size());
+    for (std::size_t j = 0; j < plain.rows[k].size(); ++j) {
+      ASSERT_EQ(plain.rows[k][j].e1, tabled.rows[k][j].e1) << k << " " << j;
+      ASSERT_EQ(plain.rows[k][j].x1d, tabled.rows[k][j].x1d) << k << " " << j;
+    }
+  }
+  // Run 1's noise table given to run 0, and a table of another reference: refused.
+  Runs swapped(sc, law, 11, {0, 1});
+  swapped.runs[0].noise_table = &noise[1];
+  EXPECT_THROW(simulate_metrics_lanes(swapped.runs, isas.front()), std::logic_error);
+  Reference shifted = law_reference(tabled.laws[0]);
+  shifted.phase += 0.1;
+  const ReferenceTable wrong(shifted, sc.sim.step, sc.sim.rk4_steps());
+  Runs other(sc, law, 11, {0, 1});
+  for (LaneRun& r : other.runs) r.reference_table = &wrong;
+  EXPECT_THROW(simulate_metrics_lanes(other.runs, isas.front()), std::logic_error);
+  other.runs[0].reference_table = &reference;  // two tables in one group
+  EXPECT_THROW(simulate_metrics_lanes(other.runs, isas.front()), std::logic_error);
+}
+
 TEST(LaneSimulation, RefusesRunsOfDifferentLaws) {
   if (available_isas().empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
   const Scenario sc = sim2_with("0.3");

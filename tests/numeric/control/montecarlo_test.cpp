@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -261,28 +260,6 @@ TEST(MeasurementNoiseTest, OffIsBitIdenticalAndOnChangesTheRun) {
   EXPECT_NE(a1, c1);
   o.noise.period = 0;
   EXPECT_THROW(validate(o), std::invalid_argument);
-}
-
-TEST(MeasurementNoiseTest, HeldNoiseIsTheDrawOfEachTimeBitForBitInAnyOrder) {
-  const MeasurementNoise noise{1e-4, 1e-3, 1e-3, 5, 7};
-  HeldNoise held(noise);
-  // Runge-Kutta stage times of 1e-4 steps, a retried (halved) step that goes back in time, a
-  // jump over many periods and back, and t < 0.
-  const double times[] = {0.0,    0.00005, 0.00005, 0.0001, 0.00095, 0.001, 0.00105,
-                          0.0007, 0.0011,  0.0011,  5.0,    0.0012,  -1e-9, 0.0012};
-  for (double t : times) {
-    double a1, a2, b1, b2;
-    noise.at(t, a1, a2);
-    held.at(t, b1, b2);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a1), std::bit_cast<std::uint64_t>(b1)) << t;
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a2), std::bit_cast<std::uint64_t>(b2)) << t;
-  }
-  const MeasurementNoise off{0, 0, 1e-3, 5, 7};
-  HeldNoise none(off);
-  double n1 = 1, n2 = 1;
-  none.at(0.5, n1, n2);
-  EXPECT_EQ(n1, 0.0);
-  EXPECT_EQ(n2, 0.0);
 }
 
 TEST(MonteCarloSpecParse, BadRangesNameTheKeyAndTheConstraint) {
