@@ -112,7 +112,7 @@ std::string check_functions(const Style& st, const std::string& name, const std:
   os << "  return ";
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const std::string x = acc + std::string(fields[i].name);
-    os << (i ? " &&\n         " : "");
+    os << (i ? " &\n         " : "");
     if (fields[i].rule == lemmas::Rule::finite) {
       os << "ppfxt_in_box_abs(" << x << ")";
     } else {
@@ -255,8 +255,16 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
        << "(const ppfxt_pf_params& pf, const ppfxt_ubf_params& ubf, double t,\n"
        << "    double e1, EtaOut& out) noexcept {\n";
   }
+  // Every field inside the box is inside its domain (finite: |x| <= BOX_MAX; positive:
+  // [BOX_MIN, BOX_MAX]), so the field-by-field check runs only outside the box or for a t or e1
+  // that may be outside theirs.
   os << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu = 1.0;\n"
-     << "  if (" << kpre << name << "_invalid(pf, ubf, t, e1)) return PPFXT_INVALID_PARAMETER;\n"
+     << "  /* Inside the box every field is inside its domain: the fields are checked one by one\n"
+     << "   * only outside it, or where t or e1 may be outside theirs. */\n"
+     << "  const int box = " << ppre << pfn << "_in_box(pf) & " << upre << ubfn << "_in_box(ubf);\n"
+     << "  if (!(box & (t >= 0.0) & ppfxt_finite(t) & ppfxt_finite(e1)) &&\n"
+     << "      " << kpre << name << "_invalid(pf, ubf, t, e1))\n"
+     << "    return PPFXT_INVALID_PARAMETER;\n"
      << "  /* t = 0: K_l(0) = e0 - delta_l" << (as_printed ? "" : ", K_u(0) = e0 + delta_u")
      << " exactly; the sign of the distance is exact. */\n"
      << "  if (t == 0.0 && !(ppfxt_sum3(e1, -" << st.pf << "e0, " << st.pf
@@ -266,8 +274,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
        << "delta_u) > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
   }
   os << "  /* Outside the box the double K may overflow or underflow: all in long double. */\n"
-     << "  if (!(" << ppre << pfn << "_in_box(pf) && " << upre << ubfn << "_in_box(ubf)))\n"
-     << "    return " << kpre << name << "_slow(pf, ubf, t, e1, 0, 0.0, 0.0, out);\n"
+     << "  if (!box) return " << kpre << name << "_slow(pf, ubf, t, e1, 0, 0.0, 0.0, out);\n"
      << "  " << ppre << pfn << "(pf, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, " << amp
      << "dKu);\n"
      << "  {\n"
@@ -277,13 +284,13 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
      << "    if (!(sl > 0.0) || !(su > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
   if (u == UbfVariant::ppc) os << "    (void)ubf;\n";
   os << p.str("    ") << "  }\n";
-  const std::string guard_g = u == UbfVariant::ppc ? "gl >= PPFXT_TINY && gl <= PPFXT_HUGE"
-                                                   : "gl >= PPFXT_TINY && gu >= PPFXT_TINY";
+  const std::string guard_g = u == UbfVariant::ppc ? "(gl >= PPFXT_TINY) & (gl <= PPFXT_HUGE)"
+                                                   : "(gl >= PPFXT_TINY) & (gu >= PPFXT_TINY)";
   os << "  {\n"
-     << "    const int keep = ppfxt_finite(z1) && ppfxt_finite(eta1) && " << guard_g << ";\n"
-     << "    const int dk = !(t < " << st.pf << "Ts) || (" << st.fabs() << "(dKl) >= PPFXT_TINY && "
-     << st.fabs() << "(dKu) >= PPFXT_TINY);\n"
-     << "    if (!(keep && dk && ppfxt_finite(eta2))) {\n"
+     << "    const int keep = ppfxt_finite(z1) & ppfxt_finite(eta1) & " << guard_g << ";\n"
+     << "    const int dk = (!(t < " << st.pf << "Ts)) | ((" << st.fabs()
+     << "(dKl) >= PPFXT_TINY) & (" << st.fabs() << "(dKu) >= PPFXT_TINY));\n"
+     << "    if (!(keep & dk & ppfxt_finite(eta2))) {\n"
      << "      const int rc = " << kpre << name << "_slow(pf, ubf, t, e1, keep, z1, eta1, out);\n";
   if (!c)
     os << "      if (rc == PPFXT_OK && keep) {\n        out.Kl = Kl;\n        out.Ku = Ku;\n      "
@@ -342,13 +349,15 @@ const char* const kTypesRest =
     "/* DBL_MAX, the largest finite double (spelled out: this header needs only <math.h>). */\n"
     "#define PPFXT_DBL_MAX 1.7976931348623157e+308\n"
     "\n"
-    "static inline int ppfxt_finite(double x) { return x > -HUGE_VAL && x < HUGE_VAL; }\n"
+    "/* The tests below use & on their comparisons (each is 0 or 1), not &&: no branch per field on\n"
+    " * the kernels' hot path. */\n"
+    "static inline int ppfxt_finite(double x) { return (x > -HUGE_VAL) & (x < HUGE_VAL); }\n"
     "static inline int ppfxt_fits(long double x) {\n"
     "  return x >= -(long double)PPFXT_DBL_MAX && x <= (long double)PPFXT_DBL_MAX;\n"
     "}\n"
-    "static inline int ppfxt_in_box(double x) { return x >= PPFXT_BOX_MIN && x <= PPFXT_BOX_MAX; }\n"
+    "static inline int ppfxt_in_box(double x) { return (x >= PPFXT_BOX_MIN) & (x <= PPFXT_BOX_MAX); }\n"
     "static inline int ppfxt_in_box_abs(double x) {\n"
-    "  return x >= -PPFXT_BOX_MAX && x <= PPFXT_BOX_MAX;\n"
+    "  return (x >= -PPFXT_BOX_MAX) & (x <= PPFXT_BOX_MAX);\n"
     "}\n"
     "/* a + b + c, with the sign of the exact sum (two error-free sums; NaN if a partial sum\n"
     " * overflows). */\n"
