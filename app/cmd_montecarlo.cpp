@@ -196,7 +196,12 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
     bar->start("montecarlo");
   }
   mo.progress = bar.get();
-  numeric::MonteCarloResult res = numeric::run_montecarlo(sc, mo);
+  numeric::MonteCarloResult res;
+  try {
+    res = numeric::run_montecarlo(sc, mo);
+  } catch (const numeric::DrawnRunError& e) {
+    throw UsageError(e.what());
+  }
   if (bar) fmt::print(stderr, "\r\033[K");  // the bar line is not kept
   nlohmann::json j = montecarlo_report(cs, mo, res);
   if (dist) {

@@ -136,7 +136,11 @@ int run_simulate(const SimulateOptions& o) {
     const std::uint64_t seed =
         parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
                     "seed of the Monte Carlo campaign");
-    sc = numeric::montecarlo_scenario(sc, seed, index);
+    try {
+      sc = numeric::montecarlo_scenario(sc, seed, index);
+    } catch (const numeric::DrawnRunError& e) {
+      throw UsageError(e.what());
+    }
   }
   const auto threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));

@@ -26,10 +26,26 @@ namespace {
 /// A model file read, checked for its structure and compiled once per bind_model_laws.
 struct LoadedModel {
   symbolic::Model model;
-  numeric::AxiomModel axioms;
+  std::shared_ptr<const numeric::AxiomModel> axioms;
   std::shared_ptr<const numeric::ModelKernel> kernel;
   std::set<std::vector<double>> checked;  ///< the params[] whose axioms held already
 };
+
+/// "AXIOM VERDICT: EVIDENCE" of the first axiom of `ppfxt model check` that neither holds nor is
+/// certified at the values p, or "" when every one does.
+std::string failed_axiom(const numeric::AxiomModel& axioms, const std::vector<double>& p) {
+  numeric::AxiomModel a = axioms;
+  for (std::size_t i = 0; i < p.size(); ++i) a.values[i] = Ball(p[i]);
+  numeric::RunContext ctx;
+  for (const auto& spec : numeric::model_axiom_specs(a)) {
+    const numeric::ClaimRecord r = numeric::Registry::run_one(spec, ctx);
+    const numeric::Verdict v = r.verdict();
+    if (v != numeric::Verdict::holds && v != numeric::Verdict::certified) {
+      return fmt::format("{} {}: {}", spec.id, numeric::verdict_name(v), r.result.evidence);
+    }
+  }
+  return "";
+}
 
 std::shared_ptr<const numeric::ModelKernel> compile_kernel(const symbolic::Model& m) {
   const auto lib = symbolic::load_runtime_library(symbolic::generate_model_runtime_source(m));
@@ -111,18 +127,17 @@ void bind_run(numeric::Scenario& sc, numeric::RunSpec& run, LoadedModel& lm) {
   }
   // Every axiom of `ppfxt model check`, at this run's values (once per distinct values).
   if (!lm.checked.count(p)) {
-    numeric::AxiomModel a = lm.axioms;
-    for (std::size_t i = 0; i < p.size(); ++i) a.values[i] = Ball(p[i]);
-    numeric::RunContext ctx;
-    for (const auto& spec : numeric::model_axiom_specs(a)) {
-      const numeric::ClaimRecord r = numeric::Registry::run_one(spec, ctx);
-      const numeric::Verdict v = r.verdict();
-      if (v != numeric::Verdict::holds && v != numeric::Verdict::certified) {
-        fail(fmt::format("{} {}: {}", spec.id, numeric::verdict_name(v), r.result.evidence));
-      }
-    }
+    if (const std::string why = failed_axiom(*lm.axioms, p); !why.empty()) fail(why);
     lm.checked.insert(p);
   }
+  // The same at another e1(0), for a campaign that draws it.
+  law->check_axioms = [axioms = lm.axioms, params = law->params, initial = m.initial](double e) {
+    std::vector<double> q = params;
+    q[initial] = e;
+    if (const std::string why = failed_axiom(*axioms, q); !why.empty()) {
+      throw std::invalid_argument(why);
+    }
+  };
   const double Ts = p[m.settling];
   if (lm.kernel->funnel(p.data(), Ts, Ks) != 0) fail("K_l(Ts), K_u(Ts) have no finite value");
   run.funnel.params.Ts = Ts;
@@ -143,7 +158,7 @@ void bind_model_laws(numeric::Scenario& sc) {
       LoadedModel lm;
       try {
         lm.model = symbolic::read_model_file(run.model_file);
-        lm.axioms = axiom_model(lm.model);
+        lm.axioms = std::make_shared<const numeric::AxiomModel>(axiom_model(lm.model));
         lm.kernel = compile_kernel(lm.model);
       } catch (const std::exception& e) {
         throw std::invalid_argument(fmt::format("{}:{}: law.model {}: {}", sc.source,

@@ -5,7 +5,8 @@
 // it (symbolic/model_runtime.hpp). Per run: its params[] (the rule of scenario.hpp), then
 // e1(0) inside the model's funnel at t = 0 (the compiled K_l(0), K_u(0)) and every axiom of
 // `ppfxt model check` (numeric/claims/model_axioms.hpp) at the run's values; then
-// proposed.model_law and funnel.model are set, and funnel.params.Ts, einf_l = -K_l(Ts),
+// proposed.model_law and funnel.model are set (with ModelLaw::check_axioms, the same check at
+// another e1(0), for a campaign's drawn starts), and funnel.params.Ts, einf_l = -K_l(Ts),
 // einf_u = K_u(Ts) (the metrics' Ts and residual band) are the model's.
 // Throws std::invalid_argument (exit 2) with "SCENARIO:LINE: law.model: ..." when the model file
 // is malformed, a parameter has no single value, an axiom fails or is undecided (its id and

@@ -46,6 +46,77 @@ std::optional<double> opt_of(const nlohmann::json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
 }
 
+/// "montecarlo run I (seed S) draws e1(0) = ..., where the model M of run L breaks an axiom: WHY".
+std::string drawn_run_failure(const RunSpec& law, const ModelLaw& m, std::uint64_t seed,
+                              std::uint64_t index, double e0, const std::string& why) {
+  return fmt::format(
+      "montecarlo run {} (seed {}) draws e1(0) = x1(0) - x1d(0) = {:.17g}, where the model {} of "
+      "run {} breaks an axiom: {} (narrow montecarlo.x1 to where the model's funnel holds)",
+      index, seed, e0, m.kernel->name, law.name, why);
+}
+
+/// The axioms of a model law at one drawn run's e1(0) (where it is not the scenario's own, which
+/// the binding checked); DrawnRunError naming the run where one fails.
+void check_model_axioms_of_draw(const RunSpec& law, const RunSpec& drawn, std::uint64_t seed,
+                                std::uint64_t index) {
+  const ModelLaw* m = drawn.funnel.model.get();
+  if (!m || drawn.funnel.params.e0 == law.funnel.params.e0) return;
+  const double e0 = drawn.funnel.params.e0;
+  if (!m->check_axioms) {
+    throw DrawnRunError(fmt::format(
+        "montecarlo run {}: run {}: its model's axioms cannot be checked at the drawn e1(0): "
+        "leave montecarlo.x1 out",
+        index, law.name));
+  }
+  try {
+    m->check_axioms(e0);
+  } catch (const std::invalid_argument& e) {
+    throw DrawnRunError(drawn_run_failure(law, *m, seed, index, e0, e.what()));
+  }
+}
+
+/// A model law's axioms (ModelLaw::check_axioms) at the e1(0) of every owned run of the
+/// campaign, each distinct value once, before any run is simulated; std::invalid_argument naming
+/// the first run whose e1(0) breaks one.
+void check_model_axioms_of_draws(const Scenario& sc, const std::vector<const RunSpec*>& laws,
+                                 const std::vector<Job>& jobs, const MonteCarloOptions& o) {
+  for (const RunSpec* law : laws) {
+    const ModelLaw* model = law->funnel.model.get();
+    if (!model) continue;
+    std::map<double, std::uint64_t> first_run;  // e1(0) -> the first run drawing it
+    for (const Job& j : jobs) {
+      if (laws[j.law] != law) continue;
+      first_run.emplace(run_spec_for(sc, *law, draw_run(sc, o.seed, j.index)).funnel.params.e0,
+                        j.index);
+    }
+    if (first_run.size() == 1 && first_run.begin()->first == law->funnel.params.e0) continue;
+    if (!model->check_axioms) {
+      throw DrawnRunError("montecarlo: run " + law->name + ": its model's axioms cannot be " +
+                          "checked at the drawn e1(0): leave montecarlo.x1 out");
+    }
+    const std::vector<std::pair<double, std::uint64_t>> values(first_run.begin(), first_run.end());
+    std::vector<std::string> failure(values.size());
+    run_tasks(worker_count(o.threads, values.size()), values.size(), [&](std::uint64_t k) {
+      try {
+        model->check_axioms(values[k].first);
+      } catch (const std::invalid_argument& e) {
+        failure[k] = e.what();
+      }
+    });
+    std::size_t first = values.size();  // the failing value of the lowest run index
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (!failure[k].empty() &&
+          (first == values.size() || values[k].second < values[first].second)) {
+        first = k;
+      }
+    }
+    if (first < values.size()) {
+      throw DrawnRunError(drawn_run_failure(*law, *model, o.seed, values[first].second,
+                                            values[first].first, failure[first]));
+    }
+  }
+}
+
 }  // namespace
 
 double draw_value(const ParamRange& r, SampleStream& s) {
@@ -147,7 +218,10 @@ Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64
   out.x2_0 = d.x2_0;
   out.sim.noise = d.noise;
   out.runs.clear();
-  for (const RunSpec* l : campaign_laws(sc)) out.runs.push_back(run_spec_for(sc, *l, d));
+  for (const RunSpec* l : campaign_laws(sc)) {
+    out.runs.push_back(run_spec_for(sc, *l, d));
+    check_model_axioms_of_draw(*l, out.runs.back(), seed, index);
+  }
   out.figures.clear();
   for (const auto& f : sc.figures) {
     const bool all_present = std::all_of(f.runs.begin(), f.runs.end(), [&](const std::string& n) {
@@ -163,6 +237,7 @@ RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
                      std::uint64_t index, LaneIsa lanes) {
   const MonteCarloDraw d = draw_run(sc, seed, index);
   const RunSpec spec = run_spec_for(sc, law, d);
+  check_model_axioms_of_draw(law, spec, seed, index);
   SimOptions o = sc.sim;
   o.noise = d.noise;
   return simulate_in_lane(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, o, lanes);
@@ -179,6 +254,7 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     if (!o.shard.owns(i)) continue;
     for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
   }
+  check_model_axioms_of_draws(sc, laws, jobs, o);
   // Tasks: up to lane_width runs of one law, stepped together (lane_simulation.hpp); a run's
   // result does not depend on the runs it is grouped with, so neither do the records. Block-major
   // (the laws of one block of runs one after the other), so the block's noise tables, drawn once

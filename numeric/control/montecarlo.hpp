@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -94,12 +95,20 @@ struct MonteCarloResult {
   std::vector<Envelope> envelopes;        ///< one per law
 };
 
-/// Runs the campaign's owned runs (every law each).
+/// A drawn run whose e1(0) is where a model law's axiom fails (or cannot be checked): bad input,
+/// named by run index, seed, e1(0), model and axiom with its evidence.
+struct DrawnRunError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Runs the campaign's owned runs (every law each). A model law's axioms
+/// (ModelLaw::check_axioms) are checked at every distinct drawn e1(0) first, before any run:
+/// DrawnRunError for the lowest run index where one fails.
 MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o);
 
 /// The scenario of run `index` of the campaign: the drawn plant, initial state and noise, the
 /// campaign's laws with their funnels rebuilt, and the figures whose runs are all among them
-/// (`ppfxt simulate SCENARIO --montecarlo-run I`).
+/// (`ppfxt simulate SCENARIO --montecarlo-run I`); DrawnRunError as run_montecarlo.
 Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64_t index);
 
 /// Re-simulates run `index` of law `law` with its samples (for the CSV of the worst run), by the

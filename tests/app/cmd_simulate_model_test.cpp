@@ -4,7 +4,7 @@
 // exp x ubf29 runs; the kernel's cache entry is reused by a second run (the .so's modification
 // time unchanged); a broken model is refused with exit 2 naming the axiom it breaks; conflicting
 // keys and a missing compiler are exit 2 naming the file and line or the compiler; montecarlo runs
-// a model scenario.
+// a model scenario, and refuses one whose drawn e1(0) leaves the model's funnel, before any run.
 #include <sys/stat.h>
 
 #include <cmath>
@@ -215,6 +215,41 @@ TEST(MontecarloModel, RunsAModelScenario) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir.path / "mc" / "montecarlo.json"));
   EXPECT_EQ(j["runs"], 2);
+}
+
+TEST(MontecarloModel, ADrawnStartWhereTheModelBreaksAnAxiomIsRefusedBeforeAnyRun) {
+  ModelEnv env;
+  TempDir dir;
+  copy_model(dir, "tests/app/data/models/fixed_lower.toml", "fixed_lower.toml");
+  const std::string text =
+      replaced(with_model(scenario_text("sim2.toml"), "fixed_lower.toml", "ubf = \"ubf29\""),
+               kShortHorizon, "horizon = 1.5");
+  put(dir.path / "mc.toml", text);
+  // The scenario's own e1(0) is inside the model's funnel: simulate runs it.
+  auto r = run_ppfxt({"simulate", "mc.toml", "--out", "sim"}, dir.path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 40 draws of x1 in [-0.52, -0.32] put some e1(0) below K_l(0) = -0.32.
+  r = run_ppfxt({"montecarlo", "mc.toml", "--runs", "40", "--out", "mc"}, dir.path);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("model.initial_inside"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("draws e1(0)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("montecarlo.x1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path / "mc"));
+  // The run the message names is refused by simulate --montecarlo-run too.
+  const auto at = r.err.find("montecarlo run ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string index = r.err.substr(at + 15, r.err.find(' ', at + 15) - (at + 15));
+  const auto one =
+      run_ppfxt({"simulate", "mc.toml", "--montecarlo-run", index, "--out", "one"}, dir.path);
+  EXPECT_EQ(one.exit_code, 2) << one.err;
+  EXPECT_NE(one.err.find("model.initial_inside"), std::string::npos) << one.err;
+  EXPECT_FALSE(fs::exists(dir.path / "one"));
+  // With x1 drawn where the funnel holds, the campaign runs.
+  put(dir.path / "narrow.toml",
+      replaced(text, "x1 = { dist = \"uniform\", lo = -0.52, hi = -0.32 }",
+               "x1 = { dist = \"uniform\", lo = -0.47, hi = -0.32 }"));
+  r = run_ppfxt({"montecarlo", "narrow.toml", "--runs", "8", "--out", "mc2"}, dir.path);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 }  // namespace
