@@ -46,38 +46,39 @@ std::optional<double> opt_of(const nlohmann::json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
 }
 
-/// "montecarlo run I (seed S) draws e1(0) = ..., where the model M of run L breaks an axiom: WHY".
-std::string drawn_run_failure(const RunSpec& law, const ModelLaw& m, std::uint64_t seed,
-                              std::uint64_t index, double e0, const std::string& why) {
-  return fmt::format(
-      "montecarlo run {} (seed {}) draws e1(0) = x1(0) - x1d(0) = {:.17g}, where the model {} of "
-      "run {} breaks an axiom: {} (narrow montecarlo.x1 to where the model's funnel holds)",
-      index, seed, e0, m.kernel->name, law.name, why);
-}
-
-/// The axioms of a model law at one drawn run's e1(0) (where it is not the scenario's own, which
-/// the binding checked); DrawnRunError naming the run where one fails.
-void check_model_axioms_of_draw(const RunSpec& law, const RunSpec& drawn, std::uint64_t seed,
-                                std::uint64_t index) {
-  const ModelLaw* m = drawn.funnel.model.get();
-  if (!m || drawn.funnel.params.e0 == law.funnel.params.e0) return;
-  const double e0 = drawn.funnel.params.e0;
-  if (!m->check_axioms) {
+/// A model law's axioms (ModelLaw::check_axioms) at run `index`'s drawn e1(0) = e0;
+/// DrawnRunError naming the run, its e1(0), the model and the axiom where one fails, or where
+/// the model cannot be checked.
+void check_model_axioms_at(const RunSpec& law, const ModelLaw& m, double e0, std::uint64_t seed,
+                           std::uint64_t index) {
+  if (!m.check_axioms) {
     throw DrawnRunError(fmt::format(
         "montecarlo run {}: run {}: its model's axioms cannot be checked at the drawn e1(0): "
         "leave montecarlo.x1 out",
         index, law.name));
   }
   try {
-    m->check_axioms(e0);
+    m.check_axioms(e0);
   } catch (const std::invalid_argument& e) {
-    throw DrawnRunError(drawn_run_failure(law, *m, seed, index, e0, e.what()));
+    throw DrawnRunError(fmt::format(
+        "montecarlo run {} (seed {}) draws e1(0) = x1(0) - x1d(0) = {:.17g}, where the model {} of "
+        "run {} breaks an axiom: {} (narrow montecarlo.x1 to where the model's funnel holds)",
+        index, seed, e0, m.kernel->name, law.name, e.what()));
   }
 }
 
-/// A model law's axioms (ModelLaw::check_axioms) at the e1(0) of every owned run of the
-/// campaign, each distinct value once, before any run is simulated; std::invalid_argument naming
-/// the first run whose e1(0) breaks one.
+/// check_model_axioms_at for one drawn run of `law`, where its e1(0) is not the scenario's own
+/// (the binding checked that one).
+void check_model_axioms_of_draw(const RunSpec& law, const RunSpec& drawn, std::uint64_t seed,
+                                std::uint64_t index) {
+  const ModelLaw* m = drawn.funnel.model.get();
+  if (m && drawn.funnel.params.e0 != law.funnel.params.e0) {
+    check_model_axioms_at(law, *m, drawn.funnel.params.e0, seed, index);
+  }
+}
+
+/// check_model_axioms_at for every owned run of the campaign, each distinct e1(0) once (in
+/// parallel), before any run is simulated; the DrawnRunError of the lowest failing run index.
 void check_model_axioms_of_draws(const Scenario& sc, const std::vector<const RunSpec*>& laws,
                                  const std::vector<Job>& jobs, const MonteCarloOptions& o) {
   for (const RunSpec* law : laws) {
@@ -89,31 +90,25 @@ void check_model_axioms_of_draws(const Scenario& sc, const std::vector<const Run
       first_run.emplace(run_spec_for(sc, *law, draw_run(sc, o.seed, j.index)).funnel.params.e0,
                         j.index);
     }
-    if (first_run.size() == 1 && first_run.begin()->first == law->funnel.params.e0) continue;
-    if (!model->check_axioms) {
-      throw DrawnRunError("montecarlo: run " + law->name + ": its model's axioms cannot be " +
-                          "checked at the drawn e1(0): leave montecarlo.x1 out");
-    }
+    first_run.erase(law->funnel.params.e0);  // checked by the binding
     const std::vector<std::pair<double, std::uint64_t>> values(first_run.begin(), first_run.end());
-    std::vector<std::string> failure(values.size());
+    std::vector<std::optional<DrawnRunError>> failure(values.size());
     run_tasks(worker_count(o.threads, values.size()), values.size(), [&](std::uint64_t k) {
       try {
-        model->check_axioms(values[k].first);
-      } catch (const std::invalid_argument& e) {
-        failure[k] = e.what();
+        check_model_axioms_at(*law, *model, values[k].first, o.seed, values[k].second);
+      } catch (const DrawnRunError& e) {
+        failure[k] = e;
       }
     });
-    std::size_t first = values.size();  // the failing value of the lowest run index
+    const DrawnRunError* first = nullptr;  // of the lowest run index
+    std::uint64_t first_index = 0;
     for (std::size_t k = 0; k < values.size(); ++k) {
-      if (!failure[k].empty() &&
-          (first == values.size() || values[k].second < values[first].second)) {
-        first = k;
+      if (failure[k] && (!first || values[k].second < first_index)) {
+        first = &*failure[k];
+        first_index = values[k].second;
       }
     }
-    if (first < values.size()) {
-      throw DrawnRunError(drawn_run_failure(*law, *model, o.seed, values[first].second,
-                                            values[first].first, failure[first]));
-    }
+    if (first) throw *first;
   }
 }
 
