@@ -79,6 +79,8 @@ class TreeBuilder {
       const std::string f = GiNaC::ex_to<GiNaC::function>(e).get_name();
       if (f == "exp") {
         n.op = proof::ExprOp::exp;
+      } else if (f == symbolic::kModelExpm1) {
+        n.op = proof::ExprOp::expm1;
       } else if (f == "log") {
         n.op = proof::ExprOp::log;
       } else if (f == "tanh") {

@@ -107,16 +107,55 @@ ex pf_stable(PfVariant v, PfSide side, bool as_printed) {
 
 ex pf_stable_dt(PfVariant v, PfSide side, bool as_printed) {
   const auto& s = syms();
-  if (v == PfVariant::exp) {
-    const ex k = pf_stable(v, side, as_printed);
-    return k.diff(s.t) - k.diff(s.tau);
+  return pf_time_derivative(pf_stable(v, side, as_printed), s.t, s.tau, s.Ts);
+}
+
+namespace {
+// Replaces every product q t / tau (q free of t and tau) by (q / c) X, where c is q without its
+// rational factor; fails (ok = false) when two products have different c.
+struct RatioToSymbol : GiNaC::map_function {
+  const GiNaC::symbol &t, &tau;
+  const GiNaC::ex X;
+  GiNaC::ex c;
+  bool found = false, ok = true;
+  RatioToSymbol(const GiNaC::symbol& t_, const GiNaC::symbol& tau_, const GiNaC::ex& X_)
+      : t(t_), tau(tau_), X(X_) {}
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::mul>(e) && e.has(t)) {
+      const ex q = e * tau / t;
+      if (!q.has(t) && !q.has(tau)) {
+        numeric k = 1;
+        ex rest = 1;
+        if (GiNaC::is_a<numeric>(q)) {
+          k = GiNaC::ex_to<numeric>(q);
+        } else if (!GiNaC::is_a<GiNaC::mul>(q)) {
+          rest = q;
+        } else {
+          for (std::size_t i = 0; i < q.nops(); ++i) {
+            if (GiNaC::is_a<numeric>(q.op(i))) {
+              k *= GiNaC::ex_to<numeric>(q.op(i));
+            } else {
+              rest *= q.op(i);
+            }
+          }
+        }
+        if (found && !rest.is_equal(c)) ok = false;
+        found = true;
+        c = rest;
+        return k * X;
+      }
+    }
+    return e.map(*this);
   }
-  // K = A g(x) + K_inf with x = a t / tau, so dK/dt = A g'(x) x' with x' = a Ts / tau^2
-  // (one term, no cancellation between the partial derivatives in t and tau).
-  const SideParams p = side_params(v, side, as_printed);
+};
+}  // namespace
+
+ex pf_time_derivative(const ex& K, const GiNaC::symbol& t, const GiNaC::symbol& tau, const ex& Ts) {
   const GiNaC::realsymbol X("x");
-  const ex dg = stable_shape(v, X, p.b_shape, p.b_const).diff(X);
-  return (p.A * dg).subs(X == p.a * s.t / s.tau) * (p.a * s.Ts / GiNaC::pow(s.tau, 2));
+  RatioToSymbol to_x(t, tau, X);
+  const ex k_of_x = to_x(K);
+  if (!to_x.found || !to_x.ok || k_of_x.has(t) || k_of_x.has(tau)) return K.diff(t) - K.diff(tau);
+  return k_of_x.diff(X).subs(X == to_x.c * t / tau) * (to_x.c * Ts / GiNaC::pow(tau, 2));
 }
 
 namespace {

@@ -55,8 +55,17 @@ GiNaC::ex pf_template(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed)
 /// sech/csch/coth are written with exp(-x) and expm1, x = a t / tau.
 GiNaC::ex pf_stable(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed);
 
-/// dK/dt of pf_stable (d/dt = partial_t - partial_tau).
+/// dK/dt of pf_stable: pf_time_derivative of it.
 GiNaC::ex pf_stable_dt(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed);
+
+/// dK/dt on the branch t < Ts of a funnel side K written in t and tau = Ts - t (the built-in
+/// pf_stable and a model file's K_l, K_u alike, so both print the same operations). When t and
+/// tau enter K only through one ratio x = c t / tau (c free of t and tau; each occurrence a
+/// rational multiple of x), the chain rule dK/dt = dK/dx * c Ts / tau^2: one term, no
+/// cancellation between the partial derivatives in t and tau. Otherwise
+/// dK/dt = partial_t K - partial_tau K. `Ts` is the settling time's symbol.
+GiNaC::ex pf_time_derivative(const GiNaC::ex& K, const GiNaC::symbol& t, const GiNaC::symbol& tau,
+                             const GiNaC::ex& Ts);
 
 /// Residual pf_stable - pf_template (derivative: pf_stable_dt - d/dt pf_template) after
 /// substituting tau = Ts - t, a = x (Ts - t)/t and writing every exponential as a monomial in

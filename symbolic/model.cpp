@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <toml++/toml.h>
 
@@ -25,8 +26,29 @@ const char* const kKeys[] = {"name",  "parameters",    "settling_time", "initial
 /// Names a parameter may not take: the model's own symbols and the generated code's locals.
 const char* const kReserved[] = {"t",  "s_l", "s_u", "e1",  "tau",    "sl", "su",
                                  "Kl", "Ku",  "dKl", "dKu", "params", "out"};
-/// The functions an expression may call (the code generator prints exactly these).
-const char* const kFunctions[] = {"exp", "log", "tanh", "cosh", "sinh"};
+/// The functions an expression may call (the code generator prints exactly these): the name in
+/// a model file and GiNaC's name of the function it reads as.
+struct ModelFunction {
+  const char* file;
+  const char* ginac;
+};
+const ModelFunction kFunctions[] = {{"exp", "exp"},   {"expm1", kModelExpm1}, {"log", "log"},
+                                    {"tanh", "tanh"}, {"cosh", "cosh"},       {"sinh", "sinh"}};
+/// The names of kFunctions for messages.
+constexpr const char* kFunctionList = "exp, expm1, log, sqrt, tanh, cosh, sinh";
+
+/// GiNaC's default functions with expm1(x) read as expm1_fn(x) (and expm1_fn unknown).
+const GiNaC::prototype_table& model_reader() {
+  static const GiNaC::prototype_table table = [] {
+    GiNaC::prototype_table p = GiNaC::get_default_reader();
+    const auto f = p.find({kModelExpm1, 1});
+    if (f == p.end()) throw std::logic_error("model reader: expm1_fn is not registered");
+    p[{"expm1", 1}] = f->second;
+    p.erase(f);  // a file names it expm1 only
+    return p;
+  }();
+  return table;
+}
 /// The longest numerator or denominator of an exact ratio string, in decimal digits (keeps the
 /// constants a reader can check by eye; any longer one is an error naming the key).
 constexpr std::size_t kMaxRatioDigits = 40;
@@ -92,8 +114,8 @@ std::string first_disallowed(const ex& e, const std::set<std::string>& allowed) 
   if (GiNaC::is_a<GiNaC::function>(e)) {
     const std::string f = GiNaC::ex_to<GiNaC::function>(e).get_name();
     bool ok = false;
-    for (const char* k : kFunctions) ok = ok || f == k;
-    if (!ok) return "the function '" + f + "' (allowed: exp, log, sqrt, tanh, cosh, sinh)";
+    for (const ModelFunction& k : kFunctions) ok = ok || f == k.ginac;
+    if (!ok) return "the function '" + f + "' (allowed: " + kFunctionList + ")";
   } else if (GiNaC::is_a<GiNaC::constant>(e)) {
     std::ostringstream os;
     os << "the constant '" << e << "' (not allowed)";
@@ -160,7 +182,7 @@ std::string parse_message(const std::string& what) {
 }
 
 bool try_parse(const GiNaC::symtab& table, const std::string& txt, ex& e, std::string& why) {
-  GiNaC::parser reader(table, true);
+  GiNaC::parser reader(table, true, model_reader());
   try {
     e = reader(txt);
     return true;
@@ -250,8 +272,8 @@ Model parse_model(const std::string& text, const std::string& source) {
                    "' is reserved (t, s_l, s_u and the "
                    "generated code's names)");
     }
-    for (const char* f : kFunctions) {
-      if (*s == f || *s == std::string("sqrt")) {
+    for (const ModelFunction& f : kFunctions) {
+      if (*s == f.file || *s == f.ginac || *s == std::string("sqrt")) {
         r.fail(line_of(e), "parameters", "'" + *s + "' is the name of a function");
       }
     }

@@ -12,7 +12,8 @@
 //   [values]                    one entry per parameter: a number, an exact ratio string
 //                               ("1/7"), or a range [lo, hi] (numbers or ratio strings, lo <= hi)
 // Expressions are read by GiNaC's parser (its syntax: + - * / ^, parentheses, integer and ratio
-// constants, exp, log, sqrt, tanh, cosh, sinh) with the symbols t, s_l, s_u and the parameters;
+// constants, exp, expm1, log, sqrt, tanh, cosh, sinh; expm1(x) = exp(x) - 1 without
+// cancellation, read as symbolic::expm1_fn) with the symbols t, s_l, s_u and the parameters;
 // decimal constants are refused (write 1/20, not 0.05: the expressions are exact). The funnel
 // expressions may use t and the parameters, the barrier s_l, s_u, e1 and the parameters.
 // Throws ModelError ("FILE:LINE[:COLUMN]: key: what") on every malformed input.
@@ -26,6 +27,9 @@
 #include <vector>
 
 namespace ppfxt::symbolic {
+
+/// GiNaC's name of the function a model file's expm1(x) reads as (derivation.hpp: expm1_fn).
+inline constexpr const char* kModelExpm1 = "expm1_fn";
 
 /// A malformed model file; what() starts with "FILE:LINE:" (and the column for expressions).
 struct ModelError : std::invalid_argument {

@@ -250,8 +250,8 @@ ModelLayers model_layers(const Model& m) {
   ModelLayers L;
   L.Kl = pf(m.lower);
   L.Ku = pf(m.upper);
-  L.dKl = L.Kl.diff(s.t) - L.Kl.diff(s.tau);
-  L.dKu = L.Ku.diff(s.t) - L.Ku.diff(s.tau);
+  L.dKl = pf_time_derivative(L.Kl, s.t, s.tau, Ts);
+  L.dKu = pf_time_derivative(L.Ku, s.t, s.tau, Ts);
   L.z1 = m.barrier.subs(GiNaC::exmap{{m.s_l, s.sl}, {m.s_u, s.su}, {m.e1, s.e1}});
   const ex dsl = L.z1.diff(s.sl), dsu = L.z1.diff(s.su);
   L.eta1 = L.z1.diff(s.e1) + dsl - dsu;

@@ -2,7 +2,9 @@
 // of (31) for the user's funnel K_l, K_u and barrier z1(s_l, s_u), printed by the same
 // two-layer derivation and CSE printer as the built-in kernels (symbolic/codegen.hpp):
 //   PF layer   K_l, K_u in t and tau = Ts - t (every Ts - t of the model written as tau), their
-//              derivatives dK/dt = dK/dt|_tau - dK/dtau|_t; t >= Ts: K_settled, dK/dt = 0;
+//              derivatives dK/dt by pf_time_derivative (derivation.hpp: the chain rule through
+//              x = c t / tau where K has one such ratio, as the built-in PFs, else
+//              dK/dt|_tau - dK/dtau|_t); t >= Ts: K_settled, dK/dt = 0;
 //   UBF layer  z1, eta1 = dz1/de1 + dz1/ds_l - dz1/ds_u, eta2 = -dz1/ds_l dK_l/dt + dz1/ds_u
 //   dK_u/dt.
 // The header declares

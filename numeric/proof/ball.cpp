@@ -154,6 +154,7 @@ Ball operator/(const Ball& a, const Ball& b) {
   }
 PPFXT_BALL_UNARY(sqrt, arb_sqrtpos)  // see ball.hpp: sqrt of the nonnegative part
 PPFXT_BALL_UNARY(exp, arb_exp)
+PPFXT_BALL_UNARY(expm1, arb_expm1)
 PPFXT_BALL_UNARY(log, arb_log)
 PPFXT_BALL_UNARY(sin, arb_sin)
 PPFXT_BALL_UNARY(cos, arb_cos)

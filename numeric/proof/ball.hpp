@@ -150,6 +150,7 @@ class Ball {
   friend Ball pow(const Ball& base, const Ball& exponent);
   friend Ball pow(const Ball& base, int exponent);
   friend Ball exp(const Ball& a);
+  friend Ball expm1(const Ball& a);
   friend Ball log(const Ball& a);
   friend Ball sin(const Ball& a);
   friend Ball cos(const Ball& a);

@@ -41,6 +41,8 @@ Ball eval_node(const ExprTree& e, int id, const std::vector<Ball>& vars) {
     }
     case ExprOp::exp:
       return exp(kid(0));
+    case ExprOp::expm1:
+      return expm1(kid(0));
     case ExprOp::log:
       return log(kid(0));
     case ExprOp::tanh:

@@ -1,10 +1,11 @@
 // Arb enclosure of an expression tree: the GiNaC-free form of a model file's expression
 // (symbolic/model.hpp; app/cmd_model.cpp converts GiNaC's tree into it). Nodes: exact rational
 // constants, variables by index, sums, products, powers (integer exponents by repeated
-// multiplication, others by arb_pow: base > 0 required, else the ball is not finite), exp, log,
-// tanh, cosh, sinh (sqrt arrives as the power 1/2). eval_ball encloses the value for every point
-// of the variables' balls (ppfxt::Ball semantics); a non-finite ball means "no bound" (a pole or
-// log/pow of a ball reaching 0 or below). Throws std::invalid_argument on a malformed tree.
+// multiplication, others by arb_pow: base > 0 required, else the ball is not finite), exp,
+// expm1, log, tanh, cosh, sinh (sqrt arrives as the power 1/2). eval_ball encloses the value for
+// every point of the variables' balls (ppfxt::Ball semantics); a non-finite ball means "no bound"
+// (a pole or log/pow of a ball reaching 0 or below). Throws std::invalid_argument on a malformed
+// tree.
 #pragma once
 
 #include <string>
@@ -14,7 +15,7 @@
 
 namespace ppfxt::proof {
 
-enum class ExprOp { constant, var, add, mul, pow, exp, log, tanh, cosh, sinh };
+enum class ExprOp { constant, var, add, mul, pow, exp, expm1, log, tanh, cosh, sinh };
 
 struct ExprNode {
   ExprOp op = ExprOp::constant;

@@ -55,6 +55,44 @@ TEST(Derivation, ChainRuleEqualsDirectDerivative) {
   }
 }
 
+// pf_time_derivative's two paths, each against the known derivative and the plain rule.
+TEST(Derivation, TimeDerivativeTakesTheChainRuleThroughOneRatioOnly) {
+  const auto& s = syms();
+  const ex x = s.a_l * s.t / s.tau;
+  // dK/dt minus the expected derivative at t = 3/10, Ts = 6/5 (tau = 9/10), a = 1, 2, b = 1/2,
+  // to GiNaC's default 17 digits at least (the exponentials do not combine symbolically).
+  auto residual = [&](const ex& K, const ex& expected) {
+    const ex dt = pf_time_derivative(K, s.t, s.tau, s.Ts);
+    const GiNaC::exmap at{{s.t, GiNaC::numeric(3, 10)},
+                          {s.tau, GiNaC::numeric(9, 10)},
+                          {s.Ts, GiNaC::numeric(6, 5)},
+                          {s.a_l, 1},
+                          {s.a_u, 2},
+                          {s.b_l, GiNaC::numeric(1, 2)}};
+    const ex d = GiNaC::evalf((dt - expected).subs(at));
+    return GiNaC::is_a<GiNaC::numeric>(d) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(d)) < 1e-14;
+  };
+  // One ratio (twice, with rational factors): d/dt exp(-x) / (1 + exp(-2x - 2b)) with
+  // x' = a Ts / tau^2, printed as a single product with that factor.
+  const ex g = GiNaC::exp(-x) / (1 + GiNaC::exp(-2 * x - 2 * s.b_l));
+  const ex dg_dx =
+      -GiNaC::exp(-x) / (1 + GiNaC::exp(-2 * x - 2 * s.b_l)) +
+      2 * GiNaC::exp(-3 * x - 2 * s.b_l) / GiNaC::pow(1 + GiNaC::exp(-2 * x - 2 * s.b_l), 2);
+  const ex xdot = s.a_l * s.Ts / GiNaC::pow(s.tau, 2);
+  EXPECT_TRUE(residual(g, dg_dx * xdot));
+  const ex chain = pf_time_derivative(g, s.t, s.tau, s.Ts);
+  EXPECT_TRUE(GiNaC::is_a<GiNaC::mul>(chain)) << chain;
+  EXPECT_TRUE(chain.has(s.Ts)) << chain;
+  // The same value is what the plain rule gives, and a 1 % error is caught.
+  EXPECT_TRUE(residual(g, g.diff(s.t) - g.diff(s.tau)));
+  EXPECT_FALSE(residual(g, dg_dx * xdot * GiNaC::numeric(101, 100)));
+  // t outside the ratio, two ratios, no t at all: the plain rule, the same expression.
+  for (const ex& K : {g + s.t, g * GiNaC::exp(-s.a_u * s.t / s.tau),
+                      s.tau / s.Ts * GiNaC::exp(1 - s.Ts / s.tau)}) {
+    EXPECT_TRUE(pf_time_derivative(K, s.t, s.tau, s.Ts).is_equal(K.diff(s.t) - K.diff(s.tau))) << K;
+  }
+}
+
 TEST(Derivation, ExactDoubleIsExact) {
   EXPECT_EQ(exact(0.5), GiNaC::numeric(1, 2));
   EXPECT_EQ(exact(-3.0), GiNaC::numeric(-3));

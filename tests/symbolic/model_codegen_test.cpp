@@ -1,14 +1,13 @@
-// `codegen --model` end to end: the model files of models/ that restate the exponential PF
-// (21)/(22) with each barrier (parameters named as the fields of ppfxt_pf_params /
+// `codegen --model` end to end: the model files of models/ that restate a built-in PF with a
+// barrier (the exponential PF (21)/(22) with each barrier, the sech, csch and coth PFs with (29);
+// parameters named as the fields of ppfxt_pf_params /
 // ppfxt_ubf_params) generate a kernel (symbolic/model_codegen.hpp) that, compiled by the build's C
 // compiler beside the built-in ppfxt_eta.h, returns the built-in kernel's code and z1, eta1, eta2
 // within 1 ulp at the points of the accuracy test (codegen_test.cpp: its seed, parameter sets,
 // exponents and rules for t and e1, with e1 placed against the double K of the built-in PF instead
 // of the 60-digit one), and the batch form _n gives the scalar call's code and bits at each of
 // them. Also: the output is byte-identical when generated twice, and compiles as
-// C99 with -Wall -Wextra -Werror. (models/sech_ubf29.toml is not in the table: its kernel prints K
-// with a different CSE grouping and dK/dt by the plain rule d/dt - d/dtau instead of the built-in's
-// chain rule through x = a t/tau, so K differs by an ulp and z1 near an edge by far more.)
+// C99 with -Wall -Wextra -Werror.
 #include <gtest/gtest.h>
 
 #include <cfloat>
@@ -51,7 +50,10 @@ struct Pair {
 };
 const Pair kPairs[] = {{"exp_ubf29", UbfVariant::ubf29, PfVariant::exp},
                        {"exp_ubf30", UbfVariant::ubf30, PfVariant::exp},
-                       {"exp_ppc", UbfVariant::ppc, PfVariant::exp}};
+                       {"exp_ppc", UbfVariant::ppc, PfVariant::exp},
+                       {"sech_ubf29", UbfVariant::ubf29, PfVariant::sech},
+                       {"csch_ubf29", UbfVariant::ubf29, PfVariant::csch},
+                       {"coth_ubf29", UbfVariant::ubf29, PfVariant::coth}};
 
 // The parameter sets of codegen_test.cpp.
 struct ParamSet {

@@ -53,8 +53,12 @@ Ball unary(ExprOp f, const std::string& num, const std::string& den = "1") {
 }
 
 TEST(ExprBall, ElementaryFunctionsEncloseTheirKnownValues) {
-  // mpmath, mp.dps = 30: exp(1), log(2), tanh(1/2), cosh(1), sinh(1).
+  // mpmath, mp.dps = 30: exp(1), expm1(-1/1000), log(2), tanh(1/2), cosh(1), sinh(1).
   EXPECT_TRUE(known("2.71828182845904523536028747135").contains(unary(ExprOp::exp, "1")));
+  EXPECT_TRUE(
+      known("-0.000999500166625008331944642832344").contains(unary(ExprOp::expm1, "-1", "1000")));
+  EXPECT_FALSE(
+      known("-0.000999500166625008331944642832344").contains(unary(ExprOp::exp, "-1", "1000")));
   EXPECT_TRUE(known("0.693147180559945309417232121458").contains(unary(ExprOp::log, "2")));
   EXPECT_TRUE(known("0.462117157260009758502318483644").contains(unary(ExprOp::tanh, "1", "2")));
   EXPECT_TRUE(known("1.54308063481524377847790562076").contains(unary(ExprOp::cosh, "1")));
