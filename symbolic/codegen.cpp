@@ -456,18 +456,21 @@ std::string simd_prelude() {
   // Declared here, with the target attribute: sleef.h declares its vector functions only when
   // the translation unit is compiled for AVX, glibc's math.h its libmvec variants only under
   // __FAST_MATH__ (as OpenMP simd variants).
+  // const, nothrow: the vector functions read nothing but their arguments, set no errno and do
+  // not throw, so a call on parameters only (coth's expm1(-2 b)) is hoisted out of the loop over
+  // the blocks.
   os << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n"
      << "/* SLEEF 1-ulp (u10) and libmvec AVX2 (d) and AVX-512 (e) variants. */\n";
   for (const Lanes& l : kLanes) {
     const std::string isa = l.w == 4 ? "d" : "e", wn = std::to_string(l.w);
     const std::string sleef = l.w == 4 ? "d4_u10avx2" : "d8_u10avx512f";
     const std::string args2 = "(" + l.mm + ", " + l.mm + ");\n";
-    os << l.attr << " " << l.mm << " _ZGV" << isa << "N" << wn << "vv_pow" << args2;
-    os << l.attr << " " << l.mm << " Sleef_pow" << sleef << args2;
+    const std::string decl = l.attr + " __attribute__((const, nothrow)) " + l.mm;
+    os << decl << " _ZGV" << isa << "N" << wn << "vv_pow" << args2;
+    os << decl << " Sleef_pow" << sleef << args2;
     for (const char* f : kVecUnary) {
-      os << l.attr << " " << l.mm << " _ZGV" << isa << "N" << wn << "v_" << f << "(" << l.mm
-         << ");\n";
-      os << l.attr << " " << l.mm << " Sleef_" << f << sleef << "(" << l.mm << ");\n";
+      os << decl << " _ZGV" << isa << "N" << wn << "v_" << f << "(" << l.mm << ");\n";
+      os << decl << " Sleef_" << f << sleef << "(" << l.mm << ");\n";
     }
   }
   os << "#ifdef __cplusplus\n}\n#endif\n";
@@ -633,15 +636,19 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
     os << "/* The whole blocks of " << w << " points of a batch; returns the points done, adds "
        << "the code 0 ones to *ok. */\n"
        << pre << l.attr << " " << size << " " << name << "_blocks" << w << "(" << pfa << ", "
-       << ubfa << ", " << size << " n,\n    " << arrays << ", " << size << " *ok)" << nx << " {\n"
+       << ubfa << ", " << size << " n,\n    " << arrays << ", " << size << " *ok)" << nx
+       << " {\n"
+       // Local copies of the parameters: the stores into the outputs cannot alias them, so what
+       // reads parameters only (coth's expm1(-2 b)) is computed once, outside the loop.
+       << "  const ppfxt_pf_params pf_copy = " << (c ? "*" : "") << "pf;\n"
+       << "  const ppfxt_ubf_params ubf_copy = " << (c ? "*" : "") << "ubf;\n"
        << "  " << size << " i = 0;\n"
        << "  for (; i + " << w << " <= n; i += " << w << ") {\n"
        << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "];\n"
        << "    long long clean[" << w << "];\n"
        << "    int k;\n"
-       << "    " << name << "_v" << w
-       << "(pf, ubf, (const double *)0, t + i, e1 + i, zv, e1v, e2v, "
-       << "clean);\n"
+       << "    " << name << "_v" << w << "(" << (c ? "&" : "") << "pf_copy, " << (c ? "&" : "")
+       << "ubf_copy, (const double *)0, t + i, e1 + i, zv, e1v,\n        e2v, clean);\n"
        << "    for (k = 0; k < " << w << "; ++k) {\n"
        << "      if (clean[k]) {\n"
        << "        z1[i + k] = zv[k];\n        eta1[i + k] = e1v[k];\n"

@@ -150,12 +150,38 @@ struct RatioToSymbol : GiNaC::map_function {
 };
 }  // namespace
 
+namespace {
+// dK/dx with exp(w) = expm1(w) + 1 wherever K has expm1(w), the common factors of the sum taken
+// out and the sum that remains reduced: the terms then cancel exactly, symbolically (coth's
+// d/dx e^-2x expm1(-2b)/expm1(w) with w = -2x - 2b is 2 e^-2x expm1(-2b)/expm1(w)^2, csch's has
+// expm1(w) + 2), so dK/dt needs no exp(w) beside K's expm1(w) and loses no digits to the
+// cancellation of its terms near Ts.
+ex reduce_by_expm1(const ex& K, const ex& dk) {
+  GiNaC::exset found;
+  K.find(expm1_fn(GiNaC::wild()), found);
+  GiNaC::exmap to_expm1;
+  for (const ex& e : found) to_expm1[GiNaC::exp(e.op(0))] = e + 1;
+  if (to_expm1.empty()) return dk;
+  const ex with = dk.subs(to_expm1);
+  if (with.is_equal(dk)) return dk;
+  const ex common = GiNaC::collect_common_factors(with);
+  if (!GiNaC::is_a<GiNaC::mul>(common)) return common;
+  ex out = 1;
+  for (std::size_t i = 0; i < common.nops(); ++i) {
+    const ex f = common.op(i);
+    out *= GiNaC::is_a<GiNaC::add>(f) && f.has(expm1_fn(GiNaC::wild())) ? GiNaC::normal(f) : f;
+  }
+  return out;
+}
+}  // namespace
+
 ex pf_time_derivative(const ex& K, const GiNaC::symbol& t, const GiNaC::symbol& tau, const ex& Ts) {
   const GiNaC::realsymbol X("x");
   RatioToSymbol to_x(t, tau, X);
   const ex k_of_x = to_x(K);
   if (!to_x.found || !to_x.ok || k_of_x.has(t) || k_of_x.has(tau)) return K.diff(t) - K.diff(tau);
-  return k_of_x.diff(X).subs(X == to_x.c * t / tau) * (to_x.c * Ts / GiNaC::pow(tau, 2));
+  return reduce_by_expm1(k_of_x, k_of_x.diff(X)).subs(X == to_x.c * t / tau) *
+         (to_x.c * Ts / GiNaC::pow(tau, 2));
 }
 
 namespace {

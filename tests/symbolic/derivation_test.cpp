@@ -93,6 +93,24 @@ TEST(Derivation, TimeDerivativeTakesTheChainRuleThroughOneRatioOnly) {
   }
 }
 
+// Where K has expm1(w) (csch, coth: w = -2x - 2b), dK/dt is one product without exp(w): coth's
+// is 2 A e^-2x expm1(-2b) / expm1(w)^2 x', csch's has the factor expm1(w) + 2. sech's K has
+// exp(w) itself, and its dK/dt is the sum of the product rule.
+TEST(Derivation, TimeDerivativeNeedsNoExpBesideExpm1) {
+  const auto& s = syms();
+  const ex w = -2 * s.a_l * s.t / s.tau - 2 * s.b_l;
+  for (PfVariant v : {PfVariant::csch, PfVariant::coth}) {
+    const ex dk = pf_stable_dt(v, PfSide::lower, false);
+    EXPECT_FALSE(dk.has(GiNaC::exp(w))) << dk;
+    EXPECT_TRUE(dk.has(expm1_fn(w))) << dk;
+    EXPECT_TRUE(GiNaC::is_a<GiNaC::mul>(dk)) << dk;
+  }
+  const ex coth = pf_stable_dt(PfVariant::coth, PfSide::lower, false);
+  EXPECT_TRUE(coth.has(GiNaC::pow(expm1_fn(w), -2))) << coth;
+  const ex sech = pf_stable_dt(PfVariant::sech, PfSide::lower, false);
+  EXPECT_TRUE(sech.has(GiNaC::exp(w))) << sech;
+}
+
 TEST(Derivation, ExactDoubleIsExact) {
   EXPECT_EQ(exact(0.5), GiNaC::numeric(1, 2));
   EXPECT_EQ(exact(-3.0), GiNaC::numeric(-3));
