@@ -148,9 +148,7 @@ struct RatioToSymbol : GiNaC::map_function {
     return e.map(*this);
   }
 };
-}  // namespace
 
-namespace {
 // dK/dx with exp(w) = expm1(w) + 1 wherever K has expm1(w), the common factors of the sum taken
 // out and the sum that remains reduced: the terms then cancel exactly, symbolically (coth's
 // d/dx e^-2x expm1(-2b)/expm1(w) with w = -2x - 2b is 2 e^-2x expm1(-2b)/expm1(w)^2, csch's has

@@ -64,8 +64,7 @@ GiNaC::ex pf_stable_dt(lemmas::PfVariant v, lemmas::PfSide side, bool as_printed
 /// rational multiple of x), the chain rule dK/dt = dK/dx * c Ts / tau^2: one term, no
 /// cancellation between the partial derivatives in t and tau; where K has expm1(w), dK/dx is
 /// reduced with exp(w) = expm1(w) + 1 (csch, coth: no exp(w) to compute, no cancelling terms).
-/// Otherwise
-/// dK/dt = partial_t K - partial_tau K. `Ts` is the settling time's symbol.
+/// Otherwise dK/dt = partial_t K - partial_tau K. `Ts` is the settling time's symbol.
 GiNaC::ex pf_time_derivative(const GiNaC::ex& K, const GiNaC::symbol& t, const GiNaC::symbol& tau,
                              const GiNaC::ex& Ts);
 
