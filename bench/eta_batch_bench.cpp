@@ -1,9 +1,10 @@
 // ns per point of the eta kernels of (31) in bulk, for the 12 UBF x PF pairs: the batch kernel
 // eta_<pair>_n (SIMD with the vector math PPFXT_ETA_SIMD selects, libmvec by default; at the
 // widest instruction set of this processor, and forced to AVX2; eta_batch_sleef_bench.cpp has
-// the same with SLEEF), the scalar kernel eta_<pair> in a loop, and the SymPy
-// peer (bench/sympy_peer.py: SymPy cse + C99 printer of the same formulas, generated at build
-// time) in the same loop. 256 seeded points inside the funnel, t in [0, 1.1 Ts) (Section IV
+// the same with SLEEF), the scalar kernel eta_<pair> in a loop, its hot path alone without the
+// checks (naive::eta_<pair>_formula: what the guarantees cost), and the SymPy peer
+// (bench/sympy_peer.py: SymPy cse + C99 printer of the same formulas, generated at build time)
+// in the same loop. 256 seeded points inside the funnel, t in [0, 1.1 Ts) (Section IV
 // parameters, m = 1/7, n = 1/3; as eta_bench.cpp), the outputs stored to arrays. Counter
 // ns_per_point = CPU time / points. Before timing, every benchmark checks its values against the
 // scalar kernel (1e-9 relative) and skips with an error if one differs.
@@ -16,6 +17,7 @@
 
 #include "bench/eta_batch_points.hpp"
 #include "ppfxt/generated/eta_kernels.hpp"
+#include "ppfxt/generated/naive_eta_kernels.hpp"
 #ifdef PPFXT_HAVE_SYMPY_PEER
 #include "ppfxt/generated/sympy_peer.hpp"
 #endif
@@ -34,6 +36,7 @@ struct Pair {
   lemmas::PfVariant v;
   BatchFn batch;
   ScalarFn scalar;
+  ScalarFn formula;
   ScalarFn peer;
 };
 
@@ -45,7 +48,8 @@ struct Pair {
 // clang-format off
 #define PPFXT_PAIR(U, P)                                                                   \
   Pair{#U "_" #P, lemmas::UbfVariant::U, lemmas::PfVariant::P,                             \
-       &generated::eta_##U##_##P##_n_isa, &generated::eta_##U##_##P, PPFXT_PEER(U, P)}
+       &generated::eta_##U##_##P##_n_isa, &generated::eta_##U##_##P,                        \
+       &naive::eta_##U##_##P##_formula, PPFXT_PEER(U, P)}
 // clang-format on
 #define PPFXT_PAIRS_OF(U) \
   PPFXT_PAIR(U, exp), PPFXT_PAIR(U, sech), PPFXT_PAIR(U, csch), PPFXT_PAIR(U, coth)
@@ -103,6 +107,8 @@ const bool registered = [] {
     }
     benchmark::RegisterBenchmark(("eta_scalar/" + n).c_str(),
                                  [&p](benchmark::State& s) { run_loop(s, p, p.scalar); });
+    benchmark::RegisterBenchmark(("eta_formula/" + n).c_str(),
+                                 [&p](benchmark::State& s) { run_loop(s, p, p.formula); });
     if (p.peer) {
       benchmark::RegisterBenchmark(("eta_sympy/" + n).c_str(),
                                    [&p](benchmark::State& s) { run_loop(s, p, p.peer); });
