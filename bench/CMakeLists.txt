@@ -1,5 +1,7 @@
 # ppfxt_bench: Google Benchmark, one source file per benchmarked subject.
 file(GLOB PPFXT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# peer_accuracy.cpp is its own program (ppfxt_peer_accuracy, below), not a benchmark.
+list(REMOVE_ITEM PPFXT_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/peer_accuracy.cpp)
 # eta_batch_sleef_bench.cpp: the batch kernels with SLEEF (libsleef-dev), against the default
 # libmvec of eta_batch_bench.cpp; left out without SLEEF.
 find_library(PPFXT_SLEEF_LIBRARY sleef)
@@ -46,6 +48,12 @@ if(PPFXT_BENCH_SOURCES)
     add_custom_target(ppfxt_sympy_peer DEPENDS ${peer})
     add_dependencies(ppfxt_bench ppfxt_sympy_peer)
     target_compile_definitions(ppfxt_bench PRIVATE PPFXT_HAVE_SYMPY_PEER=1)
+    # The peer's distance from the kernels (bench/README.md).
+    add_executable(ppfxt_peer_accuracy peer_accuracy.cpp)
+    ppfxt_set_warnings(ppfxt_peer_accuracy)
+    target_link_libraries(ppfxt_peer_accuracy PRIVATE ppfxt::generated)
+    target_include_directories(ppfxt_peer_accuracy PRIVATE ${PROJECT_SOURCE_DIR})
+    add_dependencies(ppfxt_peer_accuracy ppfxt_sympy_peer)
   else()
     message(STATUS "ppfxt_bench: no /usr/bin/python3 with sympy (python3-sympy): the SymPy peer "
                    "benchmarks are left out")
