@@ -55,12 +55,16 @@ struct ParamSet {
   ppfxt_ubf_params ubf;
 };
 
-// Section IV (Sim I, Delta_bar = Delta, ebar_inf = e_inf) and two sets far from it, chosen so
-// that K_l < K_u for all t (the corrected PFs; not every (a, b) choice keeps the funnel open).
+// Section IV (Sim I, Delta_bar = Delta, ebar_inf = e_inf), two sets far from it, and one with
+// small b (b_l = 1e-4 inside the box of the double evaluation, b_u = 1e-6 below it), where
+// 1 - e^(-2b) would cancel; chosen so that K_l < K_u for all t (the corrected PFs; not every
+// (a, b) choice keeps the funnel open: with K_l(0) < 0 < K_u(0) and K_inf on either side of 0,
+// every choice does).
 const ParamSet kSets[] = {
     {{-7 * M_PI / 90, 0.05, 0.05, 0.03, 0.03, 1.2, 1.0, 0.5, 1.0, 0.5}, {1, 1, 1, 1}},
     {{0.5, 0.2, 0.1, 0.01, 0.02, 2.0, 1.0, 1.5, 0.5, 1.5}, {0.2, 0.2, 1, 1}},
     {{-1.0, 0.5, 0.3, 0.05, 0.04, 0.5, 0.3, 2.0, 3.0, 0.1}, {2.0, 0.5, 1, 1}},
+    {{0.01, 0.1, 0.1, 0.02, 0.02, 1.0, 2.0, 1e-4, 0.5, 1e-6}, {1, 0.5, 1, 1}},
 };
 GiNaC::exmap param_map(const ppfxt_pf_params& p, const ppfxt_ubf_params& u) {
   return kernel_test::param_map(p, u, [](double x) { return exact(x); });
