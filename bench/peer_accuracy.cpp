@@ -1,12 +1,12 @@
 // ppfxt_peer_accuracy: how far the SymPy peer of the benchmarks (bench/sympy_peer.py) is from the
 // generated kernels, which are within 1e-12 relative of GiNaC at 60 digits
 // (tests/symbolic/codegen_test.cpp, b = 1e-4 and 1e-6 among its sets) and so serve as the
-// reference here. For every UBF x PF pair
-// and b_l = b_u = b in {0.5, 1e-2, 1e-4, 1e-6} (the other parameters Section IV's, m = 1/7,
-// n = 1/3), the largest relative difference in z1, eta1, eta2 over t in {1e-7, ..., 1} with e1
-// at 30 % of the funnel's width (mid-funnel, ppc's z1 and the symmetric funnel's eta2 are 0).
-// It shows what the kernels' expm1 buys over the peer's 1 - exp (bench/README.md). Prints one
-// line per pair; exit 1 if a point is not inside the funnel for both.
+// reference here. For every UBF x PF pair and b_l = b_u = b in {0.5, 1e-2, 1e-4, 1e-6} (the
+// other parameters Section IV's, m = 1/7, n = 1/3): the largest relative difference in z1,
+// eta1, eta2 over t in {1e-7, ..., 1}, e1 at 30 % of the funnel's width (mid-funnel, ppc's z1
+// and the symmetric funnel's eta2 are 0). It shows what the kernels' expm1 buys over the peer's
+// 1 - exp (bench/README.md). Prints one line per pair; exit 1 if a point is not inside the
+// funnel for both.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
