@@ -16,6 +16,7 @@
 #include "numeric/engine/claim.hpp"
 #include "symbolic/model_codegen.hpp"
 #include "symbolic/model_runtime.hpp"
+#include "symbolic/model_trees.hpp"
 #endif
 
 namespace ppfxt::app {
@@ -158,7 +159,7 @@ void bind_model_laws(numeric::Scenario& sc) {
       LoadedModel lm;
       try {
         lm.model = symbolic::read_model_file(run.model_file);
-        lm.axioms = std::make_shared<const numeric::AxiomModel>(axiom_model(lm.model));
+        lm.axioms = std::make_shared<const numeric::AxiomModel>(symbolic::axiom_model(lm.model));
         lm.kernel = compile_kernel(lm.model);
       } catch (const std::exception& e) {
         throw std::invalid_argument(fmt::format("{}:{}: law.model {}: {}", sc.source,

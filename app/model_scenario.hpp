@@ -31,10 +31,4 @@ void bind_model_laws(numeric::Scenario& sc);
 /// numeric::load_scenario, then bind_model_laws.
 numeric::Scenario load_scenario_with_models(const std::string& path);
 
-#ifdef PPFXT_HAVE_SYMBOLIC
-/// The GiNaC-free trees of `m` that the axiom claims read, at the values of its [values]
-/// (app/cmd_model.cpp).
-numeric::AxiomModel axiom_model(const symbolic::Model& m);
-#endif
-
 }  // namespace ppfxt::app

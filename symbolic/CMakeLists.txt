@@ -2,13 +2,14 @@
 # ppfxt-codegen executable, run at build time to write the kernels numeric/ includes
 # (ppfxt::generated: ${PPFXT_GENERATED_DIR}/ppfxt/generated/eta_kernels.hpp and ppfxt_eta.h).
 # Two libraries: the derivation and code generator (ppfxt_derivation, all that ppfxt-codegen
-# links, so that editing a claim does not regenerate the kernels) and the symbolic claims
-# (*_claims.cpp, claims.cpp) on top of it.
+# links, so that editing a claim does not regenerate the kernels) and, on top of it, what reads
+# numeric/: the symbolic claims (*_claims.cpp, claims.cpp) and the model files' Arb trees
+# (model_trees.cpp).
 file(GLOB PPFXT_SYMBOLIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM PPFXT_SYMBOLIC_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ppfxt_codegen_main.cpp)
 set(PPFXT_CLAIM_SOURCES ${PPFXT_SYMBOLIC_SOURCES})
-list(FILTER PPFXT_CLAIM_SOURCES INCLUDE REGEX "claims\\.cpp$")
-list(FILTER PPFXT_SYMBOLIC_SOURCES EXCLUDE REGEX "claims\\.cpp$")
+list(FILTER PPFXT_CLAIM_SOURCES INCLUDE REGEX "(claims|model_trees)\\.cpp$")
+list(FILTER PPFXT_SYMBOLIC_SOURCES EXCLUDE REGEX "(claims|model_trees)\\.cpp$")
 add_library(ppfxt_derivation STATIC ${PPFXT_SYMBOLIC_SOURCES})
 ppfxt_set_warnings(ppfxt_derivation)
 target_link_libraries(ppfxt_derivation PUBLIC ppfxt::lemmas PkgConfig::GINAC
@@ -18,7 +19,7 @@ target_link_libraries(ppfxt_derivation PRIVATE tomlplusplus::tomlplusplus ${CMAK
 add_library(ppfxt_symbolic STATIC ${PPFXT_CLAIM_SOURCES})
 add_library(ppfxt::symbolic ALIAS ppfxt_symbolic)
 ppfxt_set_warnings(ppfxt_symbolic)
-target_link_libraries(ppfxt_symbolic PUBLIC ppfxt_derivation)
+target_link_libraries(ppfxt_symbolic PUBLIC ppfxt_derivation ppfxt::numeric)
 
 add_executable(ppfxt-codegen ppfxt_codegen_main.cpp)
 ppfxt_set_warnings(ppfxt-codegen)

@@ -33,7 +33,7 @@ inline constexpr int kMaxSettleOrder = 3;
 /// exp(1 - Ts/(Ts - t))-like terms have no finite ball enclosure over an interval reaching Ts.
 inline constexpr double kTailFraction = 1e-6;
 
-/// The GiNaC-free model the checks read (app/cmd_model.cpp builds it).
+/// The GiNaC-free model the checks read (symbolic/model_trees.hpp builds it).
 struct AxiomModel {
   std::vector<std::string> parameters;
   std::vector<Ball> values;  ///< one ball per parameter (a range is its hull)
