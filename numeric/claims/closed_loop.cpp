@@ -12,6 +12,7 @@
 #include "lemmas/remark1.hpp"
 #include "numeric/claims/all_claims.hpp"
 #include "numeric/claims/theorem1_proof.hpp"
+#include "numeric/claims/theorem1_runs.hpp"
 #include "numeric/control/overshoot.hpp"
 #include "numeric/control/section4.hpp"
 #include "numeric/control/shipped_scenarios.hpp"
@@ -492,7 +493,7 @@ void register_closed_loop_claims(Registry& r) {
       {"theorem1.bound40.along_runs", "(40)",
        "dV/dt <= -mu1 V^((1+p)/2) - mu2 V^((1+q)/2) + mu3 along the closed loop for t > t1 (every "
        "Sim I and Sim II run of the proposed law, at every recorded step)",
-       "tests/numeric/claims/theorem1_proof_test.cpp:Theorem1Proof.AlongRunsFailsWithSmallMu3",
+       "tests/numeric/claims/theorem1_runs_test.cpp:Theorem1Runs.AlongRunsFailsWithSmallMu3",
        [](const RunContext& ctx) {
          const auto& s = section4(ctx.threads);
          const auto runs = all_proposed_runs(s);
@@ -503,7 +504,7 @@ void register_closed_loop_claims(Registry& r) {
   r.add({"theorem1.residual41", "(41)",
          "w_i, zeta_i converge within a fixed time to |w_i|, |zeta_i| <= min{sqrt(2 (mu3/((1-tau) "
          "mu1))^(2/(1+p))), sqrt(2 (mu3/((1-tau) mu2))^(2/(1+q)))}",
-         "tests/numeric/claims/theorem1_proof_test.cpp:Theorem1Proof.Residual41FailsForLateRun",
+         "tests/numeric/claims/theorem1_runs_test.cpp:Theorem1Runs.Residual41FailsForLateRun",
          [](const RunContext& ctx) {
            const auto& s = section4(ctx.threads);
            const auto runs = all_proposed_runs(s);

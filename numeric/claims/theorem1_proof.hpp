@@ -11,8 +11,8 @@
 //       scenario gains: seeded samples, then local maximisation from the worst ones, rechecked in
 //       mp50; for the printed (39), how the excess grows.
 //   bound40.from_39  (40) from the corrected (39) with Lemma 6 (and its reverse for h > 1).
-//   bound40.along_runs  dV/dt <= -mu1 V^h - mu2 V^h' + mu3 along every run of the proposed law.
-//   residual41  (41) against the simulated |w_i|, |zeta_i|.
+//   (bound40.along_runs and residual41, the same proof step along the simulated runs:
+//   numeric/claims/theorem1_runs.hpp.)
 // A "law case" is the gains, exponents, model and disturbance bound one check is evaluated for.
 #pragma once
 
@@ -100,18 +100,6 @@ ClaimResult check_total(const RunContext& ctx, const std::vector<LawCase>& cases
 /// Lemma 6 misapplied fail).
 ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
                              double (*power_mean_constant)(double) = nullptr);
-
-/// (40) along runs: min mu3 with dV/dt <= -mu1 V^h - mu2 V^h' + mu3 at every recorded step after
-/// t1 (|x1f - alpha1| below kEpsFLevel for good), against the mu3 `mu3_39` of each run's case.
-ClaimResult check_40_along_runs(const std::vector<RunEvidence>& runs,
-                                const std::vector<PlantParams>& plants,
-                                const std::vector<double>& mu3_39, double tau);
-
-/// (41) residual set with (mu1, mu2, mu3) of each run's case against the simulated |w_i|,
-/// |zeta_i|: fails if V enters the residual set (4) after T1 or a state exceeds (41) after T1;
-/// loose if (41) exceeds the maximum over the last `tail` of the run by kLooseFactor.
-ClaimResult check_41(const std::vector<RunEvidence>& runs, const std::vector<PlantParams>& plants,
-                     const std::vector<double>& mu3_39, double tau, double tail);
 
 /// The law cases of the shipped scenarios sim1, sim2 (their first run of the proposed law).
 const std::vector<LawCase>& scenario_cases();

@@ -7,8 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include "numeric/control/scenario.hpp"
-
 namespace ppfxt::numeric::theorem1 {
 namespace {
 
@@ -24,10 +22,6 @@ constexpr double kSupRel = 1e-6;
 RunContext ctx_for(const char* id) {
   RunContext c;
   return c.for_claim(id);
-}
-
-Scenario load(const char* name) {
-  return load_scenario(std::string(PPFXT_SOURCE_DIR) + "/scenarios/" + name);
 }
 
 TEST(Theorem1Proof, LocatedSupremaMatchMpmath) {
@@ -102,43 +96,6 @@ TEST(Theorem1Proof, From39FailsWithLemma6ConstantForHAbove1) {
   const auto bad = check_40_from_39(ctx, 5000, [](double) { return 1.0; });
   EXPECT_EQ(bad.verdict, Verdict::fails);
   EXPECT_FALSE(bad.witness.is_null());
-}
-
-TEST(Theorem1Proof, AlongRunsFailsWithSmallMu3) {
-  const Scenario sc = load("sim1.toml");
-  const RunSpec& spec = sc.runs.at(0);
-  SimOptions o = sc.sim;
-  o.horizon = 3.0;
-  const RunResult res = simulate(make_law(spec), sc.plant, spec.funnel, sc.x1_0, sc.x2_0, o);
-  const std::vector<RunEvidence> runs{{"sim1", &spec, &res}};
-  const auto ok = check_40_along_runs(runs, {sc.plant}, {kSupTotal}, 0.5);
-  EXPECT_EQ(ok.verdict, Verdict::holds);
-  EXPECT_LT(ok.tight["largest_mu3_run_over_mu3_39"].get<double>(), 1.0);
-  const auto bad = check_40_along_runs(runs, {sc.plant}, {1e-9}, 0.5);
-  EXPECT_EQ(bad.verdict, Verdict::fails);
-}
-
-TEST(Theorem1Proof, Residual41FailsForLateRun) {
-  const Scenario sc = load("sim1.toml");
-  const RunSpec& spec = sc.runs.at(0);
-  // V = w1^2/2 = 2 > the residual level 0.737 until t = 900 s, beyond T1 (~207 s): must fail.
-  RunResult late;
-  for (int i = 0; i <= 1000; ++i) {
-    Sample s{};
-    s.t = i;
-    s.omega_hat = sc.plant.d_amp;
-    s.w1 = i < 900 ? 2.0 : 0.01;
-    s.eta1 = 1;
-    late.samples.push_back(s);
-  }
-  const auto bad = check_41({{"sim1", &spec, &late}}, {sc.plant}, {kSupTotal}, 0.5, 0.05);
-  EXPECT_EQ(bad.verdict, Verdict::fails);
-  EXPECT_NEAR(bad.witness["residual_bound_41"].get<double>(), 1.21412858485296238, 1e-12);
-  SimOptions o = sc.sim;
-  o.horizon = 3.0;
-  const RunResult res = simulate(make_law(spec), sc.plant, spec.funnel, sc.x1_0, sc.x2_0, o);
-  EXPECT_EQ(check_41({{"sim1", &spec, &res}}, {sc.plant}, {kSupTotal}, 0.5, 0.25).verdict,
-            Verdict::loose);
 }
 
 }  // namespace

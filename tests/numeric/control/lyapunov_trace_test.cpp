@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "lemmas/theorem1_bound.hpp"
-#include "numeric/claims/theorem1_proof.hpp"
+#include "numeric/claims/theorem1_runs.hpp"
 #include "numeric/control/scenario.hpp"
 
 namespace ppfxt::numeric {
