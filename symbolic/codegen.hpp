@@ -3,8 +3,7 @@
 //     ppfxt::generated: EtaOut, eta_<ubf>_<pf>, eta_<ubf>_coth_as_printed, eta(), eta_kernel(),
 //     eta_invalid_parameter(), the codes kOk .. kNotRepresentable),
 //   - the self-contained C99/C++ header ppfxt_eta.h of DESIGN.md section 5,
-//   - the naive header the benchmark compares against: GiNaC's own C printer (no CSE), and
-//     eta_<ubf>_<pf>_formula, the hot path of eta_<ubf>_<pf> without its checks.
+//   - the benchmark's baselines (symbolic/codegen_baselines.hpp).
 // Every kernel: checks its domain first (PPFXT_INVALID_PARAMETER, and <kernel>_invalid names the
 // input); t >= Ts takes the branch K = K_inf, dK/dt = 0 exactly; t < Ts uses the overflow-free PF
 // form of symbolic/derivation.hpp; outside the funnel K_l < e1 < K_u (exact at t = 0) it returns
@@ -28,11 +27,5 @@ std::string generate_eta_header(Lang lang);
 /// parameter structs, ppfxt_eta, the codes PPFXT_OK .. PPFXT_NOT_REPRESENTABLE, the box and
 /// PPFXT_TINY, ppfxt_finite, ppfxt_fits; C99 (also valid C++).
 std::string eta_types_text();
-
-/// ppfxt/generated/naive_eta_kernels.hpp: GiNaC's print_csrc_double of the full expressions
-/// (naive::eta_<ubf>_<pf>), and naive::eta_<ubf>_<pf>_formula: the CSE hot path of
-/// generated::eta_<ubf>_<pf> with none of its domain, box, funnel-order or guard checks and no
-/// long double path (equal to the kernel bit for bit wherever the kernel takes that path).
-std::string generate_naive_header();
 
 }  // namespace ppfxt::symbolic

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "symbolic/codegen.hpp"
+#include "symbolic/codegen_baselines.hpp"
 
 namespace {
 bool write(const std::string& path, const std::string& text) {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "symbolic/codegen.hpp"
+#include "symbolic/codegen_baselines.hpp"
 
 namespace ppfxt::symbolic {
 namespace {

@@ -1,8 +1,8 @@
-// The benchmark's formula kernels naive::eta_<pair>_formula (symbolic/codegen.hpp): the hot path
-// of generated::eta_<pair> without its checks. Where the kernel takes its hot path (parameters
-// inside the box, t and e1 inside the funnel and away from the guards) the two agree bit for
-// bit in every output, so eta_formula against eta_scalar in bench/ measures the checks and
-// nothing else; where a check decides (an invalid field) they differ.
+// The benchmark's formula kernels naive::eta_<pair>_formula (symbolic/codegen_baselines.hpp):
+// the hot path of generated::eta_<pair> without its checks. Where the kernel takes its hot path
+// (parameters inside the box, t and e1 inside the funnel and away from the guards) the two agree
+// bit for bit in every output, so eta_formula against eta_scalar in bench/ measures the checks
+// and nothing else; where a check decides (an invalid field) they differ.
 #include <gtest/gtest.h>
 
 #include <cmath>
