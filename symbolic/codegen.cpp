@@ -149,26 +149,31 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
      << "  if (!ppfxt_finite(e1)) return \"e1\";\n"
      << "  return 0;\n}\n\n";
 
-  // Slow path: the same expressions in long double.
+  // Slow path: the same expressions in long double; with keep, only K and dK/dt (the UBF
+  // layer's double values are inside their box).
   {
     CsePrinter p(symbol_text(wst), wst.math, wst.real, wst.suffix);
     ubf_outputs(p, u);
     const std::string ld = "long double";
     os << "/* " << kpre << name << " in long double (used when the double evaluation leaves its "
-       << "box). keep: z1, eta1 (and K) are the double ones. */\n"
+       << "box). keep: z1, eta1 (and K) are the double ones, and so are cld, cud, the "
+          "coefficients\n * of dK_l/dt and dK_u/dt in eta2 (dz1/dK_l, dz1/dK_u): only dK/dt is "
+          "recomputed. */\n"
        << (c ? "static inline int " : "inline int ") << kpre << name << "_slow(" << pfa << ", "
-       << ubfa << ", double t,\n    double e1, int keep, double z1d, double eta1d, " << outa << ")"
-       << nx << " {\n"
-       << "  " << ld << " Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu;\n"
+       << ubfa << ", double t,\n    double e1, int keep, double z1d, double eta1d, double cld, "
+       << "double cud, " << outa << ")" << nx << " {\n"
+       << "  " << ld << " Kl, dKl, Ku, dKu, z1 = z1d, eta1 = eta1d, eta2, gl, gu;\n"
        << "  " << ppre << pfn << "_wide(pf, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, "
        << amp << "dKu);\n"
        << "  const " << ld << " sl = (long double)e1 - Kl;\n"
        << "  const " << ld << " su = Ku - (long double)e1;\n"
        << "  if (Kl >= Ku) return PPFXT_FUNNEL_CROSSED;\n"
-       << "  if (!(sl > 0.0L) || !(su > 0.0L)) return PPFXT_OUTSIDE_FUNNEL;\n";
-    if (u == UbfVariant::ppc) os << "  (void)ubf;\n";
-    os << p.str("  ");
-    os << "  (void)gl;\n  (void)gu;\n"
+       << "  if (!(sl > 0.0L) || !(su > 0.0L)) return PPFXT_OUTSIDE_FUNNEL;\n"
+       << "  if (keep) {\n"
+       << "    eta2 = (long double)cld * dKl + (long double)cud * dKu;\n"
+       << "  } else {\n";
+    if (u == UbfVariant::ppc) os << "    (void)ubf;\n";
+    os << p.str("    ") << "    (void)gl;\n    (void)gu;\n  }\n"
        << "  (void)dKl;\n  (void)dKu;\n";
     // The C++ kernel also returns K and dK/dt (EtaOut): they must fit as well.
     os << (c ? "  if (!ppfxt_fits(eta2)) return PPFXT_NOT_REPRESENTABLE;\n"
@@ -187,9 +192,16 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
     os << "  return PPFXT_OK;\n}\n\n";
   }
 
-  // Hot path.
+  // Hot path; cl, cu are the coefficients of dK_l/dt, dK_u/dt in eta2 (linear in them), for the
+  // slow path.
   CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
   ubf_outputs(p, u);
+  {
+    const auto& sy = syms();
+    const ex eta2 = ubf_layer(u).eta2.expand();
+    p.add_output("cl", eta2.coeff(sy.dKl));
+    p.add_output("cu", eta2.coeff(sy.dKu));
+  }
   if (c) {
     os << "static inline int ppfxt_eta_" << name
        << "(const ppfxt_pf_params *pf, const ppfxt_ubf_params *ubf,\n"
@@ -202,7 +214,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
   // Every field inside the box is inside its domain (finite: |x| <= BOX_MAX; positive:
   // [BOX_MIN, BOX_MAX]), so the field-by-field check runs only outside the box or for a t or e1
   // that may be outside theirs.
-  os << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu = 1.0;\n"
+  os << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu = 1.0, cl, cu;\n"
      << "  /* Inside the box every field is inside its domain: the fields are checked one by one\n"
      << "   * only outside it, or where t or e1 may be outside theirs. */\n"
      << "  const int box = " << ppre << pfn << "_in_box(pf) & " << upre << ubfn << "_in_box(ubf);\n"
@@ -218,7 +230,8 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
        << "delta_u) > 0.0)) return PPFXT_OUTSIDE_FUNNEL;\n";
   }
   os << "  /* Outside the box the double K may overflow or underflow: all in long double. */\n"
-     << "  if (!box) return " << kpre << name << "_slow(pf, ubf, t, e1, 0, 0.0, 0.0, out);\n"
+     << "  if (!box) return " << kpre << name
+     << "_slow(pf, ubf, t, e1, 0, 0.0, 0.0, 0.0, 0.0, out);\n"
      << "  " << ppre << pfn << "(pf, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, " << amp
      << "dKu);\n"
      << "  {\n"
@@ -235,7 +248,8 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
      << "    const int dk = (!(t < " << st.pf << "Ts)) | ((" << st.fabs()
      << "(dKl) >= PPFXT_TINY) & (" << st.fabs() << "(dKu) >= PPFXT_TINY));\n"
      << "    if (!(keep & dk & ppfxt_finite(eta2))) {\n"
-     << "      const int rc = " << kpre << name << "_slow(pf, ubf, t, e1, keep, z1, eta1, out);\n";
+     << "      const int rc = " << kpre << name
+     << "_slow(pf, ubf, t, e1, keep, z1, eta1, cl, cu, out);\n";
   if (!c)
     os << "      if (rc == PPFXT_OK && keep) {\n        out.Kl = Kl;\n        out.Ku = Ku;\n      "
           "}\n";
@@ -285,7 +299,8 @@ const char* const kTypesRest =
     " * s_l^-m, s_u^-n (s_l/s_u for ppc) and, for t < Ts, |dK_l/dt|, |dK_u/dt| are at least\n"
     " * PPFXT_TINY = 2^-900 (and s_l/s_u at most PPFXT_HUGE = 2^900), and z1, eta1, eta2 are\n"
     " * finite, the double evaluation is returned; otherwise the kernel recomputes in long double\n"
-    " * (the _slow function; z1, eta1 are kept from double when only dK/dt was tiny). */\n"
+    " * (the _slow function; when only dK/dt was tiny, z1, eta1 and the coefficients of dK/dt\n"
+    " * in eta2 are kept from double and only K, dK/dt are recomputed). */\n"
     "#define PPFXT_BOX_MIN 1.52587890625e-05\n"
     "#define PPFXT_BOX_MAX 65536.0\n"
     "#define PPFXT_TINY 1.1830521861667747e-271\n"

@@ -9,9 +9,11 @@
 // form of symbolic/derivation.hpp; outside the funnel K_l < e1 < K_u (exact at t = 0) it returns
 // PPFXT_OUTSIDE_FUNNEL; the double evaluation is used inside its box (parameters in
 // [2^-16, 2^16], no subnormal or non-finite intermediate among those listed in the header),
-// else the same expressions are evaluated in long double (<kernel>_slow), and a result beyond
-// +-DBL_MAX is PPFXT_NOT_REPRESENTABLE. The output is written only with PPFXT_OK. The header's
-// comment states the domain and the codes. Output is byte-identical run to run.
+// else the same expressions are evaluated in long double (<kernel>_slow; where only dK/dt left
+// its box, only K and dK/dt, eta2 then from the double coefficients dz1/dK of its terms), and a
+// result beyond +-DBL_MAX is PPFXT_NOT_REPRESENTABLE. The output is written only with
+// PPFXT_OK. The header's comment states the domain and the codes. Output is byte-identical run
+// to run.
 #pragma once
 
 #include <string>

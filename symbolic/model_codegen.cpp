@@ -141,6 +141,7 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
   const std::string fabs = f.math() + "fabs";
   const std::string ts = "params[" + std::to_string(m.settling) + "]";
   const std::string ubf_decl = declare(m, "u_", {L.z1}, "    ");
+  const std::string ubf_decl_wide = declare(m, "u_", {L.z1}, "      ");
   const std::string karg = bounds ? ", double *K" : "";
   const std::string kpass = bounds ? ", K" : "";
   std::ostringstream os;
@@ -151,10 +152,12 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
     CsePrinter p(texts(m, w, "u_"), w.math(), w.real(), w.suffix());
     ubf_outputs(p, L);
     os << "/* " << k << " in long double (used when the double evaluation is not finite or dK/dt "
-       << "is tiny). keep: z1, eta1 are the double ones. */\n"
+       << "is tiny). keep: z1, eta1 are the double ones, and so are cld, cud, the coefficients of "
+          "\n * dK_l/dt and dK_u/dt in eta2: only dK/dt is recomputed. */\n"
        << f.pre() << "int " << k << "_slow(const double *params, double t, double e1, int keep,\n"
-       << "    double z1d, double eta1d, ppfxt_eta *out" << karg << ")" << f.nx() << " {\n"
-       << "  long double Kl, dKl, Ku, dKu, z1, eta1, eta2;\n"
+       << "    double z1d, double eta1d, double cld, double cud, ppfxt_eta *out" << karg << ")"
+       << f.nx() << " {\n"
+       << "  long double Kl, dKl, Ku, dKu, z1 = z1d, eta1 = eta1d, eta2;\n"
        << "  " << pfk << "_wide(params, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, "
        << amp << "dKu);\n"
        << "  /* NaN: an expression is undefined at these parameters. */\n"
@@ -167,7 +170,11 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
        << "    const long double su = Ku - (long double)e1;\n"
        << "    if (Kl >= Ku) return PPFXT_FUNNEL_CROSSED;\n"
        << "    if (!(sl > 0.0L) || !(su > 0.0L)) return PPFXT_OUTSIDE_FUNNEL;\n"
-       << ubf_decl << p.str("    ") << "  }\n"
+       << "    if (keep) {\n"
+       << "      eta2 = (long double)cld * dKl + (long double)cud * dKu;\n"
+       << "    } else {\n"
+       << ubf_decl_wide << p.str("      ") << "    }\n"
+       << "  }\n"
        << "  if (ppfxt_model_nan(z1) || ppfxt_model_nan(eta1) || ppfxt_model_nan(eta2))\n"
        << "    return PPFXT_INVALID_PARAMETER;\n"
        << "  if (!ppfxt_fits(eta2)) return PPFXT_NOT_REPRESENTABLE;\n"
@@ -179,22 +186,28 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
        << "  return PPFXT_OK;\n}\n\n";
   }
 
-  // Hot path.
+  // Hot path; cl, cu are the coefficients of dK_l/dt, dK_u/dt in eta2, for the slow path.
   CsePrinter p(texts(m, f, "u_"), f.math(), f.real(), f.suffix());
   ubf_outputs(p, L);
+  {
+    const auto& sy = syms();
+    const ex eta2 = L.eta2.expand();
+    p.add_output("cl", eta2.coeff(sy.dKl));
+    p.add_output("cu", eta2.coeff(sy.dKu));
+  }
   os << "/* z1, eta1 = dz1/de1, eta2 = dz1/dt of the model " << m.name
      << " at (t, e1): PPFXT_OK, PPFXT_OUTSIDE_FUNNEL,\n"
      << " * PPFXT_INVALID_PARAMETER, PPFXT_NOT_REPRESENTABLE or PPFXT_FUNNEL_CROSSED (*out "
         "written\n * only with PPFXT_OK). */\n"
      << f.pre() << "int " << k << "(const double *params, double t, double e1,\n"
      << "    ppfxt_eta *out" << karg << ")" << f.nx() << " {\n"
-     << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2;\n"
+     << "  double Kl, dKl, Ku, dKu, z1, eta1, eta2, cl, cu;\n"
      << "  if (" << check << "(params, t, e1)) return PPFXT_INVALID_PARAMETER;\n"
      << "  " << pfk << "(params, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, " << amp
      << "dKu);\n"
      << "  if (!(ppfxt_finite(Kl) && ppfxt_finite(Ku) && ppfxt_finite(dKl) && "
         "ppfxt_finite(dKu)))\n"
-     << "    return " << k << "_slow(params, t, e1, 0, 0.0, 0.0, out" << kpass << ");\n"
+     << "    return " << k << "_slow(params, t, e1, 0, 0.0, 0.0, 0.0, 0.0, out" << kpass << ");\n"
      << "  {\n"
      << "    const double sl = e1 - Kl;\n"
      << "    const double su = Ku - e1;\n"
@@ -206,7 +219,8 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
      << "    const int dk = !(t < " << ts << ") || (" << fabs << "(dKl) >= PPFXT_TINY && " << fabs
      << "(dKu) >= PPFXT_TINY);\n"
      << "    if (!(keep && dk && ppfxt_finite(eta2)))\n"
-     << "      return " << k << "_slow(params, t, e1, keep, z1, eta1, out" << kpass << ");\n"
+     << "      return " << k << "_slow(params, t, e1, keep, z1, eta1, cl, cu, out" << kpass
+     << ");\n"
      << "  }\n"
      << "  " << out << "z1 = z1;\n  " << out << "eta1 = eta1;\n  " << out << "eta2 = eta2;\n"
      << (bounds ? "  K[0] = Kl;\n  K[1] = Ku;\n" : "") << "  return PPFXT_OK;\n}\n\n";

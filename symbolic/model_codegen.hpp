@@ -15,7 +15,8 @@
 // negative number); PPFXT_OUTSIDE_FUNNEL unless K_l(t) < e1 < K_u(t) (computed); PPFXT_NOT_
 // REPRESENTABLE when K, z1, eta1 or eta2 is beyond +-DBL_MAX in long double; PPFXT_OK with z1,
 // eta1, eta2 finite. The double evaluation is returned when K, dK/dt, z1, eta1, eta2 are finite
-// and, for t < Ts, |dK/dt| >= PPFXT_TINY; otherwise the same expressions in long double.
+// and, for t < Ts, |dK/dt| >= PPFXT_TINY; otherwise the same expressions in long double (where
+// z1, eta1 are finite, only K and dK/dt, eta2 then from the double coefficients dz1/dK).
 // *out is written only with PPFXT_OK. Output is byte-identical run to run.
 // Throws std::invalid_argument when an expression cannot be printed (printer.hpp).
 #pragma once
