@@ -86,6 +86,7 @@ std::string check_functions(const Style& st, const std::string& name, const std:
 // PF layer: K_l, dK_l/dt, K_u, dK_u/dt with CSE across the four.
 std::string pf_function(const Style& st, PfVariant v, bool as_printed) {
   CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
+  if (!st.wide) p.set_function_text("expm1", kScalarExpm1);
   const bool c = st.lang == Lang::c;
   const std::string deref = c ? "*" : "";
   p.add_output(deref + "Kl", pf_stable(v, PfSide::lower, as_printed));
@@ -195,6 +196,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
   // Hot path; cl, cu are the coefficients of dK_l/dt, dK_u/dt in eta2 (linear in them), for the
   // slow path.
   CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
+  p.set_function_text("expm1", kScalarExpm1);
   ubf_outputs(p, u);
   {
     const auto& sy = syms();
@@ -324,6 +326,11 @@ const char* const kTypesRest =
     "  const double s = a + b, bs = s - a, es = (a - (s - bs)) + (b - bs);\n"
     "  const double r = s + c, br = r - s, er = (s - (r - br)) + (c - br);\n"
     "  return r + (er + es);\n"
+    "}\n"
+    "/* expm1(y) of the double kernels: where e^y <= 1/2, exp(y) - 1 loses nothing to\n"
+    " * cancellation (within 1 ulp more than exp's error) and glibc's exp is the faster. */\n"
+    "static inline double ppfxt_expm1(double y) {\n"
+    "  return y <= -0.69314718055994531 ? exp(y) - 1.0 : expm1(y);\n"
     "}\n"
     "#endif\n\n";
 // clang-format on

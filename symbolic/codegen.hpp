@@ -22,6 +22,10 @@ namespace ppfxt::symbolic {
 
 enum class Lang { c, cpp };
 
+/// The types block's expm1 of the double kernels: exp(y) - 1 where e^y <= 1/2 (no
+/// cancellation there; glibc's exp is faster than its expm1), else expm1(y).
+inline constexpr const char* kScalarExpm1 = "ppfxt_expm1";
+
 /// ppfxt_eta.h (Lang::c) or ppfxt/generated/eta_kernels.hpp (Lang::cpp).
 std::string generate_eta_header(Lang lang);
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lemmas/parameter_list.hpp"
+#include "symbolic/codegen.hpp"
 #include "symbolic/codegen_style.hpp"
 #include "symbolic/derivation.hpp"
 #include "symbolic/printer.hpp"
@@ -34,6 +35,7 @@ std::string formula_kernels() {
   for (UbfVariant u : all_ubf_variants()) {
     for (PfVariant v : all_pf_variants()) {
       CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
+      p.set_function_text("expm1", kScalarExpm1);
       ubf_outputs(p, u);
       const std::string name = std::string(lemmas::ubf_name(u)) + "_" + pf_suffix(v, false);
       os << "/// The hot path of generated::eta_" << name << " without its checks (bench only).\n"

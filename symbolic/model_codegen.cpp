@@ -68,6 +68,7 @@ std::string pf_function(const Model& m, const ModelLayers& L, const Flavour& f) 
      << declare(m, "p_", {L.Kl, L.Ku, settled_l, settled_u, m.Ts()}, "  ");
   {
     CsePrinter p(texts(m, f, "p_"), f.math(), r, f.suffix());
+    if (!f.wide) p.set_function_text("expm1", kScalarExpm1);
     p.add_output(deref + "Kl", settled_l);
     p.add_output(deref + "Ku", settled_u);
     os << "  if (!(t < p_" << m.parameters[m.settling]
@@ -82,6 +83,7 @@ std::string pf_function(const Model& m, const ModelLayers& L, const Flavour& f) 
     os << "  const double tau = p_" << m.parameters[m.settling] << " - t;\n";
   }
   CsePrinter p(texts(m, f, "p_"), f.math(), r, f.suffix());
+  if (!f.wide) p.set_function_text("expm1", kScalarExpm1);
   p.add_output(deref + "Kl", L.Kl);
   p.add_output(deref + "dKl", L.dKl);
   p.add_output(deref + "Ku", L.Ku);
@@ -188,6 +190,7 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
 
   // Hot path; cl, cu are the coefficients of dK_l/dt, dK_u/dt in eta2, for the slow path.
   CsePrinter p(texts(m, f, "u_"), f.math(), f.real(), f.suffix());
+  p.set_function_text("expm1", kScalarExpm1);
   ubf_outputs(p, L);
   {
     const auto& sy = syms();

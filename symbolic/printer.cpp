@@ -243,6 +243,10 @@ int CsePrinter::lower(const ex& e) {
   throw std::invalid_argument("printer: unsupported expression " + describe(e));
 }
 
+void CsePrinter::set_function_text(const std::string& name, std::string text) {
+  function_text_[name] = std::move(text);
+}
+
 void CsePrinter::add_output(std::string lhs, const ex& e) {
   outputs_.emplace_back(std::move(lhs), lower(e));
 }
@@ -313,8 +317,11 @@ std::string CsePrinter::node_expr(int id, const std::vector<int>& temp) const {
       return math_prefix_ + "pow" + math_suffix_ + "(" + kid(0) + ", " + kid(1) + ")";
     case Kind::sqrt:
       return math_prefix_ + "sqrt" + math_suffix_ + "(" + kid(0) + ")";
-    case Kind::func:
+    case Kind::func: {
+      const auto it = function_text_.find(n.text);
+      if (it != function_text_.end()) return it->second + "(" + kid(0) + ")";
       return math_prefix_ + n.text + math_suffix_ + "(" + kid(0) + ")";
+    }
   }
   return s;
 }

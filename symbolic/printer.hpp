@@ -46,6 +46,10 @@ class CsePrinter {
   /// add_output.
   void set_outer_factors(const std::vector<std::string>& names);
 
+  /// Prints calls of the function `name` ("expm1") as `text(...)`, without the math prefix and
+  /// suffix (a helper of the generated header in place of the library's function).
+  void set_function_text(const std::string& name, std::string text);
+
   /// Adds an output `lhs = e;` (outputs are printed in the order added).
   void add_output(std::string lhs, const GiNaC::ex& e);
 
@@ -79,7 +83,8 @@ class CsePrinter {
   std::string math_prefix_;
   std::string real_type_;
   std::string math_suffix_;
-  std::vector<std::string> outer_texts_;  // symbol texts of the outer factors
+  std::vector<std::string> outer_texts_;              // symbol texts of the outer factors
+  std::map<std::string, std::string> function_text_;  // set_function_text
   std::vector<Node> nodes_;
   std::map<std::string, int> by_key_;
   std::vector<std::pair<std::string, int>> outputs_;

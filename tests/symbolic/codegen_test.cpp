@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "numeric/engine/sampler.hpp"
@@ -351,6 +353,31 @@ TEST(GeneratedKernels, AccuracyAgainstGinac60DigitsAllPairs) {
       }
     }
   }
+}
+
+// ppfxt_expm1 of the types block (the double kernels' expm1): exp(y) - 1 where e^y <= 1/2, else
+// expm1(y). Known values: mpmath at 40 digits (mp.dps = 40) at the exact doubles y, rounded to
+// the nearest double; both branches within kExpm1Ulps of them. exp(y) - 1 on the expm1 side of
+// ln 2 is not: at y = -1e-10 it keeps 6 digits.
+TEST(GeneratedKernels, ScalarExpm1MatchesMpmathOnBothSidesOfLn2) {
+  // 1 ulp of exp or expm1, 1 of the subtraction, 0.5 of rounding the reference.
+  constexpr std::int64_t kExpm1Ulps = 2;
+  const std::pair<double, double> known[] = {{-1e-300, -1.000000000000000025059e-300},
+                                             {-1e-10, -9.999999999500000364339e-11},
+                                             {-0.5, -0.3934693402873665763962},
+                                             {-0.6931471805599452, -0.4999999999999999328936},
+                                             {-0.6931471805599453, -0.4999999999999999884048},
+                                             {-0.7, -0.5034146962085904632424},
+                                             {-1.0, -0.6321205588285576784045},
+                                             {-2.0, -0.864664716763387308106},
+                                             {-20.0, -0.9999999979388463775614},
+                                             {-700.0, -1.0},
+                                             {0.5, 0.6487212707001281468487},
+                                             {2.0, 6.38905609893065022723}};
+  for (const auto& [y, ref] : known) {
+    EXPECT_LE(ulps(ppfxt_expm1(y), ref), kExpm1Ulps) << "y = " << y << ": " << ppfxt_expm1(y);
+  }
+  EXPECT_GT(ulps(std::exp(-1e-10) - 1.0, -9.999999999500000364339e-11), 1000000);
 }
 
 }  // namespace
