@@ -10,9 +10,9 @@
 //   bound39.total  the located supremum of dV/dt + B1 + B2 + B3 (mu3 that (39) needs) for the
 //       scenario gains: seeded samples, then local maximisation from the worst ones, rechecked in
 //       mp50; for the printed (39), how the excess grows.
-//   bound40.from_39  (40) from the corrected (39) with Lemma 6 (and its reverse for h > 1).
-//   (bound40.along_runs and residual41, the same proof step along the simulated runs:
-//   numeric/claims/theorem1_runs.hpp.)
+//   (bound40.from_39, (40) from the corrected (39) with Lemma 6:
+//   numeric/claims/theorem1_bound40.hpp.) (bound40.along_runs and residual41, the same proof step
+//   along the simulated runs: numeric/claims/theorem1_runs.hpp.)
 // A "law case" is the gains, exponents, model and disturbance bound one check is evaluated for.
 #pragma once
 
@@ -49,6 +49,18 @@ struct StatePoint {
   std::array<double, lemmas::kLyapunovTerms> x{};  ///< w1, w2, zeta1, zeta2, Omega_hat - dbar1
   double eta1 = 1, eta2 = 0, x1 = 0, x1d_rate = 0, dx1f = 0, d1 = 0;
 };
+
+/// The error state (38) at a point: w1, w2, zeta1, zeta2, Omega_hat = (Omega_hat - dbar1) +
+/// dbar1 (double and mp50 alike).
+template <class T>
+lemmas::ErrorState<T> error_state(const LawCase& c, const StatePoint& pt) {
+  return {T(pt.x[lemmas::kW1]), T(pt.x[lemmas::kW2]), T(pt.x[lemmas::kZeta1]),
+          T(pt.x[lemmas::kZeta2]), T(pt.x[lemmas::kOmega]) + T(c.dbar1)};
+}
+
+/// A point and a law case as the JSON of witnesses and worst cases.
+nlohmann::json point_json(const StatePoint& pt);
+nlohmann::json case_json(const LawCase& c);
 
 /// Which bracket of (39) (all = the whole right side).
 enum class Bracket { p_terms, q_terms, omega_terms, all };
@@ -94,12 +106,6 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
 /// The whole of (39) for the scenario cases: the mu3 that (39) needs, printed and corrected.
 ClaimResult check_total(const RunContext& ctx, const std::vector<LawCase>& cases,
                         std::uint64_t samples);
-
-/// (40) from the corrected (39): B1 + B3_p >= mu1 V^h and B2 + B3_q >= mu2 V^h' at sampled
-/// states and gains; `power_mean_constant` is the constant for h' > 1 (pass 1 to see the printed
-/// Lemma 6 misapplied fail).
-ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
-                             double (*power_mean_constant)(double) = nullptr);
 
 /// The law cases of the shipped scenarios sim1, sim2 (their first run of the proposed law).
 const std::vector<LawCase>& scenario_cases();

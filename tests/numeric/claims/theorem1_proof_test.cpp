@@ -89,14 +89,5 @@ TEST(Theorem1Proof, TotalFindsMu3AndPrintedGrowth) {
   EXPECT_EQ(check_total(ctx_for("theorem1.test.total"), {c}, 2000).verdict, Verdict::holds);
 }
 
-TEST(Theorem1Proof, From39FailsWithLemma6ConstantForHAbove1) {
-  const auto ctx = ctx_for("theorem1.test.from39");
-  EXPECT_EQ(check_40_from_39(ctx, 5000).verdict, Verdict::holds);
-  // (17) misapplied for h' > 1 (constant 1 instead of 5^(1-h')): fails at equal chi_j.
-  const auto bad = check_40_from_39(ctx, 5000, [](double) { return 1.0; });
-  EXPECT_EQ(bad.verdict, Verdict::fails);
-  EXPECT_FALSE(bad.witness.is_null());
-}
-
 }  // namespace
 }  // namespace ppfxt::numeric::theorem1
