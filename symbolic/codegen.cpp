@@ -199,10 +199,9 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
   p.set_function_text("expm1", kScalarExpm1);
   ubf_outputs(p, u);
   {
-    const auto& sy = syms();
-    const ex eta2 = ubf_layer(u).eta2.expand();
-    p.add_output("cl", eta2.coeff(sy.dKl));
-    p.add_output("cu", eta2.coeff(sy.dKu));
+    const DkCoefficients dk = dk_coefficients(ubf_layer(u).eta2);
+    p.add_output("cl", dk.l);
+    p.add_output("cu", dk.u);
   }
   if (c) {
     os << "static inline int ppfxt_eta_" << name

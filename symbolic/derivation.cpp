@@ -251,6 +251,17 @@ UbfLayer ubf_layer(UbfVariant v) {
   return {z1, z1.diff(s.e1) + dsl - dsu, -dsl * s.dKl + dsu * s.dKu};
 }
 
+DkCoefficients dk_coefficients(const ex& eta2) {
+  const auto& s = syms();
+  const ex e = eta2.expand();
+  DkCoefficients c{e.coeff(s.dKl), e.coeff(s.dKu)};
+  if (c.l.has(s.dKl) || c.l.has(s.dKu) || c.u.has(s.dKl) || c.u.has(s.dKu) ||
+      !(e - c.l * s.dKl - c.u * s.dKu).expand().is_zero()) {
+    throw std::logic_error("dk_coefficients: eta2 is not linear in dK_l/dt, dK_u/dt");
+  }
+  return c;
+}
+
 FullEta full_eta(UbfVariant u, PfVariant v, bool as_printed) {
   const auto& s = syms();
   const ex Kl = pf_template(v, PfSide::lower, as_printed);

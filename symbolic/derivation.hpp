@@ -84,6 +84,14 @@ struct UbfLayer {
 };
 UbfLayer ubf_layer(lemmas::UbfVariant v);
 
+/// The coefficients l, u of eta2 = l dK_l/dt + u dK_u/dt (eta2 of (31) is linear in them:
+/// l = -dz1/ds_l, u = dz1/ds_u), for the kernels' slow path; in the symbols dKl, dKu of syms().
+/// Throws std::logic_error if eta2 is not of that form.
+struct DkCoefficients {
+  GiNaC::ex l, u;
+};
+DkCoefficients dk_coefficients(const GiNaC::ex& eta2);
+
 /// z1, eta1 = dz1/de1, eta2 = dz1/dt of the full composition (template PF inside template UBF),
 /// in t, e1 and the parameters, on t < Ts.
 struct FullEta {

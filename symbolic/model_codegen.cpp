@@ -193,10 +193,9 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
   p.set_function_text("expm1", kScalarExpm1);
   ubf_outputs(p, L);
   {
-    const auto& sy = syms();
-    const ex eta2 = L.eta2.expand();
-    p.add_output("cl", eta2.coeff(sy.dKl));
-    p.add_output("cu", eta2.coeff(sy.dKu));
+    const DkCoefficients dk = dk_coefficients(L.eta2);
+    p.add_output("cl", dk.l);
+    p.add_output("cu", dk.u);
   }
   os << "/* z1, eta1 = dz1/de1, eta2 = dz1/dt of the model " << m.name
      << " at (t, e1): PPFXT_OK, PPFXT_OUTSIDE_FUNNEL,\n"

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 namespace ppfxt::symbolic {
 namespace {
 
@@ -116,6 +118,21 @@ TEST(Derivation, ExactDoubleIsExact) {
   EXPECT_EQ(exact(-3.0), GiNaC::numeric(-3));
   EXPECT_EQ(exact(0.1).to_double(), 0.1);
   EXPECT_NE(exact(0.1), GiNaC::numeric(1, 10));  // 0.1 is not a double
+}
+
+TEST(Derivation, DkCoefficientsAreMinusDzDslAndDzDsu) {
+  const auto& s = syms();
+  for (lemmas::UbfVariant u :
+       {lemmas::UbfVariant::ubf29, lemmas::UbfVariant::ubf30, lemmas::UbfVariant::ppc}) {
+    const ex z1 = ubf_layer(u).z1;
+    const DkCoefficients c = dk_coefficients(ubf_layer(u).eta2);
+    EXPECT_TRUE((c.l + z1.diff(s.sl)).expand().is_zero()) << c.l;
+    EXPECT_TRUE((c.u - z1.diff(s.su)).expand().is_zero()) << c.u;
+  }
+  // Not linear in dK/dt: refused.
+  EXPECT_THROW(dk_coefficients(s.dKl * s.dKl + s.dKu), std::logic_error);
+  EXPECT_THROW(dk_coefficients(s.dKl * s.dKu), std::logic_error);
+  EXPECT_THROW(dk_coefficients(s.dKl + 1), std::logic_error);
 }
 
 }  // namespace
