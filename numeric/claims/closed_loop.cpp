@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -16,6 +18,7 @@
 #include "numeric/control/overshoot.hpp"
 #include "numeric/control/section4.hpp"
 #include "numeric/control/shipped_scenarios.hpp"
+#include "numeric/engine/sampler.hpp"
 
 namespace ppfxt::numeric {
 
@@ -150,44 +153,62 @@ ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
 }
 
 ClaimResult check_small_overshoot(const RunEvidence& proposed,
-                                  const std::vector<RunEvidence>& comparisons) {
+                                  const std::vector<RunEvidence>& comparisons, double window) {
   if (comparisons.empty()) throw std::invalid_argument("fig3.small_overshoot needs a comparison");
   ClaimResult res;
   const auto row = [&](const RunEvidence& r) {
     const auto& f = r.spec->funnel.params;
-    const Overshoot o = measure_overshoot(r.result->samples, f.einf_l, f.einf_u);
+    const Overshoot o = measure_overshoot(r.result->samples, f.einf_l, f.einf_u, window);
     res.samples += r.result->samples.size();
     return std::pair{o, nlohmann::json{{"run", run_id(r)},
                                        {"e1_0", o.e0},
-                                       {"crossed_zero", o.crossed},
-                                       {"t_cross", o.t_cross},
-                                       {"peak_past_zero", o.peak},
-                                       {"t_peak", o.t_peak},
+                                       {"turned", o.turned},
+                                       {"t_turn", o.t_turn},
+                                       {"e1_at_turn", o.e1_turn},
+                                       {"crossed_zero_on_approach", o.crossed},
+                                       {"t_cross", o.crossed ? nlohmann::json(o.t_cross)
+                                                             : nlohmann::json(nullptr)},
+                                       {"approach_overshoot", o.peak},
                                        {"percent_of_e1_0", o.percent},
                                        {"far_final_value", o.far_final},
-                                       {"past_final_value", o.past_final}}};
+                                       {"past_final_value", o.past_final},
+                                       {"oscillation_window", {o.window_from, o.window_to}},
+                                       {"oscillation_amplitude", o.oscillation},
+                                       {"t_oscillation_amplitude", o.t_oscillation}}};
+  };
+  const auto text = [](const std::string& id, const Overshoot& o) {
+    const std::string turn = o.turned ? fmt::format("turns at t = {:.3f} s", o.t_turn)
+                                      : fmt::format("no turning point to t = {:.3f} s", o.t_turn);
+    return fmt::format("{}: {} mrad past 0 on the approach ({}{}), steady oscillation {} mrad", id,
+                       fmt::format("{:.2f}", 1e3 * o.peak), turn,
+                       o.crossed ? fmt::format(", crossing 0 at t = {:.3f} s", o.t_cross)
+                                 : std::string(", without crossing 0"),
+                       fmt::format("{:.2f}", 1e3 * o.oscillation));
   };
   const auto [mine, mine_json] = row(proposed);
   nlohmann::json table = nlohmann::json::array({mine_json});
-  std::string parts =
-      fmt::format("{} {:.4g} mrad ({:.3g}%, {:.4g} mrad past ebar_inf)", run_id(proposed),
-                  1e3 * mine.peak, mine.percent, 1e3 * mine.past_final);
+  std::string parts = text(run_id(proposed), mine);
+  std::vector<std::string> not_larger;
   for (const auto& c : comparisons) {
     const auto [o, j] = row(c);
     table.push_back(j);
-    parts += fmt::format("; {} {:.4g} mrad ({:.3g}%, {:.4g} mrad past)", run_id(c), 1e3 * o.peak,
-                         o.percent, 1e3 * o.past_final);
-    if (!(mine.peak < o.peak) && res.witness.is_null()) {
-      res.witness = {{"proposed", mine_json}, {"not_larger", j}};
+    parts += "; " + text(run_id(c), o);
+    if (!(mine.peak < o.peak)) {
+      not_larger.push_back(run_id(c));
+      if (res.witness.is_null()) res.witness = {{"proposed", mine_json}, {"not_larger", j}};
     }
   }
   res.worst = {{"runs", table}};
   res.verdict = res.witness.is_null() ? Verdict::holds : Verdict::fails;
+  std::string who;
+  for (const auto& n : not_larger) who += (who.empty() ? "" : ", ") + n;
   res.evidence = fmt::format(
-      "far-side peak of e1 over the first excursion past 0 (recorded samples): {}; {}", parts,
-      res.verdict == Verdict::holds ? "the proposed law overshoots least"
-                                    : "the proposed law does not overshoot less than every "
-                                      "comparison law");
+      "overshoot = how far e1 goes past 0 before its first turning point, oscillation = max |e1| "
+      "over the last {:g} s (both on the recorded samples): {}; {}",
+      window, parts,
+      res.verdict == Verdict::holds
+          ? std::string("the proposed law's approach overshoots least")
+          : fmt::format("the proposed law's approach does not overshoot less than {}", who));
   return res;
 }
 
@@ -222,105 +243,155 @@ double lyapunov_V(const Sample& s, double lambda1, double dbar1) {
          0.5 * (s.w1 * s.w1 + s.w2 * s.w2 + s.zeta1 * s.zeta1 + s.zeta2 * s.zeta2);
 }
 
-double simulated_settling_time(const RunResult& r, double lambda1, double dbar1, double tail) {
-  if (r.samples.empty()) throw std::invalid_argument("simulated_settling_time: no samples");
-  const double t_end = r.samples.back().t;
-  const double t_tail = (1 - tail) * t_end;
-  double v_res = 0;
+SettlingEntry settling_entry(const RunResult& r, double lambda1, double dbar1, double level) {
+  SettlingEntry e;
+  if (r.samples.empty()) throw std::invalid_argument("settling_entry: no samples");
+  e.V0 = lyapunov_V(r.samples.front(), lambda1, dbar1);
+  e.t_end = r.samples.back().t;
+  bool outside = false;
   for (const auto& s : r.samples) {
-    if (s.t >= t_tail) v_res = std::max(v_res, lyapunov_V(s, lambda1, dbar1));
+    const double V = lyapunov_V(s, lambda1, dbar1);
+    e.V_max = std::max(e.V_max, V);
+    if (V > level) {
+      e.left = true;
+      outside = true;
+      e.t_last_outside = s.t;
+    } else if (outside) {
+      outside = false;
+      e.t_enter = s.t;
+    }
   }
-  double t_settle = 0;
-  for (const auto& s : r.samples) {
-    if (lyapunov_V(s, lambda1, dbar1) > v_res) t_settle = s.t;
-  }
-  return t_settle;
-}
-
-double entry_time(const RunResult& r, double lambda1, double dbar1, double level) {
-  double t_settle = 0;
-  for (const auto& s : r.samples) {
-    if (lyapunov_V(s, lambda1, dbar1) > level) t_settle = s.t;
-  }
-  return t_settle;
+  e.inside_at_end = !outside;
+  if (!e.left || outside || !r.metrics.completed) e.t_enter.reset();
+  return e;
 }
 
 ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double dbar1, double tau,
-                                 double tail, const std::vector<double>& mu3) {
+                                 const std::vector<double>& mu3) {
+  if (runs.empty() || mu3.size() != runs.size()) {
+    throw std::invalid_argument("check_settling_bound: one mu3 per run, >= 1 run");
+  }
   ClaimResult res;
   nlohmann::json table = nlohmann::json::array();
-  double worst_ratio = HUGE_VAL;  // T1 / T_sim, smallest over the runs
-  if (!mu3.empty() && mu3.size() != runs.size()) {
-    throw std::invalid_argument("check_settling_bound: one mu3 per run");
-  }
+  const nlohmann::json* latest = nullptr;  // the measured entry time closest to T1
+  double worst_ratio = HUGE_VAL;           // T1 / t_enter, smallest over the measured entries
+  std::size_t measured = 0, inside = 0, still_out = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
     const auto& law = r.spec->proposed;
-    const auto s =
-        mu3.empty() ? lyapunov_rates(law, tau)
-                    : theorem1::rates_40(theorem1::law_case(r.spec->name, law, dbar1), mu3[i], tau);
+    const auto s = theorem1::rates_40(theorem1::law_case(r.spec->name, law, dbar1), mu3[i], tau);
     lemmas::validate(s);
     const double T1 = lemmas::settling_time_lemma1(s);
     const double T2 = lemmas::settling_time_classical(s);
-    const double T_sim =
-        mu3.empty() ? simulated_settling_time(*r.result, law.lambda1, dbar1, tail)
-                    : entry_time(*r.result, law.lambda1, dbar1, lemmas::residual_bound_lemma1(s));
-    const double V0 =
-        r.result->samples.empty() ? 0 : lyapunov_V(r.result->samples.front(), law.lambda1, dbar1);
-    ++res.samples;
+    const double R = lemmas::residual_bound_lemma1(s);
+    const SettlingEntry e = settling_entry(*r.result, law.lambda1, dbar1, R);
+    res.samples += r.result->samples.size();
+    const char* status = e.t_enter                     ? "entered"
+                         : !e.left                     ? "inside from the start"
+                         : r.result->metrics.completed ? "outside at the horizon"
+                                                       : "stopped before the horizon";
     table.push_back(
         {{"run", run_id(r)},
          {"mu1", s.mu1},
          {"mu2", s.mu2},
          {"mu3", s.mu3},
-         {"residual_level_V",
-          mu3.empty() ? nlohmann::json(nullptr) : nlohmann::json(lemmas::residual_bound_lemma1(s))},
+         {"residual_level_V", R},
          {"p_40", s.p},
          {"q_40", s.q},
          {"tau", tau},
          {"T1", T1},
          {"T2", T2},
-         {"V0", V0},
-         {"T_sim", T_sim},
-         {"t_enter_residual_e1", r.result->metrics.t_enter_residual
-                                     ? nlohmann::json(*r.result->metrics.t_enter_residual)
-                                     : nlohmann::json(nullptr)}});
-    const double ratio = T_sim > 0 ? T1 / T_sim : HUGE_VAL;
-    if (ratio < worst_ratio || res.worst.empty()) {
-      worst_ratio = ratio;
-      res.worst = table.back();
-    }
-    if (T_sim > T1 && res.witness.is_null()) {
+         {"V0", e.V0},
+         {"V0_over_residual_level", e.V0 / R},
+         {"status", status},
+         {"t_enter", e.t_enter ? nlohmann::json(*e.t_enter) : nlohmann::json(nullptr)},
+         {"t_last_outside", e.left ? nlohmann::json(e.t_last_outside) : nlohmann::json(nullptr)},
+         {"t_end", e.t_end}});
+    if (!e.left) ++inside;
+    // V above its residual level after T1, whether or not it enters later: (5) is broken.
+    if (e.left && e.t_last_outside > T1 && res.witness.is_null()) {
       res.verdict = Verdict::fails;
       res.witness = table.back();
     }
-  }
-  res.worst["runs"] = table;
-  if (res.verdict != Verdict::fails) {
-    res.verdict = worst_ratio > kLooseFactor ? Verdict::loose : Verdict::holds;
-    if (res.verdict == Verdict::loose) {
-      res.tight = {{"T_sim", res.worst["T_sim"]}, {"T1", res.worst["T1"]}};
+    if (e.t_enter) {
+      ++measured;
+      const double ratio = T1 / *e.t_enter;
+      if (ratio < worst_ratio) worst_ratio = ratio, res.worst = table.back();
+    } else if (e.left) {
+      ++still_out;
     }
   }
-  if (mu3.empty()) {
-    res.evidence = fmt::format(
-        "T1 = {:.4g} s (T2 = {:.4g} s) for the Sim I gains (mu1 = {:.4g}, mu2 = {:.4g}, tau = {}); "
-        "V of (38) reaches its residual level after {:.4g} s in the closest run (T1/T_sim = "
-        "{:.3g})",
-        res.worst["T1"].get<double>(), res.worst["T2"].get<double>(),
-        res.worst["mu1"].get<double>(), res.worst["mu2"].get<double>(), tau,
-        res.worst["T_sim"].get<double>(), worst_ratio);
+  if (measured > 0) latest = &res.worst;
+  const auto base = fmt::format(
+      "T1 = {:.4g} s (T2 = {:.4g} s) for the Sim I gains with the corrected (39) (mu1 = {:.4g}, "
+      "mu2 = {:.4g}, mu3 = {:.4g} located, tau = {}); residual set (4) V <= {:.4g}; {} runs: {} "
+      "start inside it (they test nothing about T1), {} enter it from outside, {} are outside "
+      "at their last sample",
+      table[0]["T1"].get<double>(), table[0]["T2"].get<double>(), table[0]["mu1"].get<double>(),
+      table[0]["mu2"].get<double>(), table[0]["mu3"].get<double>(), tau,
+      table[0]["residual_level_V"].get<double>(), runs.size(), inside, measured, still_out);
+  if (res.verdict == Verdict::fails) {
+    res.evidence =
+        fmt::format("{}; {} is above its residual level at t = {:.4g} s > T1 = {:.4g} s", base,
+                    res.witness["run"].get<std::string>(),
+                    res.witness["t_last_outside"].get<double>(), res.witness["T1"].get<double>());
+  } else if (!latest) {
+    res.verdict = Verdict::undecided;
+    res.worst = table[0];
+    res.evidence = base +
+                   "; no run enters the residual set from outside within its horizon, so "
+                   "no entry time is measured against T1";
   } else {
+    res.verdict = worst_ratio > kLooseFactor ? Verdict::loose : Verdict::holds;
+    res.tight = {{"t_enter", res.worst["t_enter"]}, {"T1", res.worst["T1"]}};
     res.evidence = fmt::format(
-        "T1 = {:.4g} s (T2 = {:.4g} s) for the Sim I gains with the corrected (39) (mu1 = {:.4g}, "
-        "mu2 = {:.4g}, mu3 = {:.4g} located, tau = {}); V of (38) is inside its residual set (4), "
-        "V <= {:.4g}, from t = {:.4g} s on in the latest run (V0 = {:.4g})",
-        res.worst["T1"].get<double>(), res.worst["T2"].get<double>(),
-        res.worst["mu1"].get<double>(), res.worst["mu2"].get<double>(),
-        res.worst["mu3"].get<double>(), tau, res.worst["residual_level_V"].get<double>(),
-        res.worst["T_sim"].get<double>(), res.worst["V0"].get<double>());
+        "{}; the latest entry is {} at t = {:.4g} s (V0 = {:.4g}, {:.3g} times the level): "
+        "T1/t_enter = {:.3g} (sampled runs: the time of these starts, not the worst case)",
+        base, res.worst["run"].get<std::string>(), res.worst["t_enter"].get<double>(),
+        res.worst["V0"].get<double>(), res.worst["V0_over_residual_level"].get<double>(),
+        worst_ratio);
   }
+  res.worst["runs"] = table;
   return res;
+}
+
+Scenario far_start_scenario(const Scenario& sim1, std::uint64_t seed, std::uint64_t runs) {
+  if (runs == 0) throw std::invalid_argument("far_start_scenario: runs must be >= 1");
+  std::vector<const RunSpec*> laws;
+  for (const auto& r : sim1.runs) {
+    if (r.kind == LawKind::proposed && r.proposed.ubf != lemmas::UbfVariant::ppc) {
+      laws.push_back(&r);
+    }
+  }
+  if (laws.empty()) {
+    throw std::invalid_argument(sim1.source +
+                                ": no [[run]] of the proposed law with UBF (29)/(30)");
+  }
+  Scenario sc = sim1;
+  sc.name = sim1.name + "_far_start";
+  sc.description = fmt::format(
+      "{} laws from far outside the residual set (4): Omega_hat(0), zeta1(0), zeta2(0) drawn "
+      "(seed {})",
+      sim1.name, seed);
+  sc.figures.clear();
+  sc.montecarlo.reset();
+  sc.runs.clear();
+  const auto signed_draw = [&](const char* key, std::uint64_t i) {
+    SampleStream st(seed, std::string("theorem1.far_start.") + key, i);
+    const double m = st.uniform(kFarZetaLo, kFarZetaHi);
+    return st.chance(0.5) ? m : -m;
+  };
+  for (std::uint64_t i = 0; i < runs; ++i) {
+    RunSpec r = *laws[i % laws.size()];
+    r.name = fmt::format("{}_far{}", r.name, i);
+    r.label += fmt::format(", far start {}", i);
+    r.proposed.omega_hat_0 =
+        SampleStream(seed, "theorem1.far_start.omega_hat_0", i).uniform(kFarOmegaLo, kFarOmegaHi);
+    r.proposed.zeta1_0 = signed_draw("zeta1_0", i);
+    r.proposed.zeta2_0 = signed_draw("zeta2_0", i);
+    sc.runs.push_back(std::move(r));
+  }
+  return sc;
 }
 
 namespace {
@@ -381,8 +452,43 @@ std::vector<RunEvidence> all_proposed_runs(const Section4& s) {
 
 std::vector<PlantParams> plants_of(const Section4& s, const std::vector<RunEvidence>& runs) {
   std::vector<PlantParams> out;
-  for (const auto& r : runs) out.push_back(r.scenario == s.sim1.name ? s.sim1.plant : s.sim2.plant);
+  for (const auto& r : runs) {
+    if (r.scenario != s.sim1.name && r.scenario != s.sim2.name &&
+        r.scenario != s.sim1.name + "_far_start") {
+      throw std::logic_error("plants_of: a run of an unknown scenario " + r.scenario);
+    }
+    out.push_back(r.scenario == s.sim2.name ? s.sim2.plant : s.sim1.plant);
+  }
   return out;
+}
+
+/// The far-start runs (far_start_scenario of Sim I, kFarStartRuns), simulated once per seed in
+/// the process on `threads` workers.
+struct FarStart {
+  Scenario sc;
+  ScenarioResult res;
+};
+
+const FarStart& far_start(const Section4& s, std::uint64_t seed, unsigned threads) {
+  static std::mutex mutex;
+  static std::map<std::uint64_t, std::unique_ptr<FarStart>> done;
+  std::lock_guard lock(mutex);
+  std::unique_ptr<FarStart>& slot = done[seed];
+  if (!slot) {
+    auto f = std::make_unique<FarStart>();
+    f->sc = far_start_scenario(s.sim1, seed, kFarStartRuns);
+    f->res = run_scenario(f->sc, threads);  // its specs point into f->sc, which stays put
+    slot = std::move(f);
+  }
+  return *slot;
+}
+
+/// `runs` followed by the far-start runs of the seed.
+std::vector<RunEvidence> with_far_start(std::vector<RunEvidence> runs, const Section4& s,
+                                        const RunContext& ctx) {
+  const FarStart& f = far_start(s, ctx.seed, ctx.threads);
+  for (const auto& e : evidence(f.sc, f.res)) runs.push_back(e);
+  return runs;
 }
 
 /// mu3 of (39) for each run's gains (theorem1::mu3_39: 2e4 samples and local searches), computed
@@ -425,6 +531,11 @@ std::vector<double> mu3_of_runs(const std::vector<RunEvidence>& runs,
   return out;
 }
 
+/// The window at the end of the 20 s Sim II horizon over which fig3.small_overshoot reports the
+/// steady oscillation: [10 s, 20 s], long after Ts = 1.2 s and every approach's turning point,
+/// and longer than one period of the reference (42) (6.67 s) and three of the disturbance (pi s).
+constexpr double kOscillationWindow = 10;
+
 /// tau of Lemma 1 for the settling claim: the paper leaves it open; 1/2 splits (6)-(7) evenly.
 constexpr double kSettlingTau = 0.5;
 /// The residual level of V is its maximum over the last quarter of the horizon.
@@ -462,8 +573,10 @@ void register_closed_loop_claims(Registry& r) {
   r.add({"fig3.small_overshoot", "Fig. 3",
          "\"Furthermore, the tracking error owns better transient behavior, especially small "
          "overshoot.\" (Sim II: the proposed law against the law without PF and the CFB law); "
-         "checked as: the far-side peak of e1 past 0 in the approach is smaller for the proposed "
-         "law than for each comparison law",
+         "checked as: how far e1 goes past 0 before its first turning point (the approach's "
+         "overshoot, numeric/control/overshoot.hpp) is smaller for the proposed law than for each "
+         "comparison law; the steady oscillation (max |e1| over the last 10 s) is reported beside "
+         "it, not judged",
          "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.OvershootCheckerCatchesLarger",
          [](const RunContext& ctx) {
            const auto& s = section4(ctx.threads);
@@ -477,18 +590,21 @@ void register_closed_loop_claims(Registry& r) {
              }
            }
            if (!mine) throw std::runtime_error("sim2.toml has no run of the proposed law");
-           return check_small_overshoot(*mine, others);
+           return check_small_overshoot(*mine, others, kOscillationWindow);
          }});
-  r.add({"theorem1.settling_bound", "Theorem 1, (38)-(40), Lemma 1",
-         "w_i, zeta_i converge to the residual set (41) within a fixed time (T1 of (5) with mu1, "
-         "mu2 of (40))",
-         "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.SettlingCheckerCatchesLateRun",
-         [](const RunContext& ctx) {
-           const auto& s = section4(ctx.threads);
-           const auto runs = proposed_runs(s.sim1, s.res1, false);
-           return check_settling_bound(runs, s.sim1.plant.d_amp, kSettlingTau, kResidualTail,
-                                       mu3_of_runs(runs, plants_of(s, runs), ctx.seed));
-         }});
+  r.add(
+      {"theorem1.settling_bound", "Theorem 1, (38)-(40), Lemma 1",
+       "w_i, zeta_i converge to the residual set (41) within a fixed time (T1 of (5) with mu1, "
+       "mu2 of (40)); checked as: V of (38) enters the residual set (4) of Lemma 1 before T1 on "
+       "the Sim I runs and on seeded runs of the Sim I laws started far outside it "
+       "(Omega_hat(0), zeta1(0), zeta2(0) drawn); undecided unless some run enters from outside",
+       "tests/numeric/claims/closed_loop_test.cpp:ClosedLoopClaims.SettlingFailsWhenEntryIsAfterT1",
+       [](const RunContext& ctx) {
+         const auto& s = section4(ctx.threads);
+         const auto runs = with_far_start(proposed_runs(s.sim1, s.res1, false), s, ctx);
+         return check_settling_bound(runs, s.sim1.plant.d_amp, kSettlingTau,
+                                     mu3_of_runs(runs, plants_of(s, runs), ctx.seed));
+       }});
   r.add(
       {"theorem1.bound40.along_runs", "(40)",
        "dV/dt <= -mu1 V^((1+p)/2) - mu2 V^((1+q)/2) + mu3 along the closed loop for t > t1 (every "
@@ -503,11 +619,14 @@ void register_closed_loop_claims(Registry& r) {
        }});
   r.add({"theorem1.residual41", "(41)",
          "w_i, zeta_i converge within a fixed time to |w_i|, |zeta_i| <= min{sqrt(2 (mu3/((1-tau) "
-         "mu1))^(2/(1+p))), sqrt(2 (mu3/((1-tau) mu2))^(2/(1+q)))}",
+         "mu1))^(2/(1+p))), sqrt(2 (mu3/((1-tau) mu2))^(2/(1+q)))}; checked on every Section IV "
+         "run of the proposed law and on seeded far-start runs of the Sim I laws: the bound "
+         "against the states over the last quarter of each run, and the states' entry time into "
+         "it against T1 (undecided unless some run enters from outside)",
          "tests/numeric/claims/theorem1_runs_test.cpp:Theorem1Runs.Residual41FailsForLateRun",
          [](const RunContext& ctx) {
            const auto& s = section4(ctx.threads);
-           const auto runs = all_proposed_runs(s);
+           const auto runs = with_far_start(all_proposed_runs(s), s, ctx);
            const auto plants = plants_of(s, runs);
            return theorem1::check_41(runs, plants, mu3_of_runs(runs, plants, ctx.seed),
                                      kSettlingTau, kResidualTail);

@@ -4,10 +4,12 @@
 //   fig2.control_effort   Remark 3 / Fig. 2: a suitable m, n reduces the control effort
 //                            (int u1^2 dt and peak |u1|) against the classical barrier.
 //   theorem1.settling_bound  (38)-(40) with Lemma 1: the fixed-time bound T1 (5) for the Sim I
-//                            gains against the simulated time V(t) of (38) takes to reach its
-//                            residual level.
-//   fig3.small_overshoot     Fig. 3: the proposed law's e1 overshoots 0 less than the law
-//                            without PF and the CFB law (numeric/control/overshoot.hpp).
+//                            gains against the simulated time V(t) of (38) takes to enter its
+//                            residual set (4), on the Sim I runs and on runs of the Sim I laws
+//                            that start far outside it (far_start_scenario).
+//   fig3.small_overshoot     Fig. 3: the proposed law's e1 overshoots 0 on its approach less
+//                            than the law without PF and the CFB law do on theirs
+//                            (numeric/control/overshoot.hpp).
 // The checkers are functions of run results, so the tests feed them runs that must fail.
 // mu1, mu2 of (40) from the coefficients of (39), with x = (w1, w2, zeta1, zeta2,
 // (Omega_hat - dbar1)/sqrt(lambda1)) and V = |x|^2/2:
@@ -20,6 +22,8 @@
 // coefficient is <= 0 (the gains violate (39)).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,11 +53,13 @@ ClaimResult check_funnel_runs(const std::vector<RunEvidence>& runs);
 ClaimResult check_control_effort(const std::vector<RunEvidence>& designed,
                                  const RunEvidence& classical);
 
-/// fig3.small_overshoot: holds iff the proposed run's far-side peak of e1
-/// (numeric/control/overshoot.hpp) is smaller than that of every comparison run; fails
-/// otherwise, with the run that overshoots at least as much as the witness.
+/// fig3.small_overshoot: holds iff the proposed run's approach overshoot (how far e1 goes past
+/// 0 before its first turning point, numeric/control/overshoot.hpp) is smaller than that of
+/// every comparison run; fails otherwise, with the first run that overshoots at least as much as
+/// the witness. Each run's steady oscillation (max |e1| over the last `window` seconds) is
+/// reported beside it and does not enter the verdict.
 ClaimResult check_small_overshoot(const RunEvidence& proposed,
-                                  const std::vector<RunEvidence>& comparisons);
+                                  const std::vector<RunEvidence>& comparisons, double window);
 
 /// mu1, mu2 of (40) (exponents (1+p)/2, (1+q)/2 in Lemma 1's p, q; mu3 = 0, tau as given).
 lemmas::SettlingParams<double> lyapunov_rates(const ProposedLawParams& law, double tau);
@@ -61,16 +67,53 @@ lemmas::SettlingParams<double> lyapunov_rates(const ProposedLawParams& law, doub
 /// V of (38) at one sample (dbar1 = the disturbance bound [rad/s^2]).
 double lyapunov_V(const Sample& s, double lambda1, double dbar1);
 
-/// The time after which V(t) stays below its residual level, the maximum of V over the last
-/// `tail` fraction of the run.
-double simulated_settling_time(const RunResult& r, double lambda1, double dbar1, double tail);
+/// V of (38) along a run against a residual level R (the set (4) of Lemma 1, V <= R).
+struct SettlingEntry {
+  double V0 = 0;              ///< V at the first sample
+  double V_max = 0;           ///< max V over the samples
+  bool left = false;          ///< some sample has V > R (V0 > R: the run starts outside)
+  double t_last_outside = 0;  ///< the last sample with V > R [s] (left only)
+  bool inside_at_end = true;  ///< V <= R at the last sample
+  /// The first sample from which V <= R to the end of the run [s]: set only when the run has a
+  /// sample with V > R, is inside at its last sample and reached the horizon (completed), i.e.
+  /// when an entry into the residual set was measured.
+  std::optional<double> t_enter;
+  double t_end = 0;  ///< the last sample [s]
+};
 
-/// theorem1.settling_bound: fails if the simulated time exceeds T1; loose if T1 exceeds it by
-/// more than kLooseFactor (tight = the simulated time). With `mu3` (one per run): mu1, mu2 of the
-/// corrected (39) (theorem1::rates_40) and the simulated time is when V enters the residual set
-/// (4) for good; without: the printed (39), mu3 = 0 and the residual level of the last `tail`.
+/// V of (38) with lambda1, dbar1 along the recorded samples of `r` against `level`.
+/// Throws std::invalid_argument when r has no samples.
+SettlingEntry settling_entry(const RunResult& r, double lambda1, double dbar1, double level);
+
+/// theorem1.settling_bound: T1 of (5) with mu1, mu2 of the corrected (39) (theorem1::rates_40)
+/// and mu3 (one per run) against the time V of (38) enters the residual set (4) for good.
+///   fails      some run has V above the residual level at a sample after T1 (witness: the run);
+///   undecided  no run enters the set from outside within its horizon (runs that start inside
+///              it measure no entry time; those still outside at the horizon, T1 beyond it, or
+///              stopped early, none either);
+///   loose      every measured entry time is below T1 and T1 exceeds the latest by more than
+///              kLooseFactor (tight = that entry time and T1); holds otherwise.
+/// Throws std::invalid_argument unless there is one mu3 per run and >= 1 run.
 ClaimResult check_settling_bound(const std::vector<RunEvidence>& runs, double dbar1, double tau,
-                                 double tail, const std::vector<double>& mu3 = {});
+                                 const std::vector<double>& mu3);
+
+/// The far-start draws: Omega_hat(0) uniform in [kFarOmegaLo, kFarOmegaHi] [rad/s^2] (an
+/// estimate of the disturbance bound 0.3 that is 2 to 10 times too large: V's Omega term alone
+/// is 1.4 to 47 against the residual level 0.737 of the Sim I gains), and zeta1(0), zeta2(0) of
+/// either sign with |zeta_i(0)| uniform in [kFarZetaLo, kFarZetaHi] (above the (41) bound 1.21 of
+/// the Sim I gains, so that the states too start outside their residual set).
+inline constexpr double kFarOmegaLo = 2, kFarOmegaHi = 10;
+inline constexpr double kFarZetaLo = 2, kFarZetaHi = 4;
+/// Far-start runs in verify: two per Sim I law of the designed UBF (about 1 s of CPU each).
+inline constexpr std::uint64_t kFarStartRuns = 8;
+
+/// The far-start runs of theorem1.settling_bound and theorem1.residual41: `sim1` with its runs of
+/// the designed UBFs (29)/(30) only (not the classical ppc barrier), run i (i < runs) a copy of
+/// the (i mod their count)-th with Omega_hat(0), zeta1(0), zeta2(0) drawn from
+/// SampleStream(seed, "theorem1.far_start.<omega_hat_0|zeta1_0|zeta2_0>", i) as above and named
+/// "<its name>_far<i>". x1(0), x2(0) stay the scenario's, so e1(0) is the start the funnel (21)
+/// is built for. Throws std::invalid_argument when sim1 has no such run or runs = 0.
+Scenario far_start_scenario(const Scenario& sim1, std::uint64_t seed, std::uint64_t runs);
 
 /// A bound is reported `loose` when it exceeds the simulated value more than this factor.
 inline constexpr double kLooseFactor = 2.0;

@@ -2,12 +2,14 @@
 // where it must fail, the (40) rates for the Sim I gains, and the registered claims.
 #include "numeric/claims/closed_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "numeric/claims/all_claims.hpp"
+#include "numeric/control/overshoot.hpp"
 
 namespace ppfxt::numeric {
 namespace {
@@ -90,18 +92,49 @@ TEST(ClosedLoopClaims, OvershootCheckerCatchesLarger) {
   const RunResult small = bump_run(-0.24, 0.002), large = bump_run(-0.24, 0.005);
   // The proposed law overshooting more than a comparison law must fail.
   const ClaimResult bad =
-      check_small_overshoot({"sim2", &mine, &large}, {{"sim2", &other, &small}});
+      check_small_overshoot({"sim2", &mine, &large}, {{"sim2", &other, &small}}, 1.0);
   EXPECT_EQ(bad.verdict, Verdict::fails) << bad.evidence;
   ASSERT_FALSE(bad.witness.is_null());
-  EXPECT_NEAR(bad.witness["proposed"]["peak_past_zero"].get<double>(), 0.005, 1e-9);
+  EXPECT_NEAR(bad.witness["proposed"]["approach_overshoot"].get<double>(), 0.005, 1e-9);
   // Equal overshoot is not "better" either.
-  EXPECT_EQ(check_small_overshoot({"sim2", &mine, &small}, {{"sim2", &other, &small}}).verdict,
+  EXPECT_EQ(check_small_overshoot({"sim2", &mine, &small}, {{"sim2", &other, &small}}, 1.0).verdict,
             Verdict::fails);
   const ClaimResult good =
-      check_small_overshoot({"sim2", &mine, &small}, {{"sim2", &other, &large}});
+      check_small_overshoot({"sim2", &mine, &small}, {{"sim2", &other, &large}}, 1.0);
   EXPECT_EQ(good.verdict, Verdict::holds) << good.evidence;
   // 5 mrad peak against ebar_inf = 10 mrad: not past the funnel's final value.
   EXPECT_EQ(good.worst["runs"][1]["past_final_value"].get<double>(), 0.0);
+}
+
+TEST(ClosedLoopClaims, NoPfApproachTurnsBeforeItCrossesZero) {
+  // Sim II's run without PF approaches 0 from below and turns back before reaching it; it first
+  // crosses 0 seconds later, inside its steady oscillation. The approach's overshoot is 0, not
+  // the far-side peak of that later excursion (about 3.645 mrad, which the measure took before).
+  const Scenario sc = load("sim2.toml");
+  const RunSpec& nopf = sc.runs.at(1);
+  ASSERT_EQ(nopf.kind, LawKind::proposed_no_pf);
+  const RunResult res = run(sc, nopf, sc.sim.horizon);
+  const auto& f = nopf.funnel.params;
+  const Overshoot o = measure_overshoot(res.samples, f.einf_l, f.einf_u, 10.0);
+  ASSERT_LT(o.e0, 0.0);
+  EXPECT_TRUE(o.turned);
+  EXPECT_FALSE(o.crossed);
+  EXPECT_EQ(o.peak, 0.0);
+  EXPECT_LT(o.e1_turn, 0.0);
+  // The first zero crossing and the far-side peak of the excursion that follows it.
+  std::size_t k = 0;
+  while (k < res.samples.size() && res.samples[k].e1 < 0) ++k;
+  ASSERT_LT(k, res.samples.size());
+  EXPECT_GT(res.samples[k].t, o.t_turn + 1.0);
+  double later = 0;
+  for (std::size_t i = k; i < res.samples.size() && res.samples[i].e1 >= 0; ++i) {
+    later = std::max(later, res.samples[i].e1);
+  }
+  EXPECT_GT(later, 1e-3);
+  EXPECT_NE(o.peak, later);
+  // The oscillation is reported apart: at least that later excursion, inside the funnel's end.
+  EXPECT_GT(o.oscillation, 0.0);
+  EXPECT_LE(o.window_from, o.window_to);
 }
 
 TEST(ClosedLoopClaims, LyapunovRatesForSimIGains) {
@@ -119,27 +152,68 @@ TEST(ClosedLoopClaims, LyapunovRatesForSimIGains) {
   EXPECT_THROW(lyapunov_rates(weak, 0.5), std::domain_error);
 }
 
-TEST(ClosedLoopClaims, SettlingCheckerCatchesLateRun) {
+// python3 tools/theorem1_mu3.py (Sim I / II gains, dbar1 = 0.3): mu3 of the corrected (39).
+constexpr double kSupTotal = 0.0341007164196276427;
+
+TEST(ClosedLoopClaims, SettlingFailsWhenEntryIsAfterT1) {
   const Scenario sc = load("sim1.toml");
   const RunSpec& spec = sc.runs.at(3);
-  // A synthetic run whose V stays high until t = 900 s, far beyond T1 (~1e2 s): must fail.
+  // A synthetic run whose V = w1^2/2 = 2 stays above the residual level 0.737 until t = 900 s,
+  // far beyond T1 (~207 s), through the registered path (mu3 of the corrected (39)): must fail.
   RunResult late;
   for (int i = 0; i <= 1000; ++i) {
     Sample s{};
     s.t = i;
     s.omega_hat = sc.plant.d_amp;
-    s.w1 = i < 900 ? 1.0 : 0.01;
+    s.w1 = i < 900 ? 2.0 : 0.01;
     late.samples.push_back(s);
   }
-  EXPECT_NEAR(simulated_settling_time(late, 1.0, sc.plant.d_amp, 0.05), 899.0, 1e-12);
-  const ClaimResult r = check_settling_bound({{"sim1", &spec, &late}}, sc.plant.d_amp, 0.5, 0.05);
-  EXPECT_EQ(r.verdict, Verdict::fails);
-  EXPECT_GT(r.witness["T_sim"].get<double>(), r.witness["T1"].get<double>());
-  // The real run settles long before T1: verdict loose, with the simulated time as tight value.
-  const RunResult real = run(sc, spec, 20.0);
-  const ClaimResult ok = check_settling_bound({{"sim1", &spec, &real}}, sc.plant.d_amp, 0.5, 0.25);
-  EXPECT_EQ(ok.verdict, Verdict::loose);
-  EXPECT_LT(ok.tight["T_sim"].get<double>(), ok.tight["T1"].get<double>());
+  const ClaimResult r =
+      check_settling_bound({{"sim1", &spec, &late}}, sc.plant.d_amp, 0.5, {kSupTotal});
+  EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;
+  EXPECT_EQ(r.witness["t_enter"].get<double>(), 900.0);
+  EXPECT_EQ(r.witness["t_last_outside"].get<double>(), 899.0);
+  EXPECT_GT(r.witness["t_last_outside"].get<double>(), r.witness["T1"].get<double>());
+  EXPECT_LT(r.witness["T1"].get<double>(), 899.0);
+}
+
+TEST(ClosedLoopClaims, SettlingIsUndecidedForRunsStartingInside) {
+  // The Sim I run starts inside the residual set (V0 = 0.128 < 0.737): no entry time, and so
+  // nothing measured against T1.
+  const Scenario sc = load("sim1.toml");
+  const RunSpec& spec = sc.runs.at(3);
+  const RunResult real = run(sc, spec, 5.0);
+  const ClaimResult r =
+      check_settling_bound({{"sim1", &spec, &real}}, sc.plant.d_amp, 0.5, {kSupTotal});
+  EXPECT_EQ(r.verdict, Verdict::undecided) << r.evidence;
+  EXPECT_TRUE(r.tight.is_null());
+  EXPECT_EQ(r.worst["status"], "inside from the start");
+  EXPECT_TRUE(r.worst["t_enter"].is_null());
+}
+
+TEST(ClosedLoopClaims, SettlingIsLooseOnlyWithAMeasuredEntry) {
+  // A far-start run (Omega_hat(0), zeta(0) drawn) starts well outside the residual set and
+  // enters it within the horizon: loose, with the entry time and T1 both in the result.
+  const Scenario sc = load("sim1.toml");
+  const Scenario far = far_start_scenario(sc, 7, 1);
+  ASSERT_EQ(far.runs.size(), 1u);
+  const RunSpec& spec = far.runs[0];
+  EXPECT_GE(spec.proposed.omega_hat_0, kFarOmegaLo);
+  EXPECT_LE(spec.proposed.omega_hat_0, kFarOmegaHi);
+  EXPECT_GE(std::abs(spec.proposed.zeta1_0), kFarZetaLo);
+  EXPECT_EQ(spec.name, sc.runs.at(0).name + "_far0");
+  const RunResult res = run(far, spec, far.sim.horizon);
+  const ClaimResult r =
+      check_settling_bound({{far.name, &spec, &res}}, sc.plant.d_amp, 0.5, {kSupTotal});
+  EXPECT_EQ(r.verdict, Verdict::loose) << r.evidence;
+  ASSERT_FALSE(r.tight.is_null());
+  const double t_enter = r.tight["t_enter"].get<double>(), T1 = r.tight["T1"].get<double>();
+  EXPECT_GT(t_enter, 0.0);
+  EXPECT_GT(T1, kLooseFactor * t_enter);
+  EXPECT_GT(r.worst["V0_over_residual_level"].get<double>(), 2.0);
+  // The draws are a function of the seed: the same seed, the same start.
+  EXPECT_EQ(far_start_scenario(sc, 7, 1).runs[0].proposed.omega_hat_0, spec.proposed.omega_hat_0);
+  EXPECT_NE(far_start_scenario(sc, 8, 1).runs[0].proposed.omega_hat_0, spec.proposed.omega_hat_0);
 }
 
 TEST(ClosedLoopClaims, RegisteredClaimsRunOnTheShippedScenarios) {

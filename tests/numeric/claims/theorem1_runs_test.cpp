@@ -1,7 +1,8 @@
-// Tests of numeric/claims/theorem1_runs.hpp, (40) and (41) along simulated runs: each checker on
-// a short Sim I run (holds, and loose for (41) over a tail that is still converging) and on a
-// case where it must fail (a mu3 too small for (40); a run whose V stays above the residual
-// level (4) past T1 for (41), with (41)'s bound against tools/theorem1_mu3.py).
+// Tests of numeric/claims/theorem1_runs.hpp, (40) and (41) along simulated runs: (40) holds on a
+// short Sim I run; each checker on a case where it must fail (a mu3 too small for (40); a run
+// whose V stays above the residual level (4) past T1 for (41), with (41)'s bound against
+// tools/theorem1_mu3.py); (41) is undecided on a run that starts inside it and loose on a
+// far-start run that enters it.
 #include "numeric/claims/theorem1_runs.hpp"
 
 #include <string>
@@ -55,8 +56,26 @@ TEST(Theorem1Runs, Residual41FailsForLateRun) {
   SimOptions o = sc.sim;
   o.horizon = 3.0;
   const RunResult res = simulate(make_law(spec), sc.plant, spec.funnel, sc.x1_0, sc.x2_0, o);
-  EXPECT_EQ(check_41({{"sim1", &spec, &res}}, {sc.plant}, {kSupTotal}, 0.5, 0.25).verdict,
-            Verdict::loose);
+  // The Sim I run starts inside (41): no entry time, nothing measured against T1.
+  const auto inside = check_41({{"sim1", &spec, &res}}, {sc.plant}, {kSupTotal}, 0.5, 0.25);
+  EXPECT_EQ(inside.verdict, Verdict::undecided) << inside.evidence;
+  EXPECT_TRUE(inside.worst["t_states_enter_41"].is_null());
+}
+
+TEST(Theorem1Runs, Residual41IsLooseOnlyWithAMeasuredEntry) {
+  // A far-start run (|zeta_i(0)| >= 2 > the bound 1.21) enters (41) within the horizon: loose,
+  // with the entry time against T1.
+  const Scenario far = far_start_scenario(load("sim1.toml"), 7, 1);
+  const RunSpec& spec = far.runs.at(0);
+  const RunResult res =
+      simulate(make_law(spec), far.plant, spec.funnel, far.x1_0, far.x2_0, far.sim);
+  const auto r = check_41({{far.name, &spec, &res}}, {far.plant}, {kSupTotal}, 0.5, 0.25);
+  EXPECT_EQ(r.verdict, Verdict::loose) << r.evidence;
+  ASSERT_FALSE(r.tight.is_null());
+  EXPECT_GT(r.worst["max_abs_w_zeta_0"].get<double>(), r.worst["residual_bound_41"].get<double>());
+  const double t_enter = r.tight["t_states_enter_41"].get<double>();
+  EXPECT_GT(t_enter, 0.0);
+  EXPECT_LT(t_enter, r.tight["T1"].get<double>());
 }
 
 }  // namespace
