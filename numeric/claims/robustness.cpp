@@ -23,6 +23,7 @@ ClaimResult check_robust_funnel(const Scenario& scenario, const RobustOptions& o
   mo.runs = o.runs;
   mo.seed = o.seed;
   mo.threads = o.threads;
+  mo.lanes = kRobustLanes;
   const MonteCarloResult res = run_montecarlo(sc, mo);
   const nlohmann::json summary = summary_json(res).at(0);
   const auto k = summary.at("in_funnel").get<std::uint64_t>();
@@ -38,16 +39,17 @@ ClaimResult check_robust_funnel(const Scenario& scenario, const RobustOptions& o
              {"runs", n},
              {"in_funnel", k},
              {"clopper_pearson_95", {lo, hi}},
-             {"worst_run", summary.at("worst_run")},
-             {"quantiles", summary.at("quantiles")}};
+             {"step", "scalar (lanes " + std::string(lane_isa_name(kRobustLanes)) + ")"},
+             {"worst_run", summary.at("worst_run")}};
   const MonteCarloRecord* first_out = nullptr;
   for (const auto& rec : res.records) {
     if (!rec.in_funnel && (!first_out || rec.index < first_out->index)) first_out = &rec;
   }
   // The file as shipped (scenarios/<name>): the report does not depend on where it was read.
   const std::string replay =
-      fmt::format("ppfxt simulate scenarios/{} --montecarlo-run {{}} --seed {}",
-                  std::filesystem::path(scenario.source).filename().string(), o.seed);
+      fmt::format("ppfxt simulate scenarios/{} --montecarlo-run {{}} --seed {} --lanes {}",
+                  std::filesystem::path(scenario.source).filename().string(), o.seed,
+                  lane_isa_name(kRobustLanes));
   if (first_out) {
     r.verdict = Verdict::fails;
     r.witness = {{"run", first_out->index},

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <string>
 
+#include "numeric/control/lane_simulation.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/engine/claim.hpp"
 
@@ -32,6 +33,18 @@ namespace ppfxt::numeric {
 /// (the budget of a claim) and, all inside, bound the share of plants that leave the funnel below
 /// 1 - 0.025^(1/16) = 20.6 % at 95 % confidence.
 inline constexpr std::uint64_t kRobustRuns = 16;
+
+/// The step the claim's campaign takes: the scalar step (simulate_metrics), never the lane step,
+/// whose instruction set (AVX-512, AVX2 or none) `automatic` picks from the host and whose
+/// libmvec functions round differently for each, so that the same seed gave another report on
+/// another processor (tests/numeric/claims/robustness_test.cpp forces each one by
+/// PPFXT_LANE_ISA). The scalar step is the same code on every x86-64 processor, but it calls
+/// glibc's libm (exp, log, sin, cos, pow), which picks an FMA variant of those where the processor
+/// has FMA; their last bits differ, and the campaign's quantiles with them (int u1^2 from the 8th
+/// significant digit on, measured with GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX512F). So
+/// the claim reports what its verdict rests on (runs in the funnel, their count, the interval,
+/// the first run out and its draw) and leaves the quantiles to `ppfxt montecarlo`.
+inline constexpr LaneIsa kRobustLanes = LaneIsa::off;
 
 struct RobustOptions {
   std::string law = "proposed";  ///< the [[run]] of the scenario whose law is checked

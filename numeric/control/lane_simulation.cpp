@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <variant>
 
@@ -54,10 +55,24 @@ bool isa_available(LaneIsa isa) {
 
 }  // namespace
 
+LaneIsa automatic_lane_isa_cap() {
+  const char* env = std::getenv(kLaneIsaCapVariable);
+  if (!env || !*env) return LaneIsa::automatic;
+  const LaneIsa cap = parse_lane_isa(env, kLaneIsaCapVariable);
+  if (cap == LaneIsa::automatic) return cap;
+  if (!isa_available(cap) && cap != LaneIsa::off) {
+    throw std::invalid_argument(std::string(kLaneIsaCapVariable) + "=" + env +
+                                ": this processor or build has no such vector instructions");
+  }
+  return cap;
+}
+
 LaneIsa resolve_lane_isa(LaneIsa requested) {
   if (requested == LaneIsa::off) return LaneIsa::off;
   if (requested == LaneIsa::automatic) {
-    if (isa_available(LaneIsa::avx512)) return LaneIsa::avx512;
+    const LaneIsa cap = automatic_lane_isa_cap();
+    if (cap == LaneIsa::off) return LaneIsa::off;
+    if (cap != LaneIsa::avx2 && isa_available(LaneIsa::avx512)) return LaneIsa::avx512;
     if (isa_available(LaneIsa::avx2)) return LaneIsa::avx2;
     return LaneIsa::off;
   }

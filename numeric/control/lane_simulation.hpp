@@ -38,9 +38,19 @@ enum class LaneIsa { automatic, avx512, avx2, off };
 LaneIsa parse_lane_isa(std::string_view text, const std::string& what);
 std::string_view lane_isa_name(LaneIsa isa);
 
+/// The environment variable that caps what `automatic` resolves to, as on a processor without
+/// the wider instruction sets: avx512, avx2, off (or auto, or unset: no cap). Explicit requests
+/// are not affected.
+inline constexpr const char* kLaneIsaCapVariable = "PPFXT_LANE_ISA";
+
+/// The cap of kLaneIsaCapVariable (automatic when unset); throws std::invalid_argument naming the
+/// variable when its value is not a LaneIsa name or names an instruction set this processor or
+/// build lacks.
+LaneIsa automatic_lane_isa_cap();
+
 /// The instruction set `requested` resolves to on this processor and build: automatic gives the
-/// widest available (off when neither is); avx512 and avx2 throw std::invalid_argument when the
-/// processor or the build (PPFXT_ETA_SIMD=OFF) lacks them.
+/// widest available (off when neither is) up to automatic_lane_isa_cap(); avx512 and avx2 throw
+/// std::invalid_argument when the processor or the build (PPFXT_ETA_SIMD=OFF) lacks them.
 LaneIsa resolve_lane_isa(LaneIsa requested);
 
 /// Runs per call for a resolved instruction set: 8 (avx512), 4 (avx2) or 1 (off).

@@ -1,11 +1,14 @@
 // Tests of numeric/claims/robustness.hpp (theorem1.robust): the checker fails, naming the first
 // run that leaves the funnel, when the perturbations are far beyond Sim II's; it holds with the
 // Clopper-Pearson interval of k = n when every run keeps the funnel; the campaign does not depend
-// on the thread count.
+// on the thread count, nor on the lane instruction set of the host (forced by PPFXT_LANE_ISA).
 #include "numeric/claims/robustness.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -65,6 +68,80 @@ TEST(Robustness, TheResultDoesNotDependOnTheThreadCount) {
   one.threads = 1;
   two.threads = 2;
   EXPECT_EQ(check_robust_funnel(sc, one).worst, check_robust_funnel(sc, two).worst);
+}
+
+/// Sets PPFXT_LANE_ISA (the cap of LaneIsa::automatic) for its lifetime, as on a processor
+/// without the wider instruction sets; restores the old value.
+class LaneIsaCap {
+ public:
+  explicit LaneIsaCap(LaneIsa cap) {
+    if (const char* old = std::getenv(kLaneIsaCapVariable)) old_ = old;
+    ::setenv(kLaneIsaCapVariable, std::string(lane_isa_name(cap)).c_str(), 1);
+  }
+  ~LaneIsaCap() {
+    if (old_) {
+      ::setenv(kLaneIsaCapVariable, old_->c_str(), 1);
+    } else {
+      ::unsetenv(kLaneIsaCapVariable);
+    }
+  }
+  LaneIsaCap(const LaneIsaCap&) = delete;
+  LaneIsaCap& operator=(const LaneIsaCap&) = delete;
+
+ private:
+  std::optional<std::string> old_;
+};
+
+/// The instruction sets this host and build can be capped to (off always).
+std::vector<LaneIsa> host_isas() {
+  std::vector<LaneIsa> out{LaneIsa::off};
+  for (const LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+    try {
+      resolve_lane_isa(isa);
+      out.push_back(isa);
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  return out;
+}
+
+TEST(Robustness, ReportDoesNotDependOnTheLaneIsa) {
+  // The same seed must give the same report on every processor: run the claim as on a host
+  // whose widest lane instruction set is each one this host has (AVX-512, AVX2, none), and
+  // compare everything it reports. 5 runs: one partly filled group of 8, or one of 4 and one
+  // of 1, so the grouping differs too.
+  const Scenario sc = short_sim2(2.0);
+  RobustOptions o;
+  o.runs = 5;
+  o.seed = 3;
+  const std::vector<LaneIsa> isas = host_isas();
+  std::vector<nlohmann::json> reports, campaigns;
+  for (const LaneIsa isa : isas) {
+    SCOPED_TRACE(std::string(lane_isa_name(isa)));
+    const LaneIsaCap cap(isa);
+    ASSERT_EQ(resolve_lane_isa(LaneIsa::automatic), isa);  // the cap took
+    const ClaimResult r = check_robust_funnel(sc, o);
+    reports.push_back({{"verdict", r.verdict ? std::string(verdict_name(*r.verdict)) : "none"},
+                       {"evidence", r.evidence},
+                       {"samples", r.samples},
+                       {"worst", r.worst},
+                       {"witness", r.witness}});
+    // The campaign's own default (the widest lane step) for comparison.
+    Scenario one = sc;
+    one.montecarlo->runs = {o.law};
+    MonteCarloOptions mo;
+    mo.runs = o.runs;
+    mo.seed = o.seed;
+    campaigns.push_back(summary_json(run_montecarlo(one, mo)));
+  }
+  for (std::size_t i = 1; i < isas.size(); ++i) {
+    SCOPED_TRACE(std::string(lane_isa_name(isas[i])));
+    EXPECT_EQ(reports[i], reports[0]);
+    // The lane step's libmvec rounds differently per instruction set (and from libm): had the
+    // claim used it, its report would differ as these summaries do.
+    EXPECT_NE(campaigns[i], campaigns[0]);
+  }
+  if (isas.size() < 2) GTEST_SKIP() << "this host has no lane instruction set to compare";
 }
 
 TEST(Robustness, AScenarioWithoutTheLawIsRefused) {

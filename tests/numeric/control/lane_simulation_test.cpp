@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -318,6 +319,29 @@ TEST(LaneIsaNames, ParseResolveAndWidth) {
   EXPECT_EQ(lane_width(LaneIsa::off), 1);
   for (LaneIsa isa : {LaneIsa::automatic, LaneIsa::avx512, LaneIsa::avx2, LaneIsa::off}) {
     EXPECT_EQ(parse_lane_isa(lane_isa_name(isa), "--lanes"), isa);
+  }
+}
+
+TEST(LaneIsaNames, TheEnvironmentCapsAutomaticOnly) {
+  const char* old = std::getenv(kLaneIsaCapVariable);
+  const std::string saved = old ? old : "";
+  ::setenv(kLaneIsaCapVariable, "off", 1);
+  EXPECT_EQ(resolve_lane_isa(LaneIsa::automatic), LaneIsa::off);
+  ::setenv(kLaneIsaCapVariable, "auto", 1);
+  EXPECT_NE(resolve_lane_isa(LaneIsa::automatic), LaneIsa::automatic);
+  ::setenv(kLaneIsaCapVariable, "sse", 1);
+  try {
+    resolve_lane_isa(LaneIsa::automatic);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(kLaneIsaCapVariable), std::string::npos) << e.what();
+  }
+  // An explicit request is not capped.
+  EXPECT_EQ(resolve_lane_isa(LaneIsa::off), LaneIsa::off);
+  if (old) {
+    ::setenv(kLaneIsaCapVariable, saved.c_str(), 1);
+  } else {
+    ::unsetenv(kLaneIsaCapVariable);
   }
 }
 
