@@ -82,6 +82,9 @@ Then when $t > {t_1}$, the derivative of $V$ with respect to time is calculated 
 \end{equation}
 
 With the aid of \emph{Lemma 6}, it follows from (39) that)tex"},
+{423, 41, R"tex(To verify the feasibility and effectiveness of the developed control protocol, numerical simulations are performed on the elevation channel. The state is initialized at ${x_1}(0) =  - \frac{{2\pi }}{{15}}(rad)$ and the disturbance is ${d_1} = 0.3 \sin (2t)({{rad} \mathord{\left/
+ {\vphantom {{rad} {{s^2}}}} \right.
+ \kern-\nulldelimiterspace} {{s^2}}})$. The given command is set as:)tex"},
 {430, 42, R"tex(In this simulation study, the PF parameters are designed as: ${T_s} = 1.2,\Delta  = 0.05,{e_\infty } = 0.03$, and the parameters of the developed control protocol are presented as follows: ${k_{11}} = 1,{k_{12}} = 1.5,{k_{21}} = 2,{k_{22}} = 6,{c_1} = {c_2} = 1,{\delta _1} = 0.1,p = \frac{3}{5},q = \frac{5}{3}$, while $m = n = 1,\frac{1}{3},\frac{1}{5},\frac{1}{7}$ respectively to show the performance of the designed UBF. The UBF in \cite{UBF} is also utilized as the contrasting method, which is marked as classical-UBF.)tex"},
 {442, 42, R"tex(In this study, the PF parameters are designed as: ${T_s} = 1.2,\Delta  = 0.05,{e_\infty } = 0.01$, and the parameters of the designed UBF are selected as: ${c_1} = {c_2} = 0.2,m = n = \frac{1}{7}$, while the other parameters are identical to those in simulation I. The developed control protocol without PF, and the CFB algorithm in \cite{2.li2021} without RBFNN are adopted as the contrasting approaches.)tex"},
 // clang-format on
