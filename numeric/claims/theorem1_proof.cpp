@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 #include <fmt/core.h>
 
 #include "numeric/claims/theorem1_bound40.hpp"
+#include "numeric/claims/theorem1_statement.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/engine/campaign.hpp"
 #include "numeric/engine/recheck.hpp"
@@ -173,10 +175,11 @@ std::string bracket_name(Bracket b) {
 }
 
 /// The growth of the excess along the ray Om -> -inf and +inf (other states 0): the factor per
-/// decade between |Om| = 1e5 and 1e6, and the excess at 1e6, for the worse direction.
+/// decade between |Om| = 1e5 and 1e6, and the excess at both, for the worse direction.
 struct Growth {
-  double per_decade = 0, at_1e6 = 0, exponent = 0, coefficient = 0;
+  double per_decade = 0, at_1e5 = 0, at_1e6 = 0, exponent = 0, coefficient = 0;
   int sign = 1;
+  bool unbounded() const { return per_decade > kUnboundedGrowthPerDecade; }
 };
 Growth omega_growth(const LawCase& c, Bracket b, Bound39Form form) {
   Growth best;
@@ -188,6 +191,7 @@ Growth omega_growth(const LawCase& c, Bracket b, Bound39Form form) {
     const double f = ea > 0 ? ez / ea : 0;
     if (f > best.per_decade || best.per_decade == 0) {
       best.per_decade = f;
+      best.at_1e5 = ea;
       best.at_1e6 = ez;
       best.exponent = f > 0 ? std::log10(f) : 0;
       best.coefficient = ez / std::pow(1e6, 1 + c.q.value<double>());
@@ -376,6 +380,12 @@ LocatedSup locate_sup(const LawCase& c, Bracket b, Bound39Form form, std::uint64
 ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<LawCase>& cases,
                           std::uint64_t sampled_cases, std::uint64_t states_per_case,
                           const CoefficientScale& k) {
+  /// The printed form's worst sample of one gain set, where it exceeds Young's mu3.
+  struct PrintedLow {
+    double margin = 0;  ///< Young's mu3 - excess (double), < 0
+    std::uint64_t index = 0;
+    StatePoint at;
+  };
   struct Acc {
     Acc() = default;
     MarginTally printed{Strictness::non_strict, kBracketNearMissRel},
@@ -386,8 +396,19 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
     StatePoint clear_point;
     /// q-bracket samples on Young's equality case zeta_i = w_i (both i), where the margins are
     /// 0 (corrected) and |zeta1|^(1+q)/2 (printed) identically (theorem1.bound39.q_equality,
-    /// symbolic): no precision decides the sign of the first, the identity does.
+    /// symbolic): not evaluated (no precision decides the sign of the first, the identity does).
     std::uint64_t equalities = 0;
+    /// Per gain set (its index), the printed form's lowest double margin below 0.
+    std::map<std::uint64_t, PrintedLow> printed_low;
+    void note_printed(std::uint64_t gain_set, double margin, std::uint64_t i,
+                      const StatePoint& pt) {
+      if (!(margin < 0)) return;
+      const auto it = printed_low.find(gain_set);
+      if (it == printed_low.end() || margin < it->second.margin ||
+          (margin == it->second.margin && i < it->second.index)) {
+        printed_low[gain_set] = {margin, i, pt};
+      }
+    }
     void merge(const Acc& o) {
       printed.merge(o.printed);
       corrected.merge(o.corrected);
@@ -397,6 +418,7 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         clear_index = o.clear_index;
         clear_point = o.clear_point;
       }
+      for (const auto& [g, low] : o.printed_low) note_printed(g, low.margin, low.index, low.at);
     }
   };
   const std::uint64_t n_cases = cases.size() + sampled_cases;
@@ -415,7 +437,7 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         const double part = vdot_part<double>(c, b, pt);
         const double mu3 = mu3_young(c, b), sc = scale_of(c, b, pt);
         // Young's equality case (both i): the margins are 0 (corrected) and |zeta1|^(1+q)/2 >= 0
-        // (printed) identically (theorem1.bound39.q_equality), no near miss to recheck.
+        // (printed) identically (theorem1.bound39.q_equality): not evaluated, counted apart.
         if (b == Bracket::q_terms && pt.x[lemmas::kZeta1] == pt.x[lemmas::kW1] &&
             pt.x[lemmas::kZeta2] == pt.x[lemmas::kW2] && k.cq == CoefficientScale{}.cq) {
           ++a.equalities;
@@ -423,6 +445,7 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         }
         for (Bound39Form form : {Bound39Form::printed, Bound39Form::corrected}) {
           const double margin = mu3 - (part + bracket_value<double>(c, b, form, pt, k));
+          if (form == Bound39Form::printed) a.note_printed(i / states_per_case, margin, i, pt);
           if (form == Bound39Form::printed && margin < -kClearViolationRel * sc) {
             ++a.clear;
             if (i < a.clear_index) {
@@ -450,7 +473,8 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         }
       });
   ClaimResult r;
-  r.samples = acc.corrected.samples() + acc.equalities;
+  // The samples evaluated: the equality cases are decided by the identity, not evaluated.
+  r.samples = acc.corrected.samples();
   r.rechecks = acc.printed.rechecks() + acc.corrected.rechecks();
   // The located supremum for the given (scenario) cases.
   nlohmann::json located = nlohmann::json::array();
@@ -466,12 +490,13 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
   }
   r.worst = {{"printed", acc.printed.worst()},
              {"corrected", acc.corrected.worst()},
-             {"located_sup", located}};
+             {"located_sup", located},
+             {"samples_not_evaluated_on_zeta_i_eq_w_i", acc.equalities}};
   std::string what = bracket_name(b);
   if (acc.equalities > 0) {
     what += fmt::format(
-        " ({} samples on zeta_i = w_i, where the corrected margin is 0 and the printed one "
-        "|zeta1|^(1+q)/2 identically: theorem1.bound39.q_equality)",
+        " (and {} samples on zeta_i = w_i not evaluated: there the corrected margin is 0 and the "
+        "printed one |zeta1|^(1+q)/2 identically, theorem1.bound39.q_equality)",
         acc.equalities);
   }
   // The clear printed violations: the lowest-index one rechecked in mp50 stands for them.
@@ -523,46 +548,95 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         what, r.samples, n_cases, sampled_cases, kGainLo, kGainHi, sup_text);
     return r;
   }
-  // The printed bracket fails where the corrected one holds: a misprint if the excess grows
-  // without bound (no finite mu3), else the printed bracket needs a larger mu3.
-  r.witness = printed_witness;
-  LawCase wc = case_of(0);
-  for (const auto& c : cases) {
+  // The printed bracket exceeds Young's mu3 where the corrected one does not: a misprint if for
+  // some gain set the excess grows without bound (no finite mu3), else it holds with the larger
+  // mu3 its gain sets need.
+  std::vector<std::pair<LawCase, Growth>> growth;
+  for (std::uint64_t j = 0; j < n_cases; ++j) {
+    LawCase c = case_of(j);
     const Growth g = omega_growth(c, b, Bound39Form::printed);
-    if (g.per_decade > kUnboundedGrowthPerDecade) {
-      wc = c;
-      break;
-    }
+    growth.emplace_back(std::move(c), g);
   }
-  const Growth g = omega_growth(wc, b, Bound39Form::printed);
+  const auto unbounded_it = std::find_if(growth.begin(), growth.end(),
+                                         [](const auto& cg) { return cg.second.unbounded(); });
+  if (unbounded_it == growth.end()) {
+    // Bounded for every gain set: the mu3 each violating one needs, located (compass search on
+    // the printed excess) and at its worst sample, in mp50.
+    nlohmann::json needed = nlohmann::json::array();
+    std::string needed_text;
+    double fastest = 0;
+    for (const auto& cg : growth) fastest = std::max(fastest, cg.second.per_decade);
+    for (const auto& [j, low] : acc.printed_low) {
+      const LawCase& c = growth[j].first;
+      const LocatedSup sup = locate_sup(c, b, Bound39Form::printed, ctx.seed, states_per_case);
+      const double at_worst = to_double(excess_mp50(c, b, Bound39Form::printed, low.at));
+      const double mu3 = std::max(sup.value, at_worst);
+      needed.push_back({{"case", case_json(c)},
+                        {"mu3_young", mu3_young(c, b)},
+                        {"mu3_needed_printed", mu3},
+                        {"located_sup_printed", sup.value},
+                        {"at", point_json(sup.value >= at_worst ? sup.at : low.at)}});
+      needed_text +=
+          fmt::format("{}{}{}: {:.6g} (Young {:.6g})", needed_text.empty() ? "" : ", ", c.name,
+                      j < cases.size() ? "" : fmt::format(" #{}", j), mu3, mu3_young(c, b));
+    }
+    r.verdict = Verdict::holds;
+    r.tight = {{"printed_mu3_needed", needed}, {"corrected_located_sup", located}};
+    r.evidence = fmt::format(
+        "{} as printed exceeds Young's mu3 at {} of {} samples ({} of {} gain sets; the "
+        "corrected one at none), and its excess does not grow along Om -> -inf, +inf (at most "
+        "x{:.3g} per decade from |Om| = 1e5 to 1e6): it bounds its part of dV/dt with a larger "
+        "mu3, located {}; corrected, located mu3 {}",
+        what, printed_violations, r.samples, acc.printed_low.size(), n_cases, fastest, needed_text,
+        sup_text);
+    return r;
+  }
+  const LawCase& wc = unbounded_it->first;
+  const Growth& g = unbounded_it->second;
   const Growth gc = omega_growth(wc, b, Bound39Form::corrected);
-  r.witness["growth"] = {{"case", wc.name},
+  const double q = wc.q.value<double>();
+  r.witness = printed_witness;
+  r.witness["growth"] = {{"case", case_json(wc)},
                          {"direction", g.sign < 0 ? "Om -> -inf" : "Om -> +inf"},
+                         {"excess_at_1e5", g.at_1e5},
                          {"excess_at_1e6", g.at_1e6},
                          {"factor_per_decade", g.per_decade},
                          {"exponent", g.exponent},
                          {"excess_over_Om^(1+q)", g.coefficient},
-                         {"q_over_1pq_minus_lambda3",
-                          wc.q.value<double>() / (1 + wc.q.value<double>()) - wc.gains.lambda3},
+                         {"q_over_1pq_minus_lambda3", q / (1 + q) - wc.gains.lambda3},
                          {"corrected_excess_at_1e6", gc.at_1e6}};
-  const bool unbounded = g.per_decade > kUnboundedGrowthPerDecade;
-  r.verdict = unbounded ? Verdict::misprint : Verdict::fails;
+  const std::size_t n_unbounded = static_cast<std::size_t>(std::count_if(
+      growth.begin(), growth.end(), [](const auto& cg) { return cg.second.unbounded(); }));
+  const std::string gains =
+      wc.name == "sampled"
+          ? fmt::format("a sampled gain set (lambda3 = {:.6g}, q = {})", wc.gains.lambda3,
+                        wc.q.str())
+          : fmt::format("the {} gains ({}, q = {})", wc.name,
+                        provenance(theorem1_excerpt(),
+                                   {"\\lambda_3", "lambda3", wc.gains.lambda3, std::nullopt}),
+                        wc.q.str());
+  const std::string growth_text = fmt::format(
+      "for {}, along {} with the other states 0, the printed excess is {:.4g} at |Om| = 1e5 and "
+      "{:.4g} at 1e6 (x{:.4g} per decade: |Om|^{:.4g}, {:.4g} |Om|^(1+q) against q/(1+q) - "
+      "lambda3 = {:.4g}), the corrected excess {:.4g} at 1e6",
+      gains, g.sign < 0 ? "Om -> -inf" : "Om -> +inf", g.at_1e5, g.at_1e6, g.per_decade, g.exponent,
+      g.coefficient, q / (1 + q) - wc.gains.lambda3, gc.at_1e6);
+  r.verdict = Verdict::misprint;
   r.evidence = fmt::format(
-      "{} as printed fails at {} of {} samples (the corrected one at none); {}: the excess grows "
-      "like |Om|^{:.4g} (x{:.4g} per decade, {:.4g} at |Om| = 1e6 for {}: q/(1+q) - lambda3 = "
-      "{:.4g}), {}; corrected c_Om = lambda3/(2^q (1+q)) holds with located mu3 {}",
-      what, printed_violations, r.samples,
-      unbounded ? "no finite mu3 works" : "a larger mu3 is needed", g.exponent, g.per_decade,
-      g.at_1e6, wc.name, wc.q.value<double>() / (1 + wc.q.value<double>()) - wc.gains.lambda3,
-      unbounded ? "printed c_Om = q/(1+q) lacks lambda3" : "growth bounded", sup_text);
-  if (unbounded) {
-    r.findings.push_back(Finding{
-        "(39)",
-        "the Omega term q/(1+q) (Omega_hat - dbar1)^(1+q) of (39) has no lambda3: for lambda3 < "
-        "q/(1+q) (the Sim I/II lambda3 = 0.1 < 5/8) no finite mu3 makes (39) true; Young's "
-        "inequality gives lambda3/(2^q (1+q))",
-        r.witness["growth"].dump()});
-  }
+      "{} as printed exceeds Young's mu3 at {} of {} samples (the corrected one at none) and its "
+      "excess grows without bound for {} of {} gain sets: {}; corrected c_Om = lambda3/(2^q "
+      "(1+q)) holds with located mu3 {}",
+      what, printed_violations, r.samples, n_unbounded, n_cases, growth_text, sup_text);
+  r.findings.push_back(Finding{
+      "(39)",
+      fmt::format("the Omega term q/(1+q) (Omega_hat - dbar1)^(1+q) of (39) has no lambda3: for "
+                  "{}, lambda3 < q/(1+q) = {:.4g} and the excess of the printed bracket over its "
+                  "part of dV/dt grows like |Om|^{:.4g}, so no finite mu3 makes (39) true there; "
+                  "with c_Om = lambda3/(2^q (1+q)) (Young's inequality, lemmas/theorem1_bound.hpp; "
+                  "{:.4g} for these gains) the bracket holds at all {} samples of {} gain sets",
+                  gains, q / (1 + q), g.exponent, wc.gains.lambda3 / (std::pow(2.0, q) * (1 + q)),
+                  r.samples, n_cases),
+      growth_text});
   return r;
 }
 
@@ -578,7 +652,7 @@ ClaimResult check_total(const RunContext& ctx, const std::vector<LawCase>& cases
     const Growth g = omega_growth(c, Bracket::all, Bound39Form::printed);
     r.samples += sup.samples;
     ++r.rechecks;
-    const bool unbounded = g.per_decade > kUnboundedGrowthPerDecade;
+    const bool unbounded = g.unbounded();
     printed_unbounded = printed_unbounded || unbounded;
     corrected_ok = corrected_ok && sup.value <= young;
     table.push_back({{"case", case_json(c)},

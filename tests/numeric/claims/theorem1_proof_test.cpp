@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 namespace ppfxt::numeric::theorem1 {
@@ -52,6 +53,46 @@ TEST(Theorem1Proof, BracketFailsWithWrongCoefficient) {
   ASSERT_EQ(om.findings.size(), 1u);
 }
 
+// The (39) finding is built from what was computed: which gains, whether the paper gives their
+// lambda3 (it does not: the scenario assumes 0.1), and the growth as a sentence with its numbers.
+TEST(Theorem1Proof, OmegaFindingStatesItsNumbersAndTheirSource) {
+  const auto om = check_bracket(ctx_for("theorem1.test.bracket"), Bracket::omega_terms,
+                                scenario_cases(), 2, 300);
+  ASSERT_EQ(om.findings.size(), 1u);
+  const auto& f = om.findings[0];
+  EXPECT_NE(f.what.find("for the sim1 gains (lambda3 = 0.1 (the scenario's assumption: the paper "
+                        "gives no value), q = 5/3), lambda3 < q/(1+q) = 0.625"),
+            std::string::npos)
+      << f.what;
+  EXPECT_EQ(f.what.find("Sim I/II lambda3"), std::string::npos) << f.what;
+  // A sentence, not a JSON object; its numbers are the witness's.
+  ASSERT_FALSE(f.evidence.empty());
+  EXPECT_NE(f.evidence.front(), '{') << f.evidence;
+  const auto& g = om.witness["growth"];
+  EXPECT_NE(f.evidence.find(fmt::format("{:.4g} at 1e6", g["excess_at_1e6"].get<double>())),
+            std::string::npos)
+      << f.evidence;
+  EXPECT_NE(
+      f.evidence.find(fmt::format("x{:.4g} per decade", g["factor_per_decade"].get<double>())),
+      std::string::npos)
+      << f.evidence;
+}
+
+// A printed bracket above Young's mu3 whose excess stays bounded needs a larger mu3, which (39)
+// allows (it only asks mu3 > 0): not a failure. lambda3 = 1 > q/(1+q) with the Sim I gains.
+TEST(Theorem1Proof, BoundedPrintedExcessHoldsWithTheMu3ItNeeds) {
+  LawCase c = scenario_cases().at(0);
+  c.gains.lambda3 = 1;
+  const auto r = check_bracket(ctx_for("theorem1.test.bounded"), Bracket::omega_terms, {c}, 0, 600);
+  EXPECT_EQ(r.verdict, Verdict::holds) << r.evidence;
+  EXPECT_TRUE(r.findings.empty());
+  ASSERT_TRUE(r.tight.contains("printed_mu3_needed")) << r.tight.dump();
+  ASSERT_EQ(r.tight["printed_mu3_needed"].size(), 1u);
+  const auto& need = r.tight["printed_mu3_needed"][0];
+  EXPECT_GT(need["mu3_needed_printed"].get<double>(), need["mu3_young"].get<double>());
+  EXPECT_NE(r.evidence.find("with a larger mu3"), std::string::npos) << r.evidence;
+}
+
 TEST(Theorem1Proof, QBracketEqualityCasesAreDecidedByYoungsIdentityNotByPrecision) {
   const auto& cases = scenario_cases();
   const auto ctx = ctx_for("theorem1.test.q_bracket");
@@ -70,8 +111,15 @@ TEST(Theorem1Proof, QBracketEqualityCasesAreDecidedByYoungsIdentityNotByPrecisio
   // identity (theorem1.bound39.q_equality) instead of leaving the claim undecided.
   const auto r = check_bracket(ctx, Bracket::q_terms, cases, 2, 2000);
   EXPECT_EQ(r.verdict, Verdict::holds) << r.evidence;
-  EXPECT_NE(r.evidence.find("samples on zeta_i = w_i, where the corrected margin is 0"),
-            std::string::npos)
+  EXPECT_NE(
+      r.evidence.find("samples on zeta_i = w_i not evaluated: there the corrected margin is 0"),
+      std::string::npos)
+      << r.evidence;
+  // Only the evaluated samples count as samples; the identity's are counted apart.
+  const auto skipped = r.worst["samples_not_evaluated_on_zeta_i_eq_w_i"].get<std::uint64_t>();
+  EXPECT_GT(skipped, 0u);
+  EXPECT_EQ(r.samples + skipped, 4u * 2000u);
+  EXPECT_NE(r.evidence.find(fmt::format("at {} samples", r.samples)), std::string::npos)
       << r.evidence;
   // A wrong coefficient is not covered by the identity: it fails there as elsewhere.
   CoefficientScale k;
