@@ -1,7 +1,11 @@
 #include "symbolic/theorem1_claims.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <fmt/core.h>
 
 #include "lemmas/control_law.hpp"
 #include "symbolic/claims.hpp"
@@ -10,11 +14,17 @@ namespace ppfxt::symbolic {
 
 using GiNaC::ex;
 using ppfxt::numeric::ClaimResult;
+using ppfxt::numeric::Verdict;
 
 namespace {
 const char* const kTestFile = "tests/symbolic/theorem1_claims_test.cpp:";
 
 ex residual(const ex& e) { return GiNaC::normal(e.expand()); }
+
+/// Digits of the evaluation that looks for a witness of a nonzero residual, and the size below
+/// which its value is not taken as nonzero (the evaluation's rounding is below 1e-35).
+constexpr int kWitnessDigits = 40;
+constexpr double kWitnessZero = 1e-30;
 }  // namespace
 
 const Theorem1Symbols& theorem1_symbols() {
@@ -154,6 +164,72 @@ ClaimResult check_theorem1_q_equality(const ex& b2_offset) {
       "there identically");
 }
 
+PowerMeanConstantFn ppfxt_power_mean_constant() {
+  return [](const ex& h_prime) { return lemmas::power_mean_constant<ex>(h_prime); };
+}
+
+ClaimResult check_theorem1_lemma6_substitution(const PowerMeanConstantFn& constant) {
+  const auto& sym = theorem1_symbols();
+  const GiNaC::possymbol chi("chi");
+  const ex q = sym.q, hp = (1 + q) / 2, h = 2 / (1 + q);
+  const ex s = ex(static_cast<long>(lemmas::kLyapunovTerms));
+  // (17): sum |y_k|^h <= s^(1-h) (sum |y_k|)^h with y_k = chi_k^h' reads
+  // sum chi_k <= s^(1-h) (sum chi_k^h')^h; both sides >= 0, raised to h' > 0:
+  // (sum chi_k)^h' <= s^((1-h) h') (sum chi_k^h')^(h h'), i.e. with h h' = 1
+  // sum chi_k^h' >= s^(-(1-h) h') (sum chi_k)^h'.
+  const ex k = constant(hp);
+  const bool k_is_power_of_s = GiNaC::is_a<GiNaC::power>(k) && k.op(0).is_equal(s);
+  const ex k_residual = k_is_power_of_s ? residual(k.op(1) + (1 - h) * hp)
+                                        : GiNaC::normal(k - GiNaC::pow(s, -(1 - h) * hp));
+  const std::vector<NamedResidual> res{
+      {"(1 - h)(1 + q) - (q - 1): h = 2/(1+q) <= 1 for q >= 1",
+       residual((1 - h) * (1 + q) - (q - 1))},
+      {"(chi^h')^h - chi: |y_k|^h = chi_k",
+       GiNaC::normal(GiNaC::pow(GiNaC::pow(chi, hp), h) - chi)},
+      {"h h' - 1: raising to h' undoes the power h", residual(h * hp - 1)},
+      {k_is_power_of_s ? "exponent of the constant + (1 - h) h'" : "constant - s^(-(1-h) h')",
+       k_residual}};
+  ClaimResult r;
+  std::string listed;
+  nlohmann::json nonzero = nlohmann::json::object(), at_point = nlohmann::json::object();
+  bool witnessed = false;
+  for (const auto& [name, e] : res) {
+    listed += (listed.empty() ? "" : "; ") + name;
+    if (e.is_zero()) continue;
+    std::ostringstream text;
+    text << e;
+    nonzero[name] = text.str();
+    // A point where the residual is nonzero: q = 5/3, chi = 2, evaluated at kWitnessDigits.
+    const long saved = GiNaC::Digits;
+    GiNaC::Digits = kWitnessDigits;
+    const ex v = e.subs(GiNaC::lst{sym.q == GiNaC::numeric(5, 3), chi == 2}).evalf();
+    GiNaC::Digits = saved;
+    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+      const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+      at_point[name] = x;
+      witnessed = witnessed || std::fabs(x) > kWitnessZero;
+    }
+  }
+  const std::string what =
+      "(40) from Lemma 6 for h' = (1+q)/2 > 1: (17) with h = 2/(1+q) applied to y_k = "
+      "chi_k^((1+q)/2) gives sum chi_k^h' >= 5^(1-h') (sum chi_k)^h' (lemmas::power_mean_constant)";
+  if (nonzero.empty()) {
+    r.verdict = Verdict::certified;
+    r.evidence = fmt::format(
+        "{}: GiNaC normal() of each of the {} residuals is 0 ({}); the step uses the right side "
+        "of (17) (claim lemma6.power_sum_upper) and that x^h' is increasing on x >= 0",
+        what, res.size(), listed);
+    return r;
+  }
+  r.witness = {{"residuals", nonzero}, {"at_q_5_3_chi_2", at_point}};
+  r.verdict = witnessed ? Verdict::fails : Verdict::undecided;
+  r.evidence = fmt::format(
+      "{}: {} of {} residuals do not normalise to 0{}", what, nonzero.size(), res.size(),
+      witnessed ? ", and one is nonzero at q = 5/3, chi = 2 (witness)"
+                : "; none is nonzero at q = 5/3, chi = 2, so GiNaC's simplifier may be incomplete");
+  return r;
+}
+
 void register_theorem1_claims(ppfxt::numeric::Registry& reg) {
   using ppfxt::numeric::ClaimSpec;
   using ppfxt::numeric::RunContext;
@@ -181,6 +257,12 @@ void register_theorem1_claims(ppfxt::numeric::Registry& reg) {
                     "dV/dt (Young's equality case): the q bracket's margin is 0 there",
                     test("Theorem1Claims.QEqualityFailsForAWrongB2Coefficient"),
                     [](const RunContext&) { return check_theorem1_q_equality(); }});
+  reg.add(ClaimSpec{"theorem1.bound40.lemma6_substitution", "(40)",
+                    "\"With the aid of Lemma 6\" (17), stated for 0 < h <= 1, (39) gives the "
+                    "V^((1+q)/2) term of (40), (1+q)/2 > 1: sum chi_k^((1+q)/2) >= s^(1-(1+q)/2) "
+                    "(sum chi_k)^((1+q)/2) for the s = 5 terms chi_k of V",
+                    test("Theorem1Claims.Lemma6SubstitutionGivesTheConstantOf40"),
+                    [](const RunContext&) { return check_theorem1_lemma6_substitution(); }});
 }
 
 }  // namespace ppfxt::symbolic

@@ -17,9 +17,16 @@
 //                     theorem1.bound39.q_bracket are known in closed form there (0 identically
 //                     for the corrected form, which no finite precision can decide;
 //                     numeric/claims/theorem1_proof.cpp takes such samples from this claim)
-// Each check takes the dV/dt under test, so tests/symbolic/theorem1_claims_test.cpp can hand it a
-// wrong one (the z2 := w1 reading, a wrong coefficient) and see it fail.
+//   lemma6_substitution  (40)  the power-mean step for the exponent h' = (1+q)/2 > 1 follows
+//                     from Lemma 6 (17), stated for 0 < h <= 1: (17) with h = 2/(1+q) applied to
+//                     y_k = chi_k^h' gives sum chi_k^h' >= s^(1-h') (sum chi_k)^h', the constant
+//                     lemmas::power_mean_constant (s = 5 terms of V); each step's algebra is a
+//                     GiNaC residual
+// Each check takes the dV/dt (or constant) under test, so tests/symbolic/theorem1_claims_test.cpp
+// can hand it a wrong one (the z2 := w1 reading, a wrong coefficient) and see it fail.
 #pragma once
+
+#include <functional>
 
 #include <ginac/ginac.h>
 
@@ -63,6 +70,16 @@ ppfxt::numeric::ClaimResult check_theorem1_remainder(const Theorem1Vdot& v = the
 /// -|zeta1|^(1+q)/2 (printed). `b2_offset` is added to both B2 (tests pass a wrong term and see
 /// the check fail).
 ppfxt::numeric::ClaimResult check_theorem1_q_equality(const GiNaC::ex& b2_offset = 0);
+
+/// The constant K(h') of sum chi_k^h' >= K (sum chi_k)^h' (h' > 1) under test.
+using PowerMeanConstantFn = std::function<GiNaC::ex(const GiNaC::ex& h_prime)>;
+/// lemmas::power_mean_constant, the constant (40) is checked with.
+PowerMeanConstantFn ppfxt_power_mean_constant();
+/// The lemma6_substitution claim: certified when each residual of the substitution is 0 and the
+/// constant equals the one it gives; a nonzero residual is `fails` only with a point where it is
+/// nonzero (q = 5/3, chi = 2, 40 digits), else `undecided`.
+ppfxt::numeric::ClaimResult check_theorem1_lemma6_substitution(
+    const PowerMeanConstantFn& constant = ppfxt_power_mean_constant());
 
 void register_theorem1_claims(ppfxt::numeric::Registry& registry);
 

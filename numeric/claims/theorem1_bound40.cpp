@@ -41,11 +41,14 @@ ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
   struct Acc {
     Acc() = default;
     MarginTally p, q;
-    std::uint64_t printed_nonpositive = 0;
+    /// Gain sets for which the printed (39) gives mu1 <= 0 or mu2 <= 0, and the gain sets where
+    /// that does not coincide with k11 <= (1+p)/2 or k12 <= (1+q)/2.
+    std::uint64_t printed_nonpositive = 0, condition_mismatch = 0;
     void merge(const Acc& o) {
       p.merge(o.p);
       q.merge(o.q);
       printed_nonpositive += o.printed_nonpositive;
+      condition_mismatch += o.condition_mismatch;
     }
   };
   const auto constant_of = [&](double h) {
@@ -72,9 +75,15 @@ ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
           pt.x[lemmas::kOmega] =
               std::copysign(std::sqrt(2 * c.gains.lambda1 * chi), pt.x[lemmas::kOmega]);
         }
-        const auto pc = lemmas::bound39_coefficients(c.gains, p, q, Bound39Form::printed);
-        if (!(pc.cp[lemmas::kZeta1] > 0 && pc.cq[lemmas::kZeta1] > 0)) ++a.printed_nonpositive;
         const double k = constant_of((1 + q) / 2);
+        // The printed (39)'s mu1, mu2 against the condition k11 > (1+p)/2, k12 > (1+q)/2.
+        const auto pc = lemmas::bound39_coefficients(c.gains, p, q, Bound39Form::printed);
+        const auto ps = lemmas::bound40_rates(pc, c.gains.lambda1, p, q, 0.5, 0.0, k);
+        const bool printed_positive = ps.mu1 > 0 && ps.mu2 > 0;
+        if (!printed_positive) ++a.printed_nonpositive;
+        if (printed_positive != (c.gains.k11 > (1 + p) / 2 && c.gains.k12 > (1 + q) / 2)) {
+          ++a.condition_mismatch;
+        }
         const auto d = sides_40<double>(c, pt, k);
         const auto json = [&] {
           return nlohmann::json{{"case", case_json(c)}, {"state", point_json(pt)}};
@@ -116,20 +125,17 @@ ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
     return r;
   }
   r.verdict = Verdict::holds;
+  r.worst["printed_39_mu_nonpositive"] = acc.printed_nonpositive;
+  r.worst["printed_39_mu_nonpositive_not_the_gain_condition"] = acc.condition_mismatch;
   r.evidence = fmt::format(
       "(40) follows from the corrected (39) at {} sampled gains and states (worst relative "
-      "margins {:.3g}, {:.3g}) with mu1 = 2^h min c'_j (Lemma 6, h = (1+p)/2), mu2 = 2^h' 5^(1-h') "
-      "min d'_j (the reverse of (17) for h' = (1+q)/2 > 1, which the paper does not state); as "
-      "printed (39) gives mu1 or mu2 <= 0 unless k11 > (1+p)/2 and k12 > (1+q)/2 ({} of the "
-      "sampled gain sets violate this)",
+      "margins {:.3g}, {:.3g}) with mu1 = 2^h min c'_j ((17) with h = (1+p)/2 <= 1) and mu2 = 2^h' "
+      "5^(1-h') min d'_j ((17) with h = 2/(1+q) <= 1 applied to chi_k^((1+q)/2), h' = (1+q)/2: "
+      "theorem1.bound40.lemma6_substitution); the printed (39) gives mu1 or mu2 <= 0 for {} of "
+      "the {} sampled gain sets, and that differs from k11 <= (1+p)/2 or k12 <= (1+q)/2 "
+      "(theorem1.gain_condition) for {} of them",
       r.samples, acc.p.worst_relative_margin(), acc.q.worst_relative_margin(),
-      acc.printed_nonpositive);
-  r.findings.push_back(Finding{
-      "(40)",
-      "Lemma 6 (17) is stated for 0 < h <= 1 but (40) needs it for h = (1+q)/2 > 1, where the "
-      "inequality reverses: sum chi_k^h >= s^(1-h) (sum chi_k)^h, s = 5 terms of V; and the "
-      "printed -1/2 of (39) makes mu1, mu2 > 0 need k11 > (1+p)/2, k12 > (1+q)/2 (not stated)",
-      r.evidence});
+      acc.printed_nonpositive, r.samples, acc.condition_mismatch);
   return r;
 }
 

@@ -67,5 +67,21 @@ TEST(Theorem1Claims, EveryEta1TermCancelsInTheTotal) {
   EXPECT_FALSE(vdot.has(s.eta2));
 }
 
+// (40)'s h' = (1+q)/2 > 1 term comes from Lemma 6 by a substitution (h = 2/(1+q) on
+// chi_k^h'): the constant 5^(1-h') of lemmas::power_mean_constant is the one it gives; another
+// constant (5^(h'-1), or 1: (17) used as stated with h > 1) fails with a witness.
+TEST(Theorem1Claims, Lemma6SubstitutionGivesTheConstantOf40) {
+  const auto r = check_theorem1_lemma6_substitution();
+  EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
+  EXPECT_TRUE(r.findings.empty());
+  const auto inverted = check_theorem1_lemma6_substitution(
+      [](const GiNaC::ex& hp) { return GiNaC::pow(GiNaC::ex(5), hp - 1); });
+  EXPECT_EQ(inverted.verdict, Verdict::fails) << inverted.evidence;
+  EXPECT_FALSE(inverted.witness.is_null());
+  const auto one =
+      check_theorem1_lemma6_substitution([](const GiNaC::ex&) { return GiNaC::ex(1); });
+  EXPECT_EQ(one.verdict, Verdict::fails) << one.evidence;
+}
+
 }  // namespace
 }  // namespace ppfxt::symbolic
