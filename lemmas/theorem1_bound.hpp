@@ -33,8 +33,9 @@
 //
 // (40) from (39) with chi = (w1^2/2, w2^2/2, zeta1^2/2, zeta2^2/2, Om^2/(2 lambda1)), V = sum chi:
 //   sum c_j |x_j|^(1+p) >= 2^h min_j c'_j sum chi_j^h >= 2^h min c'_j V^h,  h = (1+p)/2 <= 1 (17)
-//   sum d_j |x_j|^(1+q) >= 2^h' min d'_j s^(1-h') V^h',  h' = (1+q)/2 > 1, s = 5 (power means: the
-//   reverse of (17), which the paper states only for h <= 1)
+//   sum d_j |x_j|^(1+q) >= 2^h' min d'_j s^(1-h') V^h',  h' = (1+q)/2 > 1, s = 5 (the right side
+//   of (17) with h = 2/(1+q) <= 1 applied to chi_j^h', raised to h': symbolic claim
+//   theorem1.bound40.lemma6_substitution)
 // with c'_j = c_j except c'_Om = lambda2/2 lambda1^h, d'_Om = c_Om lambda1^h'.
 // (41): |w_i|, |zeta_i| <= sqrt(2 R), R = residual bound (4) of Lemma 1 with p = h, q = h'.
 // Preconditions: the gains > 0, 1/2 < p < 1 < q, dbar1 >= 0, lambda1 > 0 (not checked here:
@@ -125,7 +126,8 @@ Bound39Brackets<T> bound39_mu3_young(const ControlGains<T>& g, const T& p, const
 }
 
 /// mu1, mu2 of (40) from the coefficients of (39) (header comment); `upper_constant_h_gt_1` is
-/// the constant of the power-mean step for h' > 1, s^(1-h') (pass 1 to see (17) misapplied).
+/// the constant of the power-mean step for h' > 1, s^(1-h') (pass 1 to see the left side of (17)
+/// used with h' > 1 fail).
 template <class T>
 SettlingParams<T> bound40_rates(const Bound39Coefficients<T>& c, const T& lambda1, const T& p,
                                 const T& q, const T& tau, const T& mu3,
@@ -145,7 +147,8 @@ SettlingParams<T> bound40_rates(const Bound39Coefficients<T>& c, const T& lambda
   return s;
 }
 
-/// s^(1-h') with s = kLyapunovTerms: sum chi^h' >= s^(1-h') (sum chi)^h' for h' > 1.
+/// s^(1-h') with s = kLyapunovTerms: sum chi^h' >= s^(1-h') (sum chi)^h' for h' > 1 ((17) with
+/// h = 1/h' on chi^h').
 template <class T>
 T power_mean_constant(const T& h) {
   return pow(T(kLyapunovTerms), T(1) - h);

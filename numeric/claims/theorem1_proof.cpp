@@ -663,12 +663,14 @@ ClaimResult check_total(const RunContext& ctx, const std::vector<LawCase>& cases
                      {"printed_excess_at_Om_1e6", g.at_1e6},
                      {"printed_factor_per_decade", g.per_decade},
                      {"printed_no_finite_mu3", unbounded}});
-    text += fmt::format("{}{}: mu3 = {:.6g} (Young {:.6g}){}", text.empty() ? "" : "; ", c.name,
-                        sup.value, young,
-                        unbounded ? fmt::format(", printed excess {:.3g} at |Om| = 1e6 and x{:.3g} "
-                                                "per decade",
-                                                g.at_1e6, g.per_decade)
-                                  : std::string());
+    text += fmt::format(
+        "{}{}: mu3 = {:.6g} (Young {:.6g}){}", text.empty() ? "" : "; ", c.name, sup.value, young,
+        unbounded ? fmt::format(", printed excess {:.3g} at |Om| = 1e6 and x{:.3g} per decade "
+                                "with {}",
+                                g.at_1e6, g.per_decade,
+                                provenance(theorem1_excerpt(), {"\\lambda_3", "lambda3",
+                                                                c.gains.lambda3, std::nullopt}))
+                  : std::string());
   }
   r.worst = {{"cases", table}};
   r.tight = table;
