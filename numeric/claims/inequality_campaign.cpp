@@ -19,6 +19,7 @@ void Campaign::merge(const Campaign& o) {
   for (std::size_t k = 0; k < sides.size(); ++k) {
     sides[k].tally.merge(o.sides[k].tally);
     sides[k].double_violations += o.sides[k].double_violations;
+    sides[k].equalities += o.sides[k].equalities;
   }
   forms.merge(o.forms);
 }
@@ -35,6 +36,7 @@ ClaimResult summarise(const Campaign& c) {
     w["double_violations"] = s.double_violations;
     w["confirmed_violations"] = s.tally.violations();
     w["unresolved_at_200_digits"] = s.tally.unresolved();
+    if (s.equalities > 0) w["equality_cases_not_sampled"] = s.equalities;
     unresolved += s.tally.unresolved();
     worst[s.name] = w;
     alarms += s.double_violations - s.tally.violations();

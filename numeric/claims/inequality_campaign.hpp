@@ -35,6 +35,11 @@ struct Side {
   Strictness strictness = Strictness::non_strict;
   MarginTally tally;
   std::uint64_t double_violations = 0;
+  /// Points drawn in an equality case of the inequality, recognised exactly from the inputs
+  /// (h = 1, equal magnitudes, ...): both sides are equal by the lemma's equality condition, so
+  /// no margin is computed (a margin of 0 agrees to any precision and decides nothing) and the
+  /// point is not counted as a sample.
+  std::uint64_t equalities = 0;
 };
 
 struct Campaign {

@@ -134,18 +134,27 @@ Campaign run_lemma6_power_sum(const RunContext& ctx, bool upper, const PowerSumO
                                 {"h", h},
                                 {"chi", std::vector<double>(chi.begin(), chi.begin() + s)}};
         };
+        // The equality cases of (17), exact on the drawn doubles: h = 1 (both sides), at most one
+        // nonzero entry (left = middle), all magnitudes equal (middle = right).
+        int nonzero = 0;
+        bool equal_magnitudes = true;
+        for (int k = 0; k < s; ++k) {
+          nonzero += chi[k] != 0;
+          equal_magnitudes = equal_magnitudes && std::abs(chi[k]) == std::abs(chi[0]);
+        }
+        if (opt.h_max == 1 && (h == 1 || (upper ? equal_magnitudes : nonzero <= 1))) {
+          ++c.sides[0].equalities;
+          return;
+        }
         if (upper) {
           auto margin = [&](auto tag) {
             using T = decltype(tag);
             std::array<T, kPowerSumMaxEntries> x;
             for (int k = 0; k < s; ++k) x[k] = T(chi[k]);
             const std::span<const T> sp(x.data(), s);
-            // Each form is exact in one equality case: the printed 1 - middle/right at h = 1
-            // (s^0 = 1, pow(S, 1) = S summed in the same order as the middle), the normalised one
-            // for equal entries (s |chi_k| / S = 1).
-            if (h == 1) {
+            if (h == 1) {  // h_max != 1 (the test hook): the equality cases are not skipped
               const T right = lemmas::lemma6_right(sp, T(h));
-              return right == 0 ? T(0) : T(1 - lemmas::lemma6_middle(sp, T(h)) / right);  // 0 <= 0
+              return right == 0 ? T(0) : T(1 - lemmas::lemma6_middle(sp, T(h)) / right);
             }
             return lemmas::lemma6_upper_relative_gap(sp, T(h));
           };
@@ -170,8 +179,11 @@ ClaimResult check_lemma6(const RunContext& ctx, bool upper, const PowerSumOption
   const auto& t = r.worst[upper ? "upper" : "lower"];
   r.evidence = fmt::format(
       "{} samples, s in 1..64, h in (0, {}] (5% h = {}, 10% h in [1e-15, 0.1]), entries over 60 "
-      "decades, zeros and ties; smallest relative margin {:.3g}; {} rechecked at 50 digits",
-      r.samples, opt.h_max, opt.h_max, t.value("relative_margin", 0.0), r.rechecks);
+      "decades, zeros and ties; smallest relative margin {:.3g}; {} rechecked at 50 digits; {} "
+      "points drawn in an equality case of this side ({}), equal by the lemma, not sampled",
+      r.samples, opt.h_max, opt.h_max, t.value("relative_margin", 0.0), r.rechecks,
+      t.value("equality_cases_not_sampled", std::uint64_t{0}),
+      upper ? "h = 1 or equal magnitudes" : "h = 1 or at most one nonzero entry");
   if (r.verdict == Verdict::fails) r.evidence += "; counterexample confirmed at 50 digits";
   return r;
 }

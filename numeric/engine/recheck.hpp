@@ -57,13 +57,14 @@ struct Rechecked {
 
 /// The recheck ladder: margin(mp50{}) and, where its magnitude is below `mp50_resolution_rel`
 /// times `scale` (50 digits cannot decide its sign), margin(mp200{}); unresolved when 200 digits
-/// cannot decide either. An exact 0 at 50 digits is returned as is (the forms rechecked are
-/// exactly 0 in the equality cases of the claims).
+/// cannot decide either. A 0 at 50 digits is such a margin too: the terms agreeing to 50 digits
+/// is no proof that they are equal, so it goes on to 200 digits, and a 0 there (below the 200-
+/// digit resolution like any other) is unresolved, never a decided equality.
 template <class Margin>
 Rechecked recheck_ladder(const Margin& margin, double scale, double mp50_resolution_rel) {
   const mp50 m = margin(mp50{});
   const double sc = scale > 0 ? scale : 1.0;
-  if (m == 0 || abs(m) >= mp50(mp50_resolution_rel) * mp50(sc)) return m;
+  if (m != 0 && abs(m) >= mp50(mp50_resolution_rel) * mp50(sc)) return m;
   const mp200 mh = margin(mp200{});
   if (abs(mh) >= mp200(kMp200ResolutionRel) * mp200(sc)) return static_cast<mp50>(mh);
   return Rechecked::unresolved();

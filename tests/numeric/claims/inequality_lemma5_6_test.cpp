@@ -112,7 +112,12 @@ TEST(Lemma6PowerSum, HoldsAsPrinted) {
         test_ctx(upper ? "lemma6.power_sum_upper" : "lemma6.power_sum_lower", kPowerSumTestSamples);
     const ClaimResult r = upper ? check_lemma6_upper(c) : check_lemma6_lower(c);
     EXPECT_EQ(r.verdict, Verdict::holds) << upper << r.witness.dump();
-    EXPECT_EQ(r.worst[upper ? "upper" : "lower"]["relative_margin"].get<double>(), 0.0);
+    // The equality cases (h = 1, one nonzero entry / equal magnitudes) are recognised from the
+    // inputs, not from a margin that is 0 to 50 and 200 digits (which would decide nothing):
+    // counted apart, every sampled margin is resolved and > 0.
+    const auto& side = r.worst[upper ? "upper" : "lower"];
+    EXPECT_GT(side.value("equality_cases_not_sampled", 0), 0) << side.dump();
+    EXPECT_GT(side["relative_margin"].get<double>(), 0.0);
     expect_all_resolved(r);
   }
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 namespace ppfxt::numeric {
 namespace {
@@ -100,7 +101,32 @@ TEST(RecheckLadder, DecidesAt200DigitsWhat50CannotAndLeavesTheRestUnresolved) {
   EXPECT_GT(mid.margin, 0);
   EXPECT_FALSE(at(1e-170).resolved);  // below kMp200ResolutionRel
   EXPECT_FALSE(at(-1e-170).resolved);
-  EXPECT_TRUE(at(0.0).resolved);  // an exact 0 is an equality, decided at 50 digits
+}
+
+// A margin that is 0 at 50 digits but not at 200: the terms agree to 50 digits only.
+template <class T>
+T zero_at_50_digits(T) {
+  if constexpr (std::is_same_v<T, mp50>) {
+    return T(0);
+  } else {
+    return T(1e-120);
+  }
+}
+
+TEST(RecheckLadder, AZeroAt50DigitsGoesOnTo200DigitsAndIsNeverAnEquality) {
+  const Rechecked up =
+      recheck_ladder([](auto x) { return zero_at_50_digits(x); }, 1.0, kNearMissRel);
+  ASSERT_TRUE(up.resolved);  // decided by the 200-digit rung, not taken as 0 at 50
+  EXPECT_GT(up.margin, 0);
+  // A 0 at every rung is unresolved: agreement to 200 digits proves no equality either.
+  const Rechecked zero = recheck_ladder([](auto x) { return decltype(x)(0); }, 1.0, 1e-25);
+  EXPECT_FALSE(zero.resolved);
+  MarginTally strict(Strictness::strict);
+  strict.add(
+      0.0, 1.0, [] { return recheck_ladder([](auto x) { return decltype(x)(0); }, 1.0, 1e-25); },
+      point(9));
+  EXPECT_EQ(strict.violations(), 0u);
+  EXPECT_EQ(strict.unresolved(), 1u);
 }
 
 TEST(MarginTally, AnUnresolvedNearMissIsNeitherAViolationNorAWitness) {
