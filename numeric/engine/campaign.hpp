@@ -16,6 +16,9 @@
 // every kProgressEvery samples of a block, from the worker threads, then (owned, owned) once all
 // are done.
 //
+// ctx.campaign_log (numeric/engine/claim.hpp): each sampling campaign is counted, and whether it
+// owned no sample (Registry::run_one then refuses a `holds` on this shard).
+//
 // ctx.states (numeric/engine/campaign_state.hpp): in record mode the accumulator's state() is
 // kept after the campaign; in replay mode no sample is evaluated and the merge of the recorded
 // shards' accumulators is returned.
@@ -91,6 +94,10 @@ auto run_campaign(const RunContext& ctx, std::uint64_t n, Make&& make, Fn&& fn) 
     }
   }
   const CampaignPlan plan = plan_campaign(ctx.shard, n);
+  if (ctx.campaign_log) {
+    ++ctx.campaign_log->campaigns;
+    if (plan.owned == 0) ++ctx.campaign_log->empty;
+  }
   std::vector<std::unique_ptr<Acc>> accs(plan.blocks);
   std::atomic<std::uint64_t> done{0};
   run_tasks(worker_count(ctx.threads, plan.blocks), plan.blocks, [&](std::uint64_t b) {

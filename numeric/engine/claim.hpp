@@ -5,6 +5,7 @@
 // Header-only so that symbolic/ can register its identity claims without linking numeric/.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -92,6 +93,14 @@ struct Progress {
 
 class CampaignStates;  // numeric/engine/campaign_state.hpp
 
+/// What the sample campaigns of one claim evaluated in this process (numeric/engine/campaign.hpp
+/// counts them; Registry::run_one reads it): a campaign that owned no sample of its shard
+/// (`verify --shard 5/10 --samples 3`) checked nothing, so the claim cannot say `holds`.
+struct CampaignLog {
+  std::atomic<std::uint64_t> campaigns{0};  ///< campaigns run (sampling, not replaying)
+  std::atomic<std::uint64_t> empty{0};      ///< of them, campaigns that owned no sample
+};
+
 struct RunContext {
   std::uint64_t seed = 20261212;  ///< --seed
   std::uint64_t samples = 0;      ///< --samples: 0 = each claim's own default
@@ -103,6 +112,8 @@ struct RunContext {
   /// Shard runs and their merge: the campaigns' accumulators kept or replayed
   /// (numeric/engine/campaign_state.hpp); null = neither.
   CampaignStates* states = nullptr;
+  /// The current claim's campaign counts, set by Registry::run_one (null outside it).
+  CampaignLog* campaign_log = nullptr;
   /// The id of the claim being checked, set by Registry::run_one from its ClaimSpec: the key of
   /// the claim's sample streams (numeric/engine/campaign.hpp) and the name progress is shown under.
   std::string_view claim;
@@ -186,13 +197,28 @@ class Registry {
   }
   const std::vector<ClaimSpec>& specs() const { return specs_; }
   /// Runs one claim, timed, with ctx.for_claim(s.id); tells ctx.progress (if any) when it starts
-  /// and finishes. Throws std::logic_error when its checker decided no verdict.
+  /// and finishes. A `holds` whose claim ran a sample campaign that owned no sample in this
+  /// process's shard becomes `undecided` ("no samples in this shard"): it rests on samples this
+  /// run did not evaluate (the merge of the shards replays the campaigns and decides). Throws
+  /// std::logic_error when its checker decided no verdict.
   static ClaimRecord run_one(const ClaimSpec& s, const RunContext& ctx) {
     if (ctx.progress) ctx.progress->start(s.id);
     const auto t0 = std::chrono::steady_clock::now();
-    ClaimRecord rec{&s, s.check(ctx.for_claim(s.id)), 0};
+    CampaignLog log;
+    RunContext c = ctx.for_claim(s.id);
+    c.campaign_log = &log;
+    ClaimRecord rec{&s, s.check(c), 0};
     rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const Verdict v = decided(rec.result.verdict, s.id);
+    Verdict v = decided(rec.result.verdict, s.id);
+    if (v == Verdict::holds && log.empty.load() > 0) {
+      v = Verdict::undecided;
+      rec.result.verdict = v;
+      rec.result.evidence = "no samples in this shard (" + std::to_string(log.empty.load()) +
+                            " of its " + std::to_string(log.campaigns.load()) +
+                            " campaigns owned no sample of shard " +
+                            std::to_string(ctx.shard.index) + "/" +
+                            std::to_string(ctx.shard.count) + "): " + rec.result.evidence;
+    }
     if (ctx.progress) ctx.progress->finish(s.id, v, rec.seconds);
     return rec;
   }

@@ -160,6 +160,41 @@ TEST(Campaign, TheRegistryReportsEachClaimsStartProgressAndVerdict) {
                                  "start lemma9.b", "update lemma9.b", "finish lemma9.b loose"}));
 }
 
+TEST(Campaign, AClaimWhoseShardOwnsNoSampleDoesNotHold) {
+  // `verify --shard 5/10 --samples 3`: shards 0..2 own one sample each, shard 5 none.
+  Registry r;
+  r.add({"lemma9.sampled", "Lemma 9", "statement",
+         "tests/numeric/engine/campaign_test.cpp:Campaign.X", [](const RunContext& c) {
+           ClaimResult res;
+           res.samples =
+               run_campaign(
+                   c, 3, [] { return SumAcc{}; },
+                   [](std::uint64_t i, SampleStream&, SumAcc& a) { a.indices.push_back(i); })
+                   .indices.size();
+           res.verdict = Verdict::holds;  // no violation among the samples evaluated
+           res.evidence = "no violation";
+           return res;
+         }});
+  RecordingProgress progress;
+  RunContext ctx;
+  ctx.progress = &progress;
+  ctx.shard = {5, 10};
+  const auto empty = r.run(ctx);
+  ASSERT_EQ(empty.size(), 1u);
+  EXPECT_EQ(empty[0].result.samples, 0u);
+  EXPECT_EQ(empty[0].verdict(), Verdict::undecided);
+  EXPECT_EQ(empty[0].result.evidence.rfind("no samples in this shard", 0), 0u)
+      << empty[0].result.evidence;
+  EXPECT_EQ(progress.events.back(), "finish lemma9.sampled undecided");
+  // A shard that owns a sample keeps the checker's verdict, and so does the unsharded run.
+  ctx.shard = {2, 10};
+  EXPECT_EQ(r.run(ctx)[0].verdict(), Verdict::holds);
+  ctx.shard = {};
+  const auto whole = r.run(ctx);
+  EXPECT_EQ(whole[0].verdict(), Verdict::holds);
+  EXPECT_EQ(whole[0].result.samples, 3u);
+}
+
 TEST(Campaign, RefusesAContextWithoutAClaimAndPassesOnErrors) {
   const auto noop = [](std::uint64_t, SampleStream&, SumAcc&) {};
   EXPECT_THROW(run_campaign(
