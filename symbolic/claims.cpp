@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <iterator>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -138,24 +142,164 @@ std::vector<ex> eta1_nonpositive_terms(const ex& z1) {
   return bad;
 }
 
+// ---------------------------------------------------------------- witnesses
+namespace {
+
+/// Working precision of the witness balls: 256 bits leave the enclosure of a difference of O(1)
+/// terms near 1e-70 wide, far below any residual a wrong identity leaves at a generic point.
+constexpr long kWitnessPrecisionBits = 256;
+/// Digits of a witness value printed (Arb's "[mid +/- rad]", an enclosure).
+constexpr long kWitnessDigits = 12;
+/// The values the witness points give the symbols: distinct positive rationals over [1/5, 5],
+/// so that no two symbols of a point are equal (an identity true only on a diagonal, b_l = b_u
+/// say, is not hidden) and the points differ from each other.
+const GiNaC::numeric kPointValues[] = {{3, 7}, {5, 4},  {2, 3},  {7, 5},  {4, 9},  {9, 7},
+                                       {5, 8}, {11, 6}, {1, 5},  {13, 9}, {8, 13}, {17, 10},
+                                       {5, 1}, {3, 11}, {12, 5}, {7, 3}};
+constexpr std::size_t kPointValueCount = std::size(kPointValues);
+/// Strides of the assignment of kPointValues to (symbol j, point k): value (7 j + 3 k) mod 16,
+/// 7 coprime to 16, so the symbols of one point get distinct values (up to 16 symbols).
+constexpr std::size_t kSymbolStride = 7, kPointStride = 3;
+
+void collect_symbols(const ex& e, std::map<std::string, ex>& out) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    out.emplace(GiNaC::ex_to<GiNaC::symbol>(e).get_name(), e);
+    return;
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+}
+
+std::string integer_text(const GiNaC::numeric& n) {
+  std::ostringstream os;
+  os << n;
+  return os.str();
+}
+
+Ball ball_of(const GiNaC::numeric& q) {
+  return Ball::from_string(integer_text(q.numer())) / Ball::from_string(integer_text(q.denom()));
+}
+
+}  // namespace
+
+std::vector<GiNaC::exmap> independent_points(const ex& e, const std::vector<ex>& also) {
+  std::map<std::string, ex> syms_by_name;
+  collect_symbols(e, syms_by_name);
+  for (const auto& a : also) collect_symbols(a, syms_by_name);
+  std::vector<GiNaC::exmap> points(kWitnessPoints);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    std::size_t j = 0;
+    for (const auto& [name, sym] : syms_by_name) {
+      points[k][sym] = kPointValues[(kSymbolStride * j + kPointStride * k) % kPointValueCount];
+      ++j;
+    }
+  }
+  return points;
+}
+
+std::optional<Ball> enclose(const ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric& q = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (!q.is_rational()) return std::nullopt;
+    return ball_of(q);
+  }
+  if (e.is_equal(GiNaC::Pi)) return Ball::pi();
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    const bool sum = GiNaC::is_a<GiNaC::add>(e);
+    Ball acc = sum ? Ball(0) : Ball(1);
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const std::optional<Ball> b = enclose(e.op(i));
+      if (!b) return std::nullopt;
+      acc = sum ? acc + *b : acc * *b;
+    }
+    return acc;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const std::optional<Ball> base = enclose(e.op(0));
+    if (!base) return std::nullopt;
+    const ex& k = e.op(1);
+    if (GiNaC::is_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_integer()) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(k);
+      if (n.is_negative() && base->contains_zero()) return std::nullopt;
+      if (GiNaC::abs(n) > GiNaC::numeric(1 << 20))
+        return std::nullopt;  // no exponent that large here
+      return pow(*base, n.to_int());
+    }
+    if (!base->certainly_positive()) return std::nullopt;  // a real power needs a base > 0
+    const std::optional<Ball> x = enclose(k);
+    if (!x) return std::nullopt;
+    return pow(*base, *x);
+  }
+  if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+    const std::string f = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const std::optional<Ball> a = enclose(e.op(0));
+    if (!a) return std::nullopt;
+    if (f == "exp") return exp(*a);
+    if (f == "log") return a->certainly_positive() ? std::optional<Ball>(log(*a)) : std::nullopt;
+    if (f == "sin") return sin(*a);
+    if (f == "cos") return cos(*a);
+    if (f == "atan") return atan(*a);
+    if (f == "sinh") return sinh(*a);
+    if (f == "cosh") return cosh(*a);
+    if (f == "tanh") return tanh(*a);
+    if (f == "abs") return abs(*a);
+  }
+  return std::nullopt;
+}
+
+nlohmann::json residual_witness(const NamedResidual& r) {
+  const ex& e = r.difference ? *r.difference : r.residual;
+  const std::vector<GiNaC::exmap> points = r.points.empty() ? independent_points(e) : r.points;
+  BallPrecision precision(kWitnessPrecisionBits);
+  for (const auto& point : points) {
+    std::optional<Ball> value;
+    try {
+      value = enclose(e.subs(point));
+    } catch (const std::exception&) {
+      continue;  // GiNaC met a pole at this point (division by zero): not a point of the domain
+    }
+    if (!value || !value->is_finite() || value->contains_zero()) continue;
+    nlohmann::json at = nlohmann::json::object();
+    for (const auto& [sym, v] : point) at[str(sym)] = str(v);
+    return {{"point", at}, {"value", value->str(kWitnessDigits)}};
+  }
+  return nullptr;
+}
+
 // ---------------------------------------------------------------- checks
 ClaimResult from_residuals(const std::vector<NamedResidual>& residuals, const std::string& what) {
   ClaimResult r;
-  nlohmann::json nonzero = nlohmann::json::object();
-  std::string listed;
-  for (const auto& [name, res] : residuals) {
-    listed += (listed.empty() ? "" : "; ") + name + ": " + residual_str(res);
-    if (!res.is_zero()) nonzero[name] = residual_str(res);
+  nlohmann::json nonzero = nlohmann::json::object(), points = nlohmann::json::object();
+  std::string listed, shown;
+  for (const auto& res : residuals) {
+    listed += (listed.empty() ? "" : "; ") + res.name + ": " + residual_str(res.residual);
+    if (res.residual.is_zero()) continue;
+    nonzero[res.name] = residual_str(res.residual);
+    const nlohmann::json w = residual_witness(res);
+    if (!w.is_null()) {
+      points[res.name] = w;
+      shown += (shown.empty() ? "" : "; ") + res.name + " = " + w["value"].get<std::string>() +
+               " at " + w["point"].dump();
+    }
   }
+  const std::string counts = std::to_string(nonzero.size()) + " of " +
+                             std::to_string(residuals.size()) + " residuals nonzero";
   if (nonzero.empty()) {
     r.verdict = Verdict::certified;
     r.evidence = what + ": GiNaC normal() of each of the " + std::to_string(residuals.size()) +
                  " differences is 0";
-  } else {
+  } else if (!points.empty()) {
     r.verdict = Verdict::fails;
-    r.evidence = what + ": " + std::to_string(nonzero.size()) + " of " +
-                 std::to_string(residuals.size()) + " residuals nonzero: " + listed;
-    r.witness = {{"residuals", nonzero}};
+    r.evidence = what + ": " + counts + ", shown nonzero by Arb balls at a point: " + shown +
+                 "; residuals: " + listed;
+    r.witness = {{"residuals", nonzero}, {"points", points}};
+  } else {
+    r.verdict = Verdict::undecided;
+    r.evidence = what + ": " + counts +
+                 " after GiNaC normal(), but at none of the points tried do Arb balls exclude 0 "
+                 "(normal() does not decide identities with symbolic exponents or radicals): "
+                 "neither proven nor refuted; residuals: " +
+                 listed;
+    r.worst = {{"nonzero_residuals", nonzero}};
   }
   return r;
 }
@@ -177,7 +321,7 @@ ClaimResult check_pf_constants(const PfConstantFn& c) {
   std::vector<NamedResidual> res;
   for (const auto& [v, target] : cases) {
     res.push_back({std::string(lemmas::pf_name(v)),
-                   GiNaC::normal(exp_to_monomials(c(v, b) - target, {b}, {EB}))});
+                   GiNaC::normal(exp_to_monomials(c(v, b) - target, {b}, {EB})), c(v, b) - target});
   }
   return from_residuals(res, "c_1 - sech b, c_2 - csch b, c_3 - (coth b - 1)");
 }
@@ -185,13 +329,14 @@ ClaimResult check_pf_constants(const PfConstantFn& c) {
 PfForms derivation_pf_forms() { return {pf_template, pf_stable, pf_stable_dt}; }
 
 namespace {
-/// K(0) - (e1(0) -/+ Delta) of the template, normalised.
-ex pf_start_residual(const PfForms& f, PfVariant v, PfSide side, bool as_printed) {
+/// K(0) - (e1(0) -/+ Delta) of the template, normalised, with the difference itself.
+NamedResidual pf_start_residual(const PfForms& f, PfVariant v, PfSide side, bool as_printed) {
   const auto& s = syms();
   const GiNaC::possymbol EB("EB"), EC("EC");
   const ex k0 = f.tmpl(v, side, as_printed).subs(s.t == 0);
   const ex want = side == PfSide::lower ? s.e0 - s.delta_l : s.e0 + s.delta_u;
-  return GiNaC::normal(exp_to_monomials(k0 - want, {s.b_l, s.b_u}, {EB, EC}));
+  return {"K(0) - target", GiNaC::normal(exp_to_monomials(k0 - want, {s.b_l, s.b_u}, {EB, EC})),
+          k0 - want};
 }
 }  // namespace
 
@@ -200,39 +345,82 @@ ClaimResult check_pf_boundary(PfVariant v, PfSide side, const PfForms& f) {
   std::string cont_ev;
   const int fail = pf_continuity_failure_of(f.stable(v, side, false), v, side, false,
                                             kContinuityOrder, &cont_ev);
-  const ex start = pf_start_residual(f, v, side, false);
+  const NamedResidual start = pf_start_residual(f, v, side, false);
   ClaimResult r;
-  if (start.is_zero() && fail < 0) {
+  const nlohmann::json start_witness =
+      start.residual.is_zero() ? nlohmann::json(nullptr) : residual_witness(start);
+  if (start.residual.is_zero() && fail < 0) {
     r.verdict = Verdict::certified;
     r.evidence = "K(0) - target normalises to 0; " + cont_ev;
-  } else {
+  } else if (!start_witness.is_null()) {
     r.verdict = Verdict::fails;
-    r.evidence = "K(0) residual " + residual_str(start) + "; " + cont_ev;
-    r.witness = {{"start_residual", residual_str(start)}, {"continuity", cont_ev}};
+    r.evidence = "K(0) residual " + residual_str(start.residual) + ", by Arb balls " +
+                 start_witness["value"].get<std::string>() + " at " +
+                 start_witness["point"].dump() + "; " + cont_ev;
+    r.witness = {{"start_residual", residual_str(start.residual)},
+                 {"start_point", start_witness},
+                 {"continuity", cont_ev}};
+  } else {
+    // A start residual no point shows nonzero, or a limit the Y = exp(-X) argument does not
+    // close: the method did not decide (a form that reaches K_inf only polynomially is not shown
+    // discontinuous by it).
+    r.verdict = Verdict::undecided;
+    r.evidence = "not proven: K(0) residual " + residual_str(start.residual) +
+                 (start.residual.is_zero() ? "" : " (not shown nonzero at a point)") + "; " +
+                 (fail >= 0 ? "the limit argument does not close at " : "") + cont_ev;
   }
   if (misprint_case && r.verdict == Verdict::certified) {
-    const ex printed = pf_start_residual(f, v, side, true);
+    const NamedResidual printed = pf_start_residual(f, v, side, true);
     std::string pev;
     const int pfail =
         pf_continuity_failure_of(f.stable(v, side, true), v, side, true, kContinuityOrder, &pev);
-    if (!printed.is_zero()) {
+    const nlohmann::json printed_witness =
+        printed.residual.is_zero() ? nlohmann::json(nullptr) : residual_witness(printed);
+    if (!printed_witness.is_null()) {
       r.verdict = Verdict::misprint;
-      r.witness = {{"as_printed_start_residual", residual_str(printed)},
+      r.witness = {{"as_printed_start_residual", residual_str(printed.residual)},
+                   {"as_printed_start_point", printed_witness},
                    {"as_printed_continuity_fails_at_order", pfail}};
       r.evidence =
           "as printed (coth(a_l t/(Ts-t) + b_l) with c_3u(b_u)) K_3u(0) - (e1(0) + Delta_bar) = " +
-          residual_str(printed) +
-          " (nonzero unless b_l = b_u); corrected (a_u, b_u): " + r.evidence;
+          residual_str(printed.residual) + " (nonzero unless b_l = b_u; by Arb balls " +
+          printed_witness["value"].get<std::string>() + " at " + printed_witness["point"].dump() +
+          "); corrected (a_u, b_u): " + r.evidence;
       r.findings.push_back(Finding{
           "(28)",
           "K_3u uses a_l, b_l inside coth while c_3u uses b_u: K_3u(0) != e1(0) + Delta_bar "
           "unless b_l = b_u; the corrected form uses a_u, b_u",
-          "GiNaC: K_3u(0) - (e1(0) + Delta_bar) = " + residual_str(printed) +
-              " (EB = exp(b_l), EC = exp(b_u)); with (a_u, b_u) the residual is 0"});
+          "GiNaC: K_3u(0) - (e1(0) + Delta_bar) = " + residual_str(printed.residual) +
+              " (EB = exp(b_l), EC = exp(b_u)), in Arb balls " +
+              printed_witness["value"].get<std::string>() + " at " +
+              printed_witness["point"].dump() + "; with (a_u, b_u) the residual is 0"});
+    } else if (!printed.residual.is_zero()) {
+      r.verdict = Verdict::undecided;
+      r.evidence = "corrected (a_u, b_u): " + r.evidence + "; as printed the K_3u(0) residual " +
+                   residual_str(printed.residual) + " is not shown nonzero at a point";
     }
   }
   return r;
 }
+
+namespace {
+/// A PF identity's difference in t (tau = Ts - t).
+ex pf_difference(const ex& lhs, const ex& rhs) {
+  const auto& s = syms();
+  return (lhs - rhs).subs(s.tau == s.Ts - s.t);
+}
+/// Witness points of a PF identity: every parameter positive, 0 < t < Ts (t = 1/3, Ts = 4/3).
+std::vector<GiNaC::exmap> pf_points(const ex& e) {
+  const auto& s = syms();
+  std::vector<GiNaC::exmap> points = independent_points(e, {s.t, s.Ts});
+  for (auto& p : points) {
+    p.erase(s.tau);
+    p[s.t] = GiNaC::numeric(1, 3);
+    p[s.Ts] = GiNaC::numeric(4, 3);
+  }
+  return points;
+}
+}  // namespace
 
 ClaimResult check_pf_generated_form(const PfForms& f) {
   std::vector<NamedResidual> res;
@@ -240,14 +428,32 @@ ClaimResult check_pf_generated_form(const PfForms& f) {
     for (PfSide side : {PfSide::lower, PfSide::upper}) {
       const ex tmpl = f.tmpl(v, side, false);
       const std::string name = std::string(lemmas::pf_name(v)) + " " + side_name(side);
-      res.push_back(
-          {name + " K", pf_identity_residual(f.stable(v, side, false), tmpl, v, side, false)});
-      res.push_back({name + " dK/dt", pf_identity_residual(f.stable_dt(v, side, false),
-                                                           tmpl.diff(syms().t), v, side, false)});
+      const ex stable = f.stable(v, side, false), stable_dt = f.stable_dt(v, side, false);
+      const ex dt = tmpl.diff(syms().t);
+      res.push_back({name + " K", pf_identity_residual(stable, tmpl, v, side, false),
+                     pf_difference(stable, tmpl), pf_points(stable - tmpl)});
+      res.push_back({name + " dK/dt", pf_identity_residual(stable_dt, dt, v, side, false),
+                     pf_difference(stable_dt, dt), pf_points(stable_dt - dt)});
     }
   }
   return from_residuals(res, "stable form - template");
 }
+
+namespace {
+/// Witness points inside the funnel: every parameter positive, t = Ts/20 (Ts = 2), e1 = e1(0),
+/// so that e1 - K_l and K_u - e1 are near Delta and Delta_bar, > 0.
+std::vector<GiNaC::exmap> funnel_points(const ex& e) {
+  const auto& s = syms();
+  std::vector<GiNaC::exmap> points = independent_points(e, {s.t, s.Ts, s.e1, s.e0});
+  for (auto& p : points) {
+    p.erase(s.tau);
+    p[s.t] = GiNaC::numeric(1, 10);
+    p[s.Ts] = GiNaC::numeric(2);
+    p[s.e1] = p[s.e0];
+  }
+  return points;
+}
+}  // namespace
 
 ClaimResult check_eta_chain_rule(const UbfLayerFn& layer) {
   const auto& s = syms();
@@ -259,8 +465,9 @@ ClaimResult check_eta_chain_rule(const UbfLayerFn& layer) {
       const GiNaC::exmap m{
           {s.sl, s.e1 - f.Kl}, {s.su, f.Ku - s.e1}, {s.dKl, f.dKl}, {s.dKu, f.dKu}};
       const std::string name = std::string(lemmas::ubf_name(u)) + "_" + lemmas::pf_name(v).data();
-      res.push_back({name + " eta1", GiNaC::normal(l.eta1.subs(m) - f.eta1)});
-      res.push_back({name + " eta2", GiNaC::normal(l.eta2.subs(m) - f.eta2)});
+      const ex d1 = l.eta1.subs(m) - f.eta1, d2 = l.eta2.subs(m) - f.eta2;
+      res.push_back({name + " eta1", GiNaC::normal(d1), d1, funnel_points(d1)});
+      res.push_back({name + " eta2", GiNaC::normal(d2), d2, funnel_points(d2)});
     }
   }
   return from_residuals(res, "12 pairs, eta1 and eta2: layer - direct derivative");
@@ -300,15 +507,26 @@ constexpr double kIaResidualMax = 1e-50;
 
 ClaimResult check_lemma3_derivative(const IaFn& ia, int a_max) {
   ClaimResult r;
-  std::string exact_for, numeric_for;
+  std::string exact_for, numeric_for, unresolved;
   double worst = 0;
   bool bad = false;
   for (int a = 2; a <= a_max; ++a) {
     bool attempted = false;
     const ex res = lemma3_derivative_residual_of(ia, a, &attempted);
-    if (attempted && !res.is_zero()) bad = true;
     if (res.is_zero()) {
       exact_for += std::to_string(a) + " ";
+      continue;
+    }
+    // A nonzero residual (in radicals after normal(), or with cos((2k-1) pi/a) left) is a
+    // counterexample only where Arb balls exclude 0.
+    const nlohmann::json w = residual_witness({"a = " + std::to_string(a), res});
+    if (!w.is_null()) {
+      bad = true;
+      if (r.witness.is_null()) r.witness = {{"a", a}, {"point", w}};
+      continue;
+    }
+    if (attempted) {
+      unresolved += std::to_string(a) + " ";
       continue;
     }
     // GiNaC leaves cos((2k-1) pi/a) unevaluated when it has no radical form it knows: the
@@ -325,10 +543,12 @@ ClaimResult check_lemma3_derivative(const IaFn& ia, int a_max) {
     GiNaC::Digits = saved;
     worst = std::max(worst, worst_a);
     numeric_for += std::to_string(a) + " ";
-    if (!(worst_a <= kIaResidualMax)) bad = true;
+    if (!(worst_a <= kIaResidualMax)) unresolved += std::to_string(a) + " ";
   }
   if (bad) {
     r.verdict = Verdict::fails;
+  } else if (!unresolved.empty()) {
+    r.verdict = Verdict::undecided;
   } else if (numeric_for.empty()) {
     r.verdict = Verdict::certified;
   } else {
@@ -345,7 +565,12 @@ ClaimResult check_lemma3_derivative(const IaFn& ia, int a_max) {
            : "; for a = " + numeric_for +
                  "GiNaC keeps cos((2k-1)pi/a) symbolic (no radical form) and normal() cannot "
                  "close it: 60-digit residual at x in {0, 1/4, 1/2, 1, 2, 7} below " +
-                 sci(decade) + " (checked, not proven)");
+                 sci(decade) + " (checked, not proven)") +
+      (bad ? "; a counterexample by Arb balls: " + r.witness.dump() : std::string()) +
+      (!bad && !unresolved.empty()
+           ? "; for a = " + unresolved +
+                 "a nonzero residual that no point shows nonzero in Arb balls: undecided"
+           : std::string());
   r.worst = {{"residual_60_digits_below", decade}};
   r.samples = static_cast<std::uint64_t>(a_max - 1);
   return r;
@@ -384,14 +609,39 @@ ClaimResult check_eta1_positive(const ex& z1) {
     const ex eta1 = (z1.diff(s.e1) + z1.diff(s.sl) - z1.diff(s.su)).expand();
     r.evidence = "eta1 = " + str(eta1) + ": every term is positive for s_l, s_u, c1, c2, m, n > 0";
   } else {
-    r.verdict = Verdict::fails;
     std::vector<std::string> terms;
     for (const auto& b : bad) terms.push_back(str(b));
     std::sort(terms.begin(), terms.end());  // GiNaC's term order varies between runs
     std::string t;
     for (const auto& b : terms) t += b + "; ";
-    r.evidence = "terms not shown positive: " + t;
-    r.witness = {{"terms", t}};
+    // A term GiNaC cannot show positive is no counterexample: eta1 must be <= 0 at a point with
+    // s_l, s_u, c1, c2, m, n > 0 (its ball certainly not positive there).
+    const ex eta1 = z1.diff(s.e1) + z1.diff(s.sl) - z1.diff(s.su);
+    BallPrecision precision(kWitnessPrecisionBits);
+    nlohmann::json witness = nullptr;
+    for (const auto& point : independent_points(eta1)) {
+      std::optional<Ball> value;
+      try {
+        value = enclose(eta1.subs(point));
+      } catch (const std::exception&) {
+        continue;
+      }
+      if (!value || !value->is_finite() || !(value->upper() <= 0)) continue;
+      nlohmann::json at = nlohmann::json::object();
+      for (const auto& [sym, v] : point) at[str(sym)] = str(v);
+      witness = {{"point", at}, {"eta1", value->str(kWitnessDigits)}};
+      break;
+    }
+    if (!witness.is_null()) {
+      r.verdict = Verdict::fails;
+      r.evidence = "eta1 = " + witness["eta1"].get<std::string>() + " <= 0 at " +
+                   witness["point"].dump() + " (Arb balls); terms not shown positive: " + t;
+      r.witness = {{"terms", t}, {"point", witness}};
+    } else {
+      r.verdict = Verdict::undecided;
+      r.evidence = "terms not shown positive: " + t +
+                   "and at none of the points tried is eta1 <= 0 in Arb balls: not decided";
+    }
   }
   return r;
 }

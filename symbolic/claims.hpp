@@ -13,8 +13,10 @@
 //   Lemma 7, 8  the cancellation-free forms the numeric claims sample and certify equal the
 //               printed (18), (19), (20) (symbolic/stable_form_claims.cpp)
 // Verdicts come from the computation: certified when every residual is zero on its own (never a
-// sum of residuals, which two wrong halves could cancel), fails/misprint with the residual
-// expressions otherwise. Each check takes the formula under test as a parameter, defaulting to
+// sum of residuals, which two wrong halves could cancel); fails/misprint only with a witness, a
+// point of the claim's domain where Arb balls of the difference exclude 0; a nonzero GiNaC
+// residual without one is undecided (normal() does not decide identities with symbolic
+// exponents or radicals). Each check takes the formula under test as a parameter, defaulting to
 // the lemmas/ template or the derivation, so tests/symbolic/claims_test.cpp can hand it a
 // deliberately wrong one and see it fail. Header-only registry interface
 // (numeric/engine/claim.hpp); the checks are in symbolic/claims.cpp and symbolic/control_claims.cpp
@@ -22,6 +24,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +34,7 @@
 #include "lemmas/performance_function.hpp"
 #include "lemmas/settling_params.hpp"
 #include "numeric/engine/claim.hpp"
+#include "numeric/proof/ball.hpp"
 #include "symbolic/derivation.hpp"
 
 namespace ppfxt::symbolic {
@@ -46,8 +50,36 @@ void register_symbolic_claims(ppfxt::numeric::Registry& registry);
 struct NamedResidual {
   std::string name;
   GiNaC::ex residual;
+  /// The identity's two sides' difference in the claim's own symbols (before any substitution
+  /// of exp(b) by a monomial symbol), evaluated at `points` for a witness; none: `residual`.
+  std::optional<GiNaC::ex> difference = std::nullopt;
+  /// Points of the claim's domain: each maps every symbol of the difference to an exact
+  /// constant. Empty: independent_points(difference), valid when its symbols are independent
+  /// and every positive value is in the domain.
+  std::vector<GiNaC::exmap> points = {};
 };
-/// certified if each residual is zero on its own; else `fails` with the nonzero ones as witness.
+
+/// kWitnessPoints points, each giving every symbol of `e` (and of `also`) a distinct positive
+/// rational, in name order (the same points in every run).
+std::vector<GiNaC::exmap> independent_points(const GiNaC::ex& e,
+                                             const std::vector<GiNaC::ex>& also = {});
+inline constexpr int kWitnessPoints = 4;
+
+/// An Arb enclosure of a constant expression (rationals, Pi, +, *, powers, exp, log, sin, cos,
+/// atan, sinh, cosh, tanh, abs); nullopt when a node has none at these values (a symbol left,
+/// another function, a non-integer power of a base not certainly positive, log of a ball not
+/// certainly positive, a floating-point number).
+std::optional<ppfxt::Ball> enclose(const GiNaC::ex& e);
+
+/// A nonzero residual's counterexample: the first point of `r` whose ball of the difference is
+/// finite and excludes 0, as {"point": {symbol: value}, "value": "[mid +/- rad]"}; null when no
+/// point gives one (GiNaC's normal() is incomplete for symbolic exponents and radicals, so a
+/// nonzero residual alone proves nothing).
+nlohmann::json residual_witness(const NamedResidual& r);
+
+/// certified if each residual is zero on its own; `fails` when a nonzero one has a witness
+/// (residual_witness; witness {"residuals", "points"}); else `undecided` (nonzero residuals,
+/// none shown nonzero at a point).
 ppfxt::numeric::ClaimResult from_residuals(const std::vector<NamedResidual>& residuals,
                                            const std::string& what);
 
@@ -102,7 +134,9 @@ Lemma3A2Forms template_lemma3_a2();
 ppfxt::numeric::ClaimResult check_lemma3_a2_is_lemma2(
     const Lemma3A2Forms& f = template_lemma3_a2());
 
-/// (31): eta1 > 0 inside the funnel for the UBF layer z1(e1, sl, su).
+/// (31): eta1 > 0 inside the funnel for the UBF layer z1(e1, sl, su): certified when every term
+/// is positive; fails at a point (s_l, s_u, c1, c2, m, n > 0) where the ball of eta1 is
+/// certainly <= 0; else undecided.
 ppfxt::numeric::ClaimResult check_eta1_positive(const GiNaC::ex& z1);
 
 /// The cross terms of dV/dt (38) along (32)-(37) that (39) needs to vanish, with z2 replaced by
@@ -119,7 +153,8 @@ const ControlSymbols& control_symbols();
 GiNaC::ex control_vdot();
 
 /// (36): which readings of the undefined z2 make the eta1 cross terms of `vdot` vanish
-/// (misprint naming every cancelling reading; fails when none does).
+/// (unstated, z2 being undefined, naming every cancelling reading; undecided when none of the
+/// readings tried does: another reading may).
 ppfxt::numeric::ClaimResult check_z2_reading(const GiNaC::ex& vdot = control_vdot());
 
 /// Lemma 7 (18) and Lemma 8 (19), (20): the cancellation-free forms of lemmas/lemma7.hpp and

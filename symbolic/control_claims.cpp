@@ -71,24 +71,30 @@ ClaimResult check_z2_reading(const ex& vdot) {
     res[name] = canonical_text(cross);
     if (cross.is_zero()) cancelling.push_back(name);
   }
-  r.witness = res;
+  r.worst = {{"eta1_coefficient_per_reading", res}};
   if (cancelling.empty()) {
-    r.verdict = Verdict::fails;
-    r.evidence = "no reading of z2 among the " + std::to_string(std::size(readings)) +
-                 " tried cancels the eta1 cross terms of dV/dt: " + res.dump();
+    // The readings tried are not every reading: that none of them cancels decides nothing
+    // about the statement ("with the right reading").
+    r.verdict = Verdict::undecided;
+    r.evidence = "none of the " + std::to_string(std::size(readings)) +
+                 " readings of z2 tried cancels the eta1 cross terms of dV/dt (another reading "
+                 "may): " +
+                 res.dump();
     return r;
   }
   std::string names;
   for (const auto& n : cancelling) names += (names.empty() ? "" : ", ") + n;
-  r.verdict = Verdict::misprint;
+  // z2 is never defined in the paper: the statement rests on a symbol the paper leaves
+  // unstated, and the reading that makes (39) work is the finding.
+  r.verdict = Verdict::unstated;
   r.evidence =
-      "as printed z2 is undefined; the eta1 terms of dV/dt (t > t1, x_{1,f} = alpha1) cancel "
-      "only for " +
+      "z2 is never defined in the paper; the eta1 terms of dV/dt (t > t1, x_{1,f} = alpha1) "
+      "cancel only for " +
       names + " (of " + std::to_string(std::size(readings)) + " readings tried)";
   r.findings.push_back(Finding{
       "(36)",
-      "u1 uses z2, which the paper never defines; of the readings tried, the cross terms of dV/dt "
-      "cancel as (39) needs only for " +
+      "u1 uses z2, which the paper never defines (unstated); ppfxt reads it as the reading that "
+      "makes the cross terms of dV/dt cancel as (39) needs, of the readings tried only " +
           names,
       "GiNaC, coefficient of eta1 in dV/dt along (32)-(37) for t > t1: " + res.dump()});
   return r;

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
+#include <string>
 
 #include "lemmas/lemma7.hpp"
 #include "lemmas/lemma8.hpp"
@@ -107,13 +109,51 @@ TEST(SymbolicClaims, PfBoundaryAndContinuity) {
   f.stable = [](PfVariant v, PfSide side, bool as_printed) {
     return pf_stable(v, side, as_printed) + syms().tau;
   };
-  EXPECT_EQ(check_pf_boundary(PfVariant::exp, PfSide::upper, f).verdict, Verdict::fails);
-  // A start value off by Delta fails.
+  // That is the limit argument not closing, not a discontinuity shown: undecided, not fails.
+  EXPECT_EQ(check_pf_boundary(PfVariant::exp, PfSide::upper, f).verdict, Verdict::undecided);
+  // A start value off by Delta fails, with the point where Arb balls show K(0) - target != 0.
   PfForms g = derivation_pf_forms();
   g.tmpl = [](PfVariant v, PfSide side, bool as_printed) {
     return pf_template(v, side, as_printed) + syms().delta_l;
   };
-  EXPECT_EQ(check_pf_boundary(PfVariant::csch, PfSide::lower, g).verdict, Verdict::fails);
+  const ClaimResult off = check_pf_boundary(PfVariant::csch, PfSide::lower, g);
+  EXPECT_EQ(off.verdict, Verdict::fails);
+  EXPECT_FALSE(off.witness["start_point"]["point"].empty()) << off.witness.dump();
+  // The (28) misprint is shown at a point with b_l != b_u.
+  EXPECT_FALSE(rec.result.witness["as_printed_start_point"]["point"].empty());
+}
+
+TEST(SymbolicClaims, ANonzeroResidualIsACounterexampleOnlyWithAWitnessPoint) {
+  // Identities true for x, y > 0 that GiNaC's normal() leaves nonzero (symbolic exponents,
+  // radicals): no point shows them nonzero, so undecided, never fails.
+  const GiNaC::possymbol x("x"), y("y"), a("a");
+  const GiNaC::realsymbol r("r");  // r > 0 in the claim: the witness points are positive
+  const ex powers = GiNaC::pow(x * y, a) - GiNaC::pow(x, a) * GiNaC::pow(y, a);
+  const ex root = GiNaC::sqrt(GiNaC::pow(r, 2)) - r;
+  const ex nested = GiNaC::pow(GiNaC::pow(r, 2), a) - GiNaC::pow(r, 2 * a);
+  for (const ex& e : {powers, root, nested}) {
+    ASSERT_FALSE(GiNaC::normal(e).is_zero()) << e;  // GiNaC cannot close it
+    const ClaimResult u = from_residuals({{"true identity", GiNaC::normal(e)}}, "probe");
+    EXPECT_EQ(u.verdict, Verdict::undecided) << u.evidence;
+    EXPECT_TRUE(u.witness.is_null());
+  }
+  // A wrong identity fails, with the point and the ball that excludes 0 printed.
+  const ex wrong = GiNaC::pow(x * y, a) - GiNaC::pow(x, a) * GiNaC::pow(y, a + 1);
+  const ClaimResult f = from_residuals({{"wrong identity", GiNaC::normal(wrong)}}, "probe");
+  EXPECT_EQ(f.verdict, Verdict::fails) << f.evidence;
+  const nlohmann::json& w = f.witness["points"]["wrong identity"];
+  ASSERT_FALSE(w.is_null());
+  for (const char* sym : {"x", "y", "a"}) EXPECT_TRUE(w["point"].contains(sym)) << w.dump();
+  EXPECT_NE(f.evidence.find(w["value"].get<std::string>()), std::string::npos) << f.evidence;
+  // The ball at the printed point excludes 0: re-evaluated here from the printed values.
+  GiNaC::exmap at;
+  for (const auto& [name, sym] : std::map<std::string, ex>{{"x", x}, {"y", y}, {"a", a}}) {
+    const GiNaC::numeric q(w["point"][name].get<std::string>().c_str());
+    at[sym] = q;
+  }
+  const std::optional<Ball> v = enclose(wrong.subs(at));
+  ASSERT_TRUE(v.has_value());
+  EXPECT_FALSE(v->contains_zero());
 }
 
 TEST(SymbolicClaims, GeneratedFormEqualsTemplate) {
@@ -236,11 +276,14 @@ TEST(SymbolicClaims, Eta1Positive) {
   const auto& s = syms();
   const ex wrong = s.c1 / GiNaC::pow(s.sl, s.m) + s.c2 / GiNaC::pow(s.su, s.n);
   EXPECT_FALSE(eta1_nonpositive_terms(wrong).empty());
-  EXPECT_EQ(check_eta1_positive(wrong).verdict, Verdict::fails);
+  const ClaimResult r = check_eta1_positive(wrong);
+  EXPECT_EQ(r.verdict, Verdict::fails) << r.evidence;  // with a point where eta1 <= 0
+  EXPECT_FALSE(r.witness["point"].is_null()) << r.witness.dump();
 }
 
 TEST(SymbolicClaims, ControlLawZ2Reading) {
-  EXPECT_EQ(verdict("control.z2_reading"), Verdict::misprint);
+  // z2 is never defined: the reading is the paper's unstated assumption, not a misprint.
+  EXPECT_EQ(verdict("control.z2_reading"), Verdict::unstated);
   const auto& c = control_symbols();
   EXPECT_TRUE(control_cross_terms(c.w1 + c.zeta1).is_zero());
   // The other readings leave a residual: eta1 w2 zeta1 for z2 := w1, eta1 w2 w1 for zeta1.
@@ -252,14 +295,16 @@ TEST(SymbolicClaims, ControlLawZ2Reading) {
   // The finding names the reading the computation found, not a fixed text.
   EXPECT_NE(rec.result.findings[0].what.find("z2 := z1 = w1 + zeta1"), std::string::npos);
   EXPECT_EQ(rec.result.findings[0].what.find("z2 := w1,"), std::string::npos);
-  // A dV/dt with an extra eta1 w1 w2 term (a wrong compensator) cancels for no reading: fails.
+  EXPECT_NE(rec.result.findings[0].what.find("unstated"), std::string::npos);
+  // A dV/dt with an extra eta1 w1 w2 term (a wrong compensator) cancels for none of the
+  // readings tried: that decides nothing about the others, so undecided.
   const ClaimResult wrong = check_z2_reading(control_vdot() + c.eta1 * c.w1 * c.w2);
-  EXPECT_EQ(wrong.verdict, Verdict::fails) << wrong.evidence;
+  EXPECT_EQ(wrong.verdict, Verdict::undecided) << wrong.evidence;
   EXPECT_TRUE(wrong.findings.empty());
   // With an extra -eta1 w2 zeta1 the cross terms are eta1 w2 (w1 - z2): the cancelling reading
   // moves to z2 := w1, and the finding with it.
   const ClaimResult moved = check_z2_reading(control_vdot() - c.eta1 * c.w2 * c.zeta1);
-  EXPECT_EQ(moved.verdict, Verdict::misprint) << moved.evidence;
+  EXPECT_EQ(moved.verdict, Verdict::unstated) << moved.evidence;
   ASSERT_EQ(moved.findings.size(), 1u);
   EXPECT_EQ(moved.findings[0].what.find("z2 := z1 = w1 + zeta1"), std::string::npos);
   EXPECT_NE(moved.findings[0].what.find("z2 := w1"), std::string::npos);
