@@ -99,6 +99,39 @@ TEST(CmdMerge, ThreeVerifyShardsOfAWholeClaimMergeToTheSingleRun) {
   expect_merged_verify_equals_single(kWhole, false);
 }
 
+TEST(CmdMerge, AShardWithoutSamplesIsUndecidedAndTheMergeStillDecides) {
+  // --samples 3 on 10 shards: shards 3..9 own no sample, so they cannot say holds; the merge of
+  // all ten replays the three samples and gives the single run's verdict.
+  TempDir dir;
+  const auto args = [](const std::string& out) {
+    return std::vector<std::string>{"verify", "--only", kMergeable, "--samples", "3", "--out", out};
+  };
+  run_ok(args("single"), dir.path);
+  std::vector<std::string> merge{"merge"};
+  for (int k = 0; k < 10; ++k) {
+    auto a = args(cat("s", std::to_string(k)));
+    a.insert(a.end(), {"--shard", cat(std::to_string(k), "/10")});
+    run_ok(a, dir.path);
+    merge.push_back(cat("s", std::to_string(k)));
+  }
+  const auto s5 = nlohmann::json::parse(slurp(dir.path / "s5" / "verification.json"));
+  for (const auto& c : s5["claims"]) {
+    EXPECT_EQ(c["samples"], 0) << c["id"];
+    EXPECT_EQ(c["verdict"], "undecided") << c["id"];
+    EXPECT_EQ(c["evidence"].get<std::string>().rfind("no samples in this shard", 0), 0u);
+  }
+  merge.insert(merge.end(), {"--out", "merged"});
+  run_ok(merge, dir.path);
+  const auto merged = nlohmann::json::parse(slurp(dir.path / "merged" / "verification.json"));
+  const auto single = nlohmann::json::parse(slurp(dir.path / "single" / "verification.json"));
+  ASSERT_EQ(merged["claims"].size(), single["claims"].size());
+  for (std::size_t i = 0; i < single["claims"].size(); ++i) {
+    EXPECT_EQ(single["claims"][i]["verdict"], "holds");
+    EXPECT_EQ(merged["claims"][i]["verdict"], single["claims"][i]["verdict"]);
+    EXPECT_EQ(merged["claims"][i]["samples"], 3);
+  }
+}
+
 /// sim2.toml with a 1.5 s horizon written into `dir` as mc.toml.
 void write_short_scenario(const fs::path& dir) {
   std::string t = slurp(std::string(PPFXT_SOURCE_DIR) + "/scenarios/sim2.toml");
