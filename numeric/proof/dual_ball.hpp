@@ -11,11 +11,12 @@
 namespace ppfxt::numeric::detail {
 
 /// Forward-mode derivative over balls: value and derivative enclosures, enough of the scalar
-/// interface for the lemmas/ gap templates (+ - * /, abs, sqrt, construction from numbers). Used
-/// for the mean-value form g(X) in g(m) + g'(X)(X - m), whose overestimate near a maximum is
-/// second order in the box width (the plain ball evaluation's is first order): the Lemma 8
-/// supremum is narrowed to 1e-11 with a few hundred boxes, and Remark 1 on q <= 20 (where T1/T2
-/// comes within 0.003 of 1) is decided in ~1e5 boxes instead of not at all in 1e6.
+/// interface for the lemmas/ gap templates and the PFs (+ - * /, abs, sqrt, exp, log, pow, cosh,
+/// sinh, construction from numbers). Used for the mean-value form g(X) in g(m) + g'(X)(X - m),
+/// whose overestimate near a maximum is second order in the box width (the plain ball
+/// evaluation's is first order): the Lemma 8 supremum is narrowed to 1e-11 with a few hundred
+/// boxes, and Remark 1 on q <= 20 (where T1/T2 comes within 0.003 of 1) is decided in ~1e5 boxes
+/// instead of not at all in 1e6; and for dK/dt, eta1, eta2 of `ppfxt eta` (eta_ball).
 struct DualBall {
   Ball v, d;
   DualBall() = default;
@@ -47,6 +48,8 @@ struct DualBall {
     return {e, e * a.d};
   }
   friend DualBall log(const DualBall& a) { return {log(a.v), a.d / a.v}; }
+  friend DualBall cosh(const DualBall& a) { return {cosh(a.v), sinh(a.v) * a.d}; }
+  friend DualBall sinh(const DualBall& a) { return {sinh(a.v), cosh(a.v) * a.d}; }
   friend DualBall pow(const DualBall& a, const DualBall& b) {
     const Ball v = pow(a.v, b.v);
     return {v, v * (b.d * log(a.v) + b.v * a.d / a.v)};
