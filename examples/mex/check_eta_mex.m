@@ -3,14 +3,14 @@
 %   octave-cli --norc check_eta_mex.m MEX_DIR C_EXAMPLE_OUTPUT PPFXT_EXE
 % MEX_DIR           where ppfxt_eta_mex.mex was built (mkoctfile --mex ppfxt_eta_mex.c)
 % C_EXAMPLE_OUTPUT  what examples/c/eta_example printed (ppfxt_eta_ubf29_exp at Sim I's funnel)
-% PPFXT_EXE         the installed ppfxt command (`ppfxt eta --json`, the C++ kernels)
+% PPFXT_EXE         the installed ppfxt command (`ppfxt eta --kernel --json`, the C++ kernels)
 % Checks, each printed as "ok ..." or "FAIL ...":
 %   - codes and values of the MEX equal the C example's bit for bit (the same generated code,
 %     the same compiler, no -ffast-math: nothing may differ), NaN where the code is not 0,
 %     including a point outside the funnel (code 1) and t < 0 (code 2);
 %   - an invalid parameter (Ts = 0) gives code 2 at every point and names Ts, as in C;
 %   - the vector form of the parameters and a scalar t or e1 give the same results;
-%   - three other kernels equal `ppfxt eta --json` bit for bit, or both refuse the point as
+%   - three other kernels equal `ppfxt eta --kernel --json` bit for bit, or both refuse the point as
 %     outside the funnel (its C++ kernels are generated
 %     from the same derivation with the same operations in the same order: IEEE double, the same
 %     libm, no contraction into FMA on x86-64 without -march; 17 significant digits read back
@@ -87,14 +87,14 @@ failures += ppfxt_check(all(codeb == 2) && codeb(1) == c_invalid_code && ...
                   sprintf('Ts = 0: codes [%s], invalid ''%s'' (C: %d, %s)', num2str(double(codeb)), ...
                           invalidb, c_invalid_code, c_invalid_name));
 
-% Other kernels against `ppfxt eta --json` (the C++ kernels of the installed command).
+% Other kernels against `ppfxt eta --kernel --json` (the C++ kernels of the installed command).
 full = struct('e0', -0.2443, 'delta_l', 0.05, 'delta_u', 0.05, 'einf_l', 0.03, 'einf_u', 0.03, ...
               'Ts', 1.2, 'a_l', 1, 'b_l', 1, 'a_u', 1, 'b_u', 1);
 cases = {'ubf30', '30', 'sech'; 'ppc', 'ppc', 'csch'; 'ubf29', '29', 'coth'};
 points = [0.1, -0.2; 0.7, -0.02; 1.5, 0.02];
 for c = 1:size(cases, 1)
   for p = 1:size(points, 1)
-    cmd = sprintf(['%s eta --json --ubf %s --pf %s --t %.17g --e1 %.17g --e0 -0.2443 ' ...
+    cmd = sprintf(['%s eta --kernel --json --ubf %s --pf %s --t %.17g --e1 %.17g --e0 -0.2443 ' ...
                    '--delta-l 0.05 --delta-u 0.05 --einf-l 0.03 --einf-u 0.03 --Ts 1.2 ' ...
                    '--a-l 1 --b-l 1 --a-u 1 --b-u 1 --c1 1 --c2 1 --m 1/7 --n 1/7'], ...
                   ppfxt, cases{c, 2}, cases{c, 3}, points(p, 1), points(p, 2));

@@ -1,14 +1,21 @@
-// Tests of app/cmd_eta.cpp and app/cmd_codegen.cpp, in process: known values at t >= Ts (K = K_inf
-// exactly, dK/dt = 0, z1 of (29) in closed form) and at t = 0 (K = e0 -+ Delta, dK/dt of sech in
-// closed form, at Ts = 1e-300), bad input, points outside the funnel (also on the exact
+// Tests of app/cmd_eta.cpp and app/cmd_codegen.cpp, in process: every printed value, in the table
+// and in --json, is mpmath's correctly rounded 17-digit decimal (tests/app/data/eta_digits.inc,
+// tools/tabulate_eta_digits.py), digit for digit, also where the two barrier terms of z1 cancel
+// (z1 = 1.57e-11 and 1.57e-16 at t = Ts, 266.88 at 1e-17 from K_u(0); the double kernels printed
+// 5 right digits, -0 and 230.476 there); known values at t >= Ts (K = K_inf exactly, dK/dt = 0,
+// z1 of (29) in closed form, 0 exactly where it is 0) and at t = 0 (K = e0 -+ Delta, dK/dt of sech
+// in closed form, at Ts = 1e-300), bad input, points outside the funnel (also on the exact
 // rationals at the edge) and results beyond double are UsageError (exit 2, no output) naming the
-// parameter; a t below zero is refused even when it rounds to -0.0; exp ignores a_l..b_u and
+// parameter; a point inside the funnel whose nearest double is on its edge is evaluated from its
+// exact value; a t below zero is refused even when it rounds to -0.0; exp ignores a_l..b_u and
 // --ubf ubf29 is 29, as the help says (also through the real executable); every flag of the
 // parameter lists (lemmas/parameter_list.hpp) is an option whose help gives its equation and
 // whose bad value is refused by name; codegen writes the generated header.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -18,6 +25,7 @@
 
 #include "app/cli.hpp"
 #include "lemmas/parameter_list.hpp"
+#include "ppfxt/generated/eta_kernels.hpp"
 #include "tests/app/run_exe.hpp"
 
 namespace ppfxt::app {
@@ -187,22 +195,109 @@ TEST(CmdEta, ANegativeTimeIsRefusedEvenWhenItRoundsToZero) {
 
 TEST(CmdEta, AnEdgeValueBeyondDoubleIsDecidedOnItsExactValue) {
   // K_l(0) = e0 - Delta = 0 exactly. 1e-400 is above it though its nearest double, 0, is on it:
-  // not "outside", but a refusal saying the double kernels cannot evaluate there.
+  // inside, evaluated from the exact value, and refused only because eta1 = s_l^(-4/3)/3 is
+  // about 10^533, beyond double.
   const auto at_zero = [](const std::string& e1) {
     auto a = with(base_args("0", e1), "--e0", "0.05");
     return refusal(a);
   };
   const std::string inside = at_zero("1e-400");
-  EXPECT_NE(inside.find("inside the funnel on the exact values"), std::string::npos) << inside;
+  EXPECT_NE(inside.find("eta1 does not fit a double"), std::string::npos) << inside;
   EXPECT_NE(inside.find("--e1"), std::string::npos) << inside;
   const std::string below = at_zero("-1e-400");
   EXPECT_NE(below.find("outside the funnel"), std::string::npos) << below;
   EXPECT_NE(below.find("exact values"), std::string::npos) << below;
-  // After Ts: K_u = ebar_inf = 0.03; 0.03 + 1e-400 is outside, 0.03 - 1e-400 inside.
+  // After Ts: K_u = ebar_inf = 0.03; 0.03 + 1e-35 is outside, 0.03 - 1e-35 inside, where
+  // z1 = -(0.06 - 1e-35)^(-1/3) + (1e-35)^(-1/5) = 10^7 - 2.554 (the double kernels could not
+  // evaluate it: the nearest double of e1 is on the edge).
   const std::string above = refusal(base_args("2", "0.03000000000000000000000000000000001"));
   EXPECT_NE(above.find("outside the funnel"), std::string::npos) << above;
-  const std::string under = refusal(base_args("2", "0.02999999999999999999999999999999999"));
-  EXPECT_NE(under.find("inside the funnel on the exact values"), std::string::npos) << under;
+  const auto under = eta_json(base_args("2", "0.02999999999999999999999999999999999"));
+  const double z1 = 1e7 - std::pow(0.06, -1.0 / 3);
+  EXPECT_NEAR(under["z1"].get<double>(), z1, 1e-9 * z1) << under.dump();
+}
+
+struct EtaCase {
+  const char* label;
+  std::vector<std::string> args;
+  std::array<const char*, 7> values;
+};
+
+/// mpmath's values at 100 and 120 digits (tools/tabulate_eta_digits.py), correctly rounded to 17
+/// significant digits as `ppfxt eta` prints them.
+const std::vector<EtaCase> kDigitCases{
+#include "tests/app/data/eta_digits.inc"
+};
+
+constexpr std::array<const char*, 7> kNames{"z1", "eta1", "eta2", "Kl", "Ku", "dKl", "dKu"};
+
+/// The printed text of one run, in process.
+std::string printed(const std::vector<std::string>& args) {
+  testing::internal::CaptureStdout();
+  const int rc = run_cmd(add_eta_command, "eta", args);
+  EXPECT_EQ(rc, kDone);
+  return testing::internal::GetCapturedStdout();
+}
+
+/// The text after `key` up to the end of its line or a comma ("name value" in the table,
+/// "\"name\": value," in JSON).
+std::string field(const std::string& out, const std::string& key) {
+  const auto pos = out.find(key);
+  if (pos == std::string::npos) return "(no " + key + ")";
+  const auto start = pos + key.size();
+  return out.substr(start, out.find_first_of(",\n", start) - start);
+}
+
+TEST(CmdEta, EveryPrintedDigitIsRightInTheTableAndInJson) {
+  ASSERT_GE(kDigitCases.size(), 4u);
+  for (const EtaCase& c : kDigitCases) {
+    const std::string table = printed(c.args);
+    auto json_args = c.args;
+    json_args.push_back("--json");
+    const std::string json = printed(json_args);
+    const auto j = nlohmann::json::parse(json);
+    for (std::size_t i = 0; i < kNames.size(); ++i) {
+      const std::string name = kNames[i];
+      const std::string row = name + std::string(6 - name.size(), ' ');
+      EXPECT_EQ(field("\n" + table, "\n" + row), c.values[i]) << c.label << " " << name << "\n"
+                                                              << table;
+      EXPECT_EQ(field(json, "\"" + name + "\": "), c.values[i]) << c.label << "\n" << json;
+      EXPECT_EQ(j["digits"][name].get<int>(), 17) << c.label << " " << name;
+    }
+  }
+}
+
+TEST(CmdEta, ZOneBelowTheKernelsErrorIsItsRightPositiveValueNotMinusZero) {
+  // (29) at t = Ts, e1 = 1e-17: -s_l^(-1/7) + s_u^(-1/7) = +1.57e-16, where the two terms are
+  // about 1.65 each; the double kernel's error there is larger than z1 (it printed -0).
+  const std::string out =
+      printed({"--ubf",    "29",   "--pf",     "exp",       "--t",  "1.2",       "--e1",
+               "1e-17",    "--e0", "-0.2443",  "--delta-l", "0.05", "--delta-u", "0.05",
+               "--einf-l", "0.03", "--einf-u", "0.03",      "--Ts", "1.2",       "--c1",
+               "1",        "--c2", "1",        "--m",       "1/7",  "--n",       "1/7"});
+  EXPECT_EQ(field("\n" + out, "\nz1    "), "1.5716824633909691e-16") << out;
+  EXPECT_EQ(out.find("-0\n"), std::string::npos) << out;
+}
+
+TEST(CmdEta, DigitsAsksForFewerAndKernelPrintsTheDoubleKernelsOwnOutput) {
+  const EtaCase& c = kDigitCases[1];  // cancel_1e-12
+  ASSERT_EQ(std::string(c.label), "cancel_1e-12");
+  auto a = c.args;
+  a.insert(a.end(), {"--digits", "5", "--json"});
+  const std::string five = printed(a);
+  EXPECT_EQ(field(five, "\"z1\": "), "1.5717e-11") << five;
+  EXPECT_EQ(nlohmann::json::parse(five)["digits"]["z1"].get<int>(), 5) << five;
+  // --kernel: the generated double kernel's z1, each bit (not the exact value).
+  ppfxt_pf_params pf{-0.2443, 0.05, 0.05, 0.03, 0.03, 1.2, 1, 1, 1, 1};
+  ppfxt_ubf_params ubf{1, 1, 1.0 / 7, 1.0 / 7};
+  generated::EtaOut out{};
+  ASSERT_EQ(generated::eta(lemmas::UbfVariant::ubf29, lemmas::PfVariant::exp, pf, ubf, 1.2, 1e-12,
+                           out, false),
+            generated::kOk);
+  auto k = c.args;
+  k.insert(k.end(), {"--kernel", "--json"});
+  EXPECT_EQ(eta_json(k)["z1"].get<double>(), out.z1);
+  EXPECT_NE(out.z1, std::strtod(c.values[0], nullptr));  // the kernel's 5 right digits
 }
 
 /// The `ppfxt eta --help` line of one flag.
