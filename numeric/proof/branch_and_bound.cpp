@@ -37,6 +37,12 @@ double upper_of(const Ball& b) {
 
 MaxSearchResult maximize_below(const BoxFunction& g, std::span<const Range> domain,
                                const MaxSearchOptions& opt) {
+  return maximize_below_upper([&g](std::span<const Ball> box) { return upper_of(g(box)); }, g,
+                              domain, opt);
+}
+
+MaxSearchResult maximize_below_upper(const BoxUpper& box_upper, const BoxFunction& g,
+                                     std::span<const Range> domain, const MaxSearchOptions& opt) {
   if (domain.empty()) throw std::invalid_argument("maximize_below: empty domain");
   for (const auto& [lo, hi] : domain) {
     if (!(lo <= hi)) throw std::invalid_argument("maximize_below: inverted range");
@@ -64,7 +70,8 @@ MaxSearchResult maximize_below(const BoxFunction& g, std::span<const Range> doma
     }
   };
   auto push = [&](Box b) {
-    b.upper = upper_of(g(balls_of(b.lo, b.hi)));
+    b.upper = box_upper(balls_of(b.lo, b.hi));
+    if (std::isnan(b.upper)) b.upper = std::numeric_limits<double>::infinity();
     ++res.boxes;
     res.max_depth = std::max(res.max_depth, b.depth);
     probe_midpoint(b);

@@ -57,4 +57,14 @@ struct MaxSearchResult {
 MaxSearchResult maximize_below(const BoxFunction& g, std::span<const Range> domain,
                                const MaxSearchOptions& options);
 
+/// g's upper end on a box (+inf where there is no bound), for an enclosure that is not a ball
+/// (numeric/proof/expr_ball.hpp: ExtBall, a half-line at a compactified end).
+using BoxUpper = std::function<double(std::span<const Ball>)>;
+
+/// maximize_below with the box evaluation given as an upper end (box_upper) and the point
+/// evaluation at box midpoints as a ball (point); the same search and outcomes otherwise.
+MaxSearchResult maximize_below_upper(const BoxUpper& box_upper, const BoxFunction& point,
+                                     std::span<const Range> domain,
+                                     const MaxSearchOptions& options);
+
 }  // namespace ppfxt::numeric

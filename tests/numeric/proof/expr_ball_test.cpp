@@ -1,7 +1,7 @@
 // numeric/proof/expr_ball: every node kind against known values (30 digits from mpmath, see the
 // comment of each), the interval semantics over a non-degenerate ball, the "no bound" results
 // (a pole, log or a fractional power of a ball reaching 0 or below), and the malformed trees
-// it refuses.
+// it refuses; the extended balls (eval_extended) at an open end, at a pole, and on half-lines.
 #include "numeric/proof/expr_ball.hpp"
 
 #include <gtest/gtest.h>
@@ -115,6 +115,101 @@ TEST(ExprBall, PolesAndDomainEdgesGiveNoBound) {
   Builder c;
   c.op(ExprOp::pow, {c.var(0), c.constant("-1")});
   EXPECT_FALSE(eval_ball(c.t, {Ball::interval(-0.5, 0.5)}).is_finite());
+}
+
+TEST(ExprBall, ExtendedBallsBoundTheApproachToAnOpenEnd) {
+  // exp(1 - 1/w) * w over w in (0, 1/10]: the balls give no bound (1/w has a pole in the ball),
+  // the extended balls an enclosure with upper end e^-9/10 = 1.23409804086679549...e-5 (mpmath),
+  // every value > 0.
+  Builder b;
+  const int w = b.var(0);
+  b.op(ExprOp::mul,
+       {b.op(ExprOp::exp,
+             {b.op(ExprOp::add, {b.constant("1"),
+                                 b.op(ExprOp::mul, {b.constant("-1"),
+                                                    b.op(ExprOp::pow, {w, b.constant("-1")})})})}),
+        w});
+  EXPECT_FALSE(eval_ball(b.t, {Ball::interval(0.0, 0.1)}).is_finite());
+  const ExtBall v = eval_extended(b.t, {ExtBall::positive_var(0.0, 0.1)});
+  ASSERT_TRUE(v.bounded());
+  EXPECT_TRUE(v.positive);
+  EXPECT_LE(v.lower(), 0.0);
+  EXPECT_GE(v.upper(), 1.23409804086679549e-5);
+  EXPECT_LT(v.upper(), 1.2341e-5);  // tight: not just "bounded"
+  // The same tree at a point agrees with eval_ball.
+  const ExtBall p = eval_extended(b.t, {ExtBall::of(Ball(0.05))});
+  EXPECT_TRUE(p.ball().contains(eval_ball(b.t, {Ball(0.05)})));
+  // 1/w itself over (0, 1/10]: the half-line [10, +inf).
+  Builder c;
+  c.op(ExprOp::pow, {c.var(0), c.constant("-1")});
+  const ExtBall r = eval_extended(c.t, {ExtBall::positive_var(0.0, 0.1)});
+  EXPECT_TRUE(r.above);
+  EXPECT_FALSE(r.below);
+  EXPECT_LE(r.lower(), 10.0);
+  EXPECT_GE(r.lower(), 9.999);
+  // A real power of an open end: w^(-8/7) over (0, 1/2] is [2^(8/7), +inf), > 0.
+  Builder d;
+  d.op(ExprOp::pow, {d.var(0), d.constant("-8", "7")});
+  const ExtBall q = eval_extended(d.t, {ExtBall::positive_var(0.0, 0.5)});
+  EXPECT_TRUE(q.above && q.positive);
+  EXPECT_LE(q.lower(), 2.20817902734762467);  // 2^(8/7) = 2.2081790273476246752... (mpmath)
+  EXPECT_GE(q.lower(), 2.208179);
+}
+
+TEST(ExprBall, ExtendedBallsKeepPolesWithoutBound) {
+  // 1/x where 0 may be a value (x in [0, 1], not declared positive), and 1/(w - 1/2) with its
+  // pole inside (0, 1]: no bound; log of [0, 1] likewise; tanh(1/w) over (0, 1] is in [-1, 1].
+  Builder a;
+  a.op(ExprOp::pow, {a.var(0), a.constant("-1")});
+  EXPECT_FALSE(eval_extended(a.t, {ExtBall::of(Ball::interval(0.0, 1.0))}).bounded());
+  EXPECT_FALSE(eval_extended(a.t, {ExtBall::of(Ball::interval(0.0, 1.0))}).ball().is_finite());
+  Builder b;
+  b.op(ExprOp::pow, {b.op(ExprOp::add, {b.var(0), b.constant("-1", "2")}), b.constant("-1")});
+  const ExtBall p = eval_extended(b.t, {ExtBall::positive_var(0.0, 1.0)});
+  EXPECT_TRUE(p.below && p.above);
+  Builder c;
+  c.op(ExprOp::log, {c.var(0)});
+  EXPECT_TRUE(eval_extended(c.t, {ExtBall::of(Ball::interval(0.0, 1.0))}).below);
+  Builder d;
+  d.op(ExprOp::tanh, {d.op(ExprOp::pow, {d.var(0), d.constant("-1")})});
+  const ExtBall t = eval_extended(d.t, {ExtBall::positive_var(0.0, 1.0)});
+  ASSERT_TRUE(t.bounded());
+  EXPECT_GE(t.lower(), 0.76);  // tanh(1) = 0.7615941559557648...
+  EXPECT_LE(t.upper(), 1.0);
+  EXPECT_THROW(ExtBall::positive_var(-1.0, 1.0), std::invalid_argument);
+}
+
+TEST(ExprBall, ExtendedProductsOfHalfLines) {
+  // [0, 1] * [1, +inf) = [0, +inf); [-2, -1] * [1, +inf) = (-inf, -1]; [-1, 1] * [1, +inf): all.
+  auto range = [](double lo, double hi) {  // [lo, hi] with exact ends
+    ExtBall r;
+    r.lo = Ball(lo);
+    r.hi = Ball(hi);
+    return r;
+  };
+  ExtBall h = range(1, 1);  // [1, +inf)
+  h.above = h.positive = true;
+  const ExtBall a = ext_mul(range(0, 1), h);
+  EXPECT_TRUE(a.above && !a.below);
+  EXPECT_EQ(a.lower(), 0.0);
+  const ExtBall b = ext_mul(range(-2, -1), h);
+  EXPECT_TRUE(b.below && !b.above && b.negative);
+  EXPECT_EQ(b.upper(), -1.0);
+  const ExtBall c = ext_mul(range(-1, 1), h);
+  EXPECT_TRUE(c.below && c.above);
+  // A range's ends stay exact where one ball would not: [1e150, 1e200] * [2, 3] is
+  // [2e150, 3e200] with its lower end > 0, where one mid-radius ball of it reaches below 0.
+  const ExtBall big = ext_mul(range(1e150, 1e200), range(2, 3));
+  EXPECT_GE(big.lower(), 1.99e150);
+  EXPECT_LE(big.lower(), 2e150);
+  EXPECT_LT(Ball::interval(1e150, 1e200).lower(), 1e150);
+  // [1, +inf) - 5 = [-4, +inf), not positive; -[1, +inf) = (-inf, -1].
+  const ExtBall d = ext_add(h, ExtBall::of(Ball(-5)));
+  EXPECT_TRUE(d.above && !d.positive);
+  EXPECT_EQ(d.lower(), -4.0);
+  const ExtBall e = ext_neg(h);
+  EXPECT_TRUE(e.below && e.negative);
+  EXPECT_EQ(e.upper(), -1.0);
 }
 
 TEST(ExprBall, MalformedTreesAreRefused) {
