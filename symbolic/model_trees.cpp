@@ -146,6 +146,9 @@ numeric::AxiomModel axiom_model(const Model& m) {
   a.parameters = m.parameters;
   for (const auto& v : m.values) {
     a.values.push_back(v.is_range() ? Ball::hull(ball_of(v.lo), ball_of(v.hi)) : ball_of(v.lo));
+    a.ranged.push_back(v.is_range() ? 1 : 0);
+    a.range_lo.push_back(ball_of(v.lo));
+    a.range_hi.push_back(ball_of(v.hi));
   }
   a.settling = m.settling;
   a.initial = m.initial;
@@ -161,6 +164,16 @@ numeric::AxiomModel axiom_model(const Model& m) {
     a.dupper.push_back(b.build(m.upper.diff(m.t, static_cast<unsigned>(j))));
     a.dlower_settled.push_back(b.build(m.lower_settled.diff(m.t, static_cast<unsigned>(j))));
     a.dupper_settled.push_back(b.build(m.upper_settled.diff(m.t, static_cast<unsigned>(j))));
+  }
+  // t = Ts (1 - w), written with the symbol t for w (GiNaC's subs is simultaneous): Ts - t
+  // becomes Ts w exactly (GiNaC collects the sum), so Ts/(Ts - t) is 1/w, whose ball over
+  // w in (0, a] is the half-line [1/a, +inf) (proof::eval_extended).
+  const GiNaC::ex at_w = m.t == m.Ts() - m.Ts() * m.t;
+  a.lower_w = b.build(m.lower.subs(at_w));
+  a.upper_w = b.build(m.upper.subs(at_w));
+  for (int j = 1; j <= numeric::kMaxSettleOrder; ++j) {
+    a.dlower_w.push_back(b.build(m.lower.diff(m.t, static_cast<unsigned>(j)).subs(at_w)));
+    a.dupper_w.push_back(b.build(m.upper.diff(m.t, static_cast<unsigned>(j)).subs(at_w)));
   }
   a.eta1_terms_positive = eta1_terms_positive(eta1, m);
   if (a.eta1_terms_positive) {

@@ -7,7 +7,7 @@
 //   - axiom_model: the trees of K_l, K_u (before and after Ts), z1, eta1 = dz1/de1 (31) and
 //     d^j K/dt^j, j = 1..numeric::kMaxSettleOrder; the variables are the parameters in file
 //     order, then t, s_l, s_u, e1 (numeric::ModelVar); each parameter's value a ball (a range
-//     its hull).
+//     its hull, and its exact ends); the funnel trees again at t = Ts (1 - w), w in (0, 1].
 //   - eta1_terms_positive: whether every term of the expanded eta1 is a positive number times
 //     factors positive for every admissible value (s_l, s_u, a parameter whose value is > 0, a
 //     power of one, exp, cosh): the symbolic evidence of the axiom eta1 > 0.

@@ -1,8 +1,8 @@
 // The bridge from a model file's GiNaC expressions to Arb expression trees
 // (symbolic/model_trees.hpp): known values first (a tree's enclosure against mpmath at 40
-// digits; a shipped model's funnel at t = 0 and t >= Ts), then the symbolic positivity evidence
-// of eta1 (shown for (29), refused for a barrier with a negative term or a parameter that may be
-// <= 0), then the broken invariants it reports.
+// digits; a shipped model's funnel at t = 0 and t >= Ts, and in w = (Ts - t)/Ts up to w -> 0+),
+// then the symbolic positivity evidence of eta1 (shown for (29), refused for a barrier with a
+// negative term or a parameter that may be <= 0), then the broken invariants it reports.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -77,6 +77,38 @@ TEST(ModelTrees, AxiomModelOfAModelFileGivesItsFunnel) {
   EXPECT_TRUE(proof::eval_ball(a.lower_settled, vars).contains(Ball::ratio(-3, 100)));
   // z1 at s_l = s_u: -c1 s^-m + s^-m = 0.
   EXPECT_TRUE(proof::eval_ball(a.barrier, vars).contains(Ball::ratio(0, 1)));
+}
+
+TEST(ModelTrees, TheFunnelInWReachesTs) {
+  // lower_w is K_l at t = Ts (1 - w): at w = 1 it is K_l(0) = -3/20, at w = 1/4 it agrees with
+  // K_l at t = 9/10; over the whole box w in (0, 1/1000] the extended balls enclose it around
+  // the settled -3/100 (the term (e0 - delta_l + einf_l) w e^(1 - 1/w) is below e^-999 there),
+  // where the balls in t give no bound at all.
+  const Model m = model("-c1 * s_l^(-m) + s_u^(-m)");
+  const numeric::AxiomModel a = axiom_model(m);
+  ASSERT_EQ(a.dlower_w.size(), static_cast<std::size_t>(numeric::kMaxSettleOrder));
+  std::vector<Ball> vars = a.values;
+  vars.resize(a.values.size() + 4, Ball(0));
+  const std::size_t t = a.values.size();
+  vars[t] = Ball(1);
+  EXPECT_TRUE(proof::eval_ball(a.lower_w, vars).contains(Ball::ratio(-3, 20)));
+  vars[t] = Ball::ratio(1, 4);
+  const Ball kw = proof::eval_ball(a.lower_w, vars);
+  vars[t] = Ball::ratio(9, 10);
+  const Ball kt = proof::eval_ball(a.lower, vars);
+  EXPECT_TRUE((kw - kt).contains_zero()) << kw.str() << " " << kt.str();
+  EXPECT_LT(kw.radius(), 1e-30);
+  std::vector<proof::ExtBall> ext;
+  for (const Ball& b : vars) ext.push_back(proof::ExtBall::of(b));
+  ext[t] = proof::ExtBall::positive_var(0, 1e-3);
+  const proof::ExtBall tail = proof::eval_extended(a.lower_w, ext);
+  ASSERT_TRUE(tail.bounded());
+  EXPECT_LE(tail.lower(), -0.03);
+  EXPECT_GE(tail.upper(), -0.03);
+  EXPECT_LT(tail.upper() - tail.lower(), 1e-15);  // the doubles around -3/100
+  std::vector<Ball> box = vars;
+  box[t] = Ball::interval(Ball::ratio(6, 5).lower() * (1 - 1e-3), 1.2);
+  EXPECT_FALSE(proof::eval_ball(a.lower, box).is_finite());
 }
 
 TEST(ModelTrees, Eta1PositivityIsShownOnlyWhereEveryTermIsPositive) {
