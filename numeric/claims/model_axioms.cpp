@@ -556,6 +556,7 @@ ClaimResult eta1_positive(const AxiomModel& m) {
       undecided_reason((before.res.outcome != SearchOutcome::certified ? before : after).res);
   // The sampled fallback: a grid of the funnel at the centre and corners of the box.
   double worst = INFINITY;
+  std::uint64_t grid = 0;  // the grid points (r.samples also counts the boxes)
   nlohmann::json at;
   for (const std::vector<Ball>& p : box.points()) {
     std::vector<Ball> pm;
@@ -565,8 +566,9 @@ ClaimResult eta1_positive(const AxiomModel& m) {
       const Ball w = settled ? Ball(1) : Ball(1 - (1 - 1e-3) * i / kGridT);
       for (int j = 1; j < kGridE; ++j) {
         const std::vector<ExtBall> v = eta1_vars(m, pm, w, Ball::ratio(j, kGridE), false, settled);
+        if (v.empty()) continue;  // the funnel is not shown open there: no point of it
         ++r.samples;
-        if (v.empty()) continue;
+        ++grid;
         const Ball eta = eval_extended(m.eta1, v).ball();
         const std::string t = settled ? ">= Ts" : (pm[m.settling] * (Ball(1) - w)).str(17);
         if (eta.is_finite() && eta.midpoint() < worst) {
@@ -585,13 +587,19 @@ ClaimResult eta1_positive(const AxiomModel& m) {
       }
     }
   }
+  if (grid == 0) {
+    r.verdict = Verdict::undecided;
+    r.evidence =
+        "no grid point of the funnel where it is shown open (branch and bound: " + why + ")";
+    return r;
+  }
   r.verdict = Verdict::holds;
   r.worst = at;
   r.evidence = fmt::format(
       "eta1 > 0 at {} points of the funnel (sampled at the centre{} of [values]; smallest "
       "{:.6g}); neither GiNaC (every term positive) nor the branch and bound ({}) showed it "
       "everywhere",
-      r.samples, box.dims.empty() ? "" : " and the corners", worst, why);
+      grid, box.dims.empty() ? "" : " and the corners", worst, why);
   return r;
 }
 
