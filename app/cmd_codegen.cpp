@@ -4,23 +4,23 @@
 // ppfxt_eta_mex.c for MATLAB / GNU Octave together with the ppfxt_eta.h it includes (--lang
 // mex, symbolic/mex_codegen.hpp). With --model MODEL.toml, the kernel of that model file
 // instead (ppfxt_eta_model_<name>.h or .hpp, symbolic/model_codegen.hpp; with --lang mex its
-// MEX source ppfxt_eta_model_<name>_mex.c and the .h it includes). Each file is written to a
-// temporary name and renamed only when every file is complete. Requires ppfxt::symbolic.
-#include <unistd.h>
-
+// MEX source ppfxt_eta_model_<name>_mex.c and the .h it includes). DIR is replaced as a whole
+// once every file is complete (app/output_dir.hpp: a symbolic link or a folder holding other
+// files is refused, exit 2). Requires ppfxt::symbolic.
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
-#include "app/interrupt.hpp"
+#include "app/output_dir.hpp"
 #ifdef PPFXT_HAVE_SYMBOLIC
 #include "symbolic/codegen.hpp"
 #include "symbolic/mex_codegen.hpp"
@@ -30,17 +30,18 @@
 namespace ppfxt::app {
 
 namespace {
+/// The longest file name codegen writes: NAME_MAX (255) less room for a temporary's affixes.
+constexpr std::size_t kMaxFileName = 200;
+
 struct CodegenOptions {
   std::string out, lang = "c", model;
   bool json = false;
 };
 
 #ifdef PPFXT_HAVE_SYMBOLIC
-// One output file: its final path, the temporary it is written to first, and its text.
+// One output file: its final path and its text.
 struct OutFile {
-  std::filesystem::path path, tmp;
-  std::unique_ptr<InterruptCleanup> cleanup;
-  std::ofstream stream;
+  std::filesystem::path path;
   std::string text;
 };
 #endif
@@ -59,14 +60,10 @@ int run_codegen(const CodegenOptions& o) {
       throw UsageError(e.what());
     }
   }
-  // The location is checked (and the temporary files opened) before the kernels are generated.
-  const std::filesystem::path dir(o.out);
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw UsageError("--out: '" + o.out + "' is a file, not a folder");
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw UsageError("--out: cannot create directory '" + o.out + "': " + ec.message());
+  // The location is checked before the kernels are generated; the files are written into the
+  // staging folder of --out and put in place together (app/output_dir.hpp: no link followed, no
+  // foreign file replaced).
+  StagedOutput output("out", o.out, codegen_output_owned);
   std::vector<std::string> names;
   if (model && o.lang == "mex") {
     names = {symbolic::model_mex_source_file(*model),
@@ -80,48 +77,46 @@ int run_codegen(const CodegenOptions& o) {
     names = {o.lang == "c" ? "ppfxt_eta.h" : "eta_kernels.hpp"};
   }
   std::vector<OutFile> files(names.size());
-  auto remove_temporaries = [&] {
-    for (auto& f : files) {
-      if (f.stream.is_open()) f.stream.close();
-      if (!f.tmp.empty()) std::filesystem::remove(f.tmp, ec);
-    }
-  };
   for (std::size_t i = 0; i < names.size(); ++i) {
-    OutFile& f = files[i];
-    f.path = dir / names[i];
-    f.tmp = dir / fmt::format(".{}.ppfxt-{}", names[i], static_cast<long>(::getpid()));
-    f.cleanup = std::make_unique<InterruptCleanup>(f.tmp, CleanupKind::file);
-    f.stream.open(f.tmp, std::ios::binary | std::ios::trunc);
-    if (!f.stream) {
-      const std::string why = std::strerror(errno);
-      remove_temporaries();
-      throw UsageError("--out: cannot write in '" + o.out + "': " + why);
+    // A generated name is one plain component (a model's name is a C identifier) that fits
+    // NAME_MAX with the staging temporaries' affixes.
+    if (std::filesystem::path(names[i]).filename() != names[i]) {
+      throw std::logic_error("codegen: the generated file name '" + names[i] +
+                             "' is not a plain file name");
     }
+    if (names[i].size() > kMaxFileName) {
+      throw UsageError(fmt::format(
+          "{}: name: the model's name is {} bytes long: its file {}... would be longer than {} "
+          "bytes (give the model a shorter name)",
+          o.model, model ? model->name.size() : 0, names[i].substr(0, 40), kMaxFileName));
+    }
+    files[i].path = output.target() / names[i];
   }
-  try {
-    if (model && o.lang == "mex") {
-      files[1].text = symbolic::generate_model_header(*model, symbolic::Lang::c);
-      files[0].text = symbolic::generate_model_mex_source(*model, files[1].text);
-    } else if (model) {
-      files[0].text = symbolic::generate_model_header(
-          *model, o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
-    } else if (o.lang == "mex") {
-      files[1].text = symbolic::generate_eta_header(symbolic::Lang::c);
-      files[0].text = symbolic::generate_mex_source(files[1].text);
-    } else {
-      files[0].text =
-          symbolic::generate_eta_header(o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
-    }
-    for (auto& f : files) {
-      f.stream << f.text;
-      f.stream.close();
-      if (!f.stream) throw UsageError("--out: cannot write '" + f.path.string() + "' (disk full?)");
-    }
-    for (auto& f : files) std::filesystem::rename(f.tmp, f.path);
-  } catch (...) {
-    remove_temporaries();
-    throw;
+  if (model && o.lang == "mex") {
+    files[1].text = symbolic::generate_model_header(*model, symbolic::Lang::c);
+    files[0].text = symbolic::generate_model_mex_source(*model, files[1].text);
+  } else if (model) {
+    files[0].text = symbolic::generate_model_header(
+        *model, o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
+  } else if (o.lang == "mex") {
+    files[1].text = symbolic::generate_eta_header(symbolic::Lang::c);
+    files[0].text = symbolic::generate_mex_source(files[1].text);
+  } else {
+    files[0].text =
+        symbolic::generate_eta_header(o.lang == "c" ? symbolic::Lang::c : symbolic::Lang::cpp);
   }
+  output.write([&] {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::filesystem::path p = output.staging() / names[i];
+      std::ofstream out(p, std::ios::binary | std::ios::trunc);
+      out << files[i].text;
+      out.close();
+      if (!out) {
+        throw std::runtime_error("cannot write " + p.string() + ": " + std::strerror(errno));
+      }
+    }
+  });
+  output.commit();
   if (o.json) {
     nlohmann::json j{
         {"file", files[0].path.string()}, {"bytes", files[0].text.size()}, {"lang", o.lang}};

@@ -15,7 +15,10 @@
 #include <memory>
 #include <optional>
 #include <regex>
+#include <set>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 
 #include <fmt/core.h>
 
@@ -28,6 +31,7 @@
 #include "numeric/engine/campaign_state.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/report.hpp"
+#include "numeric/report/report_digest.hpp"
 
 namespace ppfxt::app {
 
@@ -65,6 +69,23 @@ void require_same(const std::vector<ShardReport>& shards, const nlohmann::json::
 /// Checks that the shards are 0/N ... N-1/N, each once; returns them sorted by K.
 std::vector<const ShardReport*> complete_shards(const std::vector<ShardReport>& shards) {
   if (shards.empty()) throw UsageError("merge: no shard folders given");
+  // Each report is the one its shard run wrote (its digest, numeric/report/report_digest.hpp)
+  // before the reports are compared with each other.
+  for (const auto& s : shards) {
+    (void)report_shard(s.name, s.report);
+    if (!s.report.contains("digest")) {
+      throw UsageError(fmt::format(
+          "'{}' has no digest: not a report a shard run of this ppfxt writes (an older version, "
+          "or written by hand); run the shard again",
+          s.name));
+    }
+    if (!numeric::report_digest_matches(s.report)) {
+      throw UsageError(fmt::format(
+          "'{}' does not match its digest: its records or header were changed after the shard "
+          "run wrote it (edited or damaged); run the shard again",
+          s.name));
+    }
+  }
   std::map<std::uint64_t, const ShardReport*> by_index;
   const numeric::Shard first = report_shard(shards.front().name, shards.front().report);
   for (const auto& s : shards) {
@@ -130,19 +151,44 @@ MergedMonteCarlo merge_montecarlo_reports(const std::vector<ShardReport>& shards
       throw UsageError(fmt::format("'{}' is not the report of a shard run: {}", s->name, e.what()));
     }
     const std::uint64_t owned = runs / k.count + (k.index < runs % k.count);
-    bool own = parts.back().records.size() == owned * laws;
-    for (const auto& rec : parts.back().records) own = own && rec.index < runs && k.owns(rec.index);
-    if (!own) {
+    // Exactly one record per (run it owns, law of the campaign): with the count, no run twice,
+    // none of another shard, no law the campaign does not simulate.
+    const std::vector<std::string>& names = parts.back().laws;
+    std::set<std::pair<std::uint64_t, std::string>> seen;
+    for (const auto& rec : parts.back().records) {
+      if (std::find(names.begin(), names.end(), rec.law) == names.end()) {
+        throw UsageError(
+            fmt::format("'{}' holds a record of run {} of law '{}', which the "
+                        "campaign does not simulate",
+                        s->name, rec.index, rec.law));
+      }
+      if (rec.index >= runs || !k.owns(rec.index)) {
+        throw UsageError(
+            fmt::format("'{}' holds a record of run {}, not a run of shard {}/{} "
+                        "of {} runs",
+                        s->name, rec.index, k.index, k.count, runs));
+      }
+      if (!seen.emplace(rec.index, rec.law).second) {
+        throw UsageError(fmt::format("'{}' holds two records of run {} of law '{}'", s->name,
+                                     rec.index, rec.law));
+      }
+    }
+    if (parts.back().records.size() != owned * laws || names.size() != laws) {
       throw UsageError(
           fmt::format("'{}' does not hold the {} runs of shard {}/{} of {} runs ({} records)",
                       s->name, owned, k.index, k.count, runs, parts.back().records.size()));
     }
   }
   MergedMonteCarlo out;
-  out.result = numeric::merge(parts);
+  try {
+    out.result = numeric::merge(parts);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("the shards do not merge: {}", e.what()));
+  }
   out.report = numeric::to_json(out.result);
   for (const char* key : kMonteCarloCommonKeys) out.report[key] = shards.front().report.at(key);
   out.report["shard"] = "0/1";
+  numeric::seal_report(out.report);  // as the single run's report
   return out;
 }
 
@@ -344,9 +390,22 @@ int run_merge(const MergeOptions& o) {
   std::optional<bool> montecarlo;
   for (const auto& d : o.dirs) {
     const fs::path dir(d);
-    if (!fs::is_directory(dir)) throw UsageError(fmt::format("'{}' is not a folder", d));
-    const bool mc = fs::exists(dir / "montecarlo.json"),
-               ver = fs::exists(dir / "verification.json");
+    // An error other than "not there" (a link loop, no permission) is named, not thrown on.
+    std::error_code ec;
+    const auto missing = [&] {
+      return ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+    };
+    const fs::file_status st = fs::status(dir, ec);
+    if (ec && !missing()) throw UsageError(fmt::format("'{}' cannot be read: {}", d, ec.message()));
+    if (!fs::is_directory(st)) throw UsageError(fmt::format("'{}' is not a folder", d));
+    const auto holds = [&](const char* file) {
+      const fs::file_status f = fs::status(dir / file, ec);
+      if (ec && !missing()) {
+        throw UsageError(fmt::format("'{}': {} cannot be read: {}", d, file, ec.message()));
+      }
+      return fs::exists(f);
+    };
+    const bool mc = holds("montecarlo.json"), ver = holds("verification.json");
     if (mc == ver) {
       throw UsageError(fmt::format(
           "'{}' holds {} (a shard folder of ppfxt verify holds verification.json, one of ppfxt "

@@ -2,11 +2,13 @@
 // derives eta1 = dz1/de1 of its barrier and the t-derivatives of its funnel as Arb expression
 // trees (symbolic/model_trees.hpp, numeric/proof/expr_ball.hpp) and runs the axiom claims of
 // numeric/claims/model_axioms.hpp. Prints one line per claim (with --json the report JSON of
-// numeric/report instead); --out DIR writes verification.json / verification.md there.
+// numeric/report instead); --out DIR writes verification.json / verification.md there (the
+// folder replaced as a whole, app/output_dir.hpp).
 // Exit 0 when every axiom holds or is certified, 1 when one fails or is undecided, 2 on a
 // malformed model file (nothing written). Requires ppfxt::symbolic.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 
 #include "app/cli.hpp"
 #include "app/model_scenario.hpp"
+#include "app/output_dir.hpp"
 #include "numeric/claims/model_axioms.hpp"
 #include "numeric/report/report.hpp"
 #ifdef PPFXT_HAVE_SYMBOLIC
@@ -37,12 +40,10 @@ int run_model_check(const ModelOptions& o) {
   } catch (const symbolic::ModelError& e) {
     throw UsageError(e.what());
   }
-  if (!o.out.empty()) {
-    std::error_code ec;
-    if (std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec)) {
-      throw UsageError("--out: '" + o.out + "' is a file, not a folder");
-    }
-  }
+  // --out is checked before the axioms run (app/output_dir.hpp: no link followed, no foreign
+  // file replaced, nothing written until the report is whole).
+  std::optional<StagedOutput> output;
+  if (!o.out.empty()) output.emplace("out", o.out, report_output_owned);
   const numeric::AxiomModel a = symbolic::axiom_model(m);
   const std::vector<numeric::ClaimSpec> specs = numeric::model_axiom_specs(a);
   numeric::RunContext ctx;
@@ -57,7 +58,10 @@ int run_model_check(const ModelOptions& o) {
   run.version = PPFXT_VERSION;
   run.only = "model." + m.name;
   for (const auto& r : records) run.wall_seconds += r.seconds;
-  if (!o.out.empty()) numeric::write_report(o.out, records, run);
+  if (output) {
+    output->write([&] { numeric::write_report(output->staging(), records, run); });
+    output->commit();
+  }
   if (o.json) {
     print_json(numeric::report_json(records, run));
   } else {

@@ -31,6 +31,7 @@
 #include "numeric/engine/workers.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/json_text.hpp"
+#include "numeric/report/report_digest.hpp"
 
 namespace ppfxt::app {
 
@@ -177,6 +178,19 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
     }
     mo.shard = dist->shard;
   }
+  // Every shard runs at least one run (an empty shard has no summary to report or merge).
+  if (mo.shard.count > mo.runs && dist) {
+    throw UsageError(fmt::format(
+        "--runs: {} runs on {} processes: a process would have no run (run at most {} processes, "
+        "or more runs)",
+        mo.runs, mo.shard.count, mo.runs));
+  }
+  if (mo.shard.index >= mo.runs) {
+    throw UsageError(fmt::format(
+        "--shard: {} runs split into {} shards: shard {}/{} would hold no run (shard K holds the "
+        "runs i with i mod N = K: K < --runs)",
+        mo.runs, mo.shard.count, mo.shard.index, mo.shard.count));
+  }
   // The size limit concerns what is written: under ppfxt-mpi the writer writes all runs.
   const numeric::Shard written = dist ? numeric::Shard{} : mo.shard;
   const std::uint64_t owned = mo.runs / written.count + (written.index < mo.runs % written.count);
@@ -257,6 +271,7 @@ nlohmann::json montecarlo_report(const CampaignScenario& cs, const numeric::Mont
   // The arithmetic of the runs (the lane step's instruction set, or off): shards merge only
   // with the same one, as a run's last digits depend on it.
   j["lanes"] = std::string(numeric::lane_isa_name(numeric::resolve_lane_isa(mo.lanes)));
+  numeric::seal_report(j);  // the merge refuses a shard whose records or header were edited
   return j;
 }
 

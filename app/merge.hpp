@@ -8,8 +8,11 @@
 //   - the reports disagree on what they are shards of: the tool version, the seed, the shard
 //     count N, and for montecarlo the scenario (name and file hash), the run count and the laws;
 //     for verify the claim selection (--only), the sample count (--samples) and the claims run;
-//   - a report is not one a shard run writes (its records do not belong to its shard, a key is
-//     missing).
+//   - a report does not match its digest (numeric/report/report_digest.hpp: a record, the
+//     header or a state edited or damaged since its shard run wrote it), or has none;
+//   - a report is not one a shard run writes (its records do not belong to its shard, a run or
+//     a law twice, a law the campaign does not simulate, a key is missing).
+// The merged montecarlo report carries the digest of the single run's (the same bytes).
 #pragma once
 
 #include <string>

@@ -22,6 +22,26 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The longest last component of DIR: the staging folder beside it is named
+/// ".DIR.ppfxt-staging-PID" (24 bytes more, pid_max 2^22), and a name is at most NAME_MAX = 255
+/// bytes on Linux file systems.
+constexpr std::size_t kMaxOutComponent = 200;
+/// The longest DIR as an absolute path: the files below it (figures/, a report's temporaries,
+/// about 150 bytes) must stay within PATH_MAX = 4096, the longest path InterruptCleanup holds.
+constexpr std::size_t kMaxOutPath = 3000;
+/// The most folders created on the way to DIR: each is registered for removal on a signal
+/// (InterruptCleanup::kSlots = 32 in all, with the staging folder and a command's temporaries).
+constexpr std::size_t kMaxCreatedFolders = 16;
+/// How much of an over-long --out a message shows.
+constexpr std::size_t kShownPathBytes = 80;
+
+/// `p` for a message: at most kShownPathBytes bytes of it.
+std::string shown_path(const fs::path& p) {
+  const std::string s = p.string();
+  if (s.size() <= kShownPathBytes) return s;
+  return fmt::format("{}... ({} bytes)", s.substr(0, kShownPathBytes), s.size());
+}
+
 /// A hidden temporary an earlier, interrupted ppfxt left (figure or report temporaries): owned,
 /// so that the next run's replacement removes it.
 bool leftover_temporary(const std::string& name) {
@@ -97,6 +117,25 @@ bool simulate_output_owned(const fs::path& relative, bool is_dir) {
          has_extension(relative, ".png");
 }
 
+bool report_output_owned(const fs::path& relative, bool is_dir) {
+  const std::string name = relative.filename().string();
+  if (is_dir || !relative.parent_path().empty()) return false;
+  return leftover_temporary(name) || name == "verification.json" || name == "verification.md";
+}
+
+bool codegen_output_owned(const fs::path& relative, bool is_dir) {
+  const std::string name = relative.filename().string();
+  if (is_dir || !relative.parent_path().empty()) return false;
+  if (leftover_temporary(name) || name == "ppfxt_eta.h" || name == "eta_kernels.hpp" ||
+      name == "ppfxt_eta_mex.c") {
+    return true;
+  }
+  const std::string model = "ppfxt_eta_model_";
+  return name.rfind(model, 0) == 0 &&
+         (has_extension(relative, ".h") || has_extension(relative, ".hpp") ||
+          has_extension(relative, ".c"));
+}
+
 bool montecarlo_output_owned(const fs::path& relative, bool is_dir) {
   const std::string name = relative.filename().string();
   if (is_dir || !relative.parent_path().empty()) return false;
@@ -107,7 +146,7 @@ bool montecarlo_output_owned(const fs::path& relative, bool is_dir) {
 StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owned owned)
     : flag_(flag) {
   const auto refuse = [&](const std::string& why) {
-    throw UsageError(fmt::format("--{}: '{}' {}", flag, target.string(), why));
+    throw UsageError(fmt::format("--{}: '{}' {}", flag, shown_path(target), why));
   };
   if (target.empty()) refuse("is not a folder name");
   std::error_code ec;
@@ -115,6 +154,29 @@ StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owne
   if (ec) refuse("cannot be resolved: " + ec.message());
   abs = abs.lexically_normal();
   if (!abs.has_filename()) abs = abs.parent_path();  // "rep/" names the folder rep
+  for (const auto& part : abs) {
+    if (part.string().size() > kMaxOutComponent) {
+      refuse(
+          fmt::format("has a name of {} bytes (at most {}: ppfxt writes a staging folder "
+                      "beside it)",
+                      part.string().size(), kMaxOutComponent));
+    }
+  }
+  if (abs.string().size() > kMaxOutPath) {
+    refuse(
+        fmt::format("is {} bytes long as an absolute path (at most {}: the files below it must "
+                    "stay within PATH_MAX)",
+                    abs.string().size(), kMaxOutPath));
+  }
+  // DIR itself a symbolic link: replacing it would write where the link points (/etc, say), past
+  // every check made on the name given. Links above DIR are the user's own path and are followed.
+  if (fs::is_symlink(fs::symlink_status(abs, ec))) {
+    const fs::path to = fs::read_symlink(abs, ec);
+    refuse(
+        fmt::format("is a symbolic link (to '{}'): ppfxt replaces --{} as a whole and does "
+                    "not follow a link there; give the folder itself",
+                    shown_path(to), flag));
+  }
   if (const fs::path resolved = fs::weakly_canonical(abs, ec); !ec) abs = resolved;
   if (!abs.has_filename() || abs == abs.root_path()) refuse("is the root folder");
   target_ = abs;
@@ -130,6 +192,12 @@ StagedOutput::StagedOutput(const std::string& flag, const fs::path& target, Owne
   while (!fs::exists(fs::symlink_status(existing, ec))) {
     missing.push_back(existing);
     existing = existing.parent_path();
+  }
+  if (missing.size() > kMaxCreatedFolders + 1) {  // DIR itself is made by the rename
+    refuse(
+        fmt::format("would need {} folders created on the way to it (at most {}): create its "
+                    "parent folder first",
+                    missing.size() - 1, kMaxCreatedFolders));
   }
   if (!fs::is_directory(fs::status(existing, ec))) {
     if (existing == target_) refuse("is a file, not a folder");

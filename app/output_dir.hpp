@@ -1,4 +1,5 @@
-// The output folder of a command (--out DIR of verify and simulate), replaced as a whole: the
+// The output folder of a command (--out DIR of verify, simulate, montecarlo, merge, model check
+// and codegen: every file ppfxt writes goes through it), replaced as a whole: the
 // new content is written into a hidden staging folder beside DIR (.DIR.ppfxt-staging-PID) and
 // put in place by one rename. If DIR already exists the two are swapped atomically
 // (renameat2 RENAME_EXCHANGE) and the old content, now under the staging name, is removed. At any
@@ -14,7 +15,11 @@
 //     replacing the folder would delete it; or DIR cannot be renamed (an immutable folder: the
 //     check swaps it with the empty staging folder and back, signals blocked);
 //   - DIR is the current directory or one of its parents, or a mount point (a rename cannot
-//     replace it).
+//     replace it);
+//   - DIR is a symbolic link (replacing it would write where it points; links above DIR are
+//     followed), or a name in its path is longer than 200 bytes, or the whole longer than 3000
+//     (the staging folder and the files below DIR must fit NAME_MAX and PATH_MAX), or more than
+//     16 folders would have to be created on the way to it.
 // Folders created on the way to DIR are removed again if the command does not commit. Staging
 // folders of DIR left by processes that no longer exist (SIGKILL: no handler ran) are removed.
 #pragma once
@@ -73,6 +78,11 @@ class StagedOutput {
 bool verify_output_owned(const std::filesystem::path& relative, bool is_dir);
 /// The Owned rule of `ppfxt simulate`: <run>.csv, summary.json, <figure>.png.
 bool simulate_output_owned(const std::filesystem::path& relative, bool is_dir);
+/// What `ppfxt model check --out` writes: verification.json, verification.md.
+bool report_output_owned(const std::filesystem::path& relative, bool is_dir);
+/// What `ppfxt codegen` writes: ppfxt_eta.h, eta_kernels.hpp, ppfxt_eta_mex.c and a model's
+/// ppfxt_eta_model_<name>.h, .hpp, _mex.c.
+bool codegen_output_owned(const std::filesystem::path& relative, bool is_dir);
 /// What `ppfxt montecarlo` writes: montecarlo.json, runs.csv, worst-run CSVs, *.png.
 bool montecarlo_output_owned(const std::filesystem::path& relative, bool is_dir);
 

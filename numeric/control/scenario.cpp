@@ -43,6 +43,47 @@ const Range kAny{-kInf, kInf, false, false, "finite"};
 Range positive(const char* why) { return Range{0, kInf, true, false, why}; }
 Range nonneg(const char* why) { return Range{0, kInf, false, false, why}; }
 
+/// The longest name of a file a scenario names (a run's <name>.csv, a figure's <name>.png): with
+/// the staging temporaries' prefix and suffix (".NAME.png.ppfxt-PID-N.dat") well inside NAME_MAX
+/// (255 bytes on Linux file systems).
+constexpr std::size_t kMaxOutputName = 100;
+
+/// The names simulate writes itself (numeric/control/section4.hpp): a figure may not take them.
+constexpr const char* kFixedFigureNames[] = {"lyapunov_40"};
+
+/// `text` for a message: printable ASCII as is, every other byte as \xNN, at most 60 bytes.
+std::string shown(const std::string& text) {
+  constexpr std::size_t kShown = 60;
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < kShown; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    out += (c >= 0x20 && c < 0x7f) ? std::string(1, static_cast<char>(c))
+                                   : fmt::format("\\x{:02x}", c);
+  }
+  if (text.size() > kShown) out += fmt::format("... ({} bytes)", text.size());
+  return out;
+}
+
+/// Why `name` cannot be the stem of a file in --out ("" when it can): one path component of
+/// letters, digits, '_', '-', '.', not first a '.', not empty, at most kMaxOutputName bytes.
+std::string output_name_problem(const std::string& name) {
+  if (name.empty()) return "is empty";
+  if (name.size() > kMaxOutputName) {
+    return fmt::format("is {} bytes long (at most {})", name.size(), kMaxOutputName);
+  }
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) {
+      return fmt::format(
+          "holds '{}': a file name in --out uses only letters, digits, '_', '-', '.'",
+          shown(std::string(1, c)));
+    }
+  }
+  if (name[0] == '.') return "starts with '.' (a hidden file, or a path outside --out)";
+  return "";
+}
+
 /// Reads the keys of one TOML table, remembering which were used; finish() rejects the rest.
 class Section {
  public:
@@ -433,10 +474,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       Section s(rt, "run", source, true, line_of_table(rt));
       RunSpec run;
       s.text("name", run.name);
-      static const std::regex safe(R"(^[A-Za-z0-9_.-]+$)");
-      if (!std::regex_match(run.name, safe) || !run_names.insert(run.name).second) {
+      // The name of the run's files in --out (<name>.csv, worst_<name>.csv, envelope_<name>.png).
+      if (const std::string why = output_name_problem(run.name); !why.empty()) {
+        s.fail(Section::line_of(rt->get("name")), "name", "'" + shown(run.name) + "' " + why);
+      }
+      if (!run_names.insert(run.name).second) {
         s.fail(Section::line_of(rt->get("name")), "name",
-               "'" + run.name + "' must be unique and use only letters, digits, '_', '-', '.'");
+               "'" + run.name + "' is the name of another [[run]]: names must be unique");
       }
       s.text("label", run.label);
       s.choice("controller", run.kind,
@@ -505,6 +549,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     const toml::node* n = top.get_optional("figure");
     const toml::array* arr = n ? n->as_array() : nullptr;
     if (n && !arr) top.fail(Section::line_of(n), "figure", "must be an array of tables [[figure]]");
+    std::set<std::string> figure_names;
     if (arr) {
       for (const auto& item : *arr) {
         const toml::table* ft = item.as_table();
@@ -512,6 +557,21 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
         Section s(ft, "figure", source, true, line_of_table(ft));
         FigureSpec fig;
         s.text("name", fig.name);
+        // The figure is the file <name>.png in --out: one plain name, not a fixed output's.
+        const long name_line = Section::line_of(ft->get("name"));
+        if (const std::string why = output_name_problem(fig.name); !why.empty()) {
+          s.fail(name_line, "name", "'" + shown(fig.name) + "' " + why);
+        }
+        for (const char* fixed : kFixedFigureNames) {
+          if (fig.name == fixed) {
+            s.fail(name_line, "name",
+                   fmt::format("'{}' is the name of a figure simulate draws itself", fixed));
+          }
+        }
+        if (!figure_names.insert(fig.name).second) {
+          s.fail(name_line, "name",
+                 "'" + fig.name + "' is the name of another [[figure]]: names must be unique");
+        }
         s.text("kind", fig.kind);
         if (fig.kind != "u1" && fig.kind != "e1_funnel" && fig.kind != "adaptive") {
           s.fail(Section::line_of(ft->get("kind")), "kind",

@@ -15,6 +15,7 @@
 #include <fmt/core.h>
 
 #include "numeric/report/json_text.hpp"
+#include "numeric/report/report_digest.hpp"
 
 namespace ppfxt::numeric {
 
@@ -109,7 +110,10 @@ nlohmann::json report_json(const std::vector<ClaimRecord>& records, const Report
                      {"verdict_counts", std::move(counts)},
                      {"claims", std::move(claims)},
                      {"findings", std::move(findings)}};
-  if (!run.shard_state.is_null()) out["shard_state"] = run.shard_state;
+  if (!run.shard_state.is_null()) {
+    out["shard_state"] = run.shard_state;
+    seal_report(out);  // a shard's report carries its digest for the merge
+  }
   return out;
 }
 

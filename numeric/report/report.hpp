@@ -1,6 +1,8 @@
 // The verification report of `ppfxt verify` (DESIGN.md section 3):
 //   <dir>/verification.json  {"tool":"ppfxt","version","seed","run":{...},
 //                             "claims":[to_json(ClaimRecord)...],"findings":[to_json(Finding)...]}
+//                            and, for a shard run, "shard_state" and the report's "digest"
+//                            (numeric/report/report_digest.hpp)
 //   <dir>/verification.md    title, run parameters, a table claim | source | verdict | evidence,
 //                            the findings (source, what, evidence), then each claim's worst case.
 // Every double is written with 17 significant digits (numeric/report/json_text.hpp). The findings

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "numeric/report/report_digest.hpp"
 #include "tests/app/run_exe.hpp"
 
 namespace ppfxt::app {
@@ -268,6 +269,81 @@ std::vector<BadInput> cases() {
   add({"merge", "old_rep", "--out", "m"}, {"'old_rep' is not the report of a shard run"});
   add({"merge", "--out", "m"}, {"dirs"});
   add({"merge", "mc_s0", "mc_s1"}, {"--out"});
+  // ---- issue 23, paths and shards: names from files, --out of every command, merge. ----
+  // A figure name from a scenario is the file <name>.png in --out: one plain name or exit 2
+  // (FILE:LINE). Before: "../../../../etc/x" wrote /etc/x.png; "" was exit 3.
+  const std::string fig = "name = \"sim2_control_inputs\"";
+  for (const char* bad : {"../../../../etc/x", "/etc/x", "..", ".", "a/b", "sub/../x", "./x"}) {
+    add_scenario(fig, std::string("name = \"") + bad + "\"", {"figure.name", "--out"});
+  }
+  add_scenario(fig, "name = \"\"", {"figure.name", "is empty"});
+  add_scenario(fig, "name = \".hidden\"", {"figure.name", "starts with '.'"});
+  add_scenario(fig, "name = \"x\\u001b[31m\"", {"figure.name", "\\x1b"});
+  add_scenario(fig, "name = \"x y\"", {"figure.name", "letters, digits"});
+  add_scenario(fig, "name = \"" + std::string(4000, 'f') + "\"",
+               {"figure.name", "4000 bytes long"});
+  add_scenario(fig, "name = \"lyapunov_40\"", {"figure.name", "simulate draws itself"});
+  add_scenario(fig, "name = \"fig3_tracking_errors\"",
+               {"figure.name", "another [[figure]]", "unique"});
+  // Run names are file names too (<run>.csv, worst_<run>.csv, envelope_<run>.png).
+  add_scenario("name = \"no_pf\"", "name = \".no_pf\"", {"run.name", "starts with '.'"});
+  add_scenario("name = \"no_pf\"", "name = \"" + std::string(4000, 'r') + "\"",
+               {"run.name", "4000 bytes long"});
+  add_scenario("name = \"no_pf\"", "name = \"proposed\"", {"run.name", "another [[run]]"});
+  // --out a symbolic link (fixture link_out -> victim/): refused by every command, nothing written
+  // where it points. Before: model check and codegen wrote into the link's target.
+  const std::string model = std::string(PPFXT_SOURCE_DIR) + "/models/exp_ubf29.toml";
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{with(kVerify, "--out", "link_out"),
+                                             with(kSimulate, "--out", "link_out"),
+                                             {"codegen", "--out", "link_out"},
+                                             {"codegen", "--model", model, "--out", "link_out"},
+                                             {"model", "check", model, "--out", "link_out"}}) {
+    add(args, {"--out", "link_out", "is a symbolic link"});
+  }
+  // codegen and model check refuse a folder holding a file they do not write, as the others do.
+  add({"codegen", "--out", "foreign"}, {"--out", "notes.txt", "would delete it"});
+  add({"codegen", "--out", "old_sim"}, {"--out", "summary.json", "would delete it"});
+  add({"model", "check", model, "--out", "foreign"}, {"--out", "notes.txt", "would delete it"});
+  add({"model", "check", model, "--out", "old_sim"}, {"--out", "summary.json"});
+  add({"model", "check", model, "--out", "a_file"}, {"--out", "a_file", "is a file"});
+  add({"model", "check", model, "--out", "."}, {"--out", "current folder"});
+  // A model whose name (a C identifier) makes a file name past NAME_MAX (fixture long_name.toml:
+  // models/exp_ubf29.toml named with 300 letters). Before: exit 3 (ENAMETOOLONG).
+  add({"codegen", "--model", "long_name.toml", "--out", "cg"},
+      {"long_name.toml", "name", "300 bytes long"});
+  // An --out too long for the staging folder and the files below it. Before: exit 3.
+  const std::string deep = [] {
+    std::string d;
+    for (int i = 0; i < 40; ++i) d += std::string(99, 'd') + "/";
+    return d + "out";
+  }();
+  for (const auto& out : {std::string(4000, 'o'), std::string(201, 'o'), deep}) {
+    add(with(kVerify, "--out", out), {"--out", "bytes"});
+    add(with(kSimulate, "--out", out), {"--out", "bytes"});
+    add({"codegen", "--out", out}, {"--out", "bytes"});
+    add({"model", "check", model, "--out", out}, {"--out", "bytes"});
+  }
+  // 33 folders to create on the way (more than the interrupt handler's 32 slots). Before: exit 3.
+  std::string many;
+  for (int i = 0; i < 33; ++i) many += "a/";
+  add(with(kVerify, "--out", many + "rep"), {"--out", "33 folders created on the way"});
+  add(with(kSimulate, "--out", many + "sim"), {"--out", "33 folders created on the way"});
+  // montecarlo: more shards than runs. Before: exit 3.
+  add({"montecarlo", "short.toml", "--runs", "3", "--shard", "4/5", "--out", "mc"},
+      {"--shard", "3 runs", "5 shards", "would hold no run"});
+  add({"montecarlo", "short.toml", "--runs", "1", "--shard", "1/2", "--out", "mc"},
+      {"--shard", "would hold no run"});
+  // merge: a folder that is a symbolic link loop (fixture loop -> loop). Before: exit 3.
+  add({"merge", "loop", "--out", "m"}, {"'loop' cannot be read", "symbolic links"});
+  add({"merge", "mc_s0", "loop", "--out", "m"}, {"'loop' cannot be read"});
+  // merge: shards whose digest does not match (mc_s1_edited: seed changed after sealing) or that
+  // have none (mc_unsealed), each named. Before: merged, or refused for another reason.
+  add({"merge", "mc_s0", "mc_s1_edited", "--out", "m"},
+      {"'mc_s1_edited' does not match its digest"});
+  add({"merge", "mc_unsealed", "mc_s1_ok", "--out", "m"}, {"'mc_unsealed' has no digest"});
+  // ---- end of the issue 23 paths block ----
+
   // The output size limit (about 3 x 10^8 rows of CSV), refused before any simulation.
   add_scenario("horizon = 1.5", "horizon = 10000.0",
                {"GB", "simulation.output_every", "--allow-large-output"});
@@ -287,7 +363,11 @@ std::string short_scenario_text() {
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string rel = fs::relative(e.path(), dir).string();
+    const std::string rel = e.path().lexically_relative(dir).string();
+    if (e.is_symlink()) {  // not followed (a link may loop)
+      files[rel] = "<link " + fs::read_symlink(e.path()).string() + ">";
+      continue;
+    }
     files[rel] = e.is_directory() ? std::string("<dir>") : slurp(e.path());
   }
   return files;
@@ -310,21 +390,40 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
     fs::create_directories(dir.path / "old_rep" / "figures");
     std::ofstream(dir.path / "old_rep" / "verification.json") << "{}\n";
     std::ofstream(dir.path / "short.toml") << scenario;
-    for (int k = 0; k < 2; ++k) {
-      const std::string index = std::to_string(k);
-      const fs::path shard = dir.path / std::string("mc_s").append(index);
+    // Shard reports of montecarlo (no records): mc_s0 = 0/2 seed 1, mc_s1 = 1/2 seed 2, each
+    // sealed with its digest; mc_s1_ok = 1/2 seed 1; mc_s1_edited = mc_s1_ok with its seed
+    // changed after sealing; mc_unsealed = mc_s0 without its digest.
+    const auto shard_report = [&](const std::string& name, int k, int seed, bool seal,
+                                  int edited_seed) {
+      const fs::path shard = dir.path / name;
       fs::create_directories(shard);
-      std::ofstream(shard / "montecarlo.json") << nlohmann::json{
-          {"tool", "ppfxt"},
-          {"version", "0"},
-          {"scenario", "sim2"},
-          {"source", "short.toml"},
-          {"scenario_fnv1a", "0"},
-          {"seed", k + 1},
-          {"runs", 2},
-          {"laws", {"proposed"}},
-          {"shard", std::string(index).append("/2")}}.dump();
+      nlohmann::json j{{"tool", "ppfxt"},
+                       {"version", "0"},
+                       {"scenario", "sim2"},
+                       {"source", "short.toml"},
+                       {"scenario_fnv1a", "0"},
+                       {"seed", seed},
+                       {"runs", 2},
+                       {"laws", {"proposed"}},
+                       {"shard", std::to_string(k).append("/2")}};
+      if (seal) numeric::seal_report(j);
+      if (edited_seed != 0) j["seed"] = edited_seed;
+      std::ofstream(shard / "montecarlo.json") << j.dump();
+    };
+    shard_report("mc_s0", 0, 1, true, 0);
+    shard_report("mc_s1", 1, 2, true, 0);
+    shard_report("mc_s1_ok", 1, 1, true, 0);
+    shard_report("mc_s1_edited", 1, 1, true, 7);
+    shard_report("mc_unsealed", 0, 1, false, 0);
+    {
+      std::string m = slurp(fs::path(PPFXT_SOURCE_DIR) / "models" / "exp_ubf29.toml");
+      const std::string name = "name = \"exp_ubf29\"";
+      m.replace(m.find(name), name.size(), "name = \"" + std::string(300, 'n') + "\"");
+      std::ofstream(dir.path / "long_name.toml") << m;
     }
+    fs::create_directories(dir.path / "victim");
+    fs::create_directory_symlink("victim", dir.path / "link_out");
+    fs::create_directory_symlink("loop", dir.path / "loop");
     std::string expect_line;
     if (!bad.from.empty()) {
       std::string text = scenario;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "numeric/report/report_digest.hpp"
 #include "tests/app/run_exe.hpp"
 
 namespace ppfxt::app {
@@ -205,6 +207,115 @@ TEST(CmdMerge, ShardsThatAreNotOneCampaignAreRefusedNamingThem) {
   // The whole set merges.
   run_ok({"merge", "m1", "m0", "--out", "x"}, s.dir.path);
   EXPECT_TRUE(fs::exists(s.dir.path / "x" / "montecarlo.json"));
+}
+
+/// `dir/file` read as JSON, changed by `edit`, written back; `reseal` recomputes the digest, as
+/// a forger would.
+template <class Edit>
+void edit_report(const fs::path& file, Edit edit, bool reseal = false) {
+  auto j = nlohmann::json::parse(slurp(file));
+  edit(j);
+  if (reseal) numeric::seal_report(j);
+  std::ofstream(file) << j.dump(1);
+}
+
+TEST(CmdMerge, AnEditedShardIsRefusedNamingIt) {
+  // Issue 23: a record value edited in a shard, or a record of law "bogus", merged with exit 0
+  // into a result that differs from the single run; a duplicated record was exit 3.
+  Shards s;
+  const fs::path pristine = s.dir.path / "m1_pristine";
+  fs::copy(s.dir.path / "m1", pristine);
+  const fs::path mc = s.dir.path / "m1" / "montecarlo.json";
+  const auto restore = [&] {
+    fs::copy_file(pristine / "montecarlo.json", mc, fs::copy_options::overwrite_existing);
+  };
+  struct Edit {
+    std::string what;
+    std::function<void(nlohmann::json&)> edit;
+    bool reseal;
+    std::string expect;
+  };
+  const std::vector<Edit> edits = {
+      {"a record value",
+       [](nlohmann::json& j) {
+         j["records"][0]["integral_u1_sq"] = j["records"][0]["integral_u1_sq"].get<double>() * 2;
+       },
+       false, "'m1' does not match its digest"},
+      {"a record's draw", [](nlohmann::json& j) { j["records"][0]["draw"]["J_alpha"] = 0.5; },
+       false, "'m1' does not match its digest"},
+      {"a record of law bogus",
+       [](nlohmann::json& j) {
+         auto r = j["records"][0];
+         r["law"] = "bogus";
+         j["records"].push_back(r);
+       },
+       false, "'m1' does not match its digest"},
+      {"a duplicated record", [](nlohmann::json& j) { j["records"].push_back(j["records"][0]); },
+       false, "'m1' does not match its digest"},
+      {"the seed", [](nlohmann::json& j) { j["seed"] = 10; }, false,
+       "'m1' does not match its digest"},
+      {"the version", [](nlohmann::json& j) { j["version"] = "0.0.1"; }, false,
+       "'m1' does not match its digest"},
+      {"the scenario hash", [](nlohmann::json& j) { j["scenario_fnv1a"] = "0123456789abcdef"; },
+       false, "'m1' does not match its digest"},
+      {"the shard", [](nlohmann::json& j) { j["shard"] = "0/2"; }, false,
+       "'m1' does not match its digest"},
+      {"the digest removed", [](nlohmann::json& j) { j.erase("digest"); }, false,
+       "'m1' has no digest"},
+      // Re-sealed (the digest is no signature): what the merge can check itself still holds.
+      {"a record of law bogus, resealed",
+       [](nlohmann::json& j) { j["records"][0]["law"] = "bogus"; }, true,
+       "'m1' holds a record of run 1 of law 'bogus'"},
+      {"a duplicated record replacing another, resealed",
+       [](nlohmann::json& j) { j["records"][1] = j["records"][0]; }, true,
+       "'m1' holds two records of run 1"},
+      {"a record of another shard, resealed",
+       [](nlohmann::json& j) { j["records"][0]["index"] = 0; }, true,
+       "'m1' holds a record of run 0, not a run of shard 1/2"},
+  };
+  for (const auto& e : edits) {
+    SCOPED_TRACE(e.what);
+    restore();
+    edit_report(mc, e.edit, e.reseal);
+    const auto res = run_ppfxt({"merge", "m0", "m1", "--out", "x"}, s.dir.path);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    EXPECT_NE(res.err.find(e.expect), std::string::npos) << res.err;
+    EXPECT_FALSE(fs::exists(s.dir.path / "x"));
+  }
+  // Its layout rewritten, the values the same: it still merges.
+  restore();
+  edit_report(mc, [](nlohmann::json&) {});
+  run_ok({"merge", "m0", "m1", "--out", "x"}, s.dir.path);
+}
+
+TEST(CmdMerge, AnEditedVerifyShardIsRefusedNamingIt) {
+  Shards s;
+  const fs::path v = s.dir.path / "v1" / "verification.json";
+  const std::string pristine = slurp(v);
+  const std::vector<std::pair<std::string, std::function<void(nlohmann::json&)>>> edits = {
+      {"an evidence",
+       [](nlohmann::json& j) {
+         j["claims"][0]["evidence"] = j["claims"][0]["evidence"].get<std::string>() + " (edited)";
+       }},
+      {"a campaign state",
+       [](nlohmann::json& j) {
+         auto& st = j["shard_state"].begin().value()["campaigns"];
+         st.push_back(st.at(0));
+       }},
+      {"the seed", [](nlohmann::json& j) { j["seed"] = 12; }},
+      {"the samples", [](nlohmann::json& j) { j["run"]["samples"] = 1; }},
+  };
+  for (const auto& [what, edit] : edits) {
+    SCOPED_TRACE(what);
+    std::ofstream(v) << pristine;
+    edit_report(v, edit);
+    const auto res = run_ppfxt({"merge", "v0", "v1", "--out", "x"}, s.dir.path);
+    EXPECT_EQ(res.exit_code, 2) << res.err;
+    EXPECT_NE(res.err.find("'v1' does not match its digest"), std::string::npos) << res.err;
+    EXPECT_FALSE(fs::exists(s.dir.path / "x"));
+  }
+  std::ofstream(v) << pristine;
+  run_ok({"merge", "v0", "v1", "--out", "x"}, s.dir.path);
 }
 
 }  // namespace

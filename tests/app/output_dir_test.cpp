@@ -102,6 +102,78 @@ TEST(StagedOutput, OwnedRules) {
   EXPECT_TRUE(simulate_output_owned("summary.json", false));
   EXPECT_FALSE(simulate_output_owned("verification.json", false));
   EXPECT_FALSE(simulate_output_owned("figures", true));
+  EXPECT_TRUE(report_output_owned("verification.md", false));
+  EXPECT_FALSE(report_output_owned("figures", true));
+  EXPECT_FALSE(report_output_owned("notes.txt", false));
+  EXPECT_TRUE(codegen_output_owned("ppfxt_eta.h", false));
+  EXPECT_TRUE(codegen_output_owned("eta_kernels.hpp", false));
+  EXPECT_TRUE(codegen_output_owned("ppfxt_eta_mex.c", false));
+  EXPECT_TRUE(codegen_output_owned("ppfxt_eta_model_myexp.hpp", false));
+  EXPECT_TRUE(codegen_output_owned("ppfxt_eta_model_myexp_mex.c", false));
+  EXPECT_FALSE(codegen_output_owned("main.c", false));
+  EXPECT_FALSE(codegen_output_owned("ppfxt_eta_model_x", true));
+  EXPECT_FALSE(codegen_output_owned("src/ppfxt_eta.h", false));
+}
+
+TEST(StagedOutput, ASymbolicLinkAsDirIsRefusedAndItsTargetUntouched) {
+  // Issue 23: `--out link` with link -> a folder elsewhere (/etc in the report) wrote there.
+  TempDir dir;
+  const fs::path victim = dir.path / "victim";
+  fs::create_directories(victim);
+  fs::create_directory_symlink(victim, dir.path / "link");
+  for (const auto& owned : {simulate_output_owned, verify_output_owned, report_output_owned,
+                            codegen_output_owned, montecarlo_output_owned}) {
+    try {
+      StagedOutput staged("out", dir.path / "link", owned);
+      std::ofstream(staged.staging() / "summary.json") << "x";
+      staged.commit();
+      ADD_FAILURE() << "accepted";
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("--out: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is a symbolic link"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_symlink(dir.path / "link"));
+  EXPECT_TRUE(fs::is_empty(victim));
+  EXPECT_EQ(dir.entries(), 2u);  // no staging folder beside it
+  // A link above DIR is the user's own path: followed.
+  {
+    StagedOutput staged("out", dir.path / "link" / "sub", simulate_output_owned);
+    std::ofstream(staged.staging() / "summary.json") << "x";
+    staged.commit();
+  }
+  EXPECT_TRUE(fs::exists(victim / "sub" / "summary.json"));
+}
+
+TEST(StagedOutput, AnOverlongDirIsRefusedBeforeAnythingIsCreated) {
+  // Issue 23: a 4000-byte --out was exit 3 (the staging path outgrew InterruptCleanup's buffer).
+  TempDir dir;
+  std::string deep;
+  for (int i = 0; i < 40; ++i) deep += std::string(99, 'd') + "/";
+  std::string many;  // 33 short folders: more than InterruptCleanup's 32 slots (exit 3 before)
+  for (int i = 0; i < 33; ++i) many += "a/";
+  for (const fs::path& target :
+       {dir.path / std::string(4000, 'o'), dir.path / std::string(201, 'o'),
+        dir.path / deep / "out", dir.path / many / "out"}) {
+    try {
+      StagedOutput staged("out", target, simulate_output_owned);
+      ADD_FAILURE() << "accepted";
+    } catch (const UsageError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("--out: ", 0), 0u) << what;
+      EXPECT_TRUE(what.find("bytes") != std::string::npos ||
+                  what.find("folders created on the way") != std::string::npos)
+          << what;
+      EXPECT_LT(what.size(), 400u) << what;  // the path is shortened in the message
+    }
+  }
+  EXPECT_EQ(dir.entries(), 0u);
+  // The longest name accepted works.
+  {
+    StagedOutput staged("out", dir.path / std::string(200, 'o'), simulate_output_owned);
+    staged.commit();
+  }
+  EXPECT_TRUE(fs::is_directory(dir.path / std::string(200, 'o')));
 }
 
 TEST(Interrupt, SignalSafeRemovalRemovesATree) {
