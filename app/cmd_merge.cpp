@@ -339,6 +339,7 @@ struct MergeOptions {
   std::vector<std::string> dirs;
   std::string out, scenario;
   bool json = false;
+  bool no_cache = false;
 };
 
 nlohmann::json read_report(const fs::path& file, const std::string& dir) {
@@ -357,7 +358,7 @@ int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shar
   MergedMonteCarlo merged = merge_montecarlo_reports(shards);
   const std::string source =
       o.scenario.empty() ? merged.report.at("source").get<std::string>() : o.scenario;
-  const CampaignScenario cs = load_campaign_scenario(source);
+  const CampaignScenario cs = load_campaign_scenario(source, KernelCache{!o.no_cache});
   if (cs.fnv1a != merged.report.at("scenario_fnv1a").get<std::string>()) {
     throw UsageError(fmt::format(
         "--scenario: '{}' is not the scenario file the shards ran (its bytes hash to {}, the "
@@ -439,6 +440,9 @@ Command add_merge_command(CLI::App& root) {
   app->add_option("--scenario", options->scenario,
                   "montecarlo: the scenario file, when it is not where the shards read it");
   app->add_flag("--json", options->json, "print the merged report (verify) or summary as JSON");
+  app->add_flag("--no-cache", options->no_cache,
+                "montecarlo: compile a law.model kernel of the scenario into a private folder, "
+                "removed after (the kernel cache is neither read nor written)");
   return {app, [options] { return run_merge(*options); }};
 }
 

@@ -55,6 +55,7 @@ struct MonteCarloCliOptions {
                                    shard = "0/1", threads = "0", lanes = "auto";
   bool json = false;
   bool allow_large_output = false;
+  bool no_cache = false;
 };
 
 /// The histogram of v as a step outline (x at bin edges), for gnuplot's lines style.
@@ -155,7 +156,7 @@ void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarlo
 }
 
 int run_montecarlo_command(const MonteCarloCliOptions& o) {
-  const CampaignScenario cs = load_campaign_scenario(o.scenario);
+  const CampaignScenario cs = load_campaign_scenario(o.scenario, KernelCache{!o.no_cache});
   const numeric::Scenario& sc = cs.scenario;
   numeric::MonteCarloOptions mo;
   mo.runs = parse_count("runs", o.runs, 1, kMaxRuns, "Monte Carlo runs");
@@ -237,10 +238,10 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
 
 }  // namespace
 
-CampaignScenario load_campaign_scenario(const std::string& path) {
+CampaignScenario load_campaign_scenario(const std::string& path, const KernelCache& cache) {
   CampaignScenario out;
   try {
-    out.scenario = load_scenario_with_models(path);
+    out.scenario = load_scenario_with_models(path, cache);
     for (const auto& r : out.scenario.runs) (void)numeric::make_law(r);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
@@ -345,6 +346,9 @@ Command add_montecarlo_command(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--out", options->out, "output directory")->required();
   app->add_flag("--json", options->json, "print the summary per law as JSON on stdout");
+  app->add_flag("--no-cache", options->no_cache,
+                "compile a law.model kernel into a private folder, removed after: the kernel "
+                "cache is neither read nor written");
   app->add_flag("--allow-large-output", options->allow_large_output,
                 fmt::format("write more than {:.3g} GB of records (refused otherwise)",
                             static_cast<double>(kMaxOutputBytes) / 1e9));

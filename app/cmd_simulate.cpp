@@ -60,6 +60,7 @@ struct SimulateOptions {
   std::string lanes;  ///< empty: off, with --montecarlo-run auto (the campaign's default)
   bool json = false;
   bool allow_large_output = false;
+  bool no_cache = false;
 };
 
 /// The CSV bytes the scenario writes, estimated from its horizon, step and output_every (for
@@ -121,7 +122,7 @@ int run_simulate(const SimulateOptions& o) {
   }
   numeric::Scenario sc;
   try {
-    sc = load_scenario_with_models(o.scenario);
+    sc = load_scenario_with_models(o.scenario, KernelCache{!o.no_cache});
     for (const auto& r : sc.runs) (void)numeric::make_law(r);  // validate every law first
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
@@ -243,6 +244,9 @@ Command add_simulate_command(CLI::App& root) {
                   "--montecarlo-run auto, as montecarlo, so the run is the campaign's bit for bit)")
       ->type_name("ISA");
   app->add_flag("--json", options->json, "print the summary JSON on stdout");
+  app->add_flag("--no-cache", options->no_cache,
+                "compile a law.model kernel into a private folder, removed after: the kernel "
+                "cache is neither read nor written");
   app->add_flag(
       "--allow-large-output", options->allow_large_output,
       fmt::format("write CSVs larger than {:.3g} GB (refused otherwise, with the estimate)",

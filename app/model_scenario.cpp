@@ -48,8 +48,11 @@ std::string failed_axiom(const numeric::AxiomModel& axioms, const std::vector<do
   return "";
 }
 
-std::shared_ptr<const numeric::ModelKernel> compile_kernel(const symbolic::Model& m) {
-  const auto lib = symbolic::load_runtime_library(symbolic::generate_model_runtime_source(m));
+std::shared_ptr<const numeric::ModelKernel> compile_kernel(const symbolic::Model& m,
+                                                           const KernelCache& cache) {
+  symbolic::RuntimeOptions ro;
+  ro.cache = cache.use;
+  const auto lib = symbolic::load_runtime_library(symbolic::generate_model_runtime_source(m), ro);
   auto k = std::make_shared<numeric::ModelKernel>();
   k->name = m.name;
   k->file = m.source;
@@ -150,7 +153,7 @@ void bind_run(numeric::Scenario& sc, numeric::RunSpec& run, LoadedModel& lm) {
 
 }  // namespace
 
-void bind_model_laws(numeric::Scenario& sc) {
+void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache) {
   std::map<std::string, LoadedModel> loaded;
   for (numeric::RunSpec& run : sc.runs) {
     if (run.model_file.empty()) continue;
@@ -160,7 +163,7 @@ void bind_model_laws(numeric::Scenario& sc) {
       try {
         lm.model = symbolic::read_model_file(run.model_file);
         lm.axioms = std::make_shared<const numeric::AxiomModel>(symbolic::axiom_model(lm.model));
-        lm.kernel = compile_kernel(lm.model);
+        lm.kernel = compile_kernel(lm.model, cache);
       } catch (const std::exception& e) {
         throw std::invalid_argument(fmt::format("{}:{}: law.model {}: {}", sc.source,
                                                 run.model_line, run.model_file, e.what()));
@@ -171,7 +174,7 @@ void bind_model_laws(numeric::Scenario& sc) {
   }
 }
 #else
-void bind_model_laws(numeric::Scenario& sc) {
+void bind_model_laws(numeric::Scenario& sc, const KernelCache&) {
   for (const numeric::RunSpec& run : sc.runs) {
     if (!run.model_file.empty()) {
       throw std::invalid_argument(fmt::format(
@@ -182,9 +185,9 @@ void bind_model_laws(numeric::Scenario& sc) {
 }
 #endif
 
-numeric::Scenario load_scenario_with_models(const std::string& path) {
+numeric::Scenario load_scenario_with_models(const std::string& path, const KernelCache& cache) {
   numeric::Scenario sc = numeric::load_scenario(path);
-  bind_model_laws(sc);
+  bind_model_laws(sc, cache);
   return sc;
 }
 

@@ -25,10 +25,16 @@
 
 namespace ppfxt::app {
 
+/// Whether the kernels go through the run-time cache (symbolic/model_runtime.hpp); `use` false
+/// is --no-cache: each is compiled into a private folder removed once loaded.
+struct KernelCache {
+  bool use = true;
+};
+
 /// Binds every run of `sc` that has a model_file (see above).
-void bind_model_laws(numeric::Scenario& sc);
+void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache = {});
 
 /// numeric::load_scenario, then bind_model_laws.
-numeric::Scenario load_scenario_with_models(const std::string& path);
+numeric::Scenario load_scenario_with_models(const std::string& path, const KernelCache& cache = {});
 
 }  // namespace ppfxt::app

@@ -16,18 +16,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/model_scenario.hpp"
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/control/scenario.hpp"
 
 namespace ppfxt::app {
 
 /// A scenario file loaded for a campaign, with the hash of its bytes. Throws UsageError when the
-/// file cannot be read or parsed, a law cannot be built, or it has no [montecarlo] section.
+/// file cannot be read or parsed, a law cannot be built, or it has no [montecarlo] section;
+/// `cache` says whether model kernels go through the run-time cache (--no-cache).
 struct CampaignScenario {
   numeric::Scenario scenario;
   std::string fnv1a;  ///< 16 hex digits
 };
-CampaignScenario load_campaign_scenario(const std::string& path);
+CampaignScenario load_campaign_scenario(const std::string& path, const KernelCache& cache = {});
 
 /// montecarlo.json of the campaign `res` (the runs `o.shard` owns) of `sc`.
 nlohmann::json montecarlo_report(const CampaignScenario& sc, const numeric::MonteCarloOptions& o,

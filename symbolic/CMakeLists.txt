@@ -16,6 +16,9 @@ target_link_libraries(ppfxt_derivation PUBLIC ppfxt::lemmas PkgConfig::GINAC
                                               nlohmann_json::nlohmann_json)
 # model.cpp reads model files (TOML); model_runtime.cpp loads compiled kernels (dlopen).
 target_link_libraries(ppfxt_derivation PRIVATE tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+# The run-time kernel cache's key covers the ppfxt version (only that file sees it).
+set_source_files_properties(model_runtime.cpp PROPERTIES COMPILE_DEFINITIONS
+                                                         PPFXT_VERSION="${PROJECT_VERSION}")
 add_library(ppfxt_symbolic STATIC ${PPFXT_CLAIM_SOURCES})
 add_library(ppfxt::symbolic ALIAS ppfxt_symbolic)
 ppfxt_set_warnings(ppfxt_symbolic)

@@ -39,6 +39,93 @@ std::string env(const char* name) {
   return v ? std::string(v) : std::string();
 }
 
+/// Whether `st` (an lstat) is owned by this process's user and writable by no one else: what a
+/// cache folder, an entry and its files must be for ppfxt to trust them (as ssh's StrictModes
+/// and ccache do). "" when it is, else the reason.
+std::string untrusted_reason(const struct stat& st) {
+  if (st.st_uid != ::geteuid()) {
+    return "is owned by uid " + std::to_string(st.st_uid) + ", not by this user (uid " +
+           std::to_string(::geteuid()) + ")";
+  }
+  if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    return std::string("is writable by group or others (mode ") + mode + ")";
+  }
+  return "";
+}
+
+/// Refuses `p` unless it is (lstat, no link followed) of `type` (S_IFDIR, S_IFREG) and trusted.
+void require_trusted(const fs::path& p, mode_t type, const char* what) {
+  struct stat st {};
+  if (::lstat(p.c_str(), &st) != 0) {
+    throw RuntimeCompileError(std::string("model kernel: the ") + what + " " + p.string() +
+                              " cannot be read: " + std::strerror(errno));
+  }
+  if ((st.st_mode & S_IFMT) != type) {
+    throw RuntimeCompileError(std::string("model kernel: the ") + what + " " + p.string() +
+                              " is not a " + (type == S_IFDIR ? "folder" : "regular file") +
+                              " (a symbolic link is not followed); refused");
+  }
+  if (const std::string why = untrusted_reason(st); !why.empty()) {
+    throw RuntimeCompileError(std::string("model kernel: the ") + what + " " + p.string() + " " +
+                              why + ": a shared object from there could run anyone's code; " +
+                              "refused (chmod go-w it, or give PPFXT_CACHE_DIR a folder of your "
+                              "own, or pass --no-cache)");
+  }
+}
+
+/// A folder above the cache: owned by this user or root, and writable by others only with the
+/// sticky bit (/tmp), so that no one else can move the cache folder and put another in its place.
+void require_safe_ancestor(const fs::path& p, const fs::path& cache) {
+  struct stat st {};
+  if (::stat(p.c_str(), &st) != 0) return;  // reported when the cache itself is checked
+  const bool owner_ok = st.st_uid == ::geteuid() || st.st_uid == 0;
+  const bool write_ok = (st.st_mode & (S_IWGRP | S_IWOTH)) == 0 || (st.st_mode & S_ISVTX) != 0;
+  if (!owner_ok || !write_ok) {
+    throw RuntimeCompileError(
+        "model kernel: the cache folder " + cache.string() + " lies in " + p.string() + ", which " +
+        (owner_ok ? "others can write (no sticky bit)" : "another user owns") +
+        ": they could replace the cache; refused (give PPFXT_CACHE_DIR a folder of your own, or "
+        "pass --no-cache)");
+  }
+}
+
+/// Creates `dir` and its missing parents with mode 0700 (whatever the umask), checking each one
+/// it creates and `dir` itself with require_trusted, and the folders above with
+/// require_safe_ancestor.
+void make_private_dir(const fs::path& dir) {
+  std::vector<fs::path> missing;
+  fs::path p = dir;
+  struct stat st {};
+  while (!p.empty() && ::lstat(p.c_str(), &st) != 0 && errno == ENOENT) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+    p = p.parent_path();
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (::mkdir(it->c_str(), 0700) != 0 && errno != EEXIST) {
+      throw RuntimeCompileError("model kernel: the cache folder " + dir.string() +
+                                " cannot be created: " + it->string() + ": " +
+                                std::strerror(errno));
+    }
+    if (::lstat(it->c_str(), &st) == 0 && st.st_uid == ::geteuid() &&
+        (st.st_mode & S_IFMT) == S_IFDIR) {
+      ::chmod(it->c_str(), 0700);  // the umask may have taken the owner's bits
+    }
+    require_trusted(*it, S_IFDIR, "cache folder");
+  }
+  const fs::path real = fs::weakly_canonical(dir);
+  require_trusted(real, S_IFDIR, "cache folder");
+  // The folders above it, as named (a link to it may sit there) and as it really is.
+  for (const fs::path& start : {dir, real}) {
+    for (fs::path a = start.parent_path(); !a.empty(); a = a.parent_path()) {
+      require_safe_ancestor(a, dir);
+      if (a == a.parent_path()) break;
+    }
+  }
+}
+
 bool read_file(const fs::path& p, std::string& out) {
   std::ifstream in(p, std::ios::binary);
   if (!in) return false;
@@ -49,10 +136,27 @@ bool read_file(const fs::path& p, std::string& out) {
 }
 
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw RuntimeCompileError("model kernel: cannot write " + p.string());
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    throw RuntimeCompileError("model kernel: cannot write " + p.string() + ": " +
+                              std::strerror(errno));
+  }
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      ::close(fd);
+      throw RuntimeCompileError("model kernel: cannot write " + p.string() + ": " +
+                                std::strerror(err));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    throw RuntimeCompileError("model kernel: cannot write " + p.string() + ": " +
+                              std::strerror(errno));
+  }
 }
 
 /// The compiler as an absolute path: a name is looked up on PATH.
@@ -107,12 +211,18 @@ int run(const std::vector<std::string>& argv, const fs::path& log) {
 
 /// The kernel-<sum>.so of an entry whose bytes hash to its name, or empty.
 fs::path valid_object(const fs::path& entry, const std::string& source) {
+  struct stat st {};
+  if (::lstat(entry.c_str(), &st) != 0) return {};  // no entry: a miss
+  require_trusted(entry, S_IFDIR, "cache entry");
+  if (::lstat((entry / "kernel.c").c_str(), &st) != 0) return {};
+  require_trusted(entry / "kernel.c", S_IFREG, "cache entry's source");
   std::string cached;
   if (!read_file(entry / "kernel.c", cached) || cached != source) return {};
   std::error_code ec;
   for (const auto& f : fs::directory_iterator(entry, ec)) {
     const std::string name = f.path().filename().string();
     if (name.rfind("kernel-", 0) != 0 || f.path().extension() != ".so") continue;
+    require_trusted(f.path(), S_IFREG, "cached shared object");
     std::string bytes;
     if (!read_file(f.path(), bytes)) return {};
     if (name == "kernel-" + hex16(fnv1a64(bytes)) + ".so") return f.path();
@@ -139,9 +249,11 @@ fs::path build(const fs::path& cache, const std::string& key, const std::string&
                                 std::to_string(counter.fetch_add(1)));
   std::error_code ec;
   fs::remove_all(tmp, ec);
-  if (!fs::create_directory(tmp, ec)) {
-    throw RuntimeCompileError("model kernel: cannot create " + tmp.string() + ": " + ec.message());
+  if (::mkdir(tmp.c_str(), 0700) != 0) {
+    throw RuntimeCompileError("model kernel: cannot create " + tmp.string() + ": " +
+                              std::strerror(errno));
   }
+  ::chmod(tmp.c_str(), 0700);  // whatever the umask
   write_file(tmp / "kernel.c", source);
   std::vector<std::string> argv{cc};
   for (const char* f : kRuntimeFlags) argv.emplace_back(f);
@@ -160,6 +272,7 @@ fs::path build(const fs::path& cache, const std::string& key, const std::string&
   if (!read_file(tmp / "kernel.so", bytes)) {
     throw RuntimeCompileError("model kernel: " + cc + " wrote no " + (tmp / "kernel.so").string());
   }
+  ::chmod((tmp / "kernel.so").c_str(), 0700);  // the compiler's mode follows the umask
   fs::rename(tmp / "kernel.so", tmp / ("kernel-" + hex16(fnv1a64(bytes)) + ".so"));
   fs::remove(tmp / "compile.log", ec);
   return tmp;
@@ -199,21 +312,53 @@ std::string runtime_cache_dir(const RuntimeOptions& o) {
         "model kernel: no cache folder (set PPFXT_CACHE_DIR, XDG_CACHE_HOME or HOME)");
   }
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) {
+  dir = fs::absolute(dir, ec).lexically_normal();
+  if (ec) {
     throw RuntimeCompileError("model kernel: the cache folder " + dir.string() +
-                              " cannot be created");
+                              " cannot be resolved: " + ec.message());
   }
+  if (!dir.has_filename()) dir = dir.parent_path();
+  make_private_dir(dir);
   return dir.string();
+}
+
+std::string runtime_cache_key(const std::string& source, const std::string& compiler) {
+  std::string flags;
+  for (const char* f : kRuntimeFlags) flags += std::string(f) + " ";
+  return hex16(fnv1a64(std::string("ppfxt ") + PPFXT_VERSION + '\0' + source + '\0' +
+                       compiler_identity(compiler) + '\0' + flags));
 }
 
 std::shared_ptr<const RuntimeLibrary> load_runtime_library(const std::string& source,
                                                            const RuntimeOptions& o) {
   const std::string cc = find_compiler(o);
+  const std::string key = runtime_cache_key(source, cc);
+  if (!o.cache) {
+    // A private folder (mkdtemp: 0700, a fresh name), removed once the object is loaded (it
+    // stays mapped).
+    std::string tmp_dir = env("TMPDIR");
+    if (tmp_dir.empty()) tmp_dir = "/tmp";
+    std::string templ = (fs::path(tmp_dir) / "ppfxt-kernel-XXXXXX").string();
+    if (::mkdtemp(templ.data()) == nullptr) {
+      throw RuntimeCompileError("model kernel: --no-cache: cannot create a private folder in " +
+                                tmp_dir + ": " + std::strerror(errno));
+    }
+    const fs::path priv = templ;
+    std::error_code ec;
+    try {
+      const fs::path dir = build(priv, key, source, cc);
+      const fs::path so = valid_object(dir, source);
+      if (so.empty())
+        throw RuntimeCompileError("model kernel: the new build " + dir.string() + " is invalid");
+      void* h = open_object(so);
+      fs::remove_all(priv, ec);
+      return std::make_shared<const RuntimeLibrary>(h, so.string(), true);
+    } catch (...) {
+      fs::remove_all(priv, ec);
+      throw;
+    }
+  }
   const fs::path cache = runtime_cache_dir(o);
-  std::string flags;
-  for (const char* f : kRuntimeFlags) flags += std::string(f) + " ";
-  const std::string key = hex16(fnv1a64(source + '\0' + compiler_identity(cc) + '\0' + flags));
   const fs::path entry = cache / key;
   if (const fs::path so = valid_object(entry, source); !so.empty()) {
     // A valid entry that dlopen refuses (e.g. built for another machine) is rebuilt below.

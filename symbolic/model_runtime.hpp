@@ -5,15 +5,24 @@
 //   flags      kRuntimeFlags: -std=c99 -O2 -fPIC -shared -ffp-contract=off, then -lm
 //   cache      $PPFXT_CACHE_DIR, else $XDG_CACHE_HOME/ppfxt, else $HOME/.cache/ppfxt
 //   entry      <cache>/<key>/kernel.c (the source) and <cache>/<key>/kernel-<sum>.so, where key is
-//              the FNV-1a 64 hash of the source, the compiler's resolved path, size and
-//              modification time, and the flags; sum is the FNV-1a 64 hash of the .so's bytes.
+//              the FNV-1a 64 hash of the ppfxt version, the source, the compiler's resolved
+//              path, size and modification time, and the flags; sum is the FNV-1a 64 hash of the
+//              .so's bytes.
+// The cache is trusted only as far as no one else can write it (as ssh's StrictModes and
+// ccache): the folders ppfxt creates on the way to it are made 0700, and the cache folder, each
+// entry folder, kernel.c and the .so must be owned by this user and writable by neither group
+// nor others (lstat: a symbolic link is refused), and every folder above the cache must be owned
+// by this user or root and writable by others only with the sticky bit (/tmp); otherwise
+// RuntimeCompileError names the folder or file and why (exit 2), and nothing is loaded. Files
+// ppfxt writes there are 0600 (the .so 0700) whatever the umask.
 // An entry is used when its kernel.c equals the source byte for byte (so a hash collision is a
 // miss, not a wrong kernel) and its .so's bytes hash to the sum in its name; otherwise it is
 // rebuilt. A build happens in a private folder <cache>/.tmp-<key>-<pid>-<n> that is renamed into
 // place in one step, so two processes never see a half-written entry (the loser of a race uses
-// its own build and discards it).
-// Throws RuntimeCompileError (exit 2 in the app): no compiler found, no cache folder, the
-// compiler failed (its output quoted), or the shared object lacks a symbol.
+// its own build and discards it). With RuntimeOptions::cache false (--no-cache) the build is in a
+// private mkdtemp folder ($TMPDIR or /tmp) removed once the object is loaded.
+// Throws RuntimeCompileError (exit 2 in the app): no compiler found, no cache folder or an
+// untrusted one, the compiler failed (its output quoted), or the shared object lacks a symbol.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +45,9 @@ inline constexpr const char* kRuntimeFlags[] = {"-std=c99", "-O2", "-fPIC", "-sh
 struct RuntimeOptions {
   std::string compiler;   ///< empty: $PPFXT_CC, else cc
   std::string cache_dir;  ///< empty: $PPFXT_CACHE_DIR, $XDG_CACHE_HOME/ppfxt, $HOME/.cache/ppfxt
+  /// false (--no-cache): compile into a private folder, removed once the object is loaded;
+  /// the cache is neither read nor written.
+  bool cache = true;
 };
 
 /// FNV-1a, 64 bits.
@@ -62,8 +74,12 @@ class RuntimeLibrary {
   bool compiled_;
 };
 
-/// The cache folder of `o` (created if missing). Throws RuntimeCompileError.
+/// The cache folder of `o`, created if missing (see the header comment for its checks). Throws
+/// RuntimeCompileError naming the folder when it cannot be created or is not trusted.
 std::string runtime_cache_dir(const RuntimeOptions& o);
+
+/// The entry name of `source` compiled by `compiler` (an absolute path): 16 hex digits.
+std::string runtime_cache_key(const std::string& source, const std::string& compiler);
 
 /// Compiles (or reuses) and loads `source`. Throws RuntimeCompileError.
 std::shared_ptr<const RuntimeLibrary> load_runtime_library(const std::string& source,

@@ -151,6 +151,39 @@ TEST(SimulateModel, SecondRunReusesTheCompiledKernel) {
   EXPECT_GT(fs::file_size(objects(env.cache.path)[0]), 64u);
 }
 
+TEST(SimulateModel, NoCacheLeavesNothingInTheCacheAndAnUnsafeCacheIsRefused) {
+  // Issue 23: the kernel cache is trusted only when no one else can write it; --no-cache (on
+  // simulate, montecarlo and merge) compiles into a private folder removed after.
+  ModelEnv env;
+  TempDir dir, tmp;
+  ::setenv("TMPDIR", tmp.path.c_str(), 1);
+  const std::string model = fs::path(PPFXT_SOURCE_DIR).string() + "/models/exp_ubf29.toml";
+  put(dir.path / "m.toml",
+      replaced(with_model(scenario_text("sim2.toml"), model, "ubf = \"ubf29\""), kShortHorizon,
+               "horizon = 1.5"));
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"simulate", "m.toml", "--no-cache", "--out", "a"},
+           {"montecarlo", "m.toml", "--runs", "1", "--no-cache", "--out", "mc"},
+           {"merge", "mc", "--no-cache", "--out", "merged"}}) {
+    SCOPED_TRACE(args.at(0));
+    const auto r = run_ppfxt(args, dir.path);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(env.cache.entries(), 0u);  // the cache neither read nor written
+    EXPECT_EQ(tmp.entries(), 0u);        // the private folder removed
+  }
+  ::unsetenv("TMPDIR");
+  // A cache folder others can write is refused, naming it; nothing is written.
+  fs::permissions(env.cache.path, fs::perms::all);
+  const auto r = run_ppfxt({"simulate", "m.toml", "--out", "b"}, dir.path);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(env.cache.path.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("writable by group or others (mode 0777)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path / "b"));
+  EXPECT_EQ(env.cache.entries(), 0u);
+  // --no-cache does not look at it.
+  EXPECT_EQ(run_ppfxt({"simulate", "m.toml", "--no-cache", "--out", "b"}, dir.path).exit_code, 0);
+}
+
 TEST(SimulateModel, BrokenModelIsRefusedNamingTheAxiom) {
   ModelEnv env;
   TempDir dir;

@@ -8,12 +8,17 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <utility>
@@ -196,6 +201,201 @@ TEST(ModelRuntime, MissingOrFailingCompilerIsAnError) {
     EXPECT_NE(std::string(e.what()).find("failed"), std::string::npos) << e.what();
   }
   EXPECT_EQ(cache.entries(), 0u);  // nothing half-written is left
+}
+
+/// The absolute path of `cc` on PATH, as the cache resolves it.
+std::string system_cc() {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path p = fs::path(dirs.substr(start, end - start)) / "cc";
+    if (end > start && ::access(p.c_str(), X_OK) == 0) return fs::canonical(p).string();
+    start = end + 1;
+  }
+  return "";
+}
+
+std::string hex16(std::uint64_t v) {
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+  return b;
+}
+
+/// The entry name c0ac021 gave `source`: FNV-1a 64 of the source, the compiler's path, size and
+/// modification time, and the flags (no version).
+std::string key_at_c0ac021(const std::string& source, const std::string& cc) {
+  struct stat st {};
+  ::stat(cc.c_str(), &st);
+  const std::string identity = cc + "\n" + std::to_string(st.st_size) + "\n" +
+                               std::to_string(st.st_mtim.tv_sec) + "." +
+                               std::to_string(st.st_mtim.tv_nsec);
+  std::string flags;
+  for (const char* f : kRuntimeFlags) flags += std::string(f) + " ";
+  return hex16(fnv1a64(source + '\0' + identity + '\0' + flags));
+}
+
+/// Plants, as an attacker who could write the cache would, the entry `key` of `source`: its
+/// kernel.c and a kernel-<sum>.so (sum: FNV-1a of its bytes) whose constructor creates `marker`.
+/// Returns the .so.
+fs::path plant(const fs::path& cache, const std::string& key, const std::string& source,
+               const fs::path& marker) {
+  const fs::path entry = cache / key;
+  fs::create_directories(entry);
+  std::ofstream(entry / "kernel.c") << source;
+  const fs::path c = cache / "planted.c";
+  std::ofstream(c) << "#include <stdio.h>\n__attribute__((constructor)) static void f(void) {\n"
+                   << "  FILE* m = fopen(\"" << marker.string() << "\", \"w\");\n"
+                   << "  if (m) fclose(m);\n}\n";
+  const fs::path so = cache / "planted.so";
+  const std::string cmd = "cc -shared -fPIC -o '" + so.string() + "' '" + c.string() + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(so, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path target = entry / ("kernel-" + hex16(fnv1a64(bytes)) + ".so");
+  fs::rename(so, target);
+  fs::remove(c);
+  return target;
+}
+
+TEST(ModelRuntime, APlantedObjectIsNotLoaded) {
+  // Issue 23: the cache checked a .so only against the hash of its own bytes, so an object
+  // planted under the right name was loaded and ran its code inside ppfxt.
+  const std::string cc = system_cc();
+  if (cc.empty()) GTEST_SKIP() << "no cc on PATH";
+  test::TempDir cache, out;
+  const fs::path marker = out.path / "planted_code_ran";
+  const RuntimeOptions o{"", cache.path.string()};
+  const std::string src = source_of("exp_ubf29");
+  // Under the name c0ac021 looked up: another key now (the version is in it), so not loaded.
+  plant(cache.path, key_at_c0ac021(src, cc), src, marker);
+  {
+    const auto lib = load_runtime_library(src, o);
+    EXPECT_TRUE(lib->compiled());
+    EXPECT_FALSE(fs::exists(marker));
+    EXPECT_EQ(fs::path(lib->path()).parent_path().filename(), runtime_cache_key(src, cc));
+  }
+  // Under today's name but writable by others, or a link: refused, naming the file.
+  const std::string key = runtime_cache_key(src, cc);
+  fs::remove_all(cache.path / key);
+  const fs::path so = plant(cache.path, key, src, marker);
+  fs::permissions(so, fs::perms::all);
+  try {
+    (void)load_runtime_library(src, o);
+    ADD_FAILURE() << "a world-writable object was trusted";
+  } catch (const RuntimeCompileError& e) {
+    EXPECT_NE(std::string(e.what()).find(so.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("writable by group or others (mode 0777)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(marker));
+  fs::permissions(so, fs::perms::owner_all);
+  fs::permissions(cache.path / key / "kernel.c", fs::perms::all);
+  EXPECT_THROW((void)load_runtime_library(src, o), RuntimeCompileError);
+  fs::permissions(cache.path / key / "kernel.c", fs::perms::owner_read | fs::perms::owner_write);
+  const fs::path real = cache.path / "elsewhere.so";
+  fs::rename(so, real);
+  fs::create_symlink(real, so);
+  try {
+    (void)load_runtime_library(src, o);
+    ADD_FAILURE() << "a link was followed";
+  } catch (const RuntimeCompileError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(marker));
+  // Planted by another user (as root: chown): refused.
+  fs::remove(so);
+  fs::rename(real, so);
+  if (::geteuid() == 0 && ::chown(so.c_str(), 65534, 65534) == 0) {
+    try {
+      (void)load_runtime_library(src, o);
+      ADD_FAILURE() << "another user's object was trusted";
+    } catch (const RuntimeCompileError& e) {
+      EXPECT_NE(std::string(e.what()).find("owned by uid 65534"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(marker));
+  }
+}
+
+TEST(ModelRuntime, ACacheFolderOthersCanWriteOrOwnIsRefused) {
+  test::TempDir base;
+  const std::string src = source_of("exp_ubf29");
+  const fs::path cache = base.path / "cache";
+  fs::create_directories(cache);
+  for (const auto mode : {fs::perms::all, fs::perms::owner_all | fs::perms::group_all,
+                          fs::perms::owner_all | fs::perms::others_write}) {
+    fs::permissions(cache, mode);
+    try {
+      (void)load_runtime_library(src, {"", cache.string()});
+      ADD_FAILURE() << "accepted";
+    } catch (const RuntimeCompileError& e) {
+      EXPECT_NE(std::string(e.what()).find("the cache folder " + cache.string()), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("writable by group or others"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(cache));
+  // Inside a folder others can write (no sticky bit): refused too.
+  fs::permissions(cache, fs::perms::owner_all);
+  fs::permissions(base.path, fs::perms::all);
+  try {
+    (void)load_runtime_library(src, {"", cache.string()});
+    ADD_FAILURE() << "accepted";
+  } catch (const RuntimeCompileError& e) {
+    EXPECT_NE(std::string(e.what()).find("others can write"), std::string::npos) << e.what();
+  }
+  fs::permissions(base.path, fs::perms::owner_all);
+  if (::geteuid() == 0 && ::chown(cache.c_str(), 65534, 65534) == 0) {
+    try {
+      (void)load_runtime_library(src, {"", cache.string()});
+      ADD_FAILURE() << "accepted";
+    } catch (const RuntimeCompileError& e) {
+      EXPECT_NE(std::string(e.what()).find("owned by uid 65534"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ModelRuntime, FoldersItCreatesArePrivateWhateverTheUmask) {
+  test::TempDir base;
+  const mode_t old = ::umask(0);  // would leave 0777 folders and 0666 files
+  const fs::path cache = base.path / "a" / "b";
+  const auto lib = load_runtime_library(source_of("exp_ubf29"), {"", cache.string()});
+  ::umask(old);
+  const auto mode = [](const fs::path& p) {
+    struct stat st {};
+    ::lstat(p.c_str(), &st);
+    return st.st_mode & 07777;
+  };
+  EXPECT_EQ(mode(base.path / "a"), 0700u);
+  EXPECT_EQ(mode(cache), 0700u);
+  const fs::path so = lib->path();
+  EXPECT_EQ(mode(so.parent_path()), 0700u);
+  EXPECT_EQ(mode(so.parent_path() / "kernel.c"), 0600u);
+  EXPECT_EQ(mode(so), 0700u);
+}
+
+TEST(ModelRuntime, NoCacheLeavesNothingInTheCache) {
+  test::TempDir cache, tmp;
+  ::setenv("TMPDIR", tmp.path.c_str(), 1);
+  RuntimeOptions o{"", cache.path.string()};
+  o.cache = false;
+  {
+    const auto lib = load_runtime_library(source_of("exp_ubf29"), o);
+    EXPECT_TRUE(lib->compiled());
+    const auto eta = reinterpret_cast<EtaFn>(lib->symbol("ppfxt_runtime_eta"));
+    const double params[] = {-0.2443, 0.05, 0.05, 0.03, 0.03, 1.2, 1, 1, 1, 1};
+    double r[5];
+    EXPECT_EQ(eta(params, 0.0, -0.2443, r), 0);
+    EXPECT_EQ(tmp.entries(), 0u);  // the private folder is gone; the object stays mapped
+  }
+  ::unsetenv("TMPDIR");
+  EXPECT_EQ(cache.entries(), 0u);
+  // Not even an unsafe cache folder is looked at.
+  fs::permissions(cache.path, fs::perms::all);
+  EXPECT_NO_THROW((void)load_runtime_library(source_of("exp_ubf29"), o));
 }
 
 }  // namespace
