@@ -365,6 +365,15 @@ int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shar
         "shards' to {})",
         source, cs.fnv1a, merged.report.at("scenario_fnv1a").get<std::string>()));
   }
+  // The laws and the run count the shards name are the scenario's (the figures and the worst
+  // runs are drawn from the scenario, indexed by its laws).
+  std::vector<std::string> laws;
+  for (const numeric::RunSpec* l : numeric::campaign_laws(cs.scenario)) laws.push_back(l->name);
+  if (merged.result.laws != laws || merged.result.envelopes.size() != laws.size()) {
+    throw UsageError(fmt::format("the shards' laws {} are not the campaign laws of '{}' ({})",
+                                 nlohmann::json(merged.result.laws).dump(), source,
+                                 nlohmann::json(laws).dump()));
+  }
   StagedOutput output("out", o.out, montecarlo_output_owned);
   output.write([&] {
     write_montecarlo_output(cs.scenario, merged.report, merged.result, output.staging());

@@ -282,6 +282,31 @@ TEST(CmdMerge, AnEditedShardIsRefusedNamingIt) {
     EXPECT_NE(res.err.find(e.expect), std::string::npos) << res.err;
     EXPECT_FALSE(fs::exists(s.dir.path / "x"));
   }
+  // Both shards resealed with a law renamed: consistent with each other, not with the scenario
+  // (the figures are indexed by the scenario's laws).
+  restore();
+  const fs::path mc0 = s.dir.path / "m0" / "montecarlo.json";
+  const std::string m0_pristine = slurp(mc0);
+  for (const fs::path& f : {mc0, mc}) {
+    edit_report(
+        f,
+        [](nlohmann::json& j) {
+          for (auto& l : j["laws"]) {
+            if (l == "cfb") l = "cfb_renamed";
+          }
+          for (auto& r : j["records"]) {
+            if (r["law"] == "cfb") r["law"] = "cfb_renamed";
+          }
+          j["envelopes"]["cfb_renamed"] = j["envelopes"]["cfb"];
+          j["envelopes"].erase("cfb");
+        },
+        true);
+  }
+  const auto renamed = run_ppfxt({"merge", "m0", "m1", "--out", "x"}, s.dir.path);
+  EXPECT_EQ(renamed.exit_code, 2) << renamed.err;
+  EXPECT_NE(renamed.err.find("are not the campaign laws of"), std::string::npos) << renamed.err;
+  EXPECT_FALSE(fs::exists(s.dir.path / "x"));
+  std::ofstream(mc0) << m0_pristine;
   // Its layout rewritten, the values the same: it still merges.
   restore();
   edit_report(mc, [](nlohmann::json&) {});
