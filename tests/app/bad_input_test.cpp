@@ -271,7 +271,7 @@ std::vector<BadInput> cases() {
   add({"merge", "mc_s0", "mc_s1"}, {"--out"});
   // ---- issue 23, paths and shards: names from files, --out of every command, merge. ----
   // A figure name from a scenario is the file <name>.png in --out: one plain name or exit 2
-  // (FILE:LINE). Before: "../../../../etc/x" wrote /etc/x.png; "" was exit 3.
+  // (FILE:LINE): "../../../../etc/x" would be /etc/x.png, an absolute name or ".." escapes too.
   const std::string fig = "name = \"sim2_control_inputs\"";
   for (const char* bad : {"../../../../etc/x", "/etc/x", "..", ".", "a/b", "sub/../x", "./x"}) {
     add_scenario(fig, std::string("name = \"") + bad + "\"", {"figure.name", "--out"});
@@ -291,7 +291,7 @@ std::vector<BadInput> cases() {
                {"run.name", "4000 bytes long"});
   add_scenario("name = \"no_pf\"", "name = \"proposed\"", {"run.name", "another [[run]]"});
   // --out a symbolic link (fixture link_out -> victim/): refused by every command, nothing written
-  // where it points. Before: model check and codegen wrote into the link's target.
+  // where it points.
   const std::string model = std::string(PPFXT_SOURCE_DIR) + "/models/exp_ubf29.toml";
   for (const auto& args :
        std::vector<std::vector<std::string>>{with(kVerify, "--out", "link_out"),
@@ -309,10 +309,10 @@ std::vector<BadInput> cases() {
   add({"model", "check", model, "--out", "a_file"}, {"--out", "a_file", "is a file"});
   add({"model", "check", model, "--out", "."}, {"--out", "current folder"});
   // A model whose name (a C identifier) makes a file name past NAME_MAX (fixture long_name.toml:
-  // models/exp_ubf29.toml named with 300 letters). Before: exit 3 (ENAMETOOLONG).
+  // models/exp_ubf29.toml named with 300 letters): refused naming the model file.
   add({"codegen", "--model", "long_name.toml", "--out", "cg"},
       {"long_name.toml", "name", "300 bytes long"});
-  // An --out too long for the staging folder and the files below it. Before: exit 3.
+  // An --out too long for the staging folder and the files below it.
   const std::string deep = [] {
     std::string d;
     for (int i = 0; i < 40; ++i) d += std::string(99, 'd') + "/";
@@ -324,21 +324,21 @@ std::vector<BadInput> cases() {
     add({"codegen", "--out", out}, {"--out", "bytes"});
     add({"model", "check", model, "--out", out}, {"--out", "bytes"});
   }
-  // 33 folders to create on the way (more than the interrupt handler's 32 slots). Before: exit 3.
+  // 33 folders to create on the way (more than the interrupt handler's 32 slots).
   std::string many;
   for (int i = 0; i < 33; ++i) many += "a/";
   add(with(kVerify, "--out", many + "rep"), {"--out", "33 folders created on the way"});
   add(with(kSimulate, "--out", many + "sim"), {"--out", "33 folders created on the way"});
-  // montecarlo: more shards than runs. Before: exit 3.
+  // montecarlo: a shard that would hold no run.
   add({"montecarlo", "short.toml", "--runs", "3", "--shard", "4/5", "--out", "mc"},
       {"--shard", "3 runs", "5 shards", "would hold no run"});
   add({"montecarlo", "short.toml", "--runs", "1", "--shard", "1/2", "--out", "mc"},
       {"--shard", "would hold no run"});
-  // merge: a folder that is a symbolic link loop (fixture loop -> loop). Before: exit 3.
+  // merge: a folder that is a symbolic link loop (fixture loop -> loop).
   add({"merge", "loop", "--out", "m"}, {"'loop' cannot be read", "symbolic links"});
   add({"merge", "mc_s0", "loop", "--out", "m"}, {"'loop' cannot be read"});
   // merge: shards whose digest does not match (mc_s1_edited: seed changed after sealing) or that
-  // have none (mc_unsealed), each named. Before: merged, or refused for another reason.
+  // have none (mc_unsealed), each named.
   add({"merge", "mc_s0", "mc_s1_edited", "--out", "m"},
       {"'mc_s1_edited' does not match its digest"});
   add({"merge", "mc_unsealed", "mc_s1_ok", "--out", "m"}, {"'mc_unsealed' has no digest"});

@@ -220,8 +220,8 @@ void edit_report(const fs::path& file, Edit edit, bool reseal = false) {
 }
 
 TEST(CmdMerge, AnEditedShardIsRefusedNamingIt) {
-  // Issue 23: a record value edited in a shard, or a record of law "bogus", merged with exit 0
-  // into a result that differs from the single run; a duplicated record was exit 3.
+  // A shard edited after its run (a record value, a record of law "bogus", a duplicated record,
+  // a header field) must not merge into a result that differs from the single run.
   Shards s;
   const fs::path pristine = s.dir.path / "m1_pristine";
   fs::copy(s.dir.path / "m1", pristine);

@@ -152,7 +152,7 @@ TEST(SimulateModel, SecondRunReusesTheCompiledKernel) {
 }
 
 TEST(SimulateModel, NoCacheLeavesNothingInTheCacheAndAnUnsafeCacheIsRefused) {
-  // Issue 23: the kernel cache is trusted only when no one else can write it; --no-cache (on
+  // The kernel cache is trusted only when no one else can write it; --no-cache (on
   // simulate, montecarlo and merge) compiles into a private folder removed after.
   ModelEnv env;
   TempDir dir, tmp;

@@ -116,7 +116,7 @@ TEST(StagedOutput, OwnedRules) {
 }
 
 TEST(StagedOutput, ASymbolicLinkAsDirIsRefusedAndItsTargetUntouched) {
-  // Issue 23: `--out link` with link -> a folder elsewhere (/etc in the report) wrote there.
+  // `--out link` with link -> a folder elsewhere (/etc, say) must not write there.
   TempDir dir;
   const fs::path victim = dir.path / "victim";
   fs::create_directories(victim);
@@ -146,11 +146,11 @@ TEST(StagedOutput, ASymbolicLinkAsDirIsRefusedAndItsTargetUntouched) {
 }
 
 TEST(StagedOutput, AnOverlongDirIsRefusedBeforeAnythingIsCreated) {
-  // Issue 23: a 4000-byte --out was exit 3 (the staging path outgrew InterruptCleanup's buffer).
+  // The staging path and the files below DIR must fit NAME_MAX, PATH_MAX and InterruptCleanup.
   TempDir dir;
   std::string deep;
   for (int i = 0; i < 40; ++i) deep += std::string(99, 'd') + "/";
-  std::string many;  // 33 short folders: more than InterruptCleanup's 32 slots (exit 3 before)
+  std::string many;  // 33 short folders: more than InterruptCleanup's 32 slots
   for (int i = 0; i < 33; ++i) many += "a/";
   for (const fs::path& target :
        {dir.path / std::string(4000, 'o'), dir.path / std::string(201, 'o'),

@@ -223,9 +223,9 @@ std::string hex16(std::uint64_t v) {
   return b;
 }
 
-/// The entry name c0ac021 gave `source`: FNV-1a 64 of the source, the compiler's path, size and
-/// modification time, and the flags (no version).
-std::string key_at_c0ac021(const std::string& source, const std::string& cc) {
+/// An entry name of `source` without the ppfxt version in its key: FNV-1a 64 of the source, the
+/// compiler's path, size and modification time, and the flags.
+std::string key_without_version(const std::string& source, const std::string& cc) {
   struct stat st {};
   ::stat(cc.c_str(), &st);
   const std::string identity = cc + "\n" + std::to_string(st.st_size) + "\n" +
@@ -260,16 +260,15 @@ fs::path plant(const fs::path& cache, const std::string& key, const std::string&
 }
 
 TEST(ModelRuntime, APlantedObjectIsNotLoaded) {
-  // Issue 23: the cache checked a .so only against the hash of its own bytes, so an object
-  // planted under the right name was loaded and ran its code inside ppfxt.
+  // An object planted in the cache must not be loaded (its constructor would run inside ppfxt).
   const std::string cc = system_cc();
   if (cc.empty()) GTEST_SKIP() << "no cc on PATH";
   test::TempDir cache, out;
   const fs::path marker = out.path / "planted_code_ran";
   const RuntimeOptions o{"", cache.path.string()};
   const std::string src = source_of("exp_ubf29");
-  // Under the name c0ac021 looked up: another key now (the version is in it), so not loaded.
-  plant(cache.path, key_at_c0ac021(src, cc), src, marker);
+  // Under the key without the version: not the entry the cache looks up, so not loaded.
+  plant(cache.path, key_without_version(src, cc), src, marker);
   {
     const auto lib = load_runtime_library(src, o);
     EXPECT_TRUE(lib->compiled());
