@@ -31,6 +31,7 @@
 #include "numeric/engine/workers.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/json_text.hpp"
+#include "numeric/report/report_digest.hpp"
 
 namespace ppfxt::app {
 
@@ -54,6 +55,7 @@ struct MonteCarloCliOptions {
                                    shard = "0/1", threads = "0", lanes = "auto";
   bool json = false;
   bool allow_large_output = false;
+  bool no_cache = false;
 };
 
 /// The histogram of v as a step outline (x at bin edges), for gnuplot's lines style.
@@ -154,7 +156,7 @@ void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarlo
 }
 
 int run_montecarlo_command(const MonteCarloCliOptions& o) {
-  const CampaignScenario cs = load_campaign_scenario(o.scenario);
+  const CampaignScenario cs = load_campaign_scenario(o.scenario, KernelCache{!o.no_cache});
   const numeric::Scenario& sc = cs.scenario;
   numeric::MonteCarloOptions mo;
   mo.runs = parse_count("runs", o.runs, 1, kMaxRuns, "Monte Carlo runs");
@@ -176,6 +178,19 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
           "--shard out");
     }
     mo.shard = dist->shard;
+  }
+  // Every shard runs at least one run (an empty shard has no summary to report or merge).
+  if (mo.shard.count > mo.runs && dist) {
+    throw UsageError(fmt::format(
+        "--runs: {} runs on {} processes: a process would have no run (run at most {} processes, "
+        "or more runs)",
+        mo.runs, mo.shard.count, mo.runs));
+  }
+  if (mo.shard.index >= mo.runs) {
+    throw UsageError(fmt::format(
+        "--shard: {} runs split into {} shards: shard {}/{} would hold no run (shard K holds the "
+        "runs i with i mod N = K: K < --runs)",
+        mo.runs, mo.shard.count, mo.shard.index, mo.shard.count));
   }
   // The size limit concerns what is written: under ppfxt-mpi the writer writes all runs.
   const numeric::Shard written = dist ? numeric::Shard{} : mo.shard;
@@ -223,10 +238,10 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
 
 }  // namespace
 
-CampaignScenario load_campaign_scenario(const std::string& path) {
+CampaignScenario load_campaign_scenario(const std::string& path, const KernelCache& cache) {
   CampaignScenario out;
   try {
-    out.scenario = load_scenario_with_models(path);
+    out.scenario = load_scenario_with_models(path, cache);
     for (const auto& r : out.scenario.runs) (void)numeric::make_law(r);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
@@ -257,6 +272,7 @@ nlohmann::json montecarlo_report(const CampaignScenario& cs, const numeric::Mont
   // The arithmetic of the runs (the lane step's instruction set, or off): shards merge only
   // with the same one, as a run's last digits depend on it.
   j["lanes"] = std::string(numeric::lane_isa_name(numeric::resolve_lane_isa(mo.lanes)));
+  numeric::seal_report(j);  // the merge refuses a shard whose records or header were edited
   return j;
 }
 
@@ -330,6 +346,9 @@ Command add_montecarlo_command(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--out", options->out, "output directory")->required();
   app->add_flag("--json", options->json, "print the summary per law as JSON on stdout");
+  app->add_flag("--no-cache", options->no_cache,
+                "compile a law.model kernel into a private folder, removed after: the kernel "
+                "cache is neither read nor written");
   app->add_flag("--allow-large-output", options->allow_large_output,
                 fmt::format("write more than {:.3g} GB of records (refused otherwise)",
                             static_cast<double>(kMaxOutputBytes) / 1e9));
