@@ -44,6 +44,18 @@ cpp_int decimal_integer(const std::string& digits) {
 /// the bound keeps the exact integer arithmetic small.
 constexpr long kMaxDecimalExponent = 400;
 
+/// Longest text read as a number: std::regex matches recursively, and a text of about 10^5
+/// characters overflows the stack. 1000 characters hold any double written out (17 digits and an
+/// exponent), any ratio of 63-bit integers, and the 303-character decimals of 1 - 1e-301.
+constexpr std::size_t kMaxNumberText = 1000;
+
+/// UsageError when `text` is longer than kMaxNumberText (its start quoted).
+void refuse_long_number(const std::string& flag, const std::string& text) {
+  if (text.size() <= kMaxNumberText) return;
+  throw UsageError(fmt::format("{}: '{}...' has {} characters, above the {} a number may have",
+                               flag, text.substr(0, 20), text.size(), kMaxNumberText));
+}
+
 /// An unsigned fraction "n/d" or decimal "12.5e-3" (no sign), exactly; empty if `text` is
 /// neither. Throws UsageError on a zero denominator.
 std::optional<cpp_rational> parse_unsigned_rational(const std::string& name,
@@ -126,6 +138,7 @@ std::optional<IrrationalForm> parse_irrational(const std::string& name, const st
 }  // namespace
 
 Number parse_number(const std::string& name, const std::string& text) {
+  refuse_long_number("--" + name, text);
   static const std::regex sign(R"(^\s*([+-])(.*)$)");
   std::smatch m;
   std::string body = text;
@@ -166,6 +179,7 @@ Number parse_number(const std::string& name, const std::string& text) {
 
 std::uint64_t parse_count(const std::string& name, const std::string& text, std::uint64_t min,
                           std::uint64_t max, const std::string& what) {
+  refuse_long_number("--" + name, text);
   static const std::regex form(R"(^\s*(\d+)(?:[eE]\+?(\d+))?\s*$)");
   const auto refuse = [&] {
     throw UsageError(
@@ -197,6 +211,7 @@ void print_json(const nlohmann::json& j) { fmt::print("{}\n", dump_json(j, 2)); 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 numeric::Shard parse_shard(const std::string& text) {
+  refuse_long_number("--shard", text);
   static const std::regex form(R"(^\s*(\d+)\s*/\s*(\d+)\s*$)");
   std::smatch m;
   if (std::regex_match(text, m, form)) {

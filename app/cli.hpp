@@ -19,7 +19,15 @@
 
 namespace ppfxt::app {
 
-enum ExitCode : int { kDone = 0, kStrictFailure = 1, kBadInput = 2, kInternalError = 3 };
+/// kIncomplete: the output is written, but a run stopped before its horizon where its law had no
+/// finite value (`simulate`; the table and summary.json say which run, where and why).
+enum ExitCode : int {
+  kDone = 0,
+  kStrictFailure = 1,
+  kBadInput = 2,
+  kInternalError = 3,
+  kIncomplete = 4
+};
 
 /// Bad input: the message names the parameter and the paper's constraint. Exit code 2.
 struct UsageError : std::runtime_error {

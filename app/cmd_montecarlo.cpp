@@ -7,6 +7,7 @@
 // DIR/envelope_<law>.png (the band of e1 over all runs in the nominal funnel) and
 // DIR/hist_<metric>.png. Prints a table per law (or the JSON with --json).
 // Bad input (a scenario without [montecarlo], --runs 0, a bad --shard) is exit 2, nothing written.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 
 #include "app/cli.hpp"
 #include "app/distribution.hpp"
+#include "app/exit_status.hpp"
 #include "app/merge.hpp"
 #include "app/model_scenario.hpp"
 #include "app/montecarlo_output.hpp"
@@ -42,6 +44,9 @@ constexpr std::uint64_t kMaxRuns = 10'000'000;
 constexpr std::uint64_t kMaxThreads = 4096;
 /// Bins of each histogram figure.
 constexpr int kHistogramBins = 30;
+/// Relative width of the one bin of a histogram whose values are all equal and so large that
+/// lo + 1 rounds to lo: narrow enough to read as a single value, wide enough for gnuplot to draw.
+constexpr double kSingleValueBin = 1.0 / 64;
 /// Largest output written without --allow-large-output (as `simulate`): the records are held in
 /// memory until written, and a campaign that large is more likely a typo than a plan.
 constexpr std::uint64_t kMaxOutputBytes = 1'000'000'000;
@@ -56,25 +61,37 @@ struct MonteCarloCliOptions {
   bool allow_large_output = false;
 };
 
-/// The histogram of v as a step outline (x at bin edges), for gnuplot's lines style.
+/// The histogram of v as a step outline (x at bin edges), for gnuplot's lines style. Values that
+/// are not finite are left out (a run whose law failed may have none to show); the bins are
+/// computed on v scaled by its largest magnitude, so that no difference of two values can
+/// overflow (a campaign's costs may span [1e-300, 1e300]).
 numeric::PlotSeries histogram(const std::string& title, std::vector<double> v) {
   numeric::PlotSeries s;
   s.title = title;
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   if (v.empty()) return s;
   const auto [lo_it, hi_it] = std::minmax_element(v.begin(), v.end());
-  const double lo = *lo_it, hi = *hi_it > *lo_it ? *hi_it : *lo_it + 1;
+  double lo = *lo_it, hi = *hi_it;
+  if (!(hi > lo)) {  // one value: the bin [lo, lo + 1], or one of relative width kSingleValueBin
+    hi = lo + 1 > lo ? lo + 1 : lo + std::fabs(lo) * kSingleValueBin;
+    if (!std::isfinite(hi)) hi = lo, lo -= std::fabs(lo) * kSingleValueBin;
+  }
+  const double scale = std::max(std::fabs(lo), std::fabs(hi));
+  const double span = hi / scale - lo / scale;  // in (0, 2]
   std::vector<double> count(kHistogramBins, 0);
   for (double x : v) {
-    const int b =
-        std::min(kHistogramBins - 1, static_cast<int>((x - lo) / (hi - lo) * kHistogramBins));
-    count[b] += 1;
+    const double at = (x / scale - lo / scale) / span * kHistogramBins;
+    const double bin = std::clamp(std::floor(at), 0.0, static_cast<double>(kHistogramBins - 1));
+    count[static_cast<std::size_t>(bin)] += 1;
   }
-  const double w = (hi - lo) / kHistogramBins;
+  const auto edge = [&](int b) {  // lo + b (hi - lo) / bins, without forming hi - lo
+    return b == kHistogramBins ? hi : scale * (lo / scale + span * b / kHistogramBins);
+  };
   s.x.push_back(lo);
   s.y.push_back(0);
   for (int b = 0; b < kHistogramBins; ++b) {
-    s.x.push_back(lo + b * w), s.y.push_back(count[b]);
-    s.x.push_back(lo + (b + 1) * w), s.y.push_back(count[b]);
+    s.x.push_back(edge(b)), s.y.push_back(count[static_cast<std::size_t>(b)]);
+    s.x.push_back(edge(b + 1)), s.y.push_back(count[static_cast<std::size_t>(b)]);
   }
   s.x.push_back(hi);
   s.y.push_back(0);
@@ -86,13 +103,15 @@ void draw_figures(const numeric::Scenario& sc, const numeric::MonteCarloResult& 
   struct Metric {
     const char* key;
     const char* label;
-    double numeric::MonteCarloRecord::*field;
+    std::optional<double> (*of)(const numeric::MonteCarloRecord&);  ///< none: no value to show
   };
   const Metric metrics[] = {
-      {"integral_u1_sq", "int u1^2 dt [N^2 s]", &numeric::MonteCarloRecord::integral_u1_sq},
-      {"peak_abs_u1", "peak |u1| [N]", &numeric::MonteCarloRecord::peak_abs_u1},
+      {"integral_u1_sq", "int u1^2 dt [N^2 s]",
+       [](const numeric::MonteCarloRecord& r) { return std::optional(r.integral_u1_sq); }},
+      {"peak_abs_u1", "peak |u1| [N]",
+       [](const numeric::MonteCarloRecord& r) { return std::optional(r.peak_abs_u1); }},
       {"max_abs_e1_after_Ts", "max |e1| after Ts [rad]",
-       &numeric::MonteCarloRecord::max_abs_e1_after_Ts}};
+       [](const numeric::MonteCarloRecord& r) { return r.max_abs_e1_after_Ts; }}};
   for (const auto& m : metrics) {
     numeric::Figure f;
     f.name = std::string("hist_") + m.key;
@@ -102,11 +121,12 @@ void draw_figures(const numeric::Scenario& sc, const numeric::MonteCarloResult& 
     for (const auto& law : r.laws) {
       std::vector<double> v;
       for (const auto& rec : r.records) {
-        if (rec.law == law) v.push_back(rec.*(m.field));
+        if (const auto x = m.of(rec); rec.law == law && x) v.push_back(*x);
       }
       f.series.push_back(histogram(law, std::move(v)));
     }
-    numeric::render_png(f, dir / (f.name + ".png"));
+    // No value to show (no run reached Ts, or every value beyond what gnuplot reads): no figure.
+    if (numeric::has_drawable_point(f)) numeric::render_png(f, dir / (f.name + ".png"));
   }
   const auto laws = numeric::campaign_laws(sc);
   for (std::size_t l = 0; l < laws.size(); ++l) {
@@ -130,7 +150,7 @@ void draw_figures(const numeric::Scenario& sc, const numeric::MonteCarloResult& 
     f.bands.push_back(std::move(runs));
     f.series.push_back(std::move(kl));
     f.series.push_back(std::move(ku));
-    numeric::render_png(f, dir / (f.name + ".png"));
+    if (numeric::has_drawable_point(f)) numeric::render_png(f, dir / (f.name + ".png"));
   }
 }
 
@@ -144,7 +164,7 @@ void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarlo
     const auto& d = rec.draw;
     out << rec.index << ',' << rec.law << ',' << (rec.in_funnel ? 1 : 0) << ','
         << opt(rec.exit_time) << ',' << num(rec.integral_u1_sq) << ',' << num(rec.peak_abs_u1)
-        << ',' << num(rec.max_abs_e1_after_Ts) << ',' << opt(rec.t_enter_residual) << ','
+        << ',' << opt(rec.max_abs_e1_after_Ts) << ',' << opt(rec.t_enter_residual) << ','
         << num(d.plant.J_alpha) << ',' << num(d.plant.L_a) << ',' << num(d.plant.m_e) << ','
         << num(d.plant.d_amp) << ',' << num(d.plant.d_freq) << ',' << num(d.plant.d_phase) << ','
         << num(d.x1_0) << ',' << num(d.x2_0) << '\n';
@@ -228,6 +248,7 @@ CampaignScenario load_campaign_scenario(const std::string& path) {
   try {
     out.scenario = load_scenario_with_models(path);
     for (const auto& r : out.scenario.runs) (void)numeric::make_law(r);
+    numeric::check_law_start(out.scenario);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -293,20 +314,36 @@ void print_montecarlo_summary(const nlohmann::json& j, bool json,
     print_json(j["summary"]);
     return;
   }
-  fmt::print("{}: {} runs (shard {}), seed {}\n", j["scenario"].get<std::string>(),
+  fmt::print("{}: {} runs (shard {}), seed {}\n", printable(j["scenario"].get<std::string>()),
              j["runs"].get<std::uint64_t>(), j["shard"].get<std::string>(),
              j["seed"].get<std::uint64_t>());
   fmt::print("{:<18} {:>6} {:>9} {:>19} {:>12} {:>12} {:>12} {:>6}\n", "law", "runs", "in funnel",
              "95% Clopper-Pearson", "median cost", "p95 |u1|pk", "p95 |e1|>Ts", "worst");
   for (const auto& s : j["summary"]) {
-    const auto& q = s["quantiles"];
-    fmt::print("{:<18} {:>6} {:>9.4f} {:>19} {:>12.5g} {:>12.5g} {:>12.4e} {:>6}\n",
-               s["name"].get<std::string>(), s["runs"].get<std::uint64_t>(),
-               s["fraction"].get<double>(),
-               fmt::format("[{:.4f}, {:.4f}]", s["clopper_pearson_95"][0].get<double>(),
-                           s["clopper_pearson_95"][1].get<double>()),
-               q["integral_u1_sq"]["median"].get<double>(), q["peak_abs_u1"]["p95"].get<double>(),
-               q["max_abs_e1_after_Ts"]["p95"].get<double>(), s["worst_run"].get<std::uint64_t>());
+    // "-": no value (no run reached Ts); "inf": beyond double (the place is in "non_finite").
+    const auto quantile = [&](const char* key, const char* q, const char* fmtstr) {
+      const nlohmann::json& v = s["quantiles"][key][q];
+      if (!v.is_null()) return fmt::format(fmt::runtime(fmtstr), v.get<double>());
+      const std::string place = std::string("quantiles.") + key + "." + q;
+      const auto& nf = s["non_finite"];
+      return std::find(nf.begin(), nf.end(), place) != nf.end() ? std::string("inf")
+                                                                : std::string("-");
+    };
+    fmt::print(
+        "{:<18} {:>6} {:>9.4f} {:>19} {:>12} {:>12} {:>12} {:>6}\n", s["name"].get<std::string>(),
+        s["runs"].get<std::uint64_t>(), s["fraction"].get<double>(),
+        fmt::format("[{:.4f}, {:.4f}]", s["clopper_pearson_95"][0].get<double>(),
+                    s["clopper_pearson_95"][1].get<double>()),
+        quantile("integral_u1_sq", "median", "{:.5g}"), quantile("peak_abs_u1", "p95", "{:.5g}"),
+        quantile("max_abs_e1_after_Ts", "p95", "{:.4e}"), s["worst_run"].get<std::uint64_t>());
+  }
+  for (const auto& s : j["summary"]) {
+    const auto stopped = s["stopped_non_finite"].get<std::uint64_t>();
+    if (stopped == 0) continue;
+    fmt::print(
+        "{}: {} of {} runs stopped where the law had no finite value (counted as not in "
+        "the funnel; records: stopped_non_finite)\n",
+        s["name"].get<std::string>(), stopped, s["runs"].get<std::uint64_t>());
   }
   fmt::print("report: {}\n", where.string());
 }

@@ -11,6 +11,12 @@
 // through a staging folder, so an error or a signal leaves the previous output whole), and a
 // scenario whose CSVs would exceed kMaxOutputBytes is refused with the estimate unless
 // --allow-large-output is given. On a terminal, the simulated time of all runs is shown on stderr.
+// A run that stops before its horizon where its law has no finite value (not where e1 leaves
+// the funnel, which is a result) did not finish: the table shows "left ?" and a line saying
+// where it stopped, and the exit code is 4 (kIncomplete), the output written all the same.
+// In the table "-" is a value summary.json has as null because it is absent (no point after Ts,
+// no entry into the residual band), "inf" one it has as null because it is beyond double.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -25,6 +31,7 @@
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
+#include "app/exit_status.hpp"
 #include "app/model_scenario.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
@@ -110,8 +117,39 @@ class SimulationProgress {
   std::thread thread_;  ///< last: started once the members above exist
 };
 
-std::string opt_number(const nlohmann::json& j, const char* fmtstr) {
-  return j.is_null() ? std::string("-") : fmt::format(fmt::runtime(fmtstr), j.get<double>());
+/// A number of the summary for the table: "-" where summary.json has null for an absent value (a
+/// statistic after Ts of a run that ended before Ts, an entry time never reached), "inf" where
+/// it has null for a value beyond double (the key is in the run's "non_finite").
+std::string table_number(const nlohmann::json& run, const char* key, const char* fmtstr) {
+  const nlohmann::json& v = run[key];
+  if (!v.is_null()) return fmt::format(fmt::runtime(fmtstr), v.get<double>());
+  const auto& nf = run["non_finite"];
+  return std::find(nf.begin(), nf.end(), key) != nf.end() ? std::string("inf") : std::string("-");
+}
+
+/// The runs of the summary that stopped where their law had no finite value.
+std::size_t stopped_runs(const nlohmann::json& summary) {
+  std::size_t n = 0;
+  for (const auto& r : summary["runs"]) n += r["stopped_non_finite"].get<bool>() ? 1 : 0;
+  return n;
+}
+
+/// One line per run that stopped where its law had no finite value: where, and what its numbers
+/// then cover.
+void print_stopped_runs(const nlohmann::json& summary) {
+  const double horizon = summary["horizon"].get<double>();
+  for (const auto& r : summary["runs"]) {
+    if (!r["stopped_non_finite"].get<bool>()) continue;
+    const auto& f = r["law_failure"];
+    const auto num = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("not finite") : fmt::format("{:.6g}", v.get<double>());
+    };
+    fmt::print(
+        "{}: did not finish: stopped at t = {} s of {} s where the law has no finite value "
+        "(x1 = {}, x2 = {}); its numbers cover [0, {}] s only (summary.json: law_failure)\n",
+        r["name"].get<std::string>(), num(f["t"]), horizon, num(f["x1"]), num(f["x2"]),
+        num(f["t"]));
+  }
 }
 
 int run_simulate(const SimulateOptions& o) {
@@ -123,6 +161,7 @@ int run_simulate(const SimulateOptions& o) {
   try {
     sc = load_scenario_with_models(o.scenario);
     for (const auto& r : sc.runs) (void)numeric::make_law(r);  // validate every law first
+    numeric::check_law_start(sc);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -201,23 +240,34 @@ int run_simulate(const SimulateOptions& o) {
   output.commit();
   if (o.json) {
     print_json(summary);
-    return kDone;
+    if (stopped_runs(summary) == 0) return kDone;
+    fmt::print(stderr,
+               "ppfxt simulate: {} run(s) stopped where the law had no finite value "
+               "(\"stopped_non_finite\", \"law_failure\"): exit code 4\n",
+               stopped_runs(summary));
+    return kIncomplete;
   }
-  fmt::print("{}: {}\n", sc.name, sc.description);
+  fmt::print("{}: {}\n", printable(sc.name), printable(sc.description));
   fmt::print("{:<14} {:>6} {:>9} {:>12} {:>11} {:>13} {:>10} {:>10} {:>7}\n", "run", "left",
              "t_left", "max|e1|>=Ts", "overshoot", "int u1^2", "peak|u1|", "t_enter", "wall");
   for (const auto& r : summary["runs"]) {
     const auto& ex = r["funnel_exit"];
-    fmt::print("{:<14} {:>6} {:>9} {:>12.4e} {:>11.4e} {:>13.6g} {:>10.5g} {:>10} {:>6.2f}s\n",
-               r["name"].get<std::string>(), r["funnel_left"].get<bool>() ? "yes" : "no",
+    // A run that stopped where its law had no finite value did not show whether e1 stays in.
+    const char* left =
+        r["funnel_left"].get<bool>() ? "yes" : (r["stopped_non_finite"].get<bool>() ? "?" : "no");
+    fmt::print("{:<14} {:>6} {:>9} {:>12} {:>11} {:>13} {:>10} {:>10} {:>6.2f}s\n",
+               r["name"].get<std::string>(), left,
                ex.is_null() ? std::string("-") : fmt::format("{:.4f}", ex["t"].get<double>()),
-               r["max_abs_e1_after_Ts"].get<double>(), r["overshoot"].get<double>(),
-               r["integral_u1_sq"].get<double>(), r["peak_abs_u1"].get<double>(),
-               opt_number(r["t_enter_residual"], "{:.4f}"), r["seconds"].get<double>());
+               table_number(r, "max_abs_e1_after_Ts", "{:.4e}"),
+               table_number(r, "overshoot", "{:.4e}"), table_number(r, "integral_u1_sq", "{:.6g}"),
+               table_number(r, "peak_abs_u1", "{:.5g}"),
+               table_number(r, "t_enter_residual", "{:.4f}"), r["seconds"].get<double>());
   }
+  print_stopped_runs(summary);
   fmt::print("summary: {}\n", (output.target() / "summary.json").string());
   for (const auto& f : figures) fmt::print("figure: {}\n", output.final_path(f).string());
   fmt::print("wall time: {:.2f} s\n", res.seconds);
+  return stopped_runs(summary) == 0 ? kDone : kIncomplete;
   return kDone;
 }
 

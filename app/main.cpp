@@ -1,5 +1,7 @@
 // ppfxt: the command line. Exit codes (DESIGN.md section 4): 0 done, 1 --strict and a claim
-// fails, 2 bad input, 3 internal error.
+// fails, 2 bad input, 3 internal error, 4 a run stopped where its law had no finite value
+// (`simulate`, output written). Every message on stderr goes through printable()
+// (app/exit_status.hpp): messages quote the user's files and arguments.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -91,11 +94,12 @@ int main(int argc, char** argv) {
     commands.push_back(add_merge_command(root));
     commands.push_back(add_model_command(root));
   } catch (const std::exception& e) {
-    fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", e.what());
+    fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", printable(e.what()));
     return kInternalError;
   }
   if (const char* option = unknown_root_option(argc, argv)) {
-    fmt::print(stderr, "ppfxt: unknown option '{}' before the subcommand (ppfxt --help)\n", option);
+    fmt::print(stderr, "ppfxt: unknown option '{}' before the subcommand (ppfxt --help)\n",
+               printable(option));
     return kBadInput;
   }
   if (const char* word = first_word(argc, argv)) {
@@ -106,8 +110,8 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + c.app->get_name();
     }
     if (!known) {
-      fmt::print(stderr, "ppfxt: '{}' is not a subcommand (choose one of {}; ppfxt --help)\n", word,
-                 names);
+      fmt::print(stderr, "ppfxt: '{}' is not a subcommand (choose one of {}; ppfxt --help)\n",
+                 printable(word), names);
       return kBadInput;
     }
   }
@@ -120,7 +124,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return finish_stdout(root.exit(e));
   } catch (const CLI::ParseError& e) {
-    root.exit(e);  // prints CLI11's message naming the option
+    std::ostringstream out, err;  // CLI11's message naming the option, which quotes argv
+    root.exit(e, out, err);
+    fmt::print(stdout, "{}", printable(out.str()));
+    fmt::print(stderr, "{}", printable(err.str()));
     return kBadInput;
   }
   try {
@@ -130,12 +137,12 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const std::exception& e) {
     if (exit_code_of(e) == kBadInput) {
-      fmt::print(stderr, "ppfxt: {}\n", e.what());
+      fmt::print(stderr, "ppfxt: {}\n", printable(e.what()));
       return kBadInput;
     }
     // fmt::print throws when a write to stdout fails (the buffer filled on a full disk).
     if (std::ferror(stdout)) return finish_stdout(kDone);
-    fmt::print(stderr, "ppfxt: internal error: {}\n", e.what());
+    fmt::print(stderr, "ppfxt: internal error: {}\n", printable(e.what()));
     return kInternalError;
   }
 }

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     code = ppfxt::app::exit_code_of(e) == kBadInput ? kBadInput : kInternalError;
     fmt::print(stderr, "ppfxt-mpi (rank {} of {}): {}{}\n", rank, size,
-               code == kBadInput ? "" : "internal error: ", e.what());
+               code == kBadInput ? "" : "internal error: ", ppfxt::app::printable(e.what()));
     std::fflush(stderr);
     MPI_Abort(MPI_COMM_WORLD, code);
   }

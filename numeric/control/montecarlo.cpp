@@ -15,15 +15,20 @@
 #include <boost/math/special_functions/erf.hpp>
 
 #include "numeric/control/lane_simulation.hpp"
+#include "numeric/control/montecarlo_range.hpp"
 #include "numeric/engine/workers.hpp"
+#include "numeric/report/json_text.hpp"
 
 namespace ppfxt::numeric {
 
 namespace {
 
-/// Standard normal CDF and its inverse.
-double phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
-double phi_inv(double u) { return -std::sqrt(2.0) * boost::math::erfc_inv(2 * u); }
+/// The standard normal quantile, -inf at u <= 0 and +inf at u >= 1 (erfc_inv throws there).
+double phi_inv(double u) {
+  if (!(u > 0)) return -std::numeric_limits<double>::infinity();
+  if (!(u < 1)) return std::numeric_limits<double>::infinity();
+  return -std::sqrt(2.0) * boost::math::erfc_inv(2 * u);
+}
 
 /// Draws one quantity from its own stream, or keeps `nominal`.
 double drawn(const std::optional<ParamRange>& r, double nominal, std::uint64_t seed,
@@ -44,6 +49,11 @@ nlohmann::json opt_json(const std::optional<double>& v) {
 }
 std::optional<double> opt_of(const nlohmann::json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
+}
+/// A record's magnitude (int u1^2, peak |u1|: always there, >= 0): null is one beyond double,
+/// written so because JSON has no infinity.
+double magnitude_of(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
 }
 
 /// A model law's axioms (ModelLaw::check_axioms) at run `index`'s drawn e1(0) = e0;
@@ -112,17 +122,57 @@ void check_model_axioms_of_draws(const Scenario& sc, const std::vector<const Run
   }
 }
 
+/// The law of `law` at the drawn start of run `index` (its x1(0), x2(0); the scenario's own start
+/// is checked by check_law_start): DrawnRunError naming the run, the draw and the range to
+/// narrow where the law fails at t = 0.
+void check_start_of_draw(const Scenario& sc, const RunSpec& law, const MonteCarloDraw& d,
+                         std::uint64_t seed) {
+  if (law.kind == LawKind::cfb) return;  // its start is never refused
+  const RunSpec spec = run_spec_for(sc, law, d);
+  const std::optional<std::string> why = law_start_failure(spec, d.x1_0, d.x2_0);
+  if (!why) return;
+  // The drawn coordinate to blame: the one whose nominal value lets the law start.
+  const char* key = "x1 and montecarlo.x2";
+  if (!law_start_failure(run_spec_for(sc, law,
+                                      [&] {
+                                        MonteCarloDraw n = d;
+                                        n.x2_0 = sc.x2_0;
+                                        return n;
+                                      }()),
+                         d.x1_0, sc.x2_0)) {
+    key = "x2";
+  } else if (!law_start_failure(run_spec_for(sc, law,
+                                             [&] {
+                                               MonteCarloDraw n = d;
+                                               n.x1_0 = sc.x1_0;
+                                               return n;
+                                             }()),
+                                sc.x1_0, d.x2_0)) {
+    key = "x1";
+  }
+  throw DrawnRunError(fmt::format(
+      "montecarlo run {} (seed {}) draws x1(0) = {:.17g}, x2(0) = {:.17g}, where the law of run "
+      "{} fails at t = 0 ({}): narrow montecarlo.{}",
+      d.index, seed, d.x1_0, d.x2_0, law.name, *why, key));
+}
+
 }  // namespace
 
 double draw_value(const ParamRange& r, SampleStream& s) {
   switch (r.dist) {
     case Distribution::uniform:
+      if (!std::isfinite(r.hi - r.lo)) {  // a range wider than double: the same point, weighted
+        const double u = s.uniform01();
+        return std::clamp(r.lo * (1 - u) + r.hi * u, r.lo, r.hi);
+      }
       return s.uniform(r.lo, r.hi);
     case Distribution::log_uniform:
-      return std::exp(s.uniform(std::log(r.lo), std::log(r.hi)));
+      return std::clamp(std::exp(s.uniform(std::log(r.lo), std::log(r.hi))), r.lo, r.hi);
     case Distribution::normal: {
-      const double a = phi((r.lo - r.mean) / r.sd), b = phi((r.hi - r.mean) / r.sd);
-      const double x = r.mean + r.sd * phi_inv(a + (b - a) * s.uniform01());
+      // numeric/control/montecarlo_range.hpp: mirrored above the mean, so Phi is in its tail.
+      const NormalInterval n = normal_interval(r);
+      const double z = phi_inv(n.a + (n.b - n.a) * s.uniform01());
+      const double x = r.mean + r.sd * (n.mirrored ? -z : z);
       return std::clamp(x, r.lo, r.hi);  // the inverse CDF may round a hair past an end
     }
   }
@@ -216,6 +266,7 @@ Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64
   for (const RunSpec* l : campaign_laws(sc)) {
     out.runs.push_back(run_spec_for(sc, *l, d));
     check_model_axioms_of_draw(*l, out.runs.back(), seed, index);
+    check_start_of_draw(sc, *l, d, seed);
   }
   out.figures.clear();
   for (const auto& f : sc.figures) {
@@ -250,6 +301,10 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
   }
   check_model_axioms_of_draws(sc, laws, jobs, o);
+  if (sc.montecarlo->x1 || sc.montecarlo->x2) {  // else every run starts as the scenario does
+    for (const Job& j : jobs)
+      check_start_of_draw(sc, *laws[j.law], draw_run(sc, o.seed, j.index), o.seed);
+  }
   // Tasks: up to lane_width runs of one law, stepped together (lane_simulation.hpp); a run's
   // result does not depend on the runs it is grouped with, so neither do the records. Block-major
   // (the laws of one block of runs one after the other), so the block's noise tables, drawn once
@@ -352,6 +407,7 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
       rec.index = jobs[group[k]].index;
       rec.law = law.name;
       rec.in_funnel = m.completed && !m.funnel_exit && !m.law_failure;
+      rec.stopped_non_finite = m.stopped_non_finite();
       if (m.funnel_exit) {
         rec.exit_time = m.funnel_exit->t;
       } else if (m.law_failure) {
@@ -359,7 +415,7 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
       }
       rec.integral_u1_sq = m.integral_u1_sq;
       rec.peak_abs_u1 = m.peak_abs_u1;
-      rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
+      if (m.after_Ts) rec.max_abs_e1_after_Ts = m.max_abs_e1_after_Ts;
       rec.t_enter_residual = m.t_enter_residual;
       rec.draw = draws[k];
       {
@@ -389,6 +445,8 @@ double quantile(std::vector<double>& v, double q) {
   const double h = (static_cast<double>(v.size()) - 1) * q;
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  // On an order statistic itself, that one (0 times an infinite difference would be NaN).
+  if (h == static_cast<double>(lo)) return v[lo];
   return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
@@ -398,12 +456,13 @@ nlohmann::json summary_json(const MonteCarloResult& r) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& law : r.laws) {
     std::vector<double> cost, peak, e1, entry;
-    std::uint64_t n = 0, inside = 0, never_entered = 0;
+    std::uint64_t n = 0, inside = 0, never_entered = 0, stopped = 0;
     const MonteCarloRecord* worst = nullptr;
     auto worse = [](const MonteCarloRecord& a, const MonteCarloRecord& b) {
       if (a.exit_time.has_value() != b.exit_time.has_value()) return a.exit_time.has_value();
       if (a.exit_time) return *a.exit_time < *b.exit_time;
-      return a.max_abs_e1_after_Ts > b.max_abs_e1_after_Ts;
+      const double lowest = -std::numeric_limits<double>::infinity();  // none: the least
+      return a.max_abs_e1_after_Ts.value_or(lowest) > b.max_abs_e1_after_Ts.value_or(lowest);
     };
     for (const auto& rec : r.records) {
       if (rec.law != law) continue;
@@ -411,7 +470,8 @@ nlohmann::json summary_json(const MonteCarloResult& r) {
       inside += rec.in_funnel ? 1 : 0;
       cost.push_back(rec.integral_u1_sq);
       peak.push_back(rec.peak_abs_u1);
-      e1.push_back(rec.max_abs_e1_after_Ts);
+      if (rec.max_abs_e1_after_Ts) e1.push_back(*rec.max_abs_e1_after_Ts);
+      stopped += rec.stopped_non_finite ? 1 : 0;
       if (rec.t_enter_residual)
         entry.push_back(*rec.t_enter_residual);
       else
@@ -433,14 +493,18 @@ nlohmann::json summary_json(const MonteCarloResult& r) {
     add("peak_abs_u1", peak);
     add("max_abs_e1_after_Ts", e1);
     add("t_enter_residual", entry);
-    out.push_back({{"name", law},
-                   {"runs", n},
-                   {"in_funnel", inside},
-                   {"fraction", static_cast<double>(inside) / static_cast<double>(n)},
-                   {"clopper_pearson_95", {lo, hi}},
-                   {"never_entered_residual", never_entered},
-                   {"quantiles", q},
-                   {"worst_run", worst->index}});
+    nlohmann::json law_summary{{"name", law},
+                               {"runs", n},
+                               {"in_funnel", inside},
+                               {"fraction", static_cast<double>(inside) / static_cast<double>(n)},
+                               {"clopper_pearson_95", {lo, hi}},
+                               {"never_entered_residual", never_entered},
+                               {"stopped_non_finite", stopped},
+                               {"quantiles", q},
+                               {"worst_run", worst->index}};
+    // A quantile beyond double (a cost that overflowed) is null, as one over no value is: named.
+    law_summary["non_finite"] = null_non_finite(law_summary);
+    out.push_back(std::move(law_summary));
   }
   return out;
 }
@@ -455,7 +519,8 @@ nlohmann::json to_json(const MonteCarloResult& r) {
                     {"exit_time", opt_json(rec.exit_time)},
                     {"integral_u1_sq", rec.integral_u1_sq},
                     {"peak_abs_u1", rec.peak_abs_u1},
-                    {"max_abs_e1_after_Ts", rec.max_abs_e1_after_Ts},
+                    {"stopped_non_finite", rec.stopped_non_finite},
+                    {"max_abs_e1_after_Ts", opt_json(rec.max_abs_e1_after_Ts)},
                     {"t_enter_residual", opt_json(rec.t_enter_residual)},
                     {"draw",
                      {{"J_alpha", d.plant.J_alpha},
@@ -484,9 +549,10 @@ MonteCarloResult from_json(const nlohmann::json& j) {
     rec.law = x.at("law").get<std::string>();
     rec.in_funnel = x.at("in_funnel").get<bool>();
     rec.exit_time = opt_of(x.at("exit_time"));
-    rec.integral_u1_sq = x.at("integral_u1_sq").get<double>();
-    rec.peak_abs_u1 = x.at("peak_abs_u1").get<double>();
-    rec.max_abs_e1_after_Ts = x.at("max_abs_e1_after_Ts").get<double>();
+    rec.integral_u1_sq = magnitude_of(x.at("integral_u1_sq"));
+    rec.peak_abs_u1 = magnitude_of(x.at("peak_abs_u1"));
+    rec.max_abs_e1_after_Ts = opt_of(x.at("max_abs_e1_after_Ts"));
+    rec.stopped_non_finite = x.at("stopped_non_finite").get<bool>();
     rec.t_enter_residual = opt_of(x.at("t_enter_residual"));
     const auto& d = x.at("draw");
     rec.draw.index = rec.index;

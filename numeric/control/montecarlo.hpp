@@ -61,8 +61,12 @@ struct MonteCarloRecord {
   std::uint64_t index = 0;
   std::string law;
   bool in_funnel = false;  ///< reached the horizon and e1 never left (K_l, K_u)
+  /// The run stopped where its law had no finite value (RunMetrics::stopped_non_finite): not in
+  /// the funnel, but not shown to leave it either.
+  bool stopped_non_finite = false;
   std::optional<double> exit_time;
-  double integral_u1_sq = 0, peak_abs_u1 = 0, max_abs_e1_after_Ts = 0;
+  double integral_u1_sq = 0, peak_abs_u1 = 0;
+  std::optional<double> max_abs_e1_after_Ts;  ///< none when the run ended before Ts
   std::optional<double> t_enter_residual;
   MonteCarloDraw draw;
 };
@@ -102,8 +106,9 @@ struct DrawnRunError : std::invalid_argument {
 };
 
 /// Runs the campaign's owned runs (every law each). A model law's axioms
-/// (ModelLaw::check_axioms) are checked at every distinct drawn e1(0) first, before any run:
-/// DrawnRunError for the lowest run index where one fails.
+/// (ModelLaw::check_axioms) are checked at every distinct drawn e1(0) first, and every law's
+/// start at every drawn x1(0), x2(0) (law_start_failure), before any run: DrawnRunError for the
+/// lowest run index where one fails.
 MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o);
 
 /// The scenario of run `index` of the campaign: the drawn plant, initial state and noise, the
@@ -125,8 +130,9 @@ std::pair<double, double> clopper_pearson_95(std::uint64_t k, std::uint64_t n);
 double quantile(std::vector<double>& v, double q);
 
 /// The summary per law ({"name", "runs", "in_funnel", "fraction", "clopper_pearson_95",
-/// "quantiles": {...}, "worst_run"}); the worst run is the one that left the funnel earliest,
-/// else the one with the largest max |e1| after Ts.
+/// "stopped_non_finite", "quantiles": {...}, "worst_run"}); the worst run is the one that left
+/// the funnel earliest, else the one with the largest max |e1| after Ts. A quantile over no value
+/// (no run reached Ts) is null.
 nlohmann::json summary_json(const MonteCarloResult& r);
 
 /// Everything: {"summary", "records", "envelopes"}; read back by from_json to merge shards.

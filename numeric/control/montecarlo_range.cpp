@@ -1,6 +1,8 @@
 #include "numeric/control/montecarlo_range.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <fmt/core.h>
 
@@ -41,6 +43,23 @@ std::string x1_range_funnel_problem(const ParamRange& x1, double x1d0,
     }
   }
   return {};
+}
+
+NormalInterval normal_interval(const ParamRange& r) {
+  const auto phi = [](double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); };
+  const double alpha = (r.lo - r.mean) / r.sd, beta = (r.hi - r.mean) / r.sd;
+  if (alpha > 0) return {phi(-beta), phi(-alpha), true};
+  return {phi(alpha), phi(beta), false};
+}
+
+std::string normal_range_problem(const ParamRange& r) {
+  const NormalInterval n = normal_interval(r);
+  if (n.b - n.a >= std::numeric_limits<double>::min()) return "";
+  return fmt::format(
+      "the normal (mean {:.9g}, sd {:.9g}) puts a mass of {:.3g} on [lo, hi] = [{:.9g}, {:.9g}], "
+      "below the least normal double {:.3g}: its truncation to [lo, hi] cannot be drawn (move "
+      "the mean within about 37 sd of the range, or draw it uniform)",
+      r.mean, r.sd, n.b - n.a, r.lo, r.hi, std::numeric_limits<double>::min());
 }
 
 }  // namespace ppfxt::numeric

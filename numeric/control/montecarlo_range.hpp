@@ -10,6 +10,11 @@
 // same holds for K_l(0) < e1(0) < K_u(0) (both differences are constants, -Delta and Delta_bar).
 // The paper's constraint: e1(0) inside the funnel, K_l(0) < e1(0) < K_u(0), and K_l < K_u on
 // [0, Ts) ((21)-(28); the paper states the first only).
+//
+// And the truncated normal of a range, drawn by the inverse CDF: x = mean + sd Phi^-1(u), u
+// uniform on [Phi(alpha), Phi(beta)], alpha = (lo - mean)/sd, beta = (hi - mean)/sd. A range above
+// the mean (alpha > 0) is drawn mirrored, -x from [-hi, -lo], so that Phi is evaluated in its
+// lower tail, where erfc gives it to full relative precision (1 - Phi(alpha) would round to 0).
 #pragma once
 
 #include <string>
@@ -28,5 +33,18 @@ namespace ppfxt::numeric {
 std::string x1_range_funnel_problem(const ParamRange& x1, double x1d0,
                                     const std::vector<RunSpec>& runs,
                                     const std::vector<std::string>& campaign);
+
+/// The normal CDF interval [Phi(alpha), Phi(beta)] a truncated normal draws u from, mirrored
+/// (`mirrored` set: the draw is mean - sd Phi^-1(u)) when the range is above the mean.
+struct NormalInterval {
+  double a = 0, b = 0;
+  bool mirrored = false;
+};
+NormalInterval normal_interval(const ParamRange& r);
+
+/// Why the truncated normal of `r` cannot be drawn in double: its mass on [lo, hi] is below the
+/// least normal double (the range is more than about 37 sd from the mean), so Phi(alpha) and
+/// Phi(beta) do not tell the range's points apart. Empty when it can.
+std::string normal_range_problem(const ParamRange& r);
 
 }  // namespace ppfxt::numeric

@@ -1,9 +1,12 @@
 #include "numeric/control/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -21,6 +24,18 @@ namespace ppfxt::numeric {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Most steps a run may take (horizon / step): a scalar RK4 step of the proposed law takes about
+/// 1.3 us (the 15000 steps of a 1.5 s Sim II run in 0.02 s), so 10^10 steps are about 4 hours
+/// of one core per run; the step index and t_i = i h stay exact far beyond (2^53).
+constexpr double kMaxSteps = 1e10;
+
+/// Longest exact ratio text ("3/5"): two 63-bit integers take 39 characters; the bound comes
+/// before std::regex, which recurses per character and overflows the stack near 10^5.
+constexpr std::size_t kMaxRatioText = 100;
+/// Longest [[run]] name: it names DIR/<name>.csv, and a file name has at most 255 bytes (NAME_MAX)
+/// with room for ".csv" and the staging folder's temporary suffixes.
+constexpr std::size_t kMaxRunName = 200;
 
 /// An admissible interval for a number, with the reason (equation) it comes from.
 struct Range {
@@ -46,13 +61,19 @@ Range nonneg(const char* why) { return Range{0, kInf, false, false, why}; }
 /// Reads the keys of one TOML table, remembering which were used; finish() rejects the rest.
 class Section {
  public:
+  /// `lines`, if set, receives the line of every key read ("section.key" -> line).
   Section(const toml::table* t, std::string name, const std::string& src, bool required,
-          long line_of_table)
-      : t_(t), name_(std::move(name)), src_(src), required_(required), line_(line_of_table) {}
+          long line_of_table, std::map<std::string, long>* lines = nullptr)
+      : t_(t),
+        name_(std::move(name)),
+        src_(src),
+        required_(required),
+        line_(line_of_table),
+        lines_(lines) {}
 
   [[noreturn]] void fail(long line, const std::string& key, const std::string& what) const {
-    throw std::invalid_argument(
-        fmt::format("{}:{}: {}{}{}: {}", src_, line, name_, key.empty() ? "" : ".", key, what));
+    throw std::invalid_argument(fmt::format("{}:{}: {}{}{}: {}", src_, line, name_,
+                                            key.empty() || name_.empty() ? "" : ".", key, what));
   }
 
   const toml::node* get(const char* key) {
@@ -62,7 +83,9 @@ class Section {
   }
   const toml::node* get_optional(const char* key) {
     used_.insert(key);
-    return t_ == nullptr ? nullptr : t_->get(key);
+    const toml::node* n = t_ == nullptr ? nullptr : t_->get(key);
+    if (n != nullptr && lines_ != nullptr) (*lines_)[name_ + "." + key] = line_of(n);
+    return n;
   }
   static long line_of(const toml::node* n) { return static_cast<long>(n->source().begin.line); }
 
@@ -127,6 +150,11 @@ class Section {
       if (*i <= 0) fail(line_of(n), key, "must be > 0");
       v = lemmas::Ratio::make(*i, 1);
     } else if (auto s = n->value_exact<std::string>()) {
+      if (s->size() > kMaxRatioText) {  // std::regex recurses per character: bound the text
+        fail(line_of(n), key,
+             fmt::format("'{}...' has {} characters, above the {} an exact ratio may have",
+                         s->substr(0, 20), s->size(), kMaxRatioText));
+      }
       static const std::regex re(R"(^\s*(\d+)\s*/\s*(\d+)\s*$|^\s*(\d+)\s*$)");
       std::smatch m;
       if (!std::regex_match(*s, m, re)) {
@@ -169,6 +197,7 @@ class Section {
   const std::string& src_;
   bool required_;
   long line_;
+  std::map<std::string, long>* lines_;
   std::set<std::string> used_;
 };
 
@@ -296,6 +325,9 @@ void read_range(Section& mc, const std::string& source, const char* key, const R
   if (r.dist == Distribution::normal) {
     s.num("mean", r.mean, kAny);
     s.num("sd", r.sd, positive("standard deviation > 0"));
+    if (const std::string why = normal_range_problem(r); !why.empty()) {
+      s.fail(Section::line_of(t->get("mean")), "mean", why);
+    }
   }
   s.finish();
   dst = r;
@@ -303,7 +335,7 @@ void read_range(Section& mc, const std::string& source, const char* key, const R
 
 /// The optional [montecarlo] section (numeric/control/montecarlo_spec.hpp).
 std::optional<MonteCarloSpec> read_montecarlo(Section& top, const std::string& source,
-                                              const std::set<std::string>& run_names) {
+                                              const std::set<std::string>& run_names, double step) {
   const toml::table* t = subtable("montecarlo", top);
   if (t == nullptr) return std::nullopt;
   Section s(t, "montecarlo", source, false, line_of_table(t));
@@ -336,6 +368,12 @@ std::optional<MonteCarloSpec> read_montecarlo(Section& top, const std::string& s
   s.num("noise_x1", m.noise_x1, nonneg("noise sd >= 0"));
   s.num("noise_x2", m.noise_x2, nonneg("noise sd >= 0"));
   s.num("noise_period", m.noise_period, positive("noise hold interval > 0"));
+  if (m.noise_period > 0 && m.noise_period < step) {
+    s.fail(Section::line_of(t->get("noise_period")), "noise_period",
+           fmt::format("{} s must be >= simulation.step = {} s (the draws are held, and tabulated, "
+                       "per interval: one shorter than the step is not a sampled measurement)",
+                       m.noise_period, step));
+  }
   s.finish();
   return m;
 }
@@ -362,7 +400,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   // Every top-level table is read the same way: its keys, then a check that none is unknown.
   auto read_section = [&](const char* key, auto&& read) {
     const toml::table* t = table(key);
-    Section s(t, key, source, true, line_of_table(t));
+    Section s(t, key, source, true, line_of_table(t), &sc.key_lines);
     read(s);
     s.finish();
   };
@@ -404,6 +442,21 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     s.num("abs_tol", o.abs_tol, positive("tolerance > 0"));
     s.num("rel_tol", o.rel_tol, positive("tolerance > 0"));
     s.count("max_halvings", o.max_halvings, 0, 40);
+    const long step_line = sc.key_lines.at("simulation.step");
+    if (o.step > o.horizon) {
+      s.fail(step_line, "step",
+             fmt::format("{} must be <= simulation.horizon = {} ({}:{}; a run takes one step "
+                         "at least)",
+                         o.step, o.horizon, source, sc.key_lines.at("simulation.horizon")));
+    }
+    if (o.horizon / o.step > kMaxSteps) {
+      s.fail(
+          step_line, "step",
+          fmt::format("{} s gives horizon / step = {:.3g} steps, above the {:.0e} a run may take "
+                      "(simulation.horizon = {} s, {}:{})",
+                      o.step, o.horizon / o.step, kMaxSteps, o.horizon, source,
+                      sc.key_lines.at("simulation.horizon")));
+    }
   });
   const std::filesystem::path dir = std::filesystem::path(source).parent_path();
   LawKeys base_law;
@@ -434,10 +487,16 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       RunSpec run;
       s.text("name", run.name);
       static const std::regex safe(R"(^[A-Za-z0-9_.-]+$)");
+      if (run.name.size() > kMaxRunName) {  // before the regex, which recurses per character
+        s.fail(Section::line_of(rt->get("name")), "name",
+               fmt::format("'{}...' has {} characters, above the {} a run name may have",
+                           run.name.substr(0, 20), run.name.size(), kMaxRunName));
+      }
       if (!std::regex_match(run.name, safe) || !run_names.insert(run.name).second) {
         s.fail(Section::line_of(rt->get("name")), "name",
                "'" + run.name + "' must be unique and use only letters, digits, '_', '-', '.'");
       }
+      sc.key_lines["run." + run.name] = line_of_table(rt);
       s.text("label", run.label);
       s.choice("controller", run.kind,
                {{"proposed", LawKind::proposed},
@@ -449,12 +508,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       const toml::table* ft = subtable("funnel", s);
       long run_pf_line = 0;
       if (const toml::table* lt = subtable("law", s)) {
-        Section f(lt, "run." + run.name + ".law", source, false, line_of_table(lt));
+        Section f(lt, "run." + run.name + ".law", source, false, line_of_table(lt), &sc.key_lines);
         read_law(f, law, dir);
         f.finish();
       }
       if (ft) {
-        Section f(ft, "run." + run.name + ".funnel", source, false, line_of_table(ft));
+        Section f(ft, "run." + run.name + ".funnel", source, false, line_of_table(ft),
+                  &sc.key_lines);
         read_funnel(f, run.funnel, run_pf_line);
         if (!law.model.empty() && run_pf_line != 0) {
           f.fail(run_pf_line, "pf",
@@ -470,7 +530,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       run.model_file = law.model;
       run.model_line = law.model_line;
       if (const toml::table* ct = subtable("cfb", s)) {
-        Section f(ct, "run." + run.name + ".cfb", source, false, line_of_table(ct));
+        Section f(ct, "run." + run.name + ".cfb", source, false, line_of_table(ct), &sc.key_lines);
         read_cfb(f, run.cfb);
         f.finish();
       }
@@ -537,7 +597,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       }
     }
   }
-  sc.montecarlo = read_montecarlo(top, source, run_names);
+  sc.montecarlo = read_montecarlo(top, source, run_names, sc.sim.step);
   if (sc.montecarlo && sc.montecarlo->x1) {
     const std::string why = x1_range_funnel_problem(*sc.montecarlo->x1, sc.reference.value(0.0),
                                                     sc.runs, sc.montecarlo->runs);
@@ -557,6 +617,169 @@ Scenario load_scenario(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scenario(ss.str(), path.string());
+}
+
+namespace {
+
+/// One input of the law at t = 0 that check_law_start sets to a value of order one (`probe`: 1
+/// for a positive parameter, 0 for a signed one) to see whether it alone makes the start fail.
+struct StartInput {
+  const char* section;
+  const char* key;
+  double probe;
+  std::function<double&(RunSpec&, double& x2)> field;
+  /// The same field elsewhere in RunSpec, kept equal (the funnel in the run and in its law).
+  std::function<double&(RunSpec&)> twin;
+};
+
+std::vector<StartInput> start_inputs() {
+  std::vector<StartInput> in;
+  const auto law = [&](const char* key, double probe, auto member) {
+    in.push_back({"law", key, probe,
+                  [member](RunSpec& r, double&) -> double& { return r.proposed.*member; },
+                  nullptr});
+  };
+  in.push_back({"initial", "x2", 0, [](RunSpec&, double& x2) -> double& { return x2; }, nullptr});
+  for (const auto& [key, member] :
+       {std::pair{"amplitude", &Reference::amplitude}, std::pair{"omega", &Reference::omega},
+        std::pair{"phase", &Reference::phase}}) {
+    in.push_back({"reference", key, 0,
+                  [member](RunSpec& r, double&) -> double& { return r.proposed.reference.*member; },
+                  nullptr});
+  }
+  constexpr auto pf_fields = lemmas::pf_members<lemmas::PfParams<double>>();
+  for (std::size_t i = 0; i < lemmas::kPfParameters.size(); ++i) {
+    const lemmas::Parameter& q = lemmas::kPfParameters[i];
+    if (q.toml_key.empty()) continue;
+    const auto member = pf_fields[i];
+    in.push_back({"funnel", q.toml_key.data(), 1,
+                  [member](RunSpec& r, double&) -> double& { return r.funnel.params.*member; },
+                  [member](RunSpec& r) -> double& { return r.proposed.pf_params.*member; }});
+  }
+  constexpr auto ubf_fields = lemmas::ubf_members<lemmas::UbfParams<double>>();
+  for (std::size_t i = 0; i < lemmas::kUbfParameters.size(); ++i) {
+    const lemmas::Parameter& q = lemmas::kUbfParameters[i];
+    if (q.rule == lemmas::Rule::odd_ratio) continue;  // m, n: exact ratios, not probed
+    const auto member = ubf_fields[i];
+    in.push_back(
+        {"law", q.toml_key.data(), 1,
+         [member](RunSpec& r, double&) -> double& { return r.proposed.ubf_params.*member; },
+         nullptr});
+  }
+  law("k11", 1, &ProposedLawParams::k11);
+  law("k12", 1, &ProposedLawParams::k12);
+  law("k21", 1, &ProposedLawParams::k21);
+  law("k22", 1, &ProposedLawParams::k22);
+  law("delta1", 1, &ProposedLawParams::delta1);
+  law("epsilon1", 1, &ProposedLawParams::epsilon1);
+  law("delta2", 1, &ProposedLawParams::delta2);
+  law("epsilon2", 1, &ProposedLawParams::epsilon2);
+  law("lambda1", 1, &ProposedLawParams::lambda1);
+  law("lambda2", 1, &ProposedLawParams::lambda2);
+  law("lambda3", 1, &ProposedLawParams::lambda3);
+  law("omega_hat_0", 0, &ProposedLawParams::omega_hat_0);
+  law("k1f", 1, &ProposedLawParams::k1f);
+  law("k2f", 1, &ProposedLawParams::k2f);
+  law("mu_f", 1, &ProposedLawParams::mu_f);
+  law("zeta1_0", 0, &ProposedLawParams::zeta1_0);
+  law("zeta2_0", 0, &ProposedLawParams::zeta2_0);
+  for (const auto& [key, member] :
+       {std::pair{"J_alpha", &PlantParams::J_alpha}, std::pair{"L_a", &PlantParams::L_a},
+        std::pair{"g", &PlantParams::g}}) {
+    in.push_back({"plant", key, 1,
+                  [member](RunSpec& r, double&) -> double& { return r.proposed.model.*member; },
+                  nullptr});
+  }
+  return in;
+}
+
+}  // namespace
+
+std::optional<std::string> law_start_failure(const RunSpec& run, double x1_0, double x2_0) {
+  try {
+    (void)initial_closed_loop_state(make_law(run), x1_0, x2_0);
+    return std::nullopt;
+  } catch (const std::domain_error& e) {
+    return std::string(e.what());
+  }
+}
+
+void check_law_start(const Scenario& sc) {
+  for (const auto& run : sc.runs) {
+    if (run.kind == LawKind::cfb) continue;  // its start is never refused (cfb_controller.hpp)
+    std::optional<std::string> why;
+    try {
+      why = law_start_failure(run, sc.x1_0, sc.x2_0);
+    } catch (const std::invalid_argument&) {
+      continue;  // a law that cannot be made: make_law's own message names the parameter
+    }
+    if (!why) continue;
+    // The inputs that, each alone set to a value of order one, let the law start.
+    struct Culprit {
+      std::string name;
+      long line;
+      double value, probe;
+      const char* key;
+    };
+    std::vector<Culprit> culprits;
+    for (const StartInput& in : start_inputs()) {
+      RunSpec probe = run;
+      double x2 = sc.x2_0;
+      double& field = in.field(probe, x2);
+      const double value = field;
+      if (value == in.probe) continue;
+      field = in.probe;
+      if (in.twin) in.twin(probe) = in.probe;
+      // e1(0) = x1(0) - x1d(0) of the funnel follows the reference.
+      probe.funnel.params.e0 = probe.proposed.pf_params.e0 =
+          sc.x1_0 - probe.proposed.reference.value(0.0);
+      std::optional<std::string> still;
+      try {
+        still = law_start_failure(probe, sc.x1_0, x2);
+      } catch (const std::invalid_argument&) {
+        continue;  // the probe value is not a law of the paper
+      }
+      if (still) continue;
+      std::string name = "run." + run.name + "." + in.section + "." + in.key;
+      auto at = sc.key_lines.find(name);
+      if (at == sc.key_lines.end())
+        at = sc.key_lines.find(name = std::string(in.section) + "." + in.key);
+      culprits.push_back(
+          {name, at == sc.key_lines.end() ? 0 : at->second, value, in.probe, in.key});
+    }
+    // The most extreme value first (its decimal exponent farthest from 0): with omega = 1e300,
+    // amplitude = 0 lets the law start too, but omega is what the user mistyped.
+    const auto extremeness = [](double v) {
+      return v == 0 ? 0.0 : std::fabs(std::log10(std::fabs(v)));
+    };
+    std::stable_sort(culprits.begin(), culprits.end(), [&](const Culprit& a, const Culprit& b) {
+      return extremeness(a.value) > extremeness(b.value);
+    });
+    std::string text;
+    long first_line = 0;
+    for (const Culprit& c : culprits) {
+      if (text.empty()) {
+        first_line = c.line;
+        text = fmt::format(
+            "{}: = {} makes the law (32)-(37) of run '{}' fail at t = 0 ({}); with "
+            "{} = {} it starts",
+            c.name, c.value, run.name, *why, c.key, c.probe);
+      } else {
+        text += fmt::format("; so it does with {} = {} (line {}, now {})", c.name, c.probe, c.line,
+                            c.value);
+      }
+    }
+    if (culprits.empty()) {
+      const auto at = sc.key_lines.find("run." + run.name);
+      first_line = at == sc.key_lines.end() ? 1 : at->second;
+      text = fmt::format(
+          "run.{}: the law (32)-(37) fails at t = 0 ({}) at x1(0) = {}, x2(0) = {}, and no single "
+          "input of [initial], [reference], [funnel], [law] or [plant] set to 0 or 1 lets it "
+          "start: scale the inputs down together",
+          run.name, *why, sc.x1_0, sc.x2_0);
+    }
+    throw std::invalid_argument(fmt::format("{}:{}: {}", sc.source, first_line, text));
+  }
 }
 
 Law make_law(const RunSpec& run) {

@@ -44,6 +44,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -92,6 +93,9 @@ struct Scenario {
   std::vector<RunSpec> runs;
   std::vector<FigureSpec> figures;
   std::optional<MonteCarloSpec> montecarlo;  ///< [montecarlo], for `ppfxt montecarlo`
+  /// The line of every key read from [plant] ... [cfb] ("law.c1") and from the runs' own tables
+  /// ("run.<name>.law.c1"), for messages about them after parsing.
+  std::map<std::string, long> key_lines;
 };
 
 /// Parses scenario text; `source` names it in error messages.
@@ -106,5 +110,17 @@ inline std::string ratio_text(const lemmas::Ratio& r) {
 
 /// The law of one run (constructs and validates the controller).
 Law make_law(const RunSpec& run);
+
+/// Why the law of `run` cannot start at (x1_0, x2_0) (its initial_state throws std::domain_error:
+/// not finite at t = 0, or e1(0) outside the funnel), or none; std::invalid_argument where
+/// make_law throws.
+std::optional<std::string> law_start_failure(const RunSpec& run, double x1_0, double x2_0);
+
+/// Checks that the law of every run of the proposed law starts at t = 0 (after the model laws are
+/// bound, app/model_scenario.hpp). Where one does not: std::invalid_argument with
+/// "FILE:LINE: section.key: = V makes the law ... fail at t = 0 ...", naming each input that, set
+/// alone to a value of order one (1 for a positive parameter, 0 for a signed one), lets it start
+/// (the first one's line), or the run's [[run]] line when no single input does.
+void check_law_start(const Scenario& sc);
 
 }  // namespace ppfxt::numeric

@@ -15,6 +15,7 @@
 
 #include "numeric/engine/workers.hpp"
 #include "numeric/report/gnuplot.hpp"
+#include "numeric/report/json_text.hpp"
 
 namespace ppfxt::numeric {
 
@@ -85,6 +86,8 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads, std::atomic<do
 
 nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, double seconds) {
   const auto& m = result.metrics;
+  // A statistic over the points after Ts: null when there is none (the run ended before Ts).
+  const auto after_Ts = [&](double v) { return m.after_Ts ? nlohmann::json(v) : nlohmann::json(); };
   nlohmann::json j{{"name", spec.name},
                    {"label", spec.label},
                    {"controller", controller_name(spec.kind)},
@@ -97,9 +100,10 @@ nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, do
                    {"funnel_left", m.funnel_exit.has_value()},
                    {"funnel_exit", exit_json(m.funnel_exit)},
                    {"law_failure", exit_json(m.law_failure)},
-                   {"max_abs_e1_after_Ts", m.max_abs_e1_after_Ts},
-                   {"min_e1_after_Ts", m.min_e1_after_Ts},
-                   {"max_e1_after_Ts", m.max_e1_after_Ts},
+                   {"stopped_non_finite", m.stopped_non_finite()},
+                   {"max_abs_e1_after_Ts", after_Ts(m.max_abs_e1_after_Ts)},
+                   {"min_e1_after_Ts", after_Ts(m.min_e1_after_Ts)},
+                   {"max_e1_after_Ts", after_Ts(m.max_e1_after_Ts)},
                    {"max_e1", m.max_e1},
                    {"overshoot", m.overshoot},
                    {"integral_u1_sq", m.integral_u1_sq},
@@ -126,6 +130,9 @@ nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, do
     j["c2"] = spec.proposed.ubf_params.c2;
     j["z2_reading"] = spec.proposed.z2 == Z2Reading::z1 ? "z1" : "w1";
   }
+  // JSON has no infinity: a number beyond double is written null, as an absent one is, and
+  // named in "non_finite" so the two nulls are told apart.
+  j["non_finite"] = null_non_finite(j);
   if (spec.funnel.model) {  // law.model: the model file's funnel (and barrier)
     j["pf"] = "model " + spec.funnel.model->kernel->name;
     j["model_file"] = spec.model_file;

@@ -56,7 +56,10 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads = 0,
                             std::atomic<double>* time_reached = nullptr,
                             LaneIsa lanes = LaneIsa::off);
 
-/// The metrics of one run (keys documented in README.md, "ppfxt simulate").
+/// The metrics of one run (keys documented in README.md, "ppfxt simulate"). null is a value
+/// that is not there: a statistic after Ts of a run that ended before Ts, or a number beyond
+/// double (JSON has no infinity), whose key is then listed in "non_finite".
+/// "stopped_non_finite": the run stopped where its law had no finite value (RunMetrics).
 nlohmann::json run_summary_json(const RunSpec& spec, const RunResult& result, double seconds);
 /// {"scenario", "source", "runs": [...], "seconds"}.
 nlohmann::json scenario_summary_json(const Scenario& sc, const ScenarioResult& res);

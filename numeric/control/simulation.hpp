@@ -100,9 +100,12 @@ struct FunnelExit {
 };
 
 struct RunMetrics {
-  bool completed = true;                   ///< reached the horizon
-  std::optional<FunnelExit> funnel_exit;   ///< first time e1 left (K_l, K_u) (any law)
-  std::optional<FunnelExit> law_failure;   ///< the run stopped: the law could not be evaluated
+  bool completed = true;                  ///< reached the horizon
+  std::optional<FunnelExit> funnel_exit;  ///< first time e1 left (K_l, K_u) (any law)
+  std::optional<FunnelExit> law_failure;  ///< the run stopped: the law could not be evaluated
+  /// Some accepted step point has t >= Ts: else the three statistics below are over no point
+  /// (the horizon, or the run, ended before Ts) and have no value (0 here, absent in reports).
+  bool after_Ts = false;
   double max_abs_e1_after_Ts = 0;          ///< max |e1| over t >= Ts [rad]
   double min_e1_after_Ts = 0;              ///< min e1 over t >= Ts [rad]
   double max_e1_after_Ts = 0;              ///< max e1 over t >= Ts [rad]
@@ -115,6 +118,13 @@ struct RunMetrics {
          max_abs_zeta2 = 0, max_abs_x2f = 0;  ///< boundedness of the signals
   double t_end = 0;
   std::uint64_t steps = 0, rhs_calls = 0, halvings = 0;
+
+  /// The run stopped before its horizon where the law (or the integrator's error control) had
+  /// no finite value: law_failure with cause "non_finite". Not a result of the closed loop (as
+  /// leaving the funnel is): the metrics cover [0, t_end] only.
+  bool stopped_non_finite() const noexcept {
+    return law_failure && law_failure->cause == "non_finite";
+  }
 };
 
 struct RunResult {

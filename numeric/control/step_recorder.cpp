@@ -46,6 +46,7 @@ bool StepRecorder::add(double t, double x1d, double x1, double x2, double cost, 
     m.min_e1_after_Ts = after_Ts_ ? std::min(m.min_e1_after_Ts, row.e1) : row.e1;
     m.max_e1_after_Ts = after_Ts_ ? std::max(m.max_e1_after_Ts, row.e1) : row.e1;
     after_Ts_ = true;
+    m.after_Ts = true;
   }
   m.max_e1 = steps_ == 0 ? row.e1 : std::max(m.max_e1, row.e1);
   m.overshoot = std::max(0.0, m.max_e1 - funnel_.params.einf_u);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -48,9 +49,14 @@ std::string range_bound(const std::optional<double>& v) {
   return v ? fmt::format("{:.17g}", *v) : std::string("*");
 }
 
-/// A value can be drawn on this axis: finite, and positive on a log axis.
+/// gnuplot reads a number of larger magnitude as undefined (its VERYLARGE, DBL_MAX / 2), and
+/// stops on a plot whose points are all undefined.
+constexpr double kGnuplotLargest = std::numeric_limits<double>::max() / 2;
+
+/// A value can be drawn on this axis: finite, of a magnitude gnuplot reads, and positive on a
+/// log axis.
 bool drawable(double v, const PlotAxis& axis) {
-  return std::isfinite(v) && (!axis.log_scale || v > 0);
+  return std::isfinite(v) && std::fabs(v) < kGnuplotLargest && (!axis.log_scale || v > 0);
 }
 
 std::string style_clause(const PlotSeries& s) {
@@ -158,6 +164,22 @@ void stop_running_gnuplot() noexcept {
   }
 }
 
+bool has_drawable_point(const Figure& figure) {
+  for (const auto& b : figure.bands) {
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+      if (drawable(b.x[i], figure.x) && drawable(b.lower[i], figure.y) &&
+          drawable(b.upper[i], figure.y))
+        return true;
+    }
+  }
+  for (const auto& s : figure.series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (drawable(s.x[i], figure.x) && drawable(s.y[i], figure.y)) return true;
+    }
+  }
+  return false;
+}
+
 bool gnuplot_available() {
   const std::string exe = gnuplot_path();
   return !exe.empty() && ::access(exe.c_str(), X_OK) == 0;
@@ -181,52 +203,61 @@ void render_png(const Figure& figure, const fs::path& png) {
   const fs::path tmp_png = dir / (stem + ".png");
   temp.paths = {data, script, log, tmp_png};
 
-  // Data: one gnuplot index block per band and per series (blocks separated by two blank lines);
-  // a single blank line breaks a line where a value cannot be drawn.
+  // Data: one gnuplot index block per band and per series that has a drawable point (blocks
+  // separated by two blank lines); a single blank line breaks a line where a value cannot be
+  // drawn. gnuplot counts blocks by blank lines, so a block never starts with one, never holds two
+  // in a row, and a band or series with nothing drawable (e.g. every value undefined) has no block
+  // and is left out of the plot: gnuplot would otherwise stop with "all points undefined".
   std::ostringstream dat;
   std::vector<std::string> plots;
   int block = 0;
-  const auto end_block = [&] { dat << "\n\n"; };
-  for (const auto& b : figure.bands) {
+  /// The rows of one block, with at most one blank line between two rows.
+  struct Block {
+    std::string text;
     std::size_t rows = 0;
+    bool broken = false;  ///< a point since the last row could not be drawn
+    void row(const std::string& r) {
+      if (broken && rows > 0) text += '\n';
+      text += r;
+      ++rows;
+      broken = false;
+    }
+    void gap() { broken = true; }
+  };
+  for (const auto& b : figure.bands) {
+    Block k;
     for (std::size_t i = 0; i < b.x.size(); ++i) {
       if (drawable(b.x[i], figure.x) && drawable(b.lower[i], figure.y) &&
           drawable(b.upper[i], figure.y)) {
-        dat << fmt::format("{:.17g} {:.17g} {:.17g}\n", b.x[i], b.lower[i], b.upper[i]);
-        ++rows;
+        k.row(fmt::format("{:.17g} {:.17g} {:.17g}\n", b.x[i], b.lower[i], b.upper[i]));
       } else {
-        dat << "\n";
+        k.gap();
       }
     }
-    end_block();
-    if (rows > 0) {
-      const std::string src = fmt::format("{} index {}", quoted(data.string()), block);
-      plots.push_back(fmt::format("{} using 1:2:3 with filledcurves fs transparent solid {:g} {}",
-                                  src, b.fill_opacity, title_clause(b.title)));
-      if (b.edge_lines) {
-        plots.push_back(fmt::format("{} using 1:2 with lines lw 1 lc rgb 'gray30' notitle", src));
-        plots.push_back(fmt::format("{} using 1:3 with lines lw 1 lc rgb 'gray30' notitle", src));
-      }
+    if (k.rows == 0) continue;
+    dat << k.text << "\n\n";
+    const std::string src = fmt::format("{} index {}", quoted(data.string()), block);
+    plots.push_back(fmt::format("{} using 1:2:3 with filledcurves fs transparent solid {:g} {}",
+                                src, b.fill_opacity, title_clause(b.title)));
+    if (b.edge_lines) {
+      plots.push_back(fmt::format("{} using 1:2 with lines lw 1 lc rgb 'gray30' notitle", src));
+      plots.push_back(fmt::format("{} using 1:3 with lines lw 1 lc rgb 'gray30' notitle", src));
     }
     ++block;
   }
   for (const auto& s : figure.series) {
-    std::size_t rows = 0;
+    Block k;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (drawable(s.x[i], figure.x) && drawable(s.y[i], figure.y)) {
-        dat << fmt::format("{:.17g} {:.17g}\n", s.x[i], s.y[i]);
-        ++rows;
+        k.row(fmt::format("{:.17g} {:.17g}\n", s.x[i], s.y[i]));
       } else {
-        dat << "\n";
+        k.gap();
       }
     }
-    end_block();
-    // A series with nothing drawable (e.g. every value undefined) is left out of the plot:
-    // gnuplot would otherwise stop with "all points undefined".
-    if (rows > 0) {
-      plots.push_back(fmt::format("{} index {} using 1:2 {} {}", quoted(data.string()), block,
-                                  style_clause(s), title_clause(s.title)));
-    }
+    if (k.rows == 0) continue;
+    dat << k.text << "\n\n";
+    plots.push_back(fmt::format("{} index {} using 1:2 {} {}", quoted(data.string()), block,
+                                style_clause(s), title_clause(s.title)));
     ++block;
   }
   if (plots.empty()) {

@@ -69,6 +69,10 @@ struct Figure {
 /// True when ppfxt was configured with a gnuplot (PPFXT_GNUPLOT) and that file is executable.
 bool gnuplot_available();
 
+/// Whether render_png would draw anything: some point of a band or a series is finite, of a
+/// magnitude gnuplot reads (below DBL_MAX / 2) and, on a log axis, positive.
+bool has_drawable_point(const Figure& figure);
+
 /// The gnuplot executable ppfxt runs ("" when none was found at configure time).
 std::string gnuplot_path();
 

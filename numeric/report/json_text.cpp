@@ -67,4 +67,27 @@ std::string json_text(const nlohmann::json& j, int indent) {
   return out;
 }
 
+namespace {
+void null_non_finite_at(nlohmann::json& j, const std::string& where, nlohmann::json& places) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    places.push_back(where);
+    j = nullptr;
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      null_non_finite_at(it.value(), where.empty() ? it.key() : where + "." + it.key(), places);
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      null_non_finite_at(j[i], fmt::format("{}[{}]", where, i), places);
+    }
+  }
+}
+}  // namespace
+
+nlohmann::json null_non_finite(nlohmann::json& j) {
+  nlohmann::json places = nlohmann::json::array();
+  null_non_finite_at(j, "", places);
+  return places;
+}
+
 }  // namespace ppfxt::numeric

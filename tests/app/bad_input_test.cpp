@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -32,6 +33,9 @@ struct BadInput {
   std::vector<std::string> args;
   std::vector<std::string> expect;
   std::string from, to;
+  /// The message names bad.toml and the line of the edit (false: a refusal that is no line's
+  /// fault, such as a drawn run of a campaign or the output size).
+  bool names_line = true;
 };
 
 const std::vector<std::string> kSettle{"settle", "--p", "3/5",   "--q", "7/5",   "--mu1", "1",
@@ -77,6 +81,351 @@ std::vector<std::string> without(std::vector<std::string> base, const std::strin
 std::vector<std::string> plus(std::vector<std::string> base, const std::vector<std::string>& more) {
   base.insert(base.end(), more.begin(), more.end());
   return base;
+}
+
+/// The montecarlo command on bad.toml (the short Sim II scenario with its [montecarlo] section).
+const std::vector<std::string> kMonteCarloBad{"montecarlo", "bad.toml", "--runs",
+                                              "2",          "--out",    "mc"};
+const std::vector<std::string> kMonteCarlo{"montecarlo", "short.toml", "--runs",
+                                           "2",          "--out",      "mc"};
+
+/// Hostile values (huge, tiny, negative, NaN, infinite, of the wrong type, very long, with
+/// control bytes) in every section of a scenario file, on the command lines of every command,
+/// and the inputs of issue 23 that crashed ppfxt (SIGSEGV), ended it with an internal error
+/// (exit 3) or were read as something else.
+void add_hostile_numbers(std::vector<BadInput>& c) {
+  const auto add = [&](std::vector<std::string> args, std::vector<std::string> expect) {
+    c.push_back({std::move(args), std::move(expect), "", ""});
+  };
+  const auto sim = [&](std::string from, std::string to, std::vector<std::string> expect) {
+    c.push_back({{"simulate", "bad.toml", "--out", "sim"},
+                 std::move(expect),
+                 std::move(from),
+                 std::move(to)});
+  };
+  const auto mc = [&](std::string from, std::string to, std::vector<std::string> expect) {
+    c.push_back({kMonteCarloBad, std::move(expect), std::move(from), std::move(to)});
+  };
+
+  // --- issue 23: exit 3 on [simulation] (vector::reserve of horizon / step rows).
+  sim("horizon = 1.5", "horizon = 1e-300", {"simulation.step", "simulation.horizon = 1e-300"});
+  sim("step = 1e-4", "step = 1e-300", {"simulation.step", "steps", "1e+10"});
+  sim("step = 1e-4", "step = 1e-12", {"simulation.step", "steps"});
+  mc("step = 1e-4", "step = 1e-300", {"simulation.step", "steps"});
+  mc("horizon = 1.5", "horizon = 1e-300", {"simulation.step", "simulation.horizon"});
+  // --- issue 23: exit 3 "the law is not finite at t = 0": the input that makes it so is named.
+  sim("Ts = 1.2", "Ts = 1e-300", {"funnel.Ts", "= 1e-300", "fail at t = 0", "run 'proposed'"});
+  sim("c1 = 0.2", "c1 = 1e300", {"law.c1", "= 1e+300", "fail at t = 0"});
+  sim("x2 = 0.0", "x2 = 1e300", {"initial.x2", "= 1e+300", "fail at t = 0"});
+  sim("omega = 0.94247779607693797", "omega = 1e300", {"reference.omega", "fail at t = 0"});
+  mc("Ts = 1.2", "Ts = 1e-300", {"funnel.Ts", "fail at t = 0"});
+  mc("c1 = 0.2", "c1 = 1e300", {"law.c1", "fail at t = 0"});
+  mc("x2 = 0.0", "x2 = 1e300", {"initial.x2", "fail at t = 0"});
+  mc("omega = 0.94247779607693797", "omega = 1e300", {"reference.omega", "fail at t = 0"});
+  // --- issue 23: exit 3 from boost's erfc_inv: a normal whose mean is far outside [lo, hi].
+  mc("mean = 0.3, sd = 0.05", "mean = 30.0, sd = 0.05",
+     {"montecarlo.d_amp.mean", "cannot be drawn"});
+  mc("mean = 0.3, sd = 0.05", "mean = -30.0, sd = 0.05",
+     {"montecarlo.d_amp.mean", "cannot be drawn"});
+  mc("mean = 0.3, sd = 0.05", "mean = 1e300, sd = 1e-300",
+     {"montecarlo.d_amp.mean", "cannot be drawn"});
+
+  // --- [simulation]: NaN, infinities, wrong types, integers out of range.
+  sim("horizon = 1.5", "horizon = nan", {"simulation.horizon", "0 < horizon"});
+  sim("horizon = 1.5", "horizon = inf", {"simulation.horizon"});
+  sim("horizon = 1.5", "horizon = -inf", {"simulation.horizon"});
+  sim("horizon = 1.5", "horizon = true", {"simulation.horizon", "must be a number"});
+  sim("horizon = 1.5", "horizon = [1.5]", {"simulation.horizon", "must be a number"});
+  sim("horizon = 1.5", "horizon = { t = 1.5 }", {"simulation.horizon", "must be a number"});
+  sim("horizon = 1.5", "horizon = 1979-05-27", {"simulation.horizon", "must be a number"});
+  sim("horizon = 1.5", "horizon = 1e400", {"bad.toml"});
+  sim("step = 1e-4", "step = nan", {"simulation.step"});
+  sim("step = 1e-4", "step = -1e-4", {"simulation.step"});
+  sim("step = 1e-4", "step = 0.2", {"simulation.step", "0.1"});
+  sim("step = 1e-4", "step = \"1e-4\"", {"simulation.step", "must be a number"});
+  sim("step = 1e-4", "step = 5e-324", {"simulation.step"});
+  sim("output_every = 20", "output_every = -1", {"simulation.output_every"});
+  sim("output_every = 20", "output_every = 1000001", {"simulation.output_every"});
+  sim("output_every = 20", "output_every = 9223372036854775807", {"simulation.output_every"});
+  sim("output_every = 20", "output_every = 99999999999999999999", {"bad.toml"});
+  sim("output_every = 20", "output_every = \"20\"", {"simulation.output_every", "integer"});
+  sim("abs_tol = 1e-8", "abs_tol = 0.0", {"simulation.abs_tol"});
+  sim("abs_tol = 1e-8", "abs_tol = nan", {"simulation.abs_tol"});
+  sim("rel_tol = 1e-8", "rel_tol = -1e-8", {"simulation.rel_tol"});
+  sim("rel_tol = 1e-8", "rel_tol = inf", {"simulation.rel_tol"});
+  sim("max_halvings = 12", "max_halvings = 41", {"simulation.max_halvings"});
+  sim("max_halvings = 12", "max_halvings = -1", {"simulation.max_halvings"});
+  sim("max_halvings = 12", "max_halvings = 1.5", {"simulation.max_halvings", "integer"});
+  sim("integrator = \"rk4\"", "integrator = \"\"", {"simulation.integrator"});
+  sim("integrator = \"rk4\"", "integrator = 4", {"simulation.integrator"});
+  sim("integrator = \"rk4\"", "integrator = \"RK4\"", {"simulation.integrator"});
+
+  // --- [plant].
+  for (const char* bad : {"0.0", "-0.91", "nan", "inf", "-inf", "\"0.91\"", "false"}) {
+    sim("J_alpha = 0.91", std::string("J_alpha = ") + bad, {"plant.J_alpha"});
+  }
+  sim("L_a = 0.6604", "L_a = 0.0", {"plant.L_a"});
+  sim("L_a = 0.6604", "L_a = inf", {"plant.L_a"});
+  sim("m_body = 1.15", "m_body = -1.15", {"plant.m_body"});
+  sim("m_counterweight = 1.87", "m_counterweight = -1.0", {"plant.m_counterweight"});
+  sim("L_w = 0.4699", "L_w = nan", {"plant.L_w"});
+  sim("g = 9.81", "g = 0.0", {"plant.g"});
+  sim("g = 9.81", "g = -9.81", {"plant.g"});
+  sim("d_amp = 0.3", "d_amp = -0.3", {"plant.d_amp"});
+  sim("d_amp = 0.3", "d_amp = nan", {"plant.d_amp"});
+  sim("d_freq = 2.0", "d_freq = -2.0", {"plant.d_freq"});
+  sim("d_freq = 2.0", "d_freq = inf", {"plant.d_freq"});
+  sim("saturate = false", "saturate = \"no\"", {"plant.saturate", "true or false"});
+  sim("saturate = false", "saturate = 0", {"plant.saturate", "true or false"});
+  sim("K_f = 0.22", "K_f = 0.0", {"plant.K_f"});
+  sim("V_max = 24.0", "V_max = -24.0", {"plant.V_max"});
+  sim("V_max = 24.0", "V_max = nan", {"plant.V_max"});
+
+  // --- [initial], [reference].
+  for (const char* bad : {"2.0", "-1.7", "nan", "inf", "1e300"}) {
+    sim("x1 = -0.41887902047863906", std::string("x1 = ") + bad, {"initial.x1"});
+  }
+  sim("x2 = 0.0", "x2 = nan", {"initial.x2"});
+  sim("x2 = 0.0", "x2 = -inf", {"initial.x2"});
+  sim("x2 = 0.0", "x2 = -1e300", {"initial.x2", "fail at t = 0"});
+  sim("amplitude = 0.17453292519943295", "amplitude = nan", {"reference.amplitude"});
+  sim("amplitude = 0.17453292519943295", "amplitude = inf", {"reference.amplitude"});
+  sim("omega = 0.94247779607693797", "omega = -inf", {"reference.omega"});
+  sim("phase = -1.5707963267948966", "phase = nan", {"reference.phase"});
+
+  // --- [funnel].
+  for (const char* key : {"delta_l", "delta_u", "einf_l", "einf_u"}) {
+    for (const char* bad : {"0.0", "nan", "inf"}) {
+      const std::string from = std::string(key) + (key[0] == 'd' ? " = 0.05" : " = 0.01");
+      sim(from, std::string(key) + " = " + bad, {std::string("funnel.") + key});
+    }
+  }
+  sim("Ts = 1.2", "Ts = nan", {"funnel.Ts"});
+  sim("Ts = 1.2", "Ts = inf", {"funnel.Ts"});
+  sim("Ts = 1.2", "Ts = -1.2", {"funnel.Ts"});
+  sim("pf = \"exp\"", "pf = \"\"", {"funnel.pf"});
+  sim("pf = \"exp\"", "pf = 1", {"funnel.pf"});
+  sim("a_l = 1.0", "a_l = -1.0", {"funnel.a_l"});
+  sim("b_l = 1.0", "b_l = nan", {"funnel.b_l"});
+
+  // --- [law]: the barrier, the exact ratios, the gains.
+  sim("c1 = 0.2", "c1 = 0.0", {"law.c1"});
+  sim("c1 = 0.2", "c1 = nan", {"law.c1"});
+  sim("c2 = 0.2            #", "c2 = -0.2 #", {"law.c2"});
+  sim("c2 = 0.2            #", "c2 = inf #", {"law.c2"});
+  for (const char* bad : {"\"1/0\"", "\"0/1\"", "\"-1/7\"", "\"1/7/7\"", "\"\"", "\"0x1/7\"",
+                          "\"99999999999999999999/7\"", "\"1 / 7e0\"", "0", "-7", "[1, 7]"}) {
+    sim("m = \"1/7\"", std::string("m = ") + bad, {"law.m"});
+  }
+  sim("n = \"1/7\"", "n = \"2/7\"", {"law.n", "odd"});
+  sim("p = \"3/5\"", "p = \"1/1\"", {"law.p"});
+  sim("p = \"3/5\"", "p = \"1/3\"", {"law.p"});
+  sim("q = \"5/3\"", "q = \"1/1\"", {"law.q"});
+  sim("q = \"5/3\"", "q = \"3/5\"", {"law.q"});
+  sim("q = \"5/3\"", "q = \"5/2\"", {"law.q", "odd"});
+  for (const char* key : {"k11", "k12", "k21", "k22", "delta1", "epsilon1", "delta2", "epsilon2",
+                          "lambda1", "lambda3", "k1f", "k2f", "mu_f"}) {
+    // Each key's first occurrence in sim2.toml is its own line in [law].
+    const std::string line = std::string("\n") + key + " = ";
+    c.push_back({{"simulate", "bad.toml", "--out", "sim"},
+                 {std::string("law.") + key},
+                 line,
+                 line + "-1.0 #"});
+  }
+  sim("omega_hat_0 = 0.0", "omega_hat_0 = nan", {"law.omega_hat_0"});
+  sim("zeta1_0 = 0.0", "zeta1_0 = inf", {"law.zeta1_0"});
+  sim("zeta2_0 = 0.0", "zeta2_0 = -inf", {"law.zeta2_0"});
+  sim("z2_reading = \"z1\"", "z2_reading = \"z3\"", {"law.z2_reading"});
+  sim("ubf = \"ubf29\"", "ubf = \"\"", {"law.ubf"});
+  sim("ubf = \"ubf29\"", "ubf = \"ubf29\"\nmodel = \"\"", {"law.model"});
+  sim("ubf = \"ubf29\"", "ubf = \"ubf29\"\nmodel = 5", {"law.model"});
+
+  // --- [cfb].
+  sim("k1 = 3.0", "k1 = 0.0", {"cfb.k1"});
+  sim("k2 = 6.0", "k2 = nan", {"cfb.k2"});
+  sim("zeta_c = 0.9", "zeta_c = -0.9", {"cfb.zeta_c"});
+  sim("omega_c = 50.0", "omega_c = inf", {"cfb.omega_c"});
+
+  // --- The structure of the file: TOML errors, missing or repeated sections and keys, wrong
+  // types, very long and non-printable text.
+  sim("[plant]", "[plant]\n[plant]", {"bad.toml"});
+  sim("g = 9.81", "g = 9.81\ng = 9.81", {"bad.toml"});
+  c.push_back({{"simulate", "bad.toml", "--out", "sim"},
+               {"bad.toml:1: initial: is missing"},
+               "[initial]",
+               "[initial_state]",
+               false});
+  sim("omega = 0.94247779607693797", "omega = 0.94247779607693797\nomega = 1.0", {"bad.toml"});
+  sim("[cfb]", "[[cfb]]", {"cfb"});
+  sim("name = \"no_pf\"", "name = \"proposed\"", {"run.name", "unique"});
+  sim("name = \"proposed\"", "name = \"\"", {"run.name"});
+  sim("name = \"proposed\"", "name = \"../proposed\"", {"run.name"});
+  sim("name = \"proposed\"", "name = \"pro\\u001b[31mposed\"", {"run.name", "pro\\e[31mposed"});
+  sim("name = \"proposed\"", "name = \"pro\\u0007posed\"", {"run.name", "pro\\aposed"});
+  sim("name = \"proposed\"", "name = \"pro\\u009bposed\"", {"run.name", "pro\\u009bposed"});
+  // 10^5 characters crashed std::regex (SIGSEGV): refused by their length first.
+  sim("name = \"proposed\"", "name = \"" + std::string(100000, 'p') + "\"",
+      {"run.name", "100000 characters"});
+  sim("m = \"1/7\"", "m = \"" + std::string(100000, '1') + "/7\"", {"law.m", "characters"});
+  sim("name = \"proposed\"", "name = 5", {"run.name", "must be a string"});
+  sim("name = \"sim2\"", "name = \"sim2\"\n" + std::string(5000, 'k') + " = 1",
+      {"scenario.kkkk", "unknown key"});
+  sim("name = \"sim2\"", "name = \"sim2\"\nx = \"\xff\xfe\"", {"bad.toml"});
+  sim("name = \"sim2\"", "name = \"sim2\"\nx = " + std::string(2000, '[') + std::string(2000, ']'),
+      {"bad.toml"});
+  sim("name = \"sim2\"",
+      "name = \"sim2\"\nx = " +
+          [] {
+            std::string t;
+            for (int i = 0; i < 2000; ++i) t += "{a=";
+            t += "1";
+            for (int i = 0; i < 2000; ++i) t += "}";
+            return t;
+          }(),
+      {"bad.toml"});
+  sim("controller = \"proposed\"", "controller = \"proposed\"\nfunnel = 5", {"funnel", "table"});
+  sim("controller = \"proposed\"", "controller = \"proposed\"\nlaw = { c1 = -1.0 }",
+      {"run.proposed.law.c1"});
+  sim("controller = \"proposed\"", "controller = \"proposed\"\nlaw = { bogus = 1 }",
+      {"run.proposed.law.bogus", "unknown key"});
+  sim("controller = \"proposed\"", "controller = \"proposed\"\ncfb = { k1 = nan }",
+      {"run.proposed.cfb.k1"});
+  sim("controller = \"proposed\"", "controller = \"proposed\"\nfunnel = { Ts = 1e-300 }",
+      {"run.proposed.funnel.Ts", "fail at t = 0"});
+  sim("controller = \"proposed\"", "controller = \"proposed\"\nlaw = { c1 = 1e300 }",
+      {"run.proposed.law.c1", "fail at t = 0"});
+  sim("runs = [\"proposed\"]", "runs = []", {"runs"});
+  sim("runs = [\"proposed\"]", "runs = \"proposed\"", {"runs"});
+  sim("kind = \"u1\"", "kind = \"\"", {"kind"});
+  sim("kind = \"u1\"", "kind = \"u1\"\nt_max = -1.0", {"figure.t_max"});
+  sim("kind = \"u1\"", "kind = \"u1\"\nt_max = nan", {"figure.t_max"});
+
+  // --- [montecarlo]: distributions, ranges, noise.
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"cauchy\", lo = 0.82, hi = 1.0 }", {"montecarlo.J_alpha.dist"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = 1.0, hi = 0.82 }", {"montecarlo.J_alpha.hi"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = 0.82, hi = 0.82 }", {"montecarlo.J_alpha.hi"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = 0.0, hi = 1.0 }", {"montecarlo.J_alpha.lo"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = nan, hi = 1.0 }", {"montecarlo.J_alpha.lo"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = 0.82, hi = inf }", {"montecarlo.J_alpha.hi"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = 0.82 }", {"montecarlo.J_alpha.hi", "missing"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }", "J_alpha = { lo = 0.82, hi = 1.0 }",
+     {"montecarlo.J_alpha.dist", "missing"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+     "J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0, sd = 1.0 }",
+     {"montecarlo.J_alpha.sd", "unknown key"});
+  mc("J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }", "J_alpha = 0.91",
+     {"montecarlo.J_alpha", "must be a table"});
+  mc("d_freq = { dist = \"log_uniform\", lo = 0.63, hi = 6.3 }",
+     "d_freq = { dist = \"log_uniform\", lo = 0.0, hi = 6.3 }", {"montecarlo.d_freq.lo"});
+  mc("mean = 0.3, sd = 0.05", "mean = 0.3, sd = 0.0", {"montecarlo.d_amp.sd"});
+  mc("mean = 0.3, sd = 0.05", "mean = 0.3, sd = -0.05", {"montecarlo.d_amp.sd"});
+  mc("mean = 0.3, sd = 0.05", "mean = nan, sd = 0.05", {"montecarlo.d_amp.mean"});
+  mc("mean = 0.3, sd = 0.05", "mean = 0.3, sd = inf", {"montecarlo.d_amp.sd"});
+  mc("mean = 0.3, sd = 0.05", "sd = 0.05", {"montecarlo.d_amp.mean", "missing"});
+  mc("x1 = { dist = \"uniform\", lo = -0.52, hi = -0.32 }",
+     "x1 = { dist = \"uniform\", lo = -2.0, hi = -0.32 }", {"montecarlo.x1.lo"});
+  mc("x1 = { dist = \"uniform\", lo = -0.52, hi = -0.32 }",
+     "x1 = { dist = \"uniform\", lo = -0.52, hi = 1e300 }", {"montecarlo.x1.hi"});
+  mc("noise_x1 = 1e-4", "noise_x1 = -1e-4", {"montecarlo.noise_x1"});
+  mc("noise_x1 = 1e-4", "noise_x1 = nan", {"montecarlo.noise_x1"});
+  mc("noise_x1 = 1e-4", "noise_x1 = inf", {"montecarlo.noise_x1"});
+  mc("noise_x2 = 1e-3", "noise_x2 = -inf", {"montecarlo.noise_x2"});
+  mc("noise_period = 1e-3", "noise_period = 0.0", {"montecarlo.noise_period"});
+  mc("noise_period = 1e-3", "noise_period = 1e-300",
+     {"montecarlo.noise_period", "simulation.step"});
+  mc("noise_period = 1e-3", "noise_period = 5e-5", {"montecarlo.noise_period", "simulation.step"});
+  const std::string mc_runs = "quantisation).\nruns = [\"proposed\", \"no_pf\", \"cfb\"]";
+  mc(mc_runs, "quantisation).\nruns = []", {"montecarlo.runs"});
+  mc(mc_runs, "quantisation).\nruns = [\"nobody\"]", {"montecarlo.runs", "nobody"});
+  mc(mc_runs, "quantisation).\nruns = [1]", {"montecarlo.runs"});
+  mc(mc_runs, "quantisation).\nruns = \"proposed\"", {"montecarlo.runs"});
+  mc("noise_x1 = 1e-4", "noise_x1 = 1e-4\nbogus = 1", {"montecarlo.bogus", "unknown key"});
+  // A drawn start where the law fails at t = 0: the run, its draw and the range to narrow.
+  c.push_back({kMonteCarloBad,
+               {"montecarlo run 0", "x2(0) = 1", "fails at t = 0", "montecarlo.x2"},
+               "noise_x1 = 1e-4",
+               "noise_x1 = 1e-4\nx2 = { dist = \"uniform\", lo = 1e300, hi = 1.1e300 }",
+               false});
+  c.push_back({plus(with(kSimulate, "--out", "sim"), {"--montecarlo-run", "0"}),
+               {"montecarlo run 0", "fails at t = 0", "montecarlo.x2"},
+               "",
+               "",
+               false});
+  c.back().args[1] = "bad.toml";
+  c.back().from = "noise_x1 = 1e-4";
+  c.back().to = "noise_x1 = 1e-4\nx2 = { dist = \"uniform\", lo = -1.1e300, hi = -1e300 }";
+
+  // --- montecarlo: the command line.
+  for (const char* bad : {"0", "-1", "1.5", "abc", "", "10000001", "0x10"}) {
+    add(with(kMonteCarlo, "--runs", bad), {"--runs"});
+  }
+  for (const char* bad : {"-1", "x", "18446744073709551616"}) {
+    add(with(kMonteCarlo, "--seed", bad), {"--seed"});
+  }
+  for (const char* bad : {"2/2", "0/0", "-1/2", "a/b", "1"}) {
+    add(with(kMonteCarlo, "--shard", bad), {"--shard"});
+  }
+  for (const char* bad : {"-1", "99999", "x"}) {
+    add(with(kMonteCarlo, "--threads", bad), {"--threads"});
+  }
+  for (const char* bad : {"sse", "", "AVX2"}) add(with(kMonteCarlo, "--lanes", bad), {"--lanes"});
+  add(with(kMonteCarlo, "--out", "a_file"), {"--out", "a_file"});
+  add(with(kMonteCarlo, "--out", "foreign"), {"--out", "notes.txt"});
+  add(with(kMonteCarlo, "--out", "."), {"--out", "current folder"});
+  add(with(kMonteCarlo, "--out", "/proc/ppfxt_bad_input"), {"--out", "/proc/ppfxt_bad_input"});
+  add({"montecarlo", "missing.toml", "--runs", "2", "--out", "mc"}, {"missing.toml"});
+  add({"montecarlo", "foreign", "--runs", "2", "--out", "mc"}, {"foreign"});
+  add({"montecarlo", "short.toml", "--out", "mc"}, {"--runs"});
+  add({"montecarlo", "short.toml", "--runs", "2"}, {"--out"});
+  add(plus(kMonteCarlo, {"--bogus"}), {"--bogus"});
+  add(plus(kMonteCarlo, {"extra"}), {"extra"});
+  mc("[montecarlo]", "[montecarlo_off]", {"montecarlo_off", "unknown key"});
+
+  // --- simulate --montecarlo-run and --lanes.
+  for (const char* bad : {"-1", "x", "1.5", "18446744073709551616"}) {
+    add(plus(kSimulate, {"--montecarlo-run", bad}), {"--montecarlo-run"});
+  }
+  add(plus(kSimulate, {"--montecarlo-run", "0", "--seed", "x"}), {"--seed"});
+  add(plus(kSimulate, {"--lanes", "sse"}), {"--lanes"});
+
+  // --- The command line of the other commands: NaN, infinities, empty and control bytes.
+  add(with(kEta, "--t", "nan"), {"--t"});
+  add(with(kEta, "--t", "inf"), {"--t"});
+  add(with(kEta, "--e1", "nan"), {"--e1"});
+  add(with(kEta, "--Ts", "inf"), {"--Ts"});
+  add(with(kEta, "--Ts", "nan"), {"--Ts"});
+  add(with(kEta, "--c1", "nan"), {"--c1"});
+  add(with(kEta, "--c2", "1/0"), {"--c2"});
+  add(with(kEta, "--ubf", ""), {"--ubf"});
+  add(with(kEta, "--pf", ""), {"--pf"});
+  add(with(kEta, "--delta-l", "inf"), {"--delta-l"});
+  add(with(kSettle, "--p", ""), {"--p"});
+  add(with(kSettle, "--q", "inf"), {"--q"});
+  add(with(kSettle, "--mu1", "1/0"), {"--mu1"});
+  add(with(kSettle, "--mu2", "nan"), {"--mu2"});
+  add(with(kSettle, "--tau", "0x1p-1"), {"--tau"});
+  add(with(kSettle, "--p", "3/5\x1b[2J"), {"--p", "\\e[2J"});
+  add(with(kVerify, "--only", "lemma\x07*"), {"--only", "lemma\\a*"});
+  add({"frobnicate\x1b]0;owned\x07"}, {"'frobnicate\\e]0;owned\\a' is not a subcommand"});
+  add({"--bogus\x1b[31m"}, {"--bogus\\e[31m"});
+  add(plus(kVerify, {"--bogus\x1b[31m"}), {"\\e[31m"});
+  // 10^5 digits crashed std::regex (SIGSEGV) in every number flag: refused by their length.
+  add(with(kSettle, "--p", "0." + std::string(100000, '3')), {"--p", "100002 characters"});
+  add(with(kVerify, "--samples", std::string(100000, '1')), {"--samples", "characters"});
+  add(with(kVerify, "--shard", std::string(100000, '1') + "/2"), {"--shard", "characters"});
+  add(with(kEta, "--t", std::string(100000, '1')), {"--t", "characters"});
+  add(with(kMonteCarlo, "--runs", std::string(100000, '1')), {"--runs", "characters"});
+  add({"codegen", "--out", "cg", "--lang", ""}, {"--lang"});
+  add({"codegen", "--out", ""}, {"--out"});
+  add({"certify", "--only", ""}, {"--only"});
+  add({"merge", "a_file", "--out", "m"}, {"a_file"});
 }
 
 std::vector<BadInput> cases() {
@@ -271,6 +620,9 @@ std::vector<BadInput> cases() {
   // The output size limit (about 3 x 10^8 rows of CSV), refused before any simulation.
   add_scenario("horizon = 1.5", "horizon = 10000.0",
                {"GB", "simulation.output_every", "--allow-large-output"});
+  c.back().names_line = false;
+
+  add_hostile_numbers(c);
   return c;
 }
 
@@ -295,7 +647,8 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 
 TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
   const std::vector<BadInput> all = cases();
-  EXPECT_GE(all.size(), 100u);
+  EXPECT_GE(all.size(), 300u);
+  RecordProperty("cases", static_cast<int>(all.size()));
   const std::string scenario = short_scenario_text();
   for (const auto& bad : all) {
     std::string line;
@@ -344,8 +697,8 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
     EXPECT_EQ(res.exit_code, 2) << res.err;
     EXPECT_TRUE(res.out.empty()) << res.out;
     for (const auto& e : bad.expect) EXPECT_NE(res.err.find(e), std::string::npos) << res.err;
-    // The size limit is not a line's fault: no line is asked of it.
-    if (!expect_line.empty() && bad.to != "horizon = 10000.0") {
+    // A refusal that is no line's fault (the size limit, a drawn run): no line is asked of it.
+    if (!expect_line.empty() && bad.names_line) {
       EXPECT_NE(res.err.find(expect_line), std::string::npos) << res.err;
     }
     EXPECT_EQ(snapshot(dir.path), before);
@@ -373,6 +726,104 @@ TEST(BadInput, SettleEdgesInsideTheRangeAreComputedNotRefused) {
     EXPECT_EQ(res.exit_code, 0) << res.err;
   }
   EXPECT_EQ(dir.entries(), 0u);
+}
+
+/// The short Sim II scenario with `from` replaced by `to`.
+std::string edited_scenario(const std::string& from, const std::string& to) {
+  std::string text = short_scenario_text();
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+TEST(HostileInputResults, ARunThatStoppedWithoutAFiniteLawSaysSoAndExitsFour) {
+  // d_amp = 1e300 and J_alpha = 1e-300 stop the runs at t <= 1.2e-8 s where the law has no finite
+  // value: not "left no" with max |e1| 0 and exit 0, but "left ?", a line saying where it stopped,
+  // stopped_non_finite in summary.json, and exit code 4, the output written.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"d_amp = 0.3", "d_amp = 1e300"}, {"J_alpha = 0.91", "J_alpha = 1e-300"}}) {
+    SCOPED_TRACE(to);
+    TempDir dir;
+    std::ofstream(dir.path / "s.toml") << edited_scenario(from, to);
+    const auto res = run_ppfxt({"simulate", "s.toml", "--out", "sim"}, dir.path);
+    EXPECT_EQ(res.exit_code, 4) << res.err;
+    EXPECT_NE(res.out.find("did not finish: stopped at t = "), std::string::npos) << res.out;
+    EXPECT_NE(res.out.find("proposed            ?"), std::string::npos) << res.out;
+    const auto summary = nlohmann::json::parse(slurp(dir.path / "sim" / "summary.json"));
+    std::size_t stopped = 0;
+    for (const auto& r : summary["runs"]) {
+      if (!r["stopped_non_finite"].get<bool>()) continue;
+      ++stopped;
+      EXPECT_EQ(r["law_failure"]["cause"], "non_finite");
+      EXPECT_LE(r["t_end"].get<double>(), 1.2e-8);
+      EXPECT_TRUE(r["max_abs_e1_after_Ts"].is_null());  // no point after Ts = 1.2 s
+    }
+    EXPECT_GE(stopped, 1u);
+    const auto json = run_ppfxt({"simulate", "s.toml", "--out", "sim", "--json"}, dir.path);
+    EXPECT_EQ(json.exit_code, 4) << json.err;
+    EXPECT_NE(json.err.find("exit code 4"), std::string::npos) << json.err;
+  }
+}
+
+TEST(HostileInputResults, StatisticsOverNoPointAreAbsentNotZero) {
+  // A horizon of 1 s, shorter than Ts = 1.2 s: max |e1| after Ts is over no point.
+  TempDir dir;
+  std::ofstream(dir.path / "s.toml") << edited_scenario("horizon = 1.5", "horizon = 1.0");
+  const auto res = run_ppfxt({"simulate", "s.toml", "--out", "sim"}, dir.path);
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+  const auto summary = nlohmann::json::parse(slurp(dir.path / "sim" / "summary.json"));
+  for (const auto& r : summary["runs"]) {
+    SCOPED_TRACE(r["name"].get<std::string>());
+    for (const char* key : {"max_abs_e1_after_Ts", "min_e1_after_Ts", "max_e1_after_Ts"}) {
+      EXPECT_TRUE(r[key].is_null()) << key << " = " << r[key];
+    }
+    EXPECT_TRUE(r["non_finite"].empty()) << r["non_finite"];
+  }
+  // The table shows "-" where summary.json has null, never 0: the column max|e1|>=Ts of each run.
+  const auto column = [](const std::string& table, const std::string& row, std::size_t k) {
+    std::istringstream lines(table);
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream words(line);
+      std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+      if (!w.empty() && w[0] == row && w.size() > k) return w[k];
+    }
+    return std::string("(no row)");
+  };
+  for (const char* run : {"proposed", "no_pf", "cfb"}) {
+    EXPECT_EQ(column(res.out, run, 3), "-") << res.out;
+  }
+  const auto mc = run_ppfxt({"montecarlo", "s.toml", "--runs", "2", "--out", "mc"}, dir.path);
+  ASSERT_EQ(mc.exit_code, 0) << mc.err;
+  const auto report = nlohmann::json::parse(slurp(dir.path / "mc" / "montecarlo.json"));
+  for (const auto& law : report["summary"]) {
+    EXPECT_TRUE(law["quantiles"]["max_abs_e1_after_Ts"]["p95"].is_null()) << law;
+  }
+  for (const auto& rec : report["records"]) EXPECT_TRUE(rec["max_abs_e1_after_Ts"].is_null());
+  // Each law's row: law, runs, in funnel, "[lo,", "hi]", median cost, p95 |u1|pk, p95 |e1|>Ts.
+  for (const char* law : {"proposed", "no_pf", "cfb"}) {
+    EXPECT_EQ(column(mc.out, law, 7), "-") << mc.out;
+  }
+}
+
+TEST(HostileInputResults, CampaignsOverHugeRangesGiveAResultNotACrash) {
+  // noise_x1 = 1e300 and J_alpha log-uniform over [1e-300, 1e300] crashed (SIGSEGV) in the
+  // histograms; each is a campaign whose runs fail, with exit 0 and its figures.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"noise_x1 = 1e-4", "noise_x1 = 1e300"},
+           {"J_alpha = { dist = \"uniform\", lo = 0.82, hi = 1.0 }",
+            "J_alpha = { dist = \"log_uniform\", lo = 1e-300, hi = 1e300 }"}}) {
+    SCOPED_TRACE(to);
+    TempDir dir;
+    std::ofstream(dir.path / "s.toml") << edited_scenario(from, to);
+    const auto res = run_ppfxt({"montecarlo", "s.toml", "--runs", "4", "--out", "mc"}, dir.path);
+    EXPECT_EQ(res.exit_code, 0) << res.err;
+    const auto report = nlohmann::json::parse(slurp(dir.path / "mc" / "montecarlo.json"));
+    EXPECT_EQ(report["records"].size(), 12u);
+    if (fs::exists("/usr/bin/gnuplot")) {
+      EXPECT_TRUE(fs::exists(dir.path / "mc" / "hist_peak_abs_u1.png"));
+    }
+  }
 }
 
 /// Runs `ppfxt args... <redirect>` in `cwd` through the shell; returns the exit code, and

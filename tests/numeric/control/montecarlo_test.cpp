@@ -4,6 +4,7 @@
 // campaign (the same records for 1 and 2 threads and for two merged shards), the funnel verdict
 // per run (the law without PF leaves it, the proposed law does not) and measurement noise.
 #include "numeric/control/montecarlo.hpp"
+#include "numeric/control/montecarlo_range.hpp"
 
 #include <gtest/gtest.h>
 
@@ -100,6 +101,37 @@ TEST(MonteCarloDraws, StayInTheirRangesWithTheRightMeans) {
   EXPECT_NEAR(scut / kDraws, 0.3 + 0.05 * std::sqrt(2 / M_PI), 5 * 0.03 / std::sqrt(kDraws));
 }
 
+TEST(MonteCarloDraws, ANormalFarFromItsRangeIsDrawnFromItsTailOrRefused) {
+  // Mean 0, sd 1 on [10, 11] (and mirrored, [-11, -10]): Phi(10) rounds to 1, where erfc_inv
+  // overflowed; drawn in the tail, the mean is E[X | 10 < X < 11] = (phi(10) - phi(11)) /
+  // (Phi(11) - Phi(10)) = 10.098068 (mpmath), its sd 0.097058.
+  const ParamRange above{Distribution::normal, 10, 11, 0, 1};
+  const ParamRange below{Distribution::normal, -11, -10, 0, 1};
+  constexpr int kDraws = 4000;
+  double sa = 0, sb = 0;
+  for (int i = 0; i < kDraws; ++i) {
+    SampleStream s(3, "test.tail", static_cast<std::uint64_t>(i));
+    const double a = draw_value(above, s), b = draw_value(below, s);
+    ASSERT_TRUE(a >= 10 && a <= 11 && b >= -11 && b <= -10) << a << " " << b;
+    sa += a, sb += b;
+  }
+  EXPECT_NEAR(sa / kDraws, 10.098068, 5 * 0.097058 / std::sqrt(kDraws));
+  EXPECT_NEAR(sb / kDraws, -10.098068, 5 * 0.097058 / std::sqrt(kDraws));
+  // 40 sd away, the mass on the range is below the least normal double: refused, not drawn.
+  EXPECT_EQ(normal_range_problem(above), "");
+  EXPECT_NE(normal_range_problem({Distribution::normal, 40, 41, 0, 1}).find("cannot be drawn"),
+            std::string::npos);
+  EXPECT_NE(normal_range_problem({Distribution::normal, -41, -40, 0, 1}).find("cannot be drawn"),
+            std::string::npos);
+  // A uniform range wider than double is drawn inside it, not at infinity.
+  const ParamRange wide{Distribution::uniform, -1e308, 1e308, 0, 0};
+  for (int i = 0; i < 100; ++i) {
+    SampleStream s(3, "test.wide", static_cast<std::uint64_t>(i));
+    const double w = draw_value(wide, s);
+    ASSERT_TRUE(std::isfinite(w) && w >= -1e308 && w <= 1e308) << w;
+  }
+}
+
 TEST(MonteCarloDraws, ARunIsAPureFunctionOfSeedAndIndexAndEachQuantityHasItsOwnStream) {
   const Scenario sc = short_sim2();
   const MonteCarloDraw a = draw_run(sc, 7, 3), b = draw_run(sc, 7, 3), c = draw_run(sc, 7, 4);
@@ -177,7 +209,8 @@ TEST(MonteCarloCampaign, TheWorstRunIsReSimulatedToTheSameMetrics) {
     if (rec.law != proposed.name) continue;
     const RunResult again = resimulate(sc, proposed, o.seed, rec.index, o.lanes);
     EXPECT_EQ(again.metrics.integral_u1_sq, rec.integral_u1_sq);
-    EXPECT_EQ(again.metrics.max_abs_e1_after_Ts, rec.max_abs_e1_after_Ts);
+    ASSERT_TRUE(rec.max_abs_e1_after_Ts.has_value());
+    EXPECT_EQ(again.metrics.max_abs_e1_after_Ts, *rec.max_abs_e1_after_Ts);
   }
 }
 
@@ -216,7 +249,10 @@ void expect_records_of_full_runs(LaneIsa lanes) {
     }
     EXPECT_TRUE(near(rec.integral_u1_sq, m.integral_u1_sq, 5e-5, 0));
     EXPECT_TRUE(near(rec.peak_abs_u1, m.peak_abs_u1, 1e-4, 0));
-    EXPECT_TRUE(near(rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts, 0, 2e-7));
+    EXPECT_EQ(rec.max_abs_e1_after_Ts.has_value(), m.after_Ts);
+    if (rec.max_abs_e1_after_Ts) {
+      EXPECT_TRUE(near(*rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts, 0, 2e-7));
+    }
     EXPECT_EQ(rec.t_enter_residual.has_value(), m.t_enter_residual.has_value());
     if (rec.t_enter_residual && m.t_enter_residual) {
       EXPECT_TRUE(near(*rec.t_enter_residual, *m.t_enter_residual, 0, 2e-4));
