@@ -261,7 +261,7 @@ void add_hostile_numbers(std::vector<BadInput>& c) {
   sim("name = \"no_pf\"", "name = \"proposed\"", {"run.name", "unique"});
   sim("name = \"proposed\"", "name = \"\"", {"run.name"});
   sim("name = \"proposed\"", "name = \"../proposed\"", {"run.name"});
-  sim("name = \"proposed\"", "name = \"pro\\u001b[31mposed\"", {"run.name", "pro\\e[31mposed"});
+  sim("name = \"proposed\"", "name = \"pro\\u001b[31mposed\"", {"run.name", "pro\\x1b[31mposed"});
   sim("name = \"proposed\"", "name = \"pro\\u0007posed\"", {"run.name", "pro\\aposed"});
   sim("name = \"proposed\"", "name = \"pro\\u009bposed\"", {"run.name", "pro\\u009bposed"});
   // 10^5 characters crashed std::regex (SIGSEGV): refused by their length first.
