@@ -21,10 +21,6 @@ const char* const kTestFile = "tests/symbolic/theorem1_claims_test.cpp:";
 
 ex residual(const ex& e) { return GiNaC::normal(e.expand()); }
 
-/// Digits of the evaluation that looks for a witness of a nonzero residual, and the size below
-/// which its value is not taken as nonzero (the evaluation's rounding is below 1e-35).
-constexpr int kWitnessDigits = 40;
-constexpr double kWitnessZero = 1e-30;
 }  // namespace
 
 const Theorem1Symbols& theorem1_symbols() {
@@ -181,52 +177,29 @@ ClaimResult check_theorem1_lemma6_substitution(const PowerMeanConstantFn& consta
   const bool k_is_power_of_s = GiNaC::is_a<GiNaC::power>(k) && k.op(0).is_equal(s);
   const ex k_residual = k_is_power_of_s ? residual(k.op(1) + (1 - h) * hp)
                                         : GiNaC::normal(k - GiNaC::pow(s, -(1 - h) * hp));
+  // Points of the step's domain (q > 1, chi > 0) for a witness of a nonzero residual.
+  const std::vector<GiNaC::exmap> points{{{sym.q, GiNaC::numeric(5, 3)}, {chi, 2}},
+                                         {{sym.q, 3}, {chi, GiNaC::numeric(1, 2)}}};
+  const auto named = [&](std::string name, const ex& e) {
+    return NamedResidual{std::move(name), e, std::nullopt, points};
+  };
   const std::vector<NamedResidual> res{
-      {"(1 - h)(1 + q) - (q - 1): h = 2/(1+q) <= 1 for q >= 1",
-       residual((1 - h) * (1 + q) - (q - 1))},
-      {"(chi^h')^h - chi: |y_k|^h = chi_k",
-       GiNaC::normal(GiNaC::pow(GiNaC::pow(chi, hp), h) - chi)},
-      {"h h' - 1: raising to h' undoes the power h", residual(h * hp - 1)},
-      {k_is_power_of_s ? "exponent of the constant + (1 - h) h'" : "constant - s^(-(1-h) h')",
-       k_residual}};
-  ClaimResult r;
-  std::string listed;
-  nlohmann::json nonzero = nlohmann::json::object(), at_point = nlohmann::json::object();
-  bool witnessed = false;
-  for (const auto& [name, e] : res) {
-    listed += (listed.empty() ? "" : "; ") + name;
-    if (e.is_zero()) continue;
-    std::ostringstream text;
-    text << e;
-    nonzero[name] = text.str();
-    // A point where the residual is nonzero: q = 5/3, chi = 2, evaluated at kWitnessDigits.
-    const long saved = GiNaC::Digits;
-    GiNaC::Digits = kWitnessDigits;
-    const ex v = e.subs(GiNaC::lst{sym.q == GiNaC::numeric(5, 3), chi == 2}).evalf();
-    GiNaC::Digits = saved;
-    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-      const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-      at_point[name] = x;
-      witnessed = witnessed || std::fabs(x) > kWitnessZero;
-    }
-  }
+      named("(1 - h)(1 + q) - (q - 1): h = 2/(1+q) <= 1 for q >= 1",
+            residual((1 - h) * (1 + q) - (q - 1))),
+      named("(chi^h')^h - chi: |y_k|^h = chi_k",
+            GiNaC::normal(GiNaC::pow(GiNaC::pow(chi, hp), h) - chi)),
+      named("h h' - 1: raising to h' undoes the power h", residual(h * hp - 1)),
+      named(k_is_power_of_s ? "exponent of the constant + (1 - h) h'" : "constant - s^(-(1-h) h')",
+            k_residual)};
   const std::string what =
       "(40) from Lemma 6 for h' = (1+q)/2 > 1: (17) with h = 2/(1+q) applied to y_k = "
       "chi_k^((1+q)/2) gives sum chi_k^h' >= 5^(1-h') (sum chi_k)^h' (lemmas::power_mean_constant)";
-  if (nonzero.empty()) {
-    r.verdict = Verdict::certified;
-    r.evidence = fmt::format(
-        "{}: GiNaC normal() of each of the {} residuals is 0 ({}); the step uses the right side "
-        "of (17) (claim lemma6.power_sum_upper) and that x^h' is increasing on x >= 0",
-        what, res.size(), listed);
-    return r;
+  ClaimResult r = from_residuals(res, what);
+  if (r.verdict == Verdict::certified) {
+    r.evidence +=
+        "; the step uses the right side of (17) (claim lemma6.power_sum_upper) and that "
+        "x^h' is increasing on x >= 0";
   }
-  r.witness = {{"residuals", nonzero}, {"at_q_5_3_chi_2", at_point}};
-  r.verdict = witnessed ? Verdict::fails : Verdict::undecided;
-  r.evidence = fmt::format(
-      "{}: {} of {} residuals do not normalise to 0{}", what, nonzero.size(), res.size(),
-      witnessed ? ", and one is nonzero at q = 5/3, chi = 2 (witness)"
-                : "; none is nonzero at q = 5/3, chi = 2, so GiNaC's simplifier may be incomplete");
   return r;
 }
 
