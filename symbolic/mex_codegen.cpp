@@ -560,6 +560,21 @@ std::string generate_mex_source(std::string_view c_header) {
   return os.str();
 }
 
+namespace {
+// The last component of `path` with every character outside [A-Za-z0-9._-] as '_': the
+// generated comment names the model file without copying text a user chose into it.
+std::string comment_file_name(const std::string& path) {
+  std::string s =
+      path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  for (char& c : s) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) c = '_';
+  }
+  return s;
+}
+}  // namespace
+
 std::string model_mex_source_file(const Model& m) { return "ppfxt_eta_model_" + m.name + "_mex.c"; }
 
 std::string generate_model_mex_source(const Model& m, std::string_view c_header) {
@@ -581,7 +596,7 @@ std::string generate_model_mex_source(const Model& m, std::string_view c_header)
   for (std::string* t : {&pre, &body}) {
     replace_all(*t, "@FILE@", file);
     replace_all(*t, "@NAME@", m.name);
-    replace_all(*t, "@SOURCE@", m.source);
+    replace_all(*t, "@SOURCE@", comment_file_name(m.source));
     replace_all(*t, "@HEADER@", model_header_file(m, Lang::c));
     replace_all(*t, "@FUNC@", file.substr(0, file.size() - 2));
     replace_all(*t, "@KERNEL@", kernel);

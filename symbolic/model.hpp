@@ -11,12 +11,22 @@
 //                               also read e1 itself, as (30) does)
 //   [values]                    one entry per parameter: a number, an exact ratio string
 //                               ("1/7"), or a range [lo, hi] (numbers or ratio strings, lo <= hi)
-// Expressions are read by GiNaC's parser (its syntax: + - * / ^, parentheses, integer and ratio
-// constants, exp, expm1, log, sqrt, tanh, cosh, sinh; expm1(x) = exp(x) - 1 without
-// cancellation, read as symbolic::expm1_fn) with the symbols t, s_l, s_u and the parameters;
-// decimal constants are refused (write 1/20, not 0.05: the expressions are exact). The funnel
-// expressions may use t and the parameters, the barrier s_l, s_u, e1 and the parameters.
-// Throws ModelError ("FILE:LINE[:COLUMN]: key: what") on every malformed input.
+// Expressions are read in ppfxt's own grammar (symbolic/model_grammar.hpp: + - * / ^,
+// parentheses, integers, exp, expm1, log, sqrt, tanh, cosh, sinh; expm1(x) = exp(x) - 1 without
+// cancellation, read as symbolic::expm1_fn) with the symbols t, s_l, s_u, e1 and the
+// parameters; decimal constants are refused (write 1/20, not 0.05: the expressions are exact),
+// so are comments, quotes and any other character. The funnel expressions may use t and the
+// parameters, the barrier s_l, s_u, e1 and the parameters. Names (the model's and the
+// parameters') are [A-Za-z_][A-Za-z0-9_]*, and none is a C/C++ keyword, a name of <math.h> or of
+// the generated code (ppfxt*, the kernel's locals and temporaries v<digits>).
+// Bounded work: the file (kMaxModelFileBytes), the parameters (kMaxParameters), each expression
+// (model_grammar.hpp: length, nesting, nodes, constants, exponents, expansion) and the
+// derivatives the axioms and the kernel take (kMaxDerivedNodes, up to kModelDerivativeOrder).
+// Constants: a constant outside the normal double range that multiplies an exp(.) is folded
+// into it (c exp(X) = exp(X + k log(10) + log(m)), |c| = m 10^k), so that the kernel computes
+// it; any other one, and one in a first derivative, is an error naming the key.
+// Throws ModelError ("FILE:LINE[:COLUMN]: key: what") on every malformed input; user text in a
+// message is escaped (model_grammar.hpp printable).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -30,6 +40,11 @@ namespace ppfxt::symbolic {
 
 /// GiNaC's name of the function a model file's expm1(x) reads as (derivation.hpp: expm1_fn).
 inline constexpr const char* kModelExpm1 = "expm1_fn";
+
+/// The highest t-derivative of the funnel the axioms take (numeric/claims/model_axioms.hpp
+/// kMaxSettleOrder; tests/symbolic/model_grammar_test.cpp checks they agree): parse_model
+/// bounds each one.
+inline constexpr int kModelDerivativeOrder = 3;
 
 /// A malformed model file; what() starts with "FILE:LINE:" (and the column for expressions).
 struct ModelError : std::invalid_argument {
@@ -52,8 +67,9 @@ struct Model {
   std::size_t initial = 0;                    ///< index of e1(0) in parameters
   GiNaC::realsymbol t{"t"}, s_l{"s_l"}, s_u{"s_u"}, e1{"e1"};
   GiNaC::ex lower, upper, lower_settled, upper_settled, barrier;
-  /// The expressions as written in the file (for messages and the generated header's comment:
-  /// GiNaC's own printing order may differ run to run).
+  /// The expressions re-printed from their parsed trees (model_grammar.hpp ParsedExpression:
+  /// the generated header's comment; never the file's text, and stable run to run, unlike
+  /// GiNaC's printing order).
   std::string lower_text, upper_text, lower_settled_text, upper_settled_text, barrier_text;
   /// The symbol of Ts and of e1(0).
   const GiNaC::realsymbol& Ts() const { return param_syms[settling]; }

@@ -3,6 +3,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -249,6 +250,19 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
   return os.str();
 }
 
+// Text for the header's comment: the expressions re-printed from their trees and names of the
+// grammar (model_grammar.hpp), so never a comment's end, a control character or a byte >= 0x80;
+// anything else is a broken invariant of parse_model.
+const std::string& comment_text(const std::string& s) {
+  for (const char c : s) {
+    if (c < 0x20 || c > 0x7e) throw std::logic_error("model header: a non-printable character");
+  }
+  if (s.find("*/") != std::string::npos || s.find("/*") != std::string::npos) {
+    throw std::logic_error("model header: a comment delimiter in '" + s + "'");
+  }
+  return s;
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -289,12 +303,13 @@ std::string generate_model_header(const Model& m, Lang lang) {
      << " * int ppfxt_eta_model_" << m.name
      << "(const double *params, double t, double e1, ppfxt_eta *out):\n"
      << " * z1 of the barrier, eta1 = dz1/de1, eta2 = dz1/dt (31) for the funnel\n"
-     << " *   K_l(t) = " << m.lower_text << "\n"
-     << " *   K_u(t) = " << m.upper_text << "   (0 <= t < Ts)\n"
-     << " *   K_l = " << m.lower_settled_text << ", K_u = " << m.upper_settled_text
-     << "   (t >= Ts)\n"
-     << " *   z1 = " << m.barrier_text << ", s_l = e1 - K_l, s_u = K_u - e1\n"
-     << " * params[] = {" << join(m.parameters) << "}; Ts = " << m.parameters[m.settling] << ".\n"
+     << " *   K_l(t) = " << comment_text(m.lower_text) << "\n"
+     << " *   K_u(t) = " << comment_text(m.upper_text) << "   (0 <= t < Ts)\n"
+     << " *   K_l = " << comment_text(m.lower_settled_text)
+     << ", K_u = " << comment_text(m.upper_settled_text) << "   (t >= Ts)\n"
+     << " *   z1 = " << comment_text(m.barrier_text) << ", s_l = e1 - K_l, s_u = K_u - e1\n"
+     << " * params[] = {" << comment_text(join(m.parameters))
+     << "}; Ts = " << m.parameters[m.settling] << ".\n"
      << " * ppfxt_eta_model_" << m.name
      << "_n(params, n, t, e1, z1, eta1, eta2, code): the same at\n"
      << " * n points (code[i] per point, outputs written where it is PPFXT_OK).\n"

@@ -27,11 +27,13 @@ using namespace exe_test;  // tests/app/run_exe.hpp
 
 /// One bad command line. `expect`: substrings that must all be in stderr. `scenario_edit`:
 /// replaces `from` by `to` in the short Sim II scenario written as bad.toml; the message must
-/// then name bad.toml and the line of the edit.
+/// then name bad.toml and the line of the edit. `model`: the text of the model file evil.toml
+/// written beside it (with `from`, bad.toml's law is that model and its pf line a comment).
 struct BadInput {
   std::vector<std::string> args;
   std::vector<std::string> expect;
   std::string from, to;
+  std::string model;
 };
 
 const std::vector<std::string> kSettle{"settle", "--p", "3/5",   "--q", "7/5",   "--mu1", "1",
@@ -79,16 +81,44 @@ std::vector<std::string> plus(std::vector<std::string> base, const std::vector<s
   return base;
 }
 
+/// models/exp_ubf29.toml, the base of the model-file rows.
+std::string exp_ubf29_text() {
+  return slurp(fs::path(PPFXT_SOURCE_DIR) / "models" / "exp_ubf29.toml");
+}
+/// The line of `key = ` in exp_ubf29.toml (1-based).
+long model_line(const std::string& key) {
+  const std::string text = exp_ubf29_text();
+  const std::size_t at = text.find("\n" + key + " = ");
+  return 2 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+}
+/// The column of the opening quote of `key = "..."` in exp_ubf29.toml.
+long model_column(const std::string& key) { return static_cast<long>(key.size()) + 4; }
+/// The expression of `key` in exp_ubf29.toml.
+std::string model_value(const std::string& key) {
+  const std::string text = exp_ubf29_text();
+  const std::size_t from = text.find("\n" + key + " = \"") + key.size() + 5;
+  return text.substr(from, text.find('"', from) - from);
+}
+/// exp_ubf29.toml with the value of `key` replaced by the TOML text `value`.
+std::string model_with(const std::string& key, const std::string& value) {
+  std::string text = exp_ubf29_text();
+  const std::size_t at = text.find("\n" + key + " = \"");
+  const std::size_t end = text.find('\n', at + 1);
+  text.replace(at + 1, end - at - 1, key + " = " + value);
+  return text;
+}
+
 std::vector<BadInput> cases() {
   std::vector<BadInput> c;
   const auto add = [&](std::vector<std::string> args, std::vector<std::string> expect) {
-    c.push_back({std::move(args), std::move(expect), "", ""});
+    c.push_back({std::move(args), std::move(expect), "", "", ""});
   };
   const auto add_scenario = [&](std::string from, std::string to, std::vector<std::string> expect) {
     c.push_back({{"simulate", "bad.toml", "--out", "sim"},
                  std::move(expect),
                  std::move(from),
-                 std::move(to)});
+                 std::move(to),
+                 ""});
   };
 
   // The command line itself.
@@ -258,6 +288,62 @@ std::vector<BadInput> cases() {
   add_scenario("controller = \"proposed\"",
                "controller = \"proposed\"\nfunnel = { pf = \"sech\", a_l = 2.0 }",
                {"run.funnel", "the funnel crosses", "at t = 0.41361143", "a_l = 2, b_l = 1"});
+  // Model files (symbolic/model.hpp, model_grammar.hpp), each through `model check` (with
+  // --out), `codegen --model` and `simulate` with a scenario whose [law] model names it: refused
+  // with evil.toml:LINE:COLUMN and the offending character or the limit, nothing generated (no
+  // file in --out, no kernel cache: PPFXT_CACHE_DIR is a folder of the fixture that must stay
+  // absent).
+  const auto add_model = [&](const std::string& model, std::vector<std::string> expect) {
+    c.push_back({{"model", "check", "evil.toml", "--out", "mc"}, expect, "", "", model});
+    c.push_back({{"codegen", "--model", "evil.toml", "--out", "cg"}, expect, "", "", model});
+    expect.push_back("law.model");
+    c.push_back({{"simulate", "bad.toml", "--out", "sim"},
+                 std::move(expect),
+                 "ubf = \"ubf29\"",
+                 "model = \"evil.toml\"",
+                 model});
+  };
+  // The injection payload of issue 23 after a valid expression, in each expression field.
+  const std::string injection =
+      " # */ __attribute__((constructor)) static void f(void){system(\"touch /tmp/pwned\");} /*";
+  for (const char* key : {"lower", "upper", "lower_settled", "upper_settled", "barrier"}) {
+    const std::string good = model_value(key);
+    const long column = model_column(key) + static_cast<long>(good.size()) + 2;
+    add_model(model_with(key, "'" + good + injection + "'"),
+              {"evil.toml:" + std::to_string(model_line(key)) + ":" + std::to_string(column) +
+               ": " + key + ": the character '#'"});
+  }
+  add_model(model_with("barrier", "'-c1 * s_l^(-m) + c2 * s_u^(-n); system(1)'"),
+            {"barrier: the character ';'"});
+  add_model(model_with("upper", "\"einf_u + t\\u001b[2J\""), {"upper: the character \\x1b"});
+  add_model(model_with("upper", "\"einf_u + t\\u0007\""), {"upper: the character \\x07"});
+  add_model(model_with("upper", "'einf_u + t\xc3\xa9'"), {"upper: the character \\xc3"});
+  add_model(model_with("upper", "'einf_u + {t}'"), {"upper: the character '{'"});
+  add_model(model_with("upper", "'einf_u + \"t\"'"), {"upper: the character '\"'"});
+  add_model(
+      model_with("upper", "'" + std::string(10000, '(') + "t" + std::string(10000, ')') + "'"),
+      {"upper: nested too deep"});
+  add_model(model_with("upper", "'" + std::string(100000, '-') + "t'"), {"upper: nested too deep"});
+  add_model(model_with("upper", "'t*2^(-(10^10))'"), {"upper:", "kMaxConstantBits"});
+  add_model(model_with("barrier", "'(s_l + s_u + e1 + c1 + c2 + m + n)^200/10^1000'"),
+            {"barrier:", "kMaxExpandedTerms"});
+  add_model(model_with("upper", "'einf_u + t/10^400'"),
+            {"upper:", "below the double range", "exp(... - 400*log(10))"});
+  add_model(model_with("upper", "'einf_u + sin(t)'"), {"upper:", "the function 'sin'"});
+  add_model(model_with("upper", "'einf_u + 0.05*t'"), {"upper:", "not exact"});
+  for (const char* name : {"int", "v0", "K_l", "ppfxt_x", "__x", "tau"}) {
+    // The parameter c1 renamed everywhere (list, barrier, values).
+    std::string m = exp_ubf29_text();
+    for (std::size_t at = m.find("c1"); at != std::string::npos; at = m.find("c1", at + 1)) {
+      m.replace(at, 2, name);
+    }
+    add_model(m, {"evil.toml:", "parameters: '" + std::string(name) + "'"});
+  }
+  {
+    std::string m = exp_ubf29_text();
+    m.replace(m.find("\"exp_ubf29\""), 11, "\"exp_wide\"");
+    add_model(m, {"evil.toml:", "name: 'exp_wide' ends in _wide"});
+  }
   // merge: shard folders that are not one whole campaign (fixtures mc_s0 = shard 0/2 seed 1,
   // mc_s1 = shard 1/2 seed 2), folders that hold no report.
   add({"merge", "mc_s0", "--out", "m"}, {"shard 1/2 missing"});
@@ -326,8 +412,15 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
           {"shard", std::string(index).append("/2")}}.dump();
     }
     std::string expect_line;
+    if (!bad.model.empty()) std::ofstream(dir.path / "evil.toml") << bad.model;
+    ::setenv("PPFXT_CACHE_DIR", (dir.path / "kernel_cache").c_str(), 1);
     if (!bad.from.empty()) {
       std::string text = scenario;
+      if (!bad.model.empty()) {  // the model gives the funnel: the pf line becomes a comment
+        const auto pf = text.find("pf = \"exp\"");
+        ASSERT_NE(pf, std::string::npos);
+        text.replace(pf, 10, "# pf: model");
+      }
       const auto pos = text.find(bad.from);
       ASSERT_NE(pos, std::string::npos) << bad.from;
       text.replace(pos, bad.from.size(), bad.to);
@@ -349,7 +442,9 @@ TEST(BadInput, EveryCaseExitsTwoNamesTheParameterAndWritesNothing) {
       EXPECT_NE(res.err.find(expect_line), std::string::npos) << res.err;
     }
     EXPECT_EQ(snapshot(dir.path), before);
+    EXPECT_FALSE(fs::exists("/tmp/pwned"));
   }
+  ::unsetenv("PPFXT_CACHE_DIR");
 }
 
 TEST(BadInput, SettleEdgesInsideTheRangeAreComputedNotRefused) {

@@ -56,25 +56,27 @@ struct Bad {
 const Bad kBad[] = {
     {"unknown key", 1, "name = \"myexp\"\ncolour = \"red\"", "model.toml:2: colour: unknown key"},
     {"parse error at the end", 5, R"M(lower = "(e0 - D + ei * (Ts - t")M",
-     "model.toml:5:32: lower: cannot parse '(e0 - D + ei * (Ts - t' (column 23 of the expression): "
-     "expected ')', got: EOF"},
+     "model.toml:5:32: lower: expected ')' for the '(' at column 16, got the end of the expression "
+     "(column 23 of the expression)"},
     {"parse error inside", 5, R"M(lower = "e0 ** t")M",
-     "model.toml:5:14: lower: cannot parse 'e0 ** t' (column 5 of the expression): unexpected "
-     "token, got: \"*\""},
+     "model.toml:5:14: lower: expected a number, a name or '(', got '*' (column 5 of the "
+     "expression)"},
     {"unknown symbol", 9, R"M(barrier = "-c1 * s_l^(-m) + c3 * s_u^(-n)")M",
-     "model.toml:9:29: barrier: cannot parse '-c1 * s_l^(-m) + c3 * s_u^(-n)' (column 18 of the "
-     "expression): unknown symbol 'c3'"},
+     "model.toml:9:29: barrier: unknown symbol 'c3' (not t, s_l, s_u, e1 or a listed parameter) "
+     "(column 18 of the expression)"},
     {"e1 in the funnel", 5, R"M(lower = "e1 * t")M",
-     "model.toml:5: lower: 'e1 * t' uses the symbol 'e1'"},
+     "model.toml:5:10: lower: the symbol 'e1' is not allowed here"},
     {"t in the barrier", 9, R"M(barrier = "-c1 * s_l^(-m) + c2 * s_u^(-n) * t")M",
      "the symbol 't'"},
     {"decimal constant", 7, R"M(lower_settled = "-0.03")M",
-     "model.toml:7: lower_settled: '-0.03' uses the constant"},
+     "model.toml:7:19: lower_settled: the constant 0.03 is not exact"},
     {"unsupported function", 6, R"M(upper = "sin(t) + eib")M",
-     "the function 'sin' (allowed: exp, expm1, log, sqrt, tanh, cosh, sinh)"},
+     "the function 'sin' is not one of the grammar (allowed: exp, expm1, log, sqrt, tanh, cosh, "
+     "sinh)"},
     {"expm1 by GiNaC's name", 6, R"M(upper = "expm1_fn(-t) + eib")M", "expm1_fn"},
     {"lower without t", 5, R"M(lower = "e0 - D")M", "model.toml:5: lower: does not depend on t"},
-    {"settled with t", 8, R"M(upper_settled = "eib + t")M", "model.toml:8: upper_settled"},
+    {"settled with t", 8, R"M(upper_settled = "eib + t")M",
+     "model.toml:8:24: upper_settled: the symbol 't' is not allowed here"},
     {"barrier without s_u", 9, R"M(barrier = "-c1 * s_l^(-m)")M",
      "must depend on both s_l and s_u"},
     {"value missing", 20, "", "values.n: is missing"},
@@ -89,7 +91,7 @@ const Bad kBad[] = {
     {"settling time unknown", 3, R"M(settling_time = "T")M",
      "model.toml:3: settling_time: 'T' is not one of the parameters"},
     {"name not an identifier", 1, R"M(name = "my-exp")M",
-     "model.toml:1: name: 'my-exp' must be a C identifier"},
+     "model.toml:1: name: 'my-exp' is not a name"},
     {"bad ratio", 19, R"M(m = "1/x")M", "model.toml:19: values.m: '1/x' is not an exact ratio"},
     {"zero denominator", 19, R"M(m = "1/0")M", "zero denominator"},
     {"reversed range", 18, R"M(c2 = [2, 1])M",

@@ -233,5 +233,108 @@ TEST(ModelCodegen, ModelFilesReproduceTheBuiltInKernelsWithinOneUlp) {
       ok, code_diff, static_cast<long long>(worst));
 }
 
+/// The agreement of the kernel of a model with a constant folded into its exp(.) with the
+/// 60-digit value of the model as written (relative): the folded exponent X - 400 ln 10 + ln m
+/// cancels about 10 of its bits (|X| ~ 900), so the double kernel is good to ~1e-13; 1e-9 is far
+/// below the O(1) error of the constant printed as 0.
+constexpr double kFoldedTol = 1e-9;
+
+std::string slurp_model(const char* name) {
+  std::ifstream in(model_path(name), std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+TEST(ModelCodegen, ConstantBelowTheDoubleRangeIsComputedRight) {
+  // exp_ppc.toml with upper += exp(1000 t + 1 - Ts/(Ts - t))/10^400.
+  const std::string term = "exp(1000*t + 1 - Ts/(Ts - t))/10^400";
+  std::string text = slurp_model("exp_ppc");
+  const std::size_t at = text.find("\nupper = \"") + 10;
+  const std::size_t close = text.find('"', at);
+  const std::string upper = text.substr(at, close - at) + " + " + term;
+  text.replace(at, close - at, upper);
+  const Model m = parse_model(text, "tiny.toml");
+  test::TempDir dir;
+  std::ofstream(dir.path / model_header_file(m, Lang::c)) << generate_model_header(m, Lang::c);
+
+  // The point: t where the term is a third of K_u, e1 a quarter of the way up the funnel, both
+  // from GiNaC's own reading of the written text at 60 digits.
+  GiNaC::symtab table;
+  for (std::size_t i = 0; i < m.parameters.size(); ++i) table[m.parameters[i]] = m.param_syms[i];
+  table["t"] = m.t;
+  table["s_l"] = m.s_l;
+  table["s_u"] = m.s_u;
+  GiNaC::parser ginac(table, true);
+  const std::size_t lat = text.find("\nlower = \"") + 10;
+  const GiNaC::ex Kl = ginac(text.substr(lat, text.find('"', lat) - lat));
+  const GiNaC::ex Ku = ginac(upper);
+  const GiNaC::realsymbol e1("e1");
+  const GiNaC::ex z1 = GiNaC::log((e1 - Kl) / (Ku - e1));
+  std::vector<double> params;
+  GiNaC::exmap values;
+  for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+    params.push_back(m.values[i].lo.to_double());
+    values[m.param_syms[i]] = exact(params.back());
+  }
+  const double t = 0.92;
+  values[m.t] = exact(t);
+  const long digits = GiNaC::Digits;
+  GiNaC::Digits = 60;
+  auto value = [&](const GiNaC::ex& e) {
+    return GiNaC::ex_to<GiNaC::numeric>(e.subs(values).evalf());
+  };
+  const double e1v = ((3 * value(Kl) + value(Ku)) / 4).to_double();
+  values[e1] = exact(e1v);
+  const double want[3] = {value(z1).to_double(), value(z1.diff(e1)).to_double(),
+                          value(z1.diff(m.t)).to_double()};
+  // The term is a sizeable part of K_u there: printed as 0 it would move z1 by O(1).
+  const double share = (value(ginac(term)) / value(Ku)).to_double();
+  GiNaC::Digits = digits;
+  ASSERT_GT(share, 0.1);
+
+  std::ostringstream drv;
+  drv << "#include <stdio.h>\n#include \"" << model_header_file(m, Lang::c) << "\"\n"
+      << "int main(void) {\n  const double params[] = {";
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%s%a", i ? ", " : "", params[i]);
+    drv << buf;
+  }
+  char pt[80];
+  std::snprintf(pt, sizeof pt, "%a, %a", t, e1v);
+  drv << "};\n  ppfxt_eta o;\n  const int rc = ppfxt_eta_model_" << m.name << "(params, " << pt
+      << ", &o);\n  printf(\"%d %a %a %a\\n\", rc, o.z1, o.eta1, o.eta2);\n  return 0;\n}\n";
+  std::ofstream(dir.path / "tiny.c") << drv.str();
+  const std::string exe = (dir.path / "tiny").string();
+  const std::string cc = std::string(PPFXT_C_COMPILER) + " -std=c99 -O2 -fno-fast-math -Wall " +
+                         "-Wextra -Werror -I" + dir.path.string() + " " +
+                         (dir.path / "tiny.c").string() + " -o " + exe + " -lm";
+  ASSERT_EQ(std::system(cc.c_str()), 0) << cc;
+  const std::string run = exe + " > " + (dir.path / "out.txt").string();
+  ASSERT_EQ(std::system(run.c_str()), 0);
+  std::ifstream out(dir.path / "out.txt");
+  std::string line;
+  ASSERT_TRUE(std::getline(out, line));
+  int rc = -1;
+  double got[3];
+  ASSERT_EQ(std::sscanf(line.c_str(), "%d %la %la %la", &rc, &got[0], &got[1], &got[2]), 4) << line;
+  ASSERT_EQ(rc, PPFXT_OK) << line;
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(got[j], want[j], kFoldedTol * std::fabs(want[j])) << "output " << j;
+  }
+}
+
+TEST(ModelCodegen, HeaderCommentIsThePrintedTreeNotTheFileText) {
+  // Spacing and a redundant sign of the file are not in the header; the expressions are.
+  std::string text = slurp_model("exp_ubf29");
+  const std::string from = "barrier = \"-c1 * s_l^(-m) + c2 * s_u^(-n)\"";
+  text.replace(text.find(from), from.size(), "barrier = \"+-c1*s_l^(-m)   +c2*s_u^(-n)\"");
+  const std::string h = generate_model_header(parse_model(text, "spaced.toml"), Lang::c);
+  EXPECT_NE(h.find(" *   z1 = -c1 * s_l^(-m) + c2 * s_u^(-n), s_l = e1 - K_l"), std::string::npos)
+      << h.substr(0, 600);
+  EXPECT_EQ(h.find("+-c1"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ppfxt::symbolic
