@@ -4,7 +4,9 @@
 #   ppfxt_fuzz_cli           the ppfxt command line (CLI11 setup of app/main.cpp), eta run in process
 #   ppfxt_fuzz_scenario      numeric/control/scenario.hpp parse_scenario on arbitrary TOML
 #   ppfxt_fuzz_eta_kernels   the generated kernels (C and C++ headers) on arbitrary doubles
-foreach(name parse_number cli scenario eta_kernels)
+#   ppfxt_fuzz_model         symbolic/model.hpp parse_model, the axioms' trees and the generated
+#                            code of a model file on arbitrary text
+foreach(name parse_number cli scenario eta_kernels model)
   add_executable(ppfxt_fuzz_${name} ${name}_fuzz.cpp)
   ppfxt_set_warnings(ppfxt_fuzz_${name})
   target_compile_options(ppfxt_fuzz_${name} PRIVATE -fsanitize=fuzzer)
@@ -15,5 +17,6 @@ target_link_libraries(ppfxt_fuzz_parse_number PRIVATE ppfxt::app)
 target_link_libraries(ppfxt_fuzz_cli PRIVATE ppfxt::app)
 target_link_libraries(ppfxt_fuzz_scenario PRIVATE ppfxt::numeric)
 target_link_libraries(ppfxt_fuzz_eta_kernels PRIVATE ppfxt::generated ppfxt::lemmas)
+target_link_libraries(ppfxt_fuzz_model PRIVATE ppfxt::symbolic)
 add_custom_target(ppfxt_fuzzers DEPENDS ppfxt_fuzz_parse_number ppfxt_fuzz_cli ppfxt_fuzz_scenario
-                                        ppfxt_fuzz_eta_kernels)
+                                        ppfxt_fuzz_eta_kernels ppfxt_fuzz_model)

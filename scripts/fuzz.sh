@@ -2,8 +2,8 @@
 # Runs the libFuzzer targets of fuzz/ (clang-14, AddressSanitizer + UBSan; built in build-asan/
 # by the asan preset):
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
-# SECONDS per target (default 60); TARGET among parse_number, cli, scenario, eta_kernels (default
-# all four). Each run starts from the committed corpus fuzz/corpus/<target>/ and writes the new
+# SECONDS per target (default 60); TARGET among parse_number, cli, scenario, eta_kernels, model
+# (default all five). Each run starts from the committed corpus fuzz/corpus/<target>/ and writes the new
 # inputs it finds to build-asan/fuzz-corpus/<target>/ (the committed corpus stays as it is). A
 # finding (crash, sanitizer report, broken contract, timeout) leaves
 # build-asan/fuzz-artifacts/<target>/{crash,timeout,oom}-* and makes the script exit non-zero;
@@ -15,7 +15,7 @@ cd "$(dirname "$0")/.."
 secs="${1:-60}"
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(parse_number cli scenario eta_kernels)
+[ ${#targets[@]} -gt 0 ] || targets=(parse_number cli scenario eta_kernels model)
 [ -f build-asan/CMakeCache.txt ] || cmake --preset asan
 build=()
 for t in "${targets[@]}"; do build+=("ppfxt_fuzz_$t"); done

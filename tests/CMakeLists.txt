@@ -52,4 +52,14 @@ endif()
 option(PPFXT_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 if(PPFXT_BUILD_FUZZERS)
   add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_BINARY_DIR}/fuzz)
+elseif(TARGET ppfxt::symbolic)
+  # Without libFuzzer (any compiler): the model target's committed corpus replayed once per
+  # input by fuzz/replay_main.cpp, so that its contract holds in every build.
+  add_executable(ppfxt_fuzz_model_replay ${PROJECT_SOURCE_DIR}/fuzz/model_fuzz.cpp
+                                         ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  ppfxt_set_warnings(ppfxt_fuzz_model_replay)
+  target_include_directories(ppfxt_fuzz_model_replay PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ppfxt_fuzz_model_replay PRIVATE ppfxt::symbolic)
+  add_test(NAME ppfxt_fuzz_model_corpus
+           COMMAND ppfxt_fuzz_model_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/model)
 endif()
