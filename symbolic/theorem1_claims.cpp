@@ -193,7 +193,9 @@ ClaimResult check_theorem1_lemma6_substitution(const PowerMeanConstantFn& consta
   std::string listed;
   nlohmann::json nonzero = nlohmann::json::object(), at_point = nlohmann::json::object();
   bool witnessed = false;
-  for (const auto& [name, e] : res) {
+  for (const auto& nr : res) {
+    const std::string& name = nr.name;
+    const ex& e = nr.residual;
     listed += (listed.empty() ? "" : "; ") + name;
     if (e.is_zero()) continue;
     std::ostringstream text;
