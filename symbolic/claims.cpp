@@ -377,23 +377,34 @@ ClaimResult check_pf_boundary(PfVariant v, PfSide side, const PfForms& f) {
     const nlohmann::json printed_witness =
         printed.residual.is_zero() ? nlohmann::json(nullptr) : residual_witness(printed);
     if (!printed_witness.is_null()) {
+      // The residual at b_l = b_u, where the printed b_l and the c_3u's b_u agree.
+      const auto& s = syms();
+      const GiNaC::possymbol EC("EC");
+      const ex at_equal =
+          GiNaC::normal(exp_to_monomials(printed.difference->subs(s.b_l == s.b_u), {s.b_u}, {EC}));
+      const std::string equal_case =
+          at_equal.is_zero()
+              ? "vanishes at b_l = b_u (GiNaC: with b_l := b_u it normalises to 0)"
+              : "is nonzero even at b_l = b_u (GiNaC: with b_l := b_u it normalises to " +
+                    residual_str(at_equal) + ")";
+      const std::string shown = "by Arb balls " + printed_witness["value"].get<std::string>() +
+                                " at " + printed_witness["point"].dump();
       r.verdict = Verdict::misprint;
       r.witness = {{"as_printed_start_residual", residual_str(printed.residual)},
                    {"as_printed_start_point", printed_witness},
                    {"as_printed_continuity_fails_at_order", pfail}};
       r.evidence =
           "as printed (coth(a_l t/(Ts-t) + b_l) with c_3u(b_u)) K_3u(0) - (e1(0) + Delta_bar) = " +
-          residual_str(printed.residual) + " (nonzero unless b_l = b_u; by Arb balls " +
-          printed_witness["value"].get<std::string>() + " at " + printed_witness["point"].dump() +
+          residual_str(printed.residual) + " (" + shown + "; it " + equal_case +
           "); corrected (a_u, b_u): " + r.evidence;
       r.findings.push_back(Finding{
           "(28)",
-          "K_3u uses a_l, b_l inside coth while c_3u uses b_u: K_3u(0) != e1(0) + Delta_bar "
-          "unless b_l = b_u; the corrected form uses a_u, b_u",
+          "K_3u uses a_l, b_l inside coth while c_3u uses b_u: K_3u(0) - (e1(0) + Delta_bar) is "
+          "nonzero " +
+              shown + " and " + equal_case + "; the corrected form uses a_u, b_u",
           "GiNaC: K_3u(0) - (e1(0) + Delta_bar) = " + residual_str(printed.residual) +
-              " (EB = exp(b_l), EC = exp(b_u)), in Arb balls " +
-              printed_witness["value"].get<std::string>() + " at " +
-              printed_witness["point"].dump() + "; with (a_u, b_u) the residual is 0"});
+              " (EB = exp(b_l), EC = exp(b_u)), " + shown + "; it " + equal_case +
+              "; with (a_u, b_u) the residual normalises to 0"});
     } else if (!printed.residual.is_zero()) {
       r.verdict = Verdict::undecided;
       r.evidence = "corrected (a_u, b_u): " + r.evidence + "; as printed the K_3u(0) residual " +

@@ -33,6 +33,7 @@
 #include "lemmas/barrier_function.hpp"
 #include "lemmas/performance_function.hpp"
 #include "lemmas/settling_params.hpp"
+#include "numeric/claims/theorem1_statement.hpp"
 #include "numeric/engine/claim.hpp"
 #include "numeric/proof/ball.hpp"
 #include "symbolic/derivation.hpp"
@@ -152,10 +153,14 @@ const ControlSymbols& control_symbols();
 /// dV/dt of (38) along (32)-(37), z2 kept as a symbol; eps_f = x_{1,f} - alpha_1.
 GiNaC::ex control_vdot();
 
-/// (36): which readings of the undefined z2 make the eta1 cross terms of `vdot` vanish
-/// (unstated, z2 being undefined, naming every cancelling reading; undecided when none of the
-/// readings tried does: another reading may).
-ppfxt::numeric::ClaimResult check_z2_reading(const GiNaC::ex& vdot = control_vdot());
+/// (36): which readings of z2 make the eta1 cross terms of `vdot` vanish, and whether `text`
+/// (default: the paper's excerpt) defines z2: unstated when z2 is used there and no use defines
+/// it, naming every cancelling reading; undecided when none of the readings tried cancels
+/// (another reading may), when the text defines z2 (ppfxt does not parse the definition) or
+/// when z2 does not occur in it.
+ppfxt::numeric::ClaimResult check_z2_reading(
+    const GiNaC::ex& vdot = control_vdot(),
+    const std::vector<ppfxt::numeric::PaperChunk>& text = ppfxt::numeric::theorem1_excerpt());
 
 /// Lemma 7 (18) and Lemma 8 (19), (20): the cancellation-free forms of lemmas/lemma7.hpp and
 /// lemmas/lemma8.hpp equal the printed expressions (symbolic/stable_form_claims.cpp).

@@ -9,6 +9,7 @@
 #include "symbolic/claims.hpp"
 
 #include "lemmas/control_law.hpp"
+#include "numeric/claims/theorem1_statement.hpp"
 #include "symbolic/canonical_text.hpp"
 
 namespace ppfxt::symbolic {
@@ -56,7 +57,19 @@ ex control_cross_terms(const ex& reading) {
   return control_vdot().subs(c.z2 == reading).expand().coeff(c.eta1, 1);
 }
 
-ClaimResult check_z2_reading(const ex& vdot) {
+namespace {
+/// "line 375 (36)" for each use.
+std::string uses_text(const std::vector<numeric::TextHit>& hits) {
+  std::string out;
+  for (const auto& h : hits) {
+    out += (out.empty() ? "line " : ", line ") + std::to_string(h.line) +
+           (h.equation ? " (" + std::to_string(h.equation) + ")" : " (running text)");
+  }
+  return out;
+}
+}  // namespace
+
+ClaimResult check_z2_reading(const ex& vdot, const std::vector<numeric::PaperChunk>& text) {
   const auto& c = control_symbols();
   const std::pair<std::string, ex> readings[] = {{"z2 := z1 = w1 + zeta1", c.w1 + c.zeta1},
                                                  {"z2 := w1", c.w1},
@@ -66,37 +79,64 @@ ClaimResult check_z2_reading(const ex& vdot) {
   ClaimResult r;
   nlohmann::json res = nlohmann::json::object();
   std::vector<std::string> cancelling;
+  std::string per_reading;
   for (const auto& [name, e] : readings) {
     const ex cross = vdot.subs(c.z2 == e).expand().coeff(c.eta1, 1);
     res[name] = canonical_text(cross);
+    per_reading += (per_reading.empty() ? "" : "; ") + name + ": " + canonical_text(cross);
     if (cross.is_zero()) cancelling.push_back(name);
   }
-  r.worst = {{"eta1_coefficient_per_reading", res}};
+  const std::string coefficients =
+      "GiNaC, coefficient of eta1 in dV/dt along (32)-(37) for t > t1, per reading: " + per_reading;
+  // What the paper's text says of z2: its uses (normalised "{z_2}" -> "z_2") and whether one
+  // of them defines it.
+  const std::vector<numeric::TextHit> uses = numeric::find_symbol(text, "z_2");
+  std::vector<numeric::TextHit> definitions;
+  for (const auto& h : uses) {
+    if (numeric::defines_symbol(h)) definitions.push_back(h);
+  }
+  const std::string scanned = numeric::scanned_lines(text);
+  r.worst = {{"eta1_coefficient_per_reading", res},
+             {"z2_uses", uses_text(uses)},
+             {"z2_definitions", uses_text(definitions)}};
+  std::string names;
+  for (const auto& n : cancelling) names += (names.empty() ? "" : ", ") + n;
+  const std::string tried = std::to_string(std::size(readings)) + " readings tried";
+  if (uses.empty() || !definitions.empty()) {
+    // No use of z2 to read, or a definition in the text: which reading the paper means is then
+    // not decided by ppfxt (it does not parse the definition's right side).
+    r.verdict = Verdict::undecided;
+    r.evidence =
+        (uses.empty()
+             ? "z2 (z_2) was not found in the scanned text (lines " + scanned + ")"
+             : "the scanned text defines z2 at " + uses_text(definitions) + " ('z_2" +
+                   definitions.front().after + "...'), which ppfxt does not parse into a reading") +
+        "; the eta1 cross terms cancel for " + (names.empty() ? "none" : names) + " (of the " +
+        tried + "); " + coefficients;
+    return r;
+  }
   if (cancelling.empty()) {
     // The readings tried are not every reading: that none of them cancels decides nothing
     // about the statement ("with the right reading").
     r.verdict = Verdict::undecided;
-    r.evidence = "none of the " + std::to_string(std::size(readings)) +
-                 " readings of z2 tried cancels the eta1 cross terms of dV/dt (another reading "
-                 "may): " +
-                 res.dump();
+    r.evidence = "none of the " + tried +
+                 " cancels the eta1 cross terms of dV/dt (another reading may); " + coefficients;
     return r;
   }
-  std::string names;
-  for (const auto& n : cancelling) names += (names.empty() ? "" : ", ") + n;
-  // z2 is never defined in the paper: the statement rests on a symbol the paper leaves
+  // z2 is used and no use defines it: the statement rests on a symbol the paper leaves
   // unstated, and the reading that makes (39) work is the finding.
+  const std::string undefined =
+      "z2 occurs at " + uses_text(uses) + " and is defined nowhere in the scanned text (lines " +
+      scanned + "; no use is followed by '=', '<', '>', 'is', 'denote(s)', '\\in', ...)";
   r.verdict = Verdict::unstated;
-  r.evidence =
-      "z2 is never defined in the paper; the eta1 terms of dV/dt (t > t1, x_{1,f} = alpha1) "
-      "cancel only for " +
-      names + " (of " + std::to_string(std::size(readings)) + " readings tried)";
+  r.evidence = undefined + "; the eta1 terms of dV/dt (t > t1, x_{1,f} = alpha1) cancel only for " +
+               names + " (of " + tried + ")";
   r.findings.push_back(Finding{
       "(36)",
-      "u1 uses z2, which the paper never defines (unstated); ppfxt reads it as the reading that "
-      "makes the cross terms of dV/dt cancel as (39) needs, of the readings tried only " +
-          names,
-      "GiNaC, coefficient of eta1 in dV/dt along (32)-(37) for t > t1: " + res.dump()});
+      "u1 uses z2, which is defined nowhere in the scanned text (unstated); ppfxt reads it as the "
+      "reading that makes the cross terms of dV/dt cancel as (39) needs, of the " +
+          tried + " only " + names,
+      undefined + "; " + coefficients});
   return r;
 }
 

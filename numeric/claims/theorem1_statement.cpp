@@ -261,6 +261,20 @@ std::vector<TextHit> find_symbol(const std::vector<PaperChunk>& text, std::strin
   return out;
 }
 
+bool defines_symbol(const TextHit& h) { return defines(h); }
+
+std::string scanned_lines(const std::vector<PaperChunk>& text) {
+  std::string out;
+  for (const auto& c : text) {
+    const int last =
+        c.first_line + static_cast<int>(std::count(c.text.begin(), c.text.end(), '\n'));
+    out +=
+        (out.empty() ? "" : ", ") +
+        (last == c.first_line ? fmt::format("{}", last) : fmt::format("{}-{}", c.first_line, last));
+  }
+  return out.empty() ? "none" : out;
+}
+
 std::vector<EnvironmentBody> environment_bodies(const std::vector<PaperChunk>& text,
                                                 std::string_view env) {
   const std::string begin = fmt::format("\\begin{{{}}}", env),

@@ -56,6 +56,13 @@ struct TextHit {
 /// letter or digit only where it starts a word (not after a letter or a backslash).
 std::vector<TextHit> find_symbol(const std::vector<PaperChunk>& text, std::string_view token);
 
+/// Whether a use defines its symbol: followed by "=", ":=", "\triangleq", "\le", "\ge", "<",
+/// ">", "is", "denote(s)", "\in" or "\buildrel" (the test of the "is it defined" claims).
+bool defines_symbol(const TextHit& h);
+
+/// The lines the text covers, as "25, 104-110, 330-403".
+std::string scanned_lines(const std::vector<PaperChunk>& text);
+
 /// The body of every `env` environment (the raw text between \begin{env} and \end{env}), with
 /// the line its text starts on.
 struct EnvironmentBody {

@@ -121,6 +121,29 @@ TEST(SymbolicClaims, PfBoundaryAndContinuity) {
   EXPECT_FALSE(off.witness["start_point"]["point"].empty()) << off.witness.dump();
   // The (28) misprint is shown at a point with b_l != b_u.
   EXPECT_FALSE(rec.result.witness["as_printed_start_point"]["point"].empty());
+  // Its sentence is computed: the residual vanishes at b_l = b_u (GiNaC, b_l := b_u), and the
+  // Arb value and point printed are the witness's.
+  const auto& f28 = rec.result.findings[0];
+  EXPECT_NE(f28.what.find("vanishes at b_l = b_u (GiNaC: with b_l := b_u it normalises to 0)"),
+            std::string::npos)
+      << f28.what;
+  EXPECT_EQ(f28.what.find("unless b_l = b_u"), std::string::npos) << f28.what;
+  const auto& w28 = rec.result.witness["as_printed_start_point"];
+  EXPECT_NE(f28.what.find(w28["value"].get<std::string>() + " at " + w28["point"].dump()),
+            std::string::npos)
+      << f28.what;
+  // A printed form off by Delta as well: its residual does not vanish at b_l = b_u, and the
+  // sentence says so.
+  PfForms h = derivation_pf_forms();
+  h.tmpl = [](PfVariant v, PfSide side, bool as_printed) {
+    return pf_template(v, side, as_printed) + (as_printed ? ex(syms().delta_l) : ex(0));
+  };
+  const ClaimResult both = check_pf_boundary(PfVariant::coth, PfSide::upper, h);
+  EXPECT_EQ(both.verdict, Verdict::misprint) << both.evidence;
+  ASSERT_EQ(both.findings.size(), 1u);
+  EXPECT_NE(both.findings[0].what.find("is nonzero even at b_l = b_u"), std::string::npos)
+      << both.findings[0].what;
+  EXPECT_EQ(both.findings[0].what.find("vanishes at b_l = b_u"), std::string::npos);
 }
 
 TEST(SymbolicClaims, ANonzeroResidualIsACounterexampleOnlyWithAWitnessPoint) {
@@ -308,6 +331,45 @@ TEST(SymbolicClaims, ControlLawZ2Reading) {
   ASSERT_EQ(moved.findings.size(), 1u);
   EXPECT_EQ(moved.findings[0].what.find("z2 := z1 = w1 + zeta1"), std::string::npos);
   EXPECT_NE(moved.findings[0].what.find("z2 := w1"), std::string::npos);
+}
+
+TEST(SymbolicClaims, ControlLawZ2SentenceFollowsTheTextSearch) {
+  // The paper's excerpt uses z2 once, in (36) (line 375), and defines it nowhere.
+  const auto& rec = result("control.z2_reading");
+  ASSERT_EQ(rec.result.findings.size(), 1u);
+  const auto& f = rec.result.findings[0];
+  EXPECT_NE(f.what.find("defined nowhere in the scanned text"), std::string::npos) << f.what;
+  EXPECT_EQ(f.what.find("the paper never defines"), std::string::npos) << f.what;
+  EXPECT_NE(f.evidence.find("line 375 (36)"), std::string::npos) << f.evidence;
+  // The evidence is a sentence with each reading's coefficient, not a JSON object.
+  EXPECT_NE(f.evidence.front(), '{') << f.evidence;
+  EXPECT_NE(f.evidence.find("z2 := z1 = w1 + zeta1: 0;"), std::string::npos) << f.evidence;
+  // A text that defines z2: the sentence follows the search, undecided and no finding.
+  const std::vector<numeric::PaperChunk> defining = {
+      {370, 35,
+       "where ${z_2} = {w_1} + {\\zeta _1}$ and\n\\begin{equation}\nu = {\\eta _1}{z_2}\n"
+       "\\end{equation}"}};
+  const ClaimResult d = check_z2_reading(control_vdot(), defining);
+  EXPECT_EQ(d.verdict, Verdict::undecided) << d.evidence;
+  EXPECT_TRUE(d.findings.empty());
+  EXPECT_NE(d.evidence.find("defines z2 at line 370"), std::string::npos) << d.evidence;
+  EXPECT_EQ(d.evidence.find("defined nowhere"), std::string::npos) << d.evidence;
+  // A text without z2: nothing to read, undecided.
+  const std::vector<numeric::PaperChunk> none = {{1, 0, "no such symbol here"}};
+  const ClaimResult n = check_z2_reading(control_vdot(), none);
+  EXPECT_EQ(n.verdict, Verdict::undecided) << n.evidence;
+  EXPECT_NE(n.evidence.find("was not found in the scanned text (lines 1)"), std::string::npos)
+      << n.evidence;
+  // A use that does not define it, in another text: unstated, and the lines are that text's.
+  const std::vector<numeric::PaperChunk> used = {
+      {10, 2, "\\begin{equation}\nu = {\\eta _1}{z_2}\n\\end{equation}"}};
+  const ClaimResult u = check_z2_reading(control_vdot(), used);
+  EXPECT_EQ(u.verdict, Verdict::unstated) << u.evidence;
+  ASSERT_EQ(u.findings.size(), 1u);
+  EXPECT_NE(u.findings[0].evidence.find("z2 occurs at line 11 (3)"), std::string::npos)
+      << u.findings[0].evidence;
+  EXPECT_NE(u.findings[0].evidence.find("(lines 10-12"), std::string::npos)
+      << u.findings[0].evidence;
 }
 
 }  // namespace
