@@ -181,6 +181,36 @@ std::string printed_range(double lo, double hi) {
   return "[" + printed_bound(lo, false) + ", " + printed_bound(hi, true) + "]";
 }
 
+/// "A_u in [lo, hi] (< 0), A_l in [lo, hi] (< 0): ...": the amplitudes A_u = e1(0) + Delta_bar -
+/// ebar_inf, A_l = e1(0) - Delta + e_inf of `p` in balls, and the case of the sufficient
+/// condition of lemmas/funnel_order.hpp their signs select.
+std::string amplitude_case(const PfParams<Ball>& p) {
+  const Ball Au = lemmas::funnel_amplitude(PfSide::upper, p);
+  const Ball Al = lemmas::funnel_amplitude(PfSide::lower, p);
+  const auto sign = [](const Ball& x) {
+    return x.certainly_negative() ? "< 0" : x.certainly_positive() ? "> 0" : "sign not decided";
+  };
+  const std::string values =
+      fmt::format("A_u in {} ({}), A_l in {} ({})", printed_range(Au.lower(), Au.upper()), sign(Au),
+                  printed_range(Al.lower(), Al.upper()), sign(Al));
+  if (Au.certainly_negative() && Al.certainly_negative()) {
+    return values +
+           ": both < 0, the case where the sufficient form asks a_u >= a_l and b_u >= b_l (sech, "
+           "coth) / b_u <= b_l (csch), the upper bound shrinking at least as fast as the lower "
+           "one rises";
+  }
+  if (Au.certainly_positive() && Al.certainly_positive()) {
+    return values +
+           ": both > 0, the case where the sufficient form asks a_u <= a_l and b_u <= b_l (sech, "
+           "coth) / b_u >= b_l (csch)";
+  }
+  if ((Au.certainly_positive() && Al.certainly_negative()) ||
+      (Au.certainly_negative() && Al.certainly_positive())) {
+    return values + ": of opposite signs, the case where the sufficient form holds for all a, b";
+  }
+  return values + ": signs not decided by the balls, no case of the sufficient form selected";
+}
+
 }  // namespace
 
 Decimal decimal_of(double v) {
@@ -330,6 +360,7 @@ ClaimResult check_paper_funnel_condition(const std::vector<FunnelCrossing>& cand
   ClaimResult r;
   nlohmann::json found = nlohmann::json::array();
   std::string parts;
+  std::vector<std::string> amplitudes;  // amplitude_case of the confirmed crossings, distinct
   bool unconfirmed = false;
   for (const auto& c : candidates) {
     lemmas::validate_pf(c.params, c.pf);  // every parameter the PF reads is > 0 (the paper's rule)
@@ -361,12 +392,20 @@ ClaimResult check_paper_funnel_condition(const std::vector<FunnelCrossing>& cand
       row["t_witness"] = t_text.text;
       row["gap_ball"] = {gap.lower(), gap.upper()};
       row["condition"] = lemmas::funnel_order_condition(c.pf, c.params);
+      // The sufficient condition in balls of the decimals: true = proven for the candidate.
+      const bool condition = lemmas::funnel_order_condition(c.pf, decimal_balls(c.params));
+      row["condition_ball"] = condition;
       if (gap.certainly_negative()) {
         parts += fmt::format(
             "{}{} with {}: K_u - K_l reaches 0 at t = {:.9g} s, is in {} at t "
-            "= {} s",
+            "= {} s; the sufficient condition of lemmas/funnel_order.hpp evaluates to {} there",
             parts.empty() ? "" : "; ", lemmas::pf_name(c.pf), params_text(c.params), o.t,
-            printed_range(gap.lower(), gap.upper()), t_text.text);
+            printed_range(gap.lower(), gap.upper()), t_text.text,
+            condition ? "true (proven in balls)" : "false (not proven in balls)");
+        const std::string amp = amplitude_case(decimal_balls(c.params));
+        if (std::find(amplitudes.begin(), amplitudes.end(), amp) == amplitudes.end()) {
+          amplitudes.push_back(amp);
+        }
         if (r.witness.is_null()) r.witness = nlohmann::json::array();
         r.witness.push_back(row);
       } else {
@@ -384,6 +423,8 @@ ClaimResult check_paper_funnel_condition(const std::vector<FunnelCrossing>& cand
         "every a, b > 0 as the paper requires, Sim II's Ts, Delta, e_inf and e1(0); crossings "
         "confirmed by Arb balls: {}",
         parts);
+    std::string amplitude_list;
+    for (const auto& a : amplitudes) amplitude_list += (amplitude_list.empty() ? "" : "; ") + a;
     r.findings.push_back(Finding{
         "(23)-(28)",
         "the PFs (23)-(28) form a funnel K_l < K_u on [0, Ts) only under a condition on a_l, b_l, "
@@ -393,8 +434,9 @@ ClaimResult check_paper_funnel_condition(const std::vector<FunnelCrossing>& cand
         "> 0 (A_u = e1(0) + Delta_bar - ebar_inf, A_l = e1(0) - Delta + e_inf, g = s(a t/(Ts-t) + "
         "b)/s(b)); a sufficient closed form (lemmas/funnel_order.hpp): A_l <= 0 <= A_u, or A_u <= "
         "0 <= A_l, or A_u, A_l < 0 with a_u >= a_l and b_u >= b_l (sech, coth) / b_u <= b_l "
-        "(csch), or A_u, A_l > 0 with those inequalities reversed. Sim II starts with A_u, A_l "
-        "< 0, so there the upper bound must shrink at least as fast as the lower one rises",
+        "(csch), or A_u, A_l > 0 with those inequalities reversed. The crossing candidates "
+        "(Arb balls of their decimals): " +
+            amplitude_list,
         r.evidence});
   } else {
     r.verdict = unconfirmed ? Verdict::undecided : Verdict::holds;

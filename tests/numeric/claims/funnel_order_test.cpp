@@ -138,6 +138,28 @@ TEST(FunnelOrder, PaperConditionIsUnstatedOnCrossing) {
   // The printed witness time is the time the ball was evaluated at.
   const std::string t = bad.witness[0]["t_witness"];
   EXPECT_NE(bad.evidence.find("at t = " + t + " s"), std::string::npos) << bad.evidence;
+  // The finding's amplitudes are computed from the candidate: Sim II's e1(0) = -0.2443,
+  // A_u = e1(0) + 0.05 - 0.01 = -0.2043, A_l = e1(0) - 0.05 + 0.01 = -0.2843, both < 0, and the
+  // sufficient condition (a_u = 1 < a_l = 2) evaluated false.
+  const std::string& what = bad.findings[0].what;
+  EXPECT_NE(what.find("A_u in [-0.204"), std::string::npos) << what;
+  EXPECT_NE(what.find("A_l in [-0.284"), std::string::npos) << what;
+  EXPECT_NE(what.find("both < 0"), std::string::npos) << what;
+  EXPECT_EQ(what.find("Sim II starts with"), std::string::npos) << what;
+  EXPECT_NE(bad.evidence.find("sufficient condition of lemmas/funnel_order.hpp evaluates to false"),
+            std::string::npos)
+      << bad.evidence;
+  EXPECT_FALSE(bad.witness[0]["condition_ball"].get<bool>());
+  // Positive amplitudes (e1(0) = 0.3) that cross: the sentence follows their signs.
+  auto up = sim2();
+  up.e0 = 0.3;
+  up.a_u = 2;
+  const ClaimResult pos = check_paper_funnel_condition({{PfVariant::sech, up}});
+  ASSERT_EQ(pos.findings.size(), 1u) << pos.evidence;
+  EXPECT_NE(pos.findings[0].what.find("A_u in [0.339999, 0.340001] (> 0)"), std::string::npos)
+      << pos.findings[0].what;
+  EXPECT_NE(pos.findings[0].what.find("both > 0"), std::string::npos) << pos.findings[0].what;
+  EXPECT_EQ(pos.findings[0].what.find("both < 0"), std::string::npos) << pos.findings[0].what;
   // The same check on ordered funnels holds and shows no finding.
   const ClaimResult good =
       check_paper_funnel_condition({{PfVariant::sech, sim2()}, {PfVariant::coth, sim2()}});
