@@ -35,7 +35,7 @@ struct BadInput {
   std::vector<std::string> args;
   std::vector<std::string> expect;
   std::string from, to;
-  std::string model;
+  std::string model{};
   /// The message names bad.toml and the line of the edit (false: a refusal that is no line's
   /// fault, such as a drawn run of a campaign or the output size).
   bool names_line = true;
@@ -257,6 +257,7 @@ void add_hostile_numbers(std::vector<BadInput>& c) {
                {"bad.toml:1: initial: is missing"},
                "[initial]",
                "[initial_state]",
+               "",
                false});
   sim("omega = 0.94247779607693797", "omega = 0.94247779607693797\nomega = 1.0", {"bad.toml"});
   sim("[cfb]", "[[cfb]]", {"cfb"});
@@ -355,9 +356,11 @@ void add_hostile_numbers(std::vector<BadInput>& c) {
                {"montecarlo run 0", "x2(0) = 1", "fails at t = 0", "montecarlo.x2"},
                "noise_x1 = 1e-4",
                "noise_x1 = 1e-4\nx2 = { dist = \"uniform\", lo = 1e300, hi = 1.1e300 }",
+               "",
                false});
   c.push_back({plus(with(kSimulate, "--out", "sim"), {"--montecarlo-run", "0"}),
                {"montecarlo run 0", "fails at t = 0", "montecarlo.x2"},
+               "",
                "",
                "",
                false});
