@@ -692,9 +692,10 @@ std::vector<StartInput> start_inputs() {
                   nullptr});
   };
   in.push_back({"initial", "x2", 0, [](RunSpec&, double& x2) -> double& { return x2; }, nullptr});
-  for (const auto& [key, member] :
+  for (const auto& [key, field] :
        {std::pair{"amplitude", &Reference::amplitude}, std::pair{"omega", &Reference::omega},
         std::pair{"phase", &Reference::phase}}) {
+    const auto member = field;  // clang 14 cannot capture a structured binding
     in.push_back({"reference", key, 0,
                   [member](RunSpec& r, double&) -> double& { return r.proposed.reference.*member; },
                   nullptr});
@@ -735,9 +736,10 @@ std::vector<StartInput> start_inputs() {
   law("mu_f", 1, &ProposedLawParams::mu_f);
   law("zeta1_0", 0, &ProposedLawParams::zeta1_0);
   law("zeta2_0", 0, &ProposedLawParams::zeta2_0);
-  for (const auto& [key, member] :
+  for (const auto& [key, field] :
        {std::pair{"J_alpha", &PlantParams::J_alpha}, std::pair{"L_a", &PlantParams::L_a},
         std::pair{"g", &PlantParams::g}}) {
+    const auto member = field;  // as above: clang 14 cannot capture a structured binding
     in.push_back({"plant", key, 1,
                   [member](RunSpec& r, double&) -> double& { return r.proposed.model.*member; },
                   nullptr});
