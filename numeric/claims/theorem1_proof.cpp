@@ -630,12 +630,15 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
   r.findings.push_back(Finding{
       "(39)",
       fmt::format("the Omega term q/(1+q) (Omega_hat - dbar1)^(1+q) of (39) has no lambda3: for "
-                  "{}, lambda3 < q/(1+q) = {:.4g} and the excess of the printed bracket over its "
-                  "part of dV/dt grows like |Om|^{:.4g}, so no finite mu3 makes (39) true there; "
-                  "with c_Om = lambda3/(2^q (1+q)) (Young's inequality, lemmas/theorem1_bound.hpp; "
-                  "{:.4g} for these gains) the bracket holds at all {} samples of {} gain sets",
-                  gains, q / (1 + q), g.exponent, wc.gains.lambda3 / (std::pow(2.0, q) * (1 + q)),
-                  r.samples, n_cases),
+                  "{}, lambda3 {} q/(1+q) = {:.4g} and the excess of the printed bracket over its "
+                  "part of dV/dt grows like |Om|^{:.4g} between |Om| = 1e5 and 1e6 (x{:.4g} per "
+                  "decade, {:.4g} |Om|^(1+q) against q/(1+q) - lambda3 = {:.4g}), so no mu3 "
+                  "covers it along that ray as far as it was followed; with c_Om = lambda3/(2^q "
+                  "(1+q)) (Young's inequality, lemmas/theorem1_bound.hpp; {:.4g} for these gains) "
+                  "the bracket holds at all {} samples of {} gain sets",
+                  gains, wc.gains.lambda3 < q / (1 + q) ? "<" : ">=", q / (1 + q), g.exponent,
+                  g.per_decade, g.coefficient, q / (1 + q) - wc.gains.lambda3,
+                  wc.gains.lambda3 / (std::pow(2.0, q) * (1 + q)), r.samples, n_cases),
       growth_text});
   return r;
 }

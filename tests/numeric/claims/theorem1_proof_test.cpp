@@ -65,6 +65,10 @@ TEST(Theorem1Proof, OmegaFindingStatesItsNumbersAndTheirSource) {
             std::string::npos)
       << f.what;
   EXPECT_EQ(f.what.find("Sim I/II lambda3"), std::string::npos) << f.what;
+  // The growth is measured between two points of one ray: the sentence says so, and claims no
+  // more than that (no "no finite mu3 makes (39) true").
+  EXPECT_NE(f.what.find("between |Om| = 1e5 and 1e6"), std::string::npos) << f.what;
+  EXPECT_EQ(f.what.find("no finite mu3"), std::string::npos) << f.what;
   // A sentence, not a JSON object; its numbers are the witness's.
   ASSERT_FALSE(f.evidence.empty());
   EXPECT_NE(f.evidence.front(), '{') << f.evidence;
