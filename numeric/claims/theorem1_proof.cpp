@@ -624,9 +624,10 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
   r.verdict = Verdict::misprint;
   r.evidence = fmt::format(
       "{} as printed exceeds Young's mu3 at {} of {} samples (the corrected one at none) and its "
-      "excess grows without bound for {} of {} gain sets: {}; corrected c_Om = lambda3/(2^q "
-      "(1+q)) holds with located mu3 {}",
-      what, printed_violations, r.samples, n_unbounded, n_cases, growth_text, sup_text);
+      "excess grows by more than x{:g} per decade of |Om| between 1e5 and 1e6 for {} of {} gain "
+      "sets: {}; corrected c_Om = lambda3/(2^q (1+q)) holds with located mu3 {}",
+      what, printed_violations, r.samples, kUnboundedGrowthPerDecade, n_unbounded, n_cases,
+      growth_text, sup_text);
   r.findings.push_back(Finding{
       "(39)",
       fmt::format("the Omega term q/(1+q) (Omega_hat - dbar1)^(1+q) of (39) has no lambda3: for "
