@@ -685,11 +685,12 @@ ClaimResult check_total(const RunContext& ctx, const std::vector<LawCase>& cases
   } else if (printed_unbounded) {
     r.verdict = Verdict::misprint;
     r.witness = table;
-    r.evidence =
-        "(39) as printed: for the scenario gains the Omega excess grows by more than x10 per "
-        "decade of |Om| between 1e5 and 1e6 (no mu3 found covers it); corrected (c_Om = "
-        "lambda3/(2^q (1+q))) it holds with the located mu3: " +
-        text;
+    r.evidence = fmt::format(
+                     "(39) as printed: for the scenario gains the Omega excess grows by more than "
+                     "x{:g} per decade of |Om| between 1e5 and 1e6 (no mu3 found covers it); "
+                     "corrected (c_Om = lambda3/(2^q (1+q))) it holds with the located mu3: ",
+                     kUnboundedGrowthPerDecade) +
+                 text;
   } else {
     r.verdict = Verdict::holds;
     r.evidence = "(39) holds with the located mu3: " + text;
