@@ -265,8 +265,8 @@ void add_hostile_numbers(std::vector<BadInput>& c) {
   sim("name = \"proposed\"", "name = \"\"", {"run.name"});
   sim("name = \"proposed\"", "name = \"../proposed\"", {"run.name"});
   sim("name = \"proposed\"", "name = \"pro\\u001b[31mposed\"", {"run.name", "pro\\x1b[31mposed"});
-  sim("name = \"proposed\"", "name = \"pro\\u0007posed\"", {"run.name", "pro\\aposed"});
-  sim("name = \"proposed\"", "name = \"pro\\u009bposed\"", {"run.name", "pro\\u009bposed"});
+  sim("name = \"proposed\"", "name = \"pro\\u0007posed\"", {"run.name", "pro\\x07posed"});
+  sim("name = \"proposed\"", "name = \"pro\\u009bposed\"", {"run.name", "pro\\xc2\\x9bposed"});
   // 10^5 characters crashed std::regex (SIGSEGV): refused by their length first.
   sim("name = \"proposed\"", "name = \"" + std::string(100000, 'p') + "\"",
       {"run.name", "100000 bytes"});
@@ -746,10 +746,10 @@ std::vector<BadInput> cases() {
   add({"model", "check", model, "--out", "old_sim"}, {"--out", "summary.json"});
   add({"model", "check", model, "--out", "a_file"}, {"--out", "a_file", "is a file"});
   add({"model", "check", model, "--out", "."}, {"--out", "current folder"});
-  // A model whose name (a C identifier) makes a file name past NAME_MAX (fixture long_name.toml:
-  // models/exp_ubf29.toml named with 300 letters): refused naming the model file.
+  // A 300-letter model name (fixture long_name.toml: models/exp_ubf29.toml renamed), which would
+  // make file names past NAME_MAX: refused by the model grammar's name limit, naming the file.
   add({"codegen", "--model", "long_name.toml", "--out", "cg"},
-      {"long_name.toml", "name", "300 bytes long"});
+      {"long_name.toml", "name", "at most 32 characters"});
   // An --out too long for the staging folder and the files below it.
   const std::string deep = [] {
     std::string d;
