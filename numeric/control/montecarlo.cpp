@@ -132,22 +132,16 @@ void check_start_of_draw(const Scenario& sc, const RunSpec& law, const MonteCarl
   const std::optional<std::string> why = law_start_failure(spec, d.x1_0, d.x2_0);
   if (!why) return;
   // The drawn coordinate to blame: the one whose nominal value lets the law start.
+  const auto starts_from = [&](double x1, double x2) {
+    MonteCarloDraw n = d;
+    n.x1_0 = x1;
+    n.x2_0 = x2;
+    return !law_start_failure(run_spec_for(sc, law, n), x1, x2);
+  };
   const char* key = "x1 and montecarlo.x2";
-  if (!law_start_failure(run_spec_for(sc, law,
-                                      [&] {
-                                        MonteCarloDraw n = d;
-                                        n.x2_0 = sc.x2_0;
-                                        return n;
-                                      }()),
-                         d.x1_0, sc.x2_0)) {
+  if (starts_from(d.x1_0, sc.x2_0)) {
     key = "x2";
-  } else if (!law_start_failure(run_spec_for(sc, law,
-                                             [&] {
-                                               MonteCarloDraw n = d;
-                                               n.x1_0 = sc.x1_0;
-                                               return n;
-                                             }()),
-                                sc.x1_0, d.x2_0)) {
+  } else if (starts_from(sc.x1_0, d.x2_0)) {
     key = "x1";
   }
   throw DrawnRunError(fmt::format(
