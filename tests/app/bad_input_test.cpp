@@ -94,8 +94,8 @@ const std::vector<std::string> kMonteCarlo{"montecarlo", "short.toml", "--runs",
 
 /// Hostile values (huge, tiny, negative, NaN, infinite, of the wrong type, very long, with
 /// control bytes) in every section of a scenario file, on the command lines of every command,
-/// and the inputs of issue 23 that crashed ppfxt (SIGSEGV), ended it with an internal error
-/// (exit 3) or were read as something else.
+/// and inputs that must not crash ppfxt (SIGSEGV), end it with an internal error (exit 3) or
+/// be read as something else.
 void add_hostile_numbers(std::vector<BadInput>& c) {
   const auto add = [&](std::vector<std::string> args, std::vector<std::string> expect) {
     c.push_back({std::move(args), std::move(expect), "", ""});
@@ -110,13 +110,13 @@ void add_hostile_numbers(std::vector<BadInput>& c) {
     c.push_back({kMonteCarloBad, std::move(expect), std::move(from), std::move(to)});
   };
 
-  // --- issue 23: exit 3 on [simulation] (vector::reserve of horizon / step rows).
+  // --- [simulation] sizes whose horizon / step rows cannot be reserved.
   sim("horizon = 1.5", "horizon = 1e-300", {"simulation.step", "simulation.horizon = 1e-300"});
   sim("step = 1e-4", "step = 1e-300", {"simulation.step", "steps", "1e+10"});
   sim("step = 1e-4", "step = 1e-12", {"simulation.step", "steps"});
   mc("step = 1e-4", "step = 1e-300", {"simulation.step", "steps"});
   mc("horizon = 1.5", "horizon = 1e-300", {"simulation.step", "simulation.horizon"});
-  // --- issue 23: exit 3 "the law is not finite at t = 0": the input that makes it so is named.
+  // --- A law not finite at t = 0: the input that makes it so is named.
   sim("Ts = 1.2", "Ts = 1e-300", {"funnel.Ts", "= 1e-300", "fail at t = 0", "run 'proposed'"});
   sim("c1 = 0.2", "c1 = 1e300", {"law.c1", "= 1e+300", "fail at t = 0"});
   sim("x2 = 0.0", "x2 = 1e300", {"initial.x2", "= 1e+300", "fail at t = 0"});
@@ -125,7 +125,7 @@ void add_hostile_numbers(std::vector<BadInput>& c) {
   mc("c1 = 0.2", "c1 = 1e300", {"law.c1", "fail at t = 0"});
   mc("x2 = 0.0", "x2 = 1e300", {"initial.x2", "fail at t = 0"});
   mc("omega = 0.94247779607693797", "omega = 1e300", {"reference.omega", "fail at t = 0"});
-  // --- issue 23: exit 3 from boost's erfc_inv: a normal whose mean is far outside [lo, hi].
+  // --- A normal whose mean is far outside [lo, hi] (beyond boost's erfc_inv).
   mc("mean = 0.3, sd = 0.05", "mean = 30.0, sd = 0.05",
      {"montecarlo.d_amp.mean", "cannot be drawn"});
   mc("mean = 0.3, sd = 0.05", "mean = -30.0, sd = 0.05",
@@ -656,7 +656,7 @@ std::vector<BadInput> cases() {
                  "model = \"evil.toml\"",
                  model});
   };
-  // The injection payload of issue 23 after a valid expression, in each expression field.
+  // A C-injection payload after a valid expression, in each expression field.
   const std::string injection =
       " # */ __attribute__((constructor)) static void f(void){system(\"touch /tmp/pwned\");} /*";
   for (const char* key : {"lower", "upper", "lower_settled", "upper_settled", "barrier"}) {
@@ -707,7 +707,7 @@ std::vector<BadInput> cases() {
   add({"merge", "old_rep", "--out", "m"}, {"'old_rep' is not the report of a shard run"});
   add({"merge", "--out", "m"}, {"dirs"});
   add({"merge", "mc_s0", "mc_s1"}, {"--out"});
-  // ---- issue 23, paths and shards: names from files, --out of every command, merge. ----
+  // ---- Paths and shards: names from files, --out of every command, merge. ----
   // A figure name from a scenario is the file <name>.png in --out: one plain name or exit 2
   // (FILE:LINE): "../../../../etc/x" would be /etc/x.png, an absolute name or ".." escapes too.
   const std::string fig = "name = \"sim2_control_inputs\"";
@@ -780,7 +780,7 @@ std::vector<BadInput> cases() {
   add({"merge", "mc_s0", "mc_s1_edited", "--out", "m"},
       {"'mc_s1_edited' does not match its digest"});
   add({"merge", "mc_unsealed", "mc_s1_ok", "--out", "m"}, {"'mc_unsealed' has no digest"});
-  // ---- end of the issue 23 paths block ----
+  // ---- end of the paths and shards block ----
 
   // The output size limit (about 3 x 10^8 rows of CSV), refused before any simulation.
   add_scenario("horizon = 1.5", "horizon = 10000.0",

@@ -87,7 +87,7 @@ TEST(ModelCheck, EachBrokenModelIsCaughtByTheAxiomItBreaks) {
 
 TEST(ModelCheck, AFunnelCrossingNextToTsFailsAtTheCrossing) {
   // K_u - K_l < 0 only for w = (Ts - t)/Ts in about [2.9e-7, 3.1e-7] (late_crossing.toml), beyond
-  // t = Ts (1 - 1e-6) where boxes in t stopped (c0ac021 certified it): the witness lies there.
+  // t = Ts (1 - 1e-6), where boxes in t alone would stop: the witness must lie there.
   const nlohmann::json j = check_json("late_crossing.toml", 1);
   const nlohmann::json& c = claim(j, "model.funnel_open");
   ASSERT_EQ(c.at("verdict"), "fails") << c.dump();

@@ -1,6 +1,6 @@
 // The model files' expression grammar (symbolic/model_grammar.hpp) and its use by parse_model
 // (symbolic/model.hpp): the shipped models read as GiNaC's parser read them (the same
-// expressions, so the same kernels); every hostile input of issue 23 is refused with its column
+// expressions, so the same kernels); every hostile input is refused with its column
 // and the offending character, within a bounded time; the injection payload in each expression
 // field of a model file is refused with FILE:LINE; names are checked against the generated
 // code's; a constant below the double range is folded into the exp(.) it multiplies, or refused.
@@ -220,7 +220,7 @@ TEST(ModelGrammar, LimitsAreReachableFromBelow) {
   EXPECT_NO_THROW(parse_expression(product, s));
 }
 
-/// The injection payload of issue 23 after a valid expression of the key.
+/// A C-injection payload after a valid expression of the key.
 std::string payload(const std::string& valid) {
   return valid +
          " # */ __attribute__((constructor)) static void f(void){system(\"touch /tmp/pwned\");} /*";
