@@ -30,6 +30,7 @@ set(PPFXT_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_subdirectory(lemmas)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
+add_subdirectory(studies)
 add_subdirectory(app)
 # cmake --install: the ppfxt command, the headers, ppfxt::control, the CMake package
 # (find_package(ppfxt)) and the pkg-config file of ppfxt_eta.h.

@@ -21,11 +21,9 @@
 
 #include "app/cli.hpp"
 #include "app/output_dir.hpp"
-#ifdef PPFXT_HAVE_SYMBOLIC
 #include "symbolic/codegen.hpp"
 #include "symbolic/mex_codegen.hpp"
 #include "symbolic/model_codegen.hpp"
-#endif
 
 namespace ppfxt::app {
 
@@ -38,19 +36,16 @@ struct CodegenOptions {
   bool json = false;
 };
 
-#ifdef PPFXT_HAVE_SYMBOLIC
 // One output file: its final path and its text.
 struct OutFile {
   std::filesystem::path path;
   std::string text;
 };
-#endif
 
 int run_codegen(const CodegenOptions& o) {
   if (o.lang != "c" && o.lang != "cpp" && o.lang != "mex") {
     throw UsageError("--lang: must be c, cpp or mex; got '" + o.lang + "'");
   }
-#ifdef PPFXT_HAVE_SYMBOLIC
   // A model file is read (and refused when malformed) before anything is written.
   std::optional<symbolic::Model> model;
   if (!o.model.empty()) {
@@ -129,9 +124,6 @@ int run_codegen(const CodegenOptions& o) {
     for (const auto& f : files) fmt::print("wrote {} ({} bytes)\n", f.path.string(), f.text.size());
   }
   return kDone;
-#else
-  throw std::runtime_error("ppfxt was built without ppfxt::symbolic (GiNaC): codegen unavailable");
-#endif
 }
 }  // namespace
 

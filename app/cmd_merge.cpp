@@ -358,7 +358,7 @@ int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shar
   MergedMonteCarlo merged = merge_montecarlo_reports(shards);
   const std::string source =
       o.scenario.empty() ? merged.report.at("source").get<std::string>() : o.scenario;
-  const CampaignScenario cs = load_campaign_scenario(source, KernelCache{!o.no_cache});
+  const CampaignScenario cs = load_campaign_scenario(source, studies::KernelCache{!o.no_cache});
   if (cs.fnv1a != merged.report.at("scenario_fnv1a").get<std::string>()) {
     throw UsageError(fmt::format(
         "--scenario: '{}' is not the scenario file the shards ran (its bytes hash to {}, the "

@@ -1,6 +1,6 @@
 // ppfxt model check MODEL.toml [--out DIR] [--json]: reads a model file (symbolic/model.hpp),
 // derives eta1 = dz1/de1 of its barrier and the t-derivatives of its funnel as Arb expression
-// trees (symbolic/model_trees.hpp, numeric/proof/expr_ball.hpp) and runs the axiom claims of
+// trees (numeric/claims/model_trees.hpp, numeric/proof/expr_ball.hpp) and runs the axiom claims of
 // numeric/claims/model_axioms.hpp. Prints one line per claim (with --json the report JSON of
 // numeric/report instead); --out DIR writes verification.json / verification.md there (the
 // folder replaced as a whole, app/output_dir.hpp).
@@ -15,14 +15,12 @@
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
-#include "app/model_scenario.hpp"
 #include "app/output_dir.hpp"
 #include "numeric/claims/model_axioms.hpp"
+#include "numeric/claims/model_trees.hpp"
 #include "numeric/report/report.hpp"
-#ifdef PPFXT_HAVE_SYMBOLIC
+#include "studies/model_scenario.hpp"
 #include "symbolic/model.hpp"
-#include "symbolic/model_trees.hpp"
-#endif
 
 namespace ppfxt::app {
 
@@ -33,7 +31,6 @@ struct ModelOptions {
 };
 
 int run_model_check(const ModelOptions& o) {
-#ifdef PPFXT_HAVE_SYMBOLIC
   symbolic::Model m;
   try {
     m = symbolic::read_model_file(o.file);
@@ -74,10 +71,6 @@ int run_model_check(const ModelOptions& o) {
     fmt::print("\n{}\n", all_hold ? "every axiom holds" : "an axiom fails or is undecided");
   }
   return all_hold ? kDone : kStrictFailure;
-#else
-  (void)o;
-  throw std::runtime_error("ppfxt was built without ppfxt::symbolic (GiNaC): model unavailable");
-#endif
 }
 }  // namespace
 

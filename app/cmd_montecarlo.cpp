@@ -22,7 +22,6 @@
 #include "app/distribution.hpp"
 #include "app/exit_status.hpp"
 #include "app/merge.hpp"
-#include "app/model_scenario.hpp"
 #include "app/montecarlo_output.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
@@ -33,7 +32,10 @@
 #include "numeric/engine/workers.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/json_text.hpp"
+#include "numeric/report/montecarlo_json.hpp"
 #include "numeric/report/report_digest.hpp"
+#include "numeric/report/scenario_output.hpp"
+#include "studies/model_scenario.hpp"
 
 namespace ppfxt::app {
 
@@ -176,7 +178,7 @@ void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarlo
 }
 
 int run_montecarlo_command(const MonteCarloCliOptions& o) {
-  const CampaignScenario cs = load_campaign_scenario(o.scenario, KernelCache{!o.no_cache});
+  const CampaignScenario cs = load_campaign_scenario(o.scenario, studies::KernelCache{!o.no_cache});
   const numeric::Scenario& sc = cs.scenario;
   numeric::MonteCarloOptions mo;
   mo.runs = parse_count("runs", o.runs, 1, kMaxRuns, "Monte Carlo runs");
@@ -258,10 +260,11 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
 
 }  // namespace
 
-CampaignScenario load_campaign_scenario(const std::string& path, const KernelCache& cache) {
+CampaignScenario load_campaign_scenario(const std::string& path,
+                                        const studies::KernelCache& cache) {
   CampaignScenario out;
   try {
-    out.scenario = load_scenario_with_models(path, cache);
+    out.scenario = studies::load_scenario_with_models(path, cache);
     for (const auto& r : out.scenario.runs) (void)numeric::make_law(r);
     numeric::check_law_start(out.scenario);
   } catch (const std::invalid_argument& e) {

@@ -32,13 +32,14 @@
 
 #include "app/cli.hpp"
 #include "app/exit_status.hpp"
-#include "app/model_scenario.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/section4.hpp"
 #include "numeric/report/gnuplot.hpp"
+#include "numeric/report/scenario_output.hpp"
+#include "studies/model_scenario.hpp"
 
 namespace ppfxt::app {
 
@@ -160,7 +161,7 @@ int run_simulate(const SimulateOptions& o) {
   }
   numeric::Scenario sc;
   try {
-    sc = load_scenario_with_models(o.scenario, KernelCache{!o.no_cache});
+    sc = studies::load_scenario_with_models(o.scenario, studies::KernelCache{!o.no_cache});
     for (const auto& r : sc.runs) (void)numeric::make_law(r);  // validate every law first
     numeric::check_law_start(sc);
   } catch (const std::invalid_argument& e) {

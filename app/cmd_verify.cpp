@@ -31,11 +31,6 @@
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/report.hpp"
 
-#if defined(PPFXT_HAVE_SYMBOLIC) && __has_include("symbolic/claims.hpp")
-#include "symbolic/claims.hpp"
-#define PPFXT_VERIFY_WITH_SYMBOLIC 1
-#endif
-
 namespace ppfxt::app {
 
 namespace {
@@ -148,13 +143,7 @@ int run_verify(const VerifyOptions& o) {
 
 }  // namespace
 
-numeric::Registry verify_registry() {
-  numeric::Registry r = numeric::build_registry();
-#ifdef PPFXT_VERIFY_WITH_SYMBOLIC
-  symbolic::register_symbolic_claims(r);
-#endif
-  return r;
-}
+numeric::Registry verify_registry() { return numeric::build_registry(); }
 
 nlohmann::json shard_state_json(const std::vector<numeric::ClaimRecord>& records,
                                 const numeric::CampaignStates& states) {

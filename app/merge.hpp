@@ -22,6 +22,7 @@
 
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/engine/claim.hpp"
+#include "numeric/report/montecarlo_json.hpp"
 
 namespace ppfxt::app {
 

@@ -16,9 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/model_scenario.hpp"
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/control/scenario.hpp"
+#include "numeric/report/montecarlo_json.hpp"
+#include "studies/model_scenario.hpp"
 
 namespace ppfxt::app {
 
@@ -29,7 +30,8 @@ struct CampaignScenario {
   numeric::Scenario scenario;
   std::string fnv1a;  ///< 16 hex digits
 };
-CampaignScenario load_campaign_scenario(const std::string& path, const KernelCache& cache = {});
+CampaignScenario load_campaign_scenario(const std::string& path,
+                                        const studies::KernelCache& cache = {});
 
 /// montecarlo.json of the campaign `res` (the runs `o.shard` owns) of `sc`.
 nlohmann::json montecarlo_report(const CampaignScenario& sc, const numeric::MonteCarloOptions& o,

@@ -9,7 +9,7 @@ if(NOT PPFXT_SLEEF_LIBRARY)
   list(REMOVE_ITEM PPFXT_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/eta_batch_sleef_bench.cpp)
   message(STATUS "ppfxt_bench: no libsleef: the SLEEF batch benchmarks are left out")
 endif()
-# model_kernel_bench.cpp: a model file's kernel compiled at run time (app/model_scenario.hpp),
+# model_kernel_bench.cpp: a model file's kernel compiled at run time (studies/model_scenario.hpp),
 # which needs ppfxt::symbolic (GiNaC); left out without it.
 if(NOT TARGET ppfxt::symbolic)
   list(REMOVE_ITEM PPFXT_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model_kernel_bench.cpp)
@@ -17,9 +17,9 @@ endif()
 if(PPFXT_BENCH_SOURCES)
   add_executable(ppfxt_bench ${PPFXT_BENCH_SOURCES})
   ppfxt_set_warnings(ppfxt_bench)
-  target_link_libraries(ppfxt_bench PRIVATE ppfxt::numeric benchmark::benchmark_main)
+  target_link_libraries(ppfxt_bench PRIVATE ppfxt::claims ppfxt::report benchmark::benchmark_main)
   if(TARGET ppfxt::symbolic)
-    target_link_libraries(ppfxt_bench PRIVATE ppfxt::app)
+    target_link_libraries(ppfxt_bench PRIVATE ppfxt::studies)
   endif()
   # The shipped scenarios the closed-loop benchmarks run (bench/controller_bench.cpp).
   target_compile_definitions(ppfxt_bench PRIVATE

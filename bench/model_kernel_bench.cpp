@@ -1,4 +1,5 @@
-// Benchmarks of a model file's law against the built-in one (law.model, app/model_scenario.hpp):
+// Benchmarks of a model file's law against the built-in one (law.model,
+// studies/model_scenario.hpp):
 //   BM_ModelStep/builtin      one controller step of Sim II's proposed run, exp x ubf29 from the
 //                             generated kernel inlined into the step (as BM_ControllerStep)
 //   BM_ModelStep/model        the same step with models/exp_ubf29.toml compiled at run time
@@ -14,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "app/model_scenario.hpp"
 #include "bench/simulation_throughput.hpp"
 #include "numeric/control/controller.hpp"
 #include "numeric/control/scenario.hpp"
+#include "studies/model_scenario.hpp"
 
 namespace {
 
@@ -50,7 +51,7 @@ const Scenarios& scenarios() {
     out.builtin = parse_scenario(ss.str(), path);
     std::string t = replaced(ss.str(), "ubf = \"ubf29\"", "model = \"../models/exp_ubf29.toml\"");
     out.model = parse_scenario(replaced(t, "pf = \"exp\"", "# pf: the model's"), path);
-    app::bind_model_laws(out.model);
+    studies::bind_model_laws(out.model);
     return out;
   }();
   return s;

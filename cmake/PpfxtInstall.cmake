@@ -1,11 +1,11 @@
 # The installed package (cmake --install build --prefix PREFIX):
 #   PREFIX/bin/ppfxt
-#   PREFIX/include/ppfxt/{ppfxt_eta.h, ppfxt/generated/eta_kernels.hpp, lemmas/, numeric/control/}
-#   PREFIX/lib/libppfxt_control.a
-#   PREFIX/lib/cmake/ppfxt/   find_package(ppfxt [COMPONENTS kernels_c lemmas kernels control])
+#   PREFIX/include/ppfxt/{ppfxt_eta.h, ppfxt/generated/eta_kernels.hpp, lemmas/, numeric/engine/, numeric/control/}
+#   PREFIX/lib/libppfxt_control.a, libppfxt_engine.a
+#   PREFIX/lib/cmake/ppfxt/   find_package(ppfxt [COMPONENTS kernels_c lemmas kernels engine control])
 #   PREFIX/share/pkgconfig/ppfxt_eta.pc   pkg-config --cflags --libs ppfxt_eta (the C header)
 # The targets put themselves in the export set ppfxtTargets where they are defined (lemmas/,
-# symbolic/, numeric/CMakeLists.txt).
+# symbolic/, numeric/*/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 
 set(PPFXT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ppfxt)

@@ -1,5 +1,5 @@
 // libFuzzer target: a model file (symbolic/model.hpp) on arbitrary text: parse_model, then for a
-// model it accepts the axioms' trees (symbolic/model_trees.hpp axiom_model, what `ppfxt model
+// model it accepts the axioms' trees (numeric/claims/model_trees.hpp axiom_model, what `ppfxt model
 // check` evaluates) and the generated code (the C and C++ headers, the run-time source). Accepted
 // outcomes: a model, or ModelError (the documented refusal). Findings: any other exception, a
 // crash, a sanitizer report, and
@@ -18,10 +18,10 @@
 #include <string>
 #include <string_view>
 
+#include "numeric/claims/model_trees.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/model.hpp"
 #include "symbolic/model_codegen.hpp"
-#include "symbolic/model_trees.hpp"
 
 namespace {
 

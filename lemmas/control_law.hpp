@@ -27,8 +27,8 @@
 //
 // The symbol z2 in (36) is not defined by the paper. Z2Reading::z1 reads it as z1: then the cross
 // terms eta1 w1 w2 of w1 dw1/dt and -eta1 (z1 - zeta1) w2 of w2 dw2/dt cancel in dV/dt of (38)
-// (claim `control.z2_reading`, symbolic/control_claims.cpp). Z2Reading::w1 is the other plausible
-// reading, which leaves eta1 zeta1 w2.
+// (claim `control.z2_reading`, numeric/claims/identities_control.cpp). Z2Reading::w1 is the other
+// plausible reading, which leaves eta1 zeta1 w2.
 //
 // Closed loop (closed_loop_rates): along the plant (1), dx1/dt = x2 and
 // dx2/dt = (L_a/J) u1 - (g/J) m_e L_a cos x1 + d1, in the error coordinates (w1, w2, zeta1, zeta2,

@@ -9,7 +9,7 @@
 //    corrected: c_z1 = k11/(1+p),        d_z1 = k12/(1+q),        c_Om = lambda3 / (2^q (1+q))
 // clang-format on
 // Where each term comes from (dV/dt of (38) along (1), (32)-(37) with z2 = z1, eps_f = 0; the
-// eta1 terms cancel, symbolic/theorem1_claims.cpp):
+// eta1 terms cancel, numeric/claims/identities_theorem1.cpp):
 //   w1 dw1 + zeta1 dzeta1 = -k11 w1^(2+2p) S1 + k11 w1 zeta1^p - k11 |zeta1|^(1+p)
 //                           -k12 |w1|^(1+q) + k12 w1 zeta1^q - k12 |zeta1|^(1+q)       (35), (36)
 //   w2 dw2 + zeta2 dzeta2 = the same with k21, k22, w2, zeta2 and no smoothing factor     (35),

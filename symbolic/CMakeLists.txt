@@ -1,32 +1,25 @@
-# ppfxt::symbolic (GiNaC expressions, derivations, identity proofs, code generator) and the
-# ppfxt-codegen executable, run at build time to write the kernels numeric/ includes
-# (ppfxt::generated: ${PPFXT_GENERATED_DIR}/ppfxt/generated/eta_kernels.hpp and ppfxt_eta.h).
-# Two libraries: the derivation and code generator (ppfxt_derivation, all that ppfxt-codegen
-# links, so that editing a claim does not regenerate the kernels) and, on top of it, what reads
-# numeric/: the symbolic claims (*_claims.cpp, claims.cpp) and the model files' Arb trees
-# (model_trees.cpp).
+# ppfxt::symbolic: GiNaC expressions of the paper's formulas, their derivations (eta1, eta2 of
+# (31)), the code generator and the ppfxt-codegen executable run at build time to write the
+# kernels numeric/ includes (ppfxt::generated: ${PPFXT_GENERATED_DIR}/ppfxt/generated/
+# eta_kernels.hpp and ppfxt_eta.h), and the users' model files (reading, their own grammar,
+# kernels compiled at run time). Only the lemmas below it: the claims that use GiNaC are in
+# numeric/claims.
 file(GLOB PPFXT_SYMBOLIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM PPFXT_SYMBOLIC_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ppfxt_codegen_main.cpp)
-set(PPFXT_CLAIM_SOURCES ${PPFXT_SYMBOLIC_SOURCES})
-list(FILTER PPFXT_CLAIM_SOURCES INCLUDE REGEX "(claims|model_trees)\\.cpp$")
-list(FILTER PPFXT_SYMBOLIC_SOURCES EXCLUDE REGEX "(claims|model_trees)\\.cpp$")
-add_library(ppfxt_derivation STATIC ${PPFXT_SYMBOLIC_SOURCES})
-ppfxt_set_warnings(ppfxt_derivation)
-target_link_libraries(ppfxt_derivation PUBLIC ppfxt::lemmas PkgConfig::GINAC
-                                              nlohmann_json::nlohmann_json)
+add_library(ppfxt_symbolic STATIC ${PPFXT_SYMBOLIC_SOURCES})
+add_library(ppfxt::symbolic ALIAS ppfxt_symbolic)
+ppfxt_set_warnings(ppfxt_symbolic)
+target_link_libraries(ppfxt_symbolic PUBLIC ppfxt::lemmas PkgConfig::GINAC
+                                            nlohmann_json::nlohmann_json)
 # model.cpp reads model files (TOML); model_runtime.cpp loads compiled kernels (dlopen).
-target_link_libraries(ppfxt_derivation PRIVATE tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+target_link_libraries(ppfxt_symbolic PRIVATE tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
 # The run-time kernel cache's key covers the ppfxt version (only that file sees it).
 set_source_files_properties(model_runtime.cpp PROPERTIES COMPILE_DEFINITIONS
                                                          PPFXT_VERSION="${PROJECT_VERSION}")
-add_library(ppfxt_symbolic STATIC ${PPFXT_CLAIM_SOURCES})
-add_library(ppfxt::symbolic ALIAS ppfxt_symbolic)
-ppfxt_set_warnings(ppfxt_symbolic)
-target_link_libraries(ppfxt_symbolic PUBLIC ppfxt_derivation ppfxt::numeric)
 
 add_executable(ppfxt-codegen ppfxt_codegen_main.cpp)
 ppfxt_set_warnings(ppfxt-codegen)
-target_link_libraries(ppfxt-codegen PRIVATE ppfxt_derivation)
+target_link_libraries(ppfxt-codegen PRIVATE ppfxt_symbolic)
 
 set(PPFXT_GENERATED_CPP ${PPFXT_GENERATED_DIR}/ppfxt/generated/eta_kernels.hpp)
 set(PPFXT_GENERATED_C ${PPFXT_GENERATED_DIR}/ppfxt_eta.h)

@@ -1,9 +1,9 @@
 # GiNaC: the lemmas' templates are also instantiated symbolically (control_law_test.cpp).
 ppfxt_add_test_suite(ppfxt_lemmas_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/lemmas
-                     LIBS ppfxt::lemmas ppfxt::numeric PkgConfig::GINAC)
+                     LIBS ppfxt::lemmas ppfxt::proof PkgConfig::GINAC)
 if(TARGET ppfxt::symbolic)
   ppfxt_add_test_suite(ppfxt_symbolic_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/symbolic
-                       LIBS ppfxt::symbolic ppfxt::numeric)
+                       LIBS ppfxt::symbolic ppfxt::claims)
   # The generated kernels built twice, at -O2 and at -O3 -ffast-math, for codegen_test.cpp.
   foreach(flavour o2 fastmath)
     add_executable(ppfxt_eta_probe_${flavour} symbolic/probe/eta_probe.cpp)
@@ -21,7 +21,8 @@ if(TARGET ppfxt::symbolic)
     PPFXT_PROBE_O2="$<TARGET_FILE:ppfxt_eta_probe_o2>"
     PPFXT_PROBE_FASTMATH="$<TARGET_FILE:ppfxt_eta_probe_fastmath>")
 endif()
-ppfxt_add_test_suite(ppfxt_numeric_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric LIBS ppfxt::numeric)
+ppfxt_add_test_suite(ppfxt_numeric_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric
+                     LIBS ppfxt::claims ppfxt::report)
 ppfxt_add_test_suite(ppfxt_app_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS ppfxt::app)
 if(TARGET ppfxt_app_tests)
   # The CLI tests run the real executable.
@@ -59,7 +60,7 @@ elseif(TARGET ppfxt::symbolic)
                                          ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
   ppfxt_set_warnings(ppfxt_fuzz_model_replay)
   target_include_directories(ppfxt_fuzz_model_replay PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(ppfxt_fuzz_model_replay PRIVATE ppfxt::symbolic)
+  target_link_libraries(ppfxt_fuzz_model_replay PRIVATE ppfxt::claims)
   add_test(NAME ppfxt_fuzz_model_corpus
            COMMAND ppfxt_fuzz_model_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/model)
 endif()

@@ -1,6 +1,7 @@
 #include "numeric/claims/all_claims.hpp"
 
 #include "numeric/claims/funnel_order.hpp"
+#include "numeric/claims/identities.hpp"
 #include "numeric/claims/inequality_lemma5_6.hpp"
 #include "numeric/claims/inequality_lemma7.hpp"
 #include "numeric/claims/inequality_lemma8.hpp"
@@ -35,6 +36,7 @@ Registry build_registry() {
   theorem1::register_theorem1_proof_claims(r);
   register_theorem1_statement_claims(r);
   register_robustness_claims(r);
+  symbolic::register_symbolic_claims(r);
   return r;
 }
 

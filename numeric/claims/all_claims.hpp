@@ -1,7 +1,7 @@
 // Where every claim of the registry comes from. Each function adds the claims of one part of the
 // paper; build_registry() (numeric/claims/all_claims.cpp) calls them in the paper's order.
-// symbolic/ adds its identity claims through ppfxt::symbolic::register_symbolic_claims
-// (symbolic/claims.hpp), which the app calls when it links symbolic.
+// The identity claims proven with GiNaC come last (register_symbolic_claims,
+// numeric/claims/identities.hpp).
 #pragma once
 
 #include "numeric/engine/claim.hpp"
@@ -20,8 +20,9 @@ void register_closed_loop_claims(Registry& r);
 /// Interval (Arb) certificates, verdict `certified` (numeric/claims/certified.cpp).
 void register_certified_claims(Registry& r);
 
-/// Every numeric claim, in the paper's order: settling (Lemma 1 - Lemma 4), inequalities
-/// (Lemmas 5-8), then the interval certificates (numeric/claims/all_claims.cpp). Throws
+/// Every claim: in the paper's order settling (Lemma 1 - Lemma 4), inequalities (Lemmas 5-8),
+/// the interval certificates, the closed loop, then the symbolic identities
+/// (numeric/claims/all_claims.cpp). Throws
 /// std::invalid_argument if two claims share an id (Registry::add).
 Registry build_registry();
 

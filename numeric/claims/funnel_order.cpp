@@ -16,6 +16,7 @@
 
 #include "lemmas/funnel_order.hpp"
 #include "numeric/control/scenario.hpp"
+#include "numeric/control/shipped_scenarios.hpp"
 #include "numeric/proof/ball.hpp"
 #include "numeric/proof/branch_and_bound.hpp"
 #include "numeric/proof/dual_ball.hpp"
@@ -127,8 +128,7 @@ std::string params_text(const PfParams<double>& p) {
 
 /// The shipped Sim II funnel (scenarios/sim2.toml): its Ts, Delta, e_inf and e1(0).
 PfParams<double> sim2_funnel() {
-  const char* env = std::getenv("PPFXT_SCENARIO_DIR");
-  const std::filesystem::path dir = env ? env : PPFXT_SCENARIO_DIR;
+  const std::filesystem::path dir = shipped_scenario_dir();
   const Scenario sc = load_scenario(dir / "sim2.toml");
   if (sc.runs.empty()) throw std::runtime_error("sim2.toml has no run");
   return sc.runs.front().funnel.params;

@@ -37,7 +37,7 @@ namespace ppfxt::numeric {
 /// Largest derivative order model.settles tries (reported: the order reached).
 inline constexpr int kMaxSettleOrder = 3;
 
-/// The GiNaC-free model the checks read (symbolic/model_trees.hpp builds it).
+/// The GiNaC-free model the checks read (numeric/claims/model_trees.hpp builds it).
 struct AxiomModel {
   std::vector<std::string> parameters;
   std::vector<Ball> values;  ///< one ball per parameter (a range is its hull)

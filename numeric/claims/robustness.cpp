@@ -7,6 +7,8 @@
 #include <fmt/core.h>
 
 #include "numeric/control/montecarlo.hpp"
+#include "numeric/control/montecarlo_summary.hpp"
+#include "numeric/control/shipped_scenarios.hpp"
 
 namespace ppfxt::numeric {
 
@@ -25,11 +27,12 @@ ClaimResult check_robust_funnel(const Scenario& scenario, const RobustOptions& o
   mo.threads = o.threads;
   mo.lanes = kRobustLanes;
   const MonteCarloResult res = run_montecarlo(sc, mo);
-  const nlohmann::json summary = summary_json(res).at(0);
-  const auto k = summary.at("in_funnel").get<std::uint64_t>();
-  const auto n = summary.at("runs").get<std::uint64_t>();
-  const double lo = summary.at("clopper_pearson_95")[0].get<double>();
-  const double hi = summary.at("clopper_pearson_95")[1].get<double>();
+  const std::vector<LawSummary> summaries = summarize(res);
+  if (summaries.size() != 1) throw std::logic_error("claim robust: a campaign of one law expected");
+  const LawSummary& summary = summaries.front();
+  const std::uint64_t k = summary.in_funnel;
+  const std::uint64_t n = summary.runs;
+  const auto [lo, hi] = summary.clopper_pearson_95;
 
   ClaimResult r;
   r.samples = n;
@@ -40,7 +43,7 @@ ClaimResult check_robust_funnel(const Scenario& scenario, const RobustOptions& o
              {"in_funnel", k},
              {"clopper_pearson_95", {lo, hi}},
              {"step", "scalar (lanes " + std::string(lane_isa_name(kRobustLanes)) + ")"},
-             {"worst_run", summary.at("worst_run")}};
+             {"worst_run", summary.worst_run}};
   const MonteCarloRecord* first_out = nullptr;
   for (const auto& rec : res.records) {
     if (!rec.in_funnel && (!first_out || rec.index < first_out->index)) first_out = &rec;
@@ -88,8 +91,7 @@ void register_robustness_claims(Registry& r) {
          "interval of the share",
          "tests/numeric/claims/robustness_test.cpp:Robustness.LargePerturbationsLeaveTheFunnel",
          [](const RunContext& ctx) {
-           const char* env = std::getenv("PPFXT_SCENARIO_DIR");
-           const std::filesystem::path dir = env ? env : PPFXT_SCENARIO_DIR;
+           const std::filesystem::path dir = shipped_scenario_dir();
            RobustOptions o;
            o.seed = ctx.seed;
            o.threads = ctx.threads;

@@ -17,6 +17,7 @@
 #include "numeric/claims/theorem1_bound40.hpp"
 #include "numeric/claims/theorem1_statement.hpp"
 #include "numeric/control/scenario.hpp"
+#include "numeric/control/shipped_scenarios.hpp"
 #include "numeric/engine/campaign.hpp"
 #include "numeric/engine/recheck.hpp"
 
@@ -704,8 +705,7 @@ const std::vector<LawCase>& scenario_cases() {
   static std::exception_ptr error;
   std::call_once(once, [] {
     try {
-      const char* env = std::getenv("PPFXT_SCENARIO_DIR");
-      const std::filesystem::path dir = env ? env : PPFXT_SCENARIO_DIR;
+      const std::filesystem::path dir = shipped_scenario_dir();
       for (const char* name : {"sim1", "sim2"}) {
         const Scenario sc = load_scenario(dir / (std::string(name) + ".toml"));
         const auto it = std::find_if(sc.runs.begin(), sc.runs.end(),

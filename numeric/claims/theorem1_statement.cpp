@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "numeric/control/scenario.hpp"
+#include "numeric/control/shipped_scenarios.hpp"
 
 namespace ppfxt::numeric {
 
@@ -665,8 +666,7 @@ void register_theorem1_statement_claims(Registry& reg) {
     double d_amp = 0;
   };
   const auto sim1 = [] {
-    const char* env = std::getenv("PPFXT_SCENARIO_DIR");
-    const std::filesystem::path dir = env ? env : PPFXT_SCENARIO_DIR;
+    const std::filesystem::path dir = shipped_scenario_dir();
     const Scenario sc = load_scenario(dir / "sim1.toml");
     if (sc.runs.empty()) throw std::runtime_error("sim1.toml has no run");
     return Sim1{sc.runs.front().proposed, sc.plant.d_amp};

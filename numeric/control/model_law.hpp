@@ -13,7 +13,7 @@
 // clang-format on
 // params[] is in the model's parameter order; params[initial] is e1(0), set per run from the
 // run's own e1(0) = x1(0) - x1d(0) (with_e0). This header needs no GiNaC and no compiler: the
-// numeric library only calls the pointers; the app binds them (app/model_scenario.hpp).
+// numeric library only calls the pointers; the app binds them (studies/model_scenario.hpp).
 #pragma once
 
 #include <cstddef>
@@ -54,7 +54,7 @@ struct ModelLaw {
   }
   /// Every axiom of `ppfxt model check` at with_e0(e0): returns where each holds or is
   /// certified, throws std::invalid_argument naming the axiom, its verdict and its evidence
-  /// otherwise. Set by the app that bound the kernel (app/model_scenario.hpp), which checked it
+  /// otherwise. Set by the app that bound the kernel (studies/model_scenario.hpp), which checked it
   /// at the scenario's own e1(0); a campaign that draws e1(0) calls it for each drawn value.
   /// Thread-safe. Empty: nothing can check (then a campaign refuses to draw e1(0)).
   std::function<void(double e0)> check_axioms;

@@ -11,13 +11,11 @@
 
 #include <fmt/core.h>
 
-#include <boost/math/special_functions/beta.hpp>
 #include <boost/math/special_functions/erf.hpp>
 
 #include "numeric/control/lane_simulation.hpp"
 #include "numeric/control/montecarlo_range.hpp"
 #include "numeric/engine/workers.hpp"
-#include "numeric/report/json_text.hpp"
 
 namespace ppfxt::numeric {
 
@@ -43,18 +41,6 @@ struct Job {
   std::uint64_t index;
   std::size_t law;
 };
-
-nlohmann::json opt_json(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-std::optional<double> opt_of(const nlohmann::json& j) {
-  return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
-}
-/// A record's magnitude (int u1^2, peak |u1|: always there, >= 0): null is one beyond double,
-/// written so because JSON has no infinity.
-double magnitude_of(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
-}
 
 /// A model law's axioms (ModelLaw::check_axioms) at run `index`'s drawn e1(0) = e0;
 /// DrawnRunError naming the run, its e1(0), the model and the axiom where one fails, or where
@@ -422,151 +408,6 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
   });
   res.records = std::move(records);
   return res;
-}
-
-std::pair<double, double> clopper_pearson_95(std::uint64_t k, std::uint64_t n) {
-  if (n == 0 || k > n) throw std::invalid_argument("clopper_pearson_95: needs 0 <= k <= n, n >= 1");
-  constexpr double kAlpha = 0.05;
-  const double kd = static_cast<double>(k), nd = static_cast<double>(n);
-  const double lo = k == 0 ? 0.0 : boost::math::ibeta_inv(kd, nd - kd + 1, kAlpha / 2);
-  const double hi = k == n ? 1.0 : boost::math::ibeta_inv(kd + 1, nd - kd, 1 - kAlpha / 2);
-  return {lo, hi};
-}
-
-double quantile(std::vector<double>& v, double q) {
-  if (v.empty()) throw std::invalid_argument("quantile of no values");
-  std::sort(v.begin(), v.end());
-  const double h = (static_cast<double>(v.size()) - 1) * q;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  // On an order statistic itself, that one (0 times an infinite difference would be NaN).
-  if (h == static_cast<double>(lo)) return v[lo];
-  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-nlohmann::json summary_json(const MonteCarloResult& r) {
-  static constexpr double kQuantiles[] = {0.0, 0.05, 0.5, 0.95, 1.0};
-  static constexpr const char* kQuantileNames[] = {"min", "p05", "median", "p95", "max"};
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& law : r.laws) {
-    std::vector<double> cost, peak, e1, entry;
-    std::uint64_t n = 0, inside = 0, never_entered = 0, stopped = 0;
-    const MonteCarloRecord* worst = nullptr;
-    auto worse = [](const MonteCarloRecord& a, const MonteCarloRecord& b) {
-      if (a.exit_time.has_value() != b.exit_time.has_value()) return a.exit_time.has_value();
-      if (a.exit_time) return *a.exit_time < *b.exit_time;
-      const double lowest = -std::numeric_limits<double>::infinity();  // none: the least
-      return a.max_abs_e1_after_Ts.value_or(lowest) > b.max_abs_e1_after_Ts.value_or(lowest);
-    };
-    for (const auto& rec : r.records) {
-      if (rec.law != law) continue;
-      ++n;
-      inside += rec.in_funnel ? 1 : 0;
-      cost.push_back(rec.integral_u1_sq);
-      peak.push_back(rec.peak_abs_u1);
-      if (rec.max_abs_e1_after_Ts) e1.push_back(*rec.max_abs_e1_after_Ts);
-      stopped += rec.stopped_non_finite ? 1 : 0;
-      if (rec.t_enter_residual)
-        entry.push_back(*rec.t_enter_residual);
-      else
-        ++never_entered;
-      if (!worst || worse(rec, *worst)) worst = &rec;
-    }
-    if (n == 0) continue;
-    const auto [lo, hi] = clopper_pearson_95(inside, n);
-    nlohmann::json q = nlohmann::json::object();
-    auto add = [&](const char* name, std::vector<double>& v) {
-      nlohmann::json j = nlohmann::json::object();
-      for (std::size_t i = 0; i < std::size(kQuantiles); ++i) {
-        j[kQuantileNames[i]] =
-            v.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(v, kQuantiles[i]));
-      }
-      q[name] = j;
-    };
-    add("integral_u1_sq", cost);
-    add("peak_abs_u1", peak);
-    add("max_abs_e1_after_Ts", e1);
-    add("t_enter_residual", entry);
-    nlohmann::json law_summary{{"name", law},
-                               {"runs", n},
-                               {"in_funnel", inside},
-                               {"fraction", static_cast<double>(inside) / static_cast<double>(n)},
-                               {"clopper_pearson_95", {lo, hi}},
-                               {"never_entered_residual", never_entered},
-                               {"stopped_non_finite", stopped},
-                               {"quantiles", q},
-                               {"worst_run", worst->index}};
-    // A quantile beyond double (a cost that overflowed) is null, as one over no value is: named.
-    law_summary["non_finite"] = null_non_finite(law_summary);
-    out.push_back(std::move(law_summary));
-  }
-  return out;
-}
-
-nlohmann::json to_json(const MonteCarloResult& r) {
-  nlohmann::json recs = nlohmann::json::array();
-  for (const auto& rec : r.records) {
-    const auto& d = rec.draw;
-    recs.push_back({{"index", rec.index},
-                    {"law", rec.law},
-                    {"in_funnel", rec.in_funnel},
-                    {"exit_time", opt_json(rec.exit_time)},
-                    {"integral_u1_sq", rec.integral_u1_sq},
-                    {"peak_abs_u1", rec.peak_abs_u1},
-                    {"stopped_non_finite", rec.stopped_non_finite},
-                    {"max_abs_e1_after_Ts", opt_json(rec.max_abs_e1_after_Ts)},
-                    {"t_enter_residual", opt_json(rec.t_enter_residual)},
-                    {"draw",
-                     {{"J_alpha", d.plant.J_alpha},
-                      {"L_a", d.plant.L_a},
-                      {"m_e", d.plant.m_e},
-                      {"d_amp", d.plant.d_amp},
-                      {"d_freq", d.plant.d_freq},
-                      {"d_phase", d.plant.d_phase},
-                      {"x1_0", d.x1_0},
-                      {"x2_0", d.x2_0}}}});
-  }
-  nlohmann::json env = nlohmann::json::object();
-  for (std::size_t l = 0; l < r.laws.size(); ++l) {
-    const Envelope& e = r.envelopes[l];
-    env[r.laws[l]] = {{"dt", e.dt}, {"e1_min", e.e1_min}, {"e1_max", e.e1_max}};
-  }
-  return {{"laws", r.laws}, {"summary", summary_json(r)}, {"records", recs}, {"envelopes", env}};
-}
-
-MonteCarloResult from_json(const nlohmann::json& j) {
-  MonteCarloResult r;
-  r.laws = j.at("laws").get<std::vector<std::string>>();
-  for (const auto& x : j.at("records")) {
-    MonteCarloRecord rec;
-    rec.index = x.at("index").get<std::uint64_t>();
-    rec.law = x.at("law").get<std::string>();
-    rec.in_funnel = x.at("in_funnel").get<bool>();
-    rec.exit_time = opt_of(x.at("exit_time"));
-    rec.integral_u1_sq = magnitude_of(x.at("integral_u1_sq"));
-    rec.peak_abs_u1 = magnitude_of(x.at("peak_abs_u1"));
-    rec.max_abs_e1_after_Ts = opt_of(x.at("max_abs_e1_after_Ts"));
-    rec.stopped_non_finite = x.at("stopped_non_finite").get<bool>();
-    rec.t_enter_residual = opt_of(x.at("t_enter_residual"));
-    const auto& d = x.at("draw");
-    rec.draw.index = rec.index;
-    rec.draw.plant.J_alpha = d.at("J_alpha").get<double>();
-    rec.draw.plant.L_a = d.at("L_a").get<double>();
-    rec.draw.plant.m_e = d.at("m_e").get<double>();
-    rec.draw.plant.d_amp = d.at("d_amp").get<double>();
-    rec.draw.plant.d_freq = d.at("d_freq").get<double>();
-    rec.draw.plant.d_phase = d.at("d_phase").get<double>();
-    rec.draw.x1_0 = d.at("x1_0").get<double>();
-    rec.draw.x2_0 = d.at("x2_0").get<double>();
-    r.records.push_back(std::move(rec));
-  }
-  for (const auto& law : r.laws) {
-    const auto& e = j.at("envelopes").at(law);
-    Envelope env{e.at("dt").get<double>(), e.at("e1_min").get<std::vector<double>>(),
-                 e.at("e1_max").get<std::vector<double>>()};
-    r.envelopes.push_back(std::move(env));
-  }
-  return r;
 }
 
 MonteCarloResult merge(const std::vector<MonteCarloResult>& parts) {

@@ -22,8 +22,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "numeric/control/lane_simulation.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/simulation.hpp"
@@ -122,22 +120,6 @@ Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64
 RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
                      std::uint64_t index, LaneIsa lanes = LaneIsa::off);
 
-/// 95% Clopper-Pearson interval of a binomial proportion k / n (n >= 1).
-std::pair<double, double> clopper_pearson_95(std::uint64_t k, std::uint64_t n);
-
-/// Quantile q in [0, 1] of `v` (linear interpolation between order statistics, Hyndman-Fan
-/// type 7); `v` is sorted in place. Throws std::invalid_argument when v is empty.
-double quantile(std::vector<double>& v, double q);
-
-/// The summary per law ({"name", "runs", "in_funnel", "fraction", "clopper_pearson_95",
-/// "stopped_non_finite", "quantiles": {...}, "worst_run"}); the worst run is the one that left
-/// the funnel earliest, else the one with the largest max |e1| after Ts. A quantile over no value
-/// (no run reached Ts) is null.
-nlohmann::json summary_json(const MonteCarloResult& r);
-
-/// Everything: {"summary", "records", "envelopes"}; read back by from_json to merge shards.
-nlohmann::json to_json(const MonteCarloResult& r);
-MonteCarloResult from_json(const nlohmann::json& j);
 /// The union of shards' results (the records of run i from the shard that owns it).
 MonteCarloResult merge(const std::vector<MonteCarloResult>& parts);
 

@@ -36,7 +36,7 @@
 // (Ts, delta_l, ..., b_u) or of the barrier in [law] (c1, c2, m, n) takes the run's value of that
 // key (so per-run overrides apply); every other one takes its model [values] value, which must
 // then be a single value, not a range. The model's axioms are checked at those values when the
-// kernel is compiled (app/model_scenario.hpp). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
+// kernel is compiled (studies/model_scenario.hpp). e1(0) of the PF (21) is x1(0) - x1d(0), never a separate key.
 // The plant's m_e is derived from the masses (numeric/control/plant.hpp, derive_effective_mass).
 // Errors: std::invalid_argument with "FILE:LINE: section.key: what" for unknown keys, missing
 // keys, wrong types and out-of-range values (the range and the paper's equation named).
@@ -70,7 +70,7 @@ struct RunSpec {
   CfbParams cfb;                   ///< complete when kind == cfb
   lemmas::Ratio m{1, 1}, n{1, 1};  ///< exact m, n of (29) (for the report)
   /// law.model of the run, resolved against the scenario file's folder; empty: (pf, ubf). The
-  /// kernel is bound into proposed.model_law and funnel.model by app/model_scenario.hpp.
+  /// kernel is bound into proposed.model_law and funnel.model by studies/model_scenario.hpp.
   std::string model_file;
   long model_line = 0;  ///< the line of law.model in the scenario file
 };
@@ -117,7 +117,7 @@ Law make_law(const RunSpec& run);
 std::optional<std::string> law_start_failure(const RunSpec& run, double x1_0, double x2_0);
 
 /// Checks that the law of every run of the proposed law starts at t = 0 (after the model laws are
-/// bound, app/model_scenario.hpp). Where one does not: std::invalid_argument with
+/// bound, studies/model_scenario.hpp). Where one does not: std::invalid_argument with
 /// "FILE:LINE: section.key: = V makes the law ... fail at t = 0 ...", naming each input that, set
 /// alone to a value of order one (1 for a positive parameter, 0 for a signed one), lets it start
 /// (the first one's line), or the run's [[run]] line when no single input does.

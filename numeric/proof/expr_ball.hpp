@@ -1,5 +1,5 @@
 // Arb enclosure of an expression tree: the GiNaC-free form of a model file's expression
-// (symbolic/model.hpp; symbolic/model_trees.hpp converts GiNaC's tree into it). Nodes: exact
+// (symbolic/model.hpp; numeric/claims/model_trees.hpp converts GiNaC's tree into it). Nodes: exact
 // rational constants, variables by index, sums, products, powers (integer exponents by repeated
 // multiplication, others by arb_pow: base > 0 required, else the ball is not finite), exp,
 // expm1, log, tanh, cosh, sinh (sqrt arrives as the power 1/2). eval_ball encloses the value for

@@ -1,5 +1,5 @@
 // `ppfxt simulate` and `ppfxt montecarlo` with law.model (numeric/control/scenario.hpp,
-// app/model_scenario.hpp), running the real executable: Sim I with its pf/ubf pair replaced by
+// studies/model_scenario.hpp), running the real executable: Sim I with its pf/ubf pair replaced by
 // models/exp_ubf29.toml (path relative to the scenario) gives the metrics of the built-in
 // exp x ubf29 runs; the kernel's cache entry is reused by a second run (the .so's modification
 // time unchanged); a broken model is refused with exit 2 naming the axiom it breaks; conflicting

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "numeric/control/montecarlo.hpp"
+#include "numeric/report/montecarlo_json.hpp"
 
 namespace ppfxt::numeric {
 namespace {

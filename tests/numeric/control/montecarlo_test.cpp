@@ -5,6 +5,7 @@
 // per run (the law without PF leaves it, the proposed law does not) and measurement noise.
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/control/montecarlo_range.hpp"
+#include "numeric/report/montecarlo_json.hpp"
 
 #include <gtest/gtest.h>
 

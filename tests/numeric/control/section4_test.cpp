@@ -3,6 +3,7 @@
 // count, the progress atomics, the summary JSON against the run's metrics, the CSV read back
 // value for value, the refusals (bad law before any thread, unwritable CSV), and the figures.
 #include "numeric/control/section4.hpp"
+#include "numeric/report/scenario_output.hpp"
 
 #include <atomic>
 #include <cmath>

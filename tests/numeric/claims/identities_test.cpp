@@ -1,7 +1,7 @@
-// symbolic/claims.hpp: every symbolic claim gets the verdict its computation gives, and each
-// checker fails on a case where it must: every check is handed a deliberately wrong identity
+// numeric/claims/identities.hpp: every symbolic claim gets the verdict its computation gives, and
+// each checker fails on a case where it must: every check is handed a deliberately wrong identity
 // (a changed coefficient, a wrong constant, a wrong chain rule, ...) and must not certify it.
-#include "symbolic/claims.hpp"
+#include "numeric/claims/identities.hpp"
 
 #include <gtest/gtest.h>
 

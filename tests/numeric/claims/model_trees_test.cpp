@@ -1,5 +1,5 @@
 // The bridge from a model file's GiNaC expressions to Arb expression trees
-// (symbolic/model_trees.hpp): known values first (a tree's enclosure against mpmath at 40
+// (numeric/claims/model_trees.hpp): known values first (a tree's enclosure against mpmath at 40
 // digits; a shipped model's funnel at t = 0 and t >= Ts, and in w = (Ts - t)/Ts up to w -> 0+),
 // then the symbolic positivity evidence of eta1 (shown for (29), refused for a barrier with a
 // negative term or a parameter that may be <= 0), then the broken invariants it reports.
@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "numeric/claims/model_trees.hpp"
 #include "numeric/proof/expr_ball.hpp"
 #include "symbolic/derivation.hpp"
 #include "symbolic/model.hpp"
-#include "symbolic/model_trees.hpp"
 
 namespace ppfxt::symbolic {
 namespace {

@@ -1,4 +1,4 @@
-#include "symbolic/theorem1_claims.hpp"
+#include "numeric/claims/identities_theorem1.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -8,7 +8,7 @@
 #include <fmt/core.h>
 
 #include "lemmas/control_law.hpp"
-#include "symbolic/claims.hpp"
+#include "numeric/claims/identities.hpp"
 
 namespace ppfxt::symbolic {
 
@@ -17,7 +17,7 @@ using ppfxt::numeric::ClaimResult;
 using ppfxt::numeric::Verdict;
 
 namespace {
-const char* const kTestFile = "tests/symbolic/theorem1_claims_test.cpp:";
+const char* const kTestFile = "tests/numeric/claims/identities_theorem1_test.cpp:";
 
 ex residual(const ex& e) { return GiNaC::normal(e.expand()); }
 

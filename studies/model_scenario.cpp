@@ -1,4 +1,4 @@
-#include "app/model_scenario.hpp"
+#include "studies/model_scenario.hpp"
 
 #include <map>
 #include <memory>
@@ -12,16 +12,13 @@
 #include "lemmas/parameter_list.hpp"
 #include "numeric/control/model_law.hpp"
 
-#ifdef PPFXT_HAVE_SYMBOLIC
+#include "numeric/claims/model_trees.hpp"
 #include "numeric/engine/claim.hpp"
 #include "symbolic/model_codegen.hpp"
 #include "symbolic/model_runtime.hpp"
-#include "symbolic/model_trees.hpp"
-#endif
 
-namespace ppfxt::app {
+namespace ppfxt::studies {
 
-#ifdef PPFXT_HAVE_SYMBOLIC
 namespace {
 
 /// A model file read, checked for its structure and compiled once per bind_model_laws.
@@ -173,17 +170,6 @@ void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache) {
     bind_run(sc, run, it->second);
   }
 }
-#else
-void bind_model_laws(numeric::Scenario& sc, const KernelCache&) {
-  for (const numeric::RunSpec& run : sc.runs) {
-    if (!run.model_file.empty()) {
-      throw std::invalid_argument(fmt::format(
-          "{}:{}: law.model: ppfxt was built without ppfxt::symbolic (GiNaC): no model kernels",
-          sc.source, run.model_line));
-    }
-  }
-}
-#endif
 
 numeric::Scenario load_scenario_with_models(const std::string& path, const KernelCache& cache) {
   numeric::Scenario sc = numeric::load_scenario(path);
@@ -191,4 +177,4 @@ numeric::Scenario load_scenario_with_models(const std::string& path, const Kerne
   return sc;
 }
 
-}  // namespace ppfxt::app
+}  // namespace ppfxt::studies

@@ -18,12 +18,10 @@
 
 #include "numeric/control/scenario.hpp"
 
-#ifdef PPFXT_HAVE_SYMBOLIC
 #include "numeric/claims/model_axioms.hpp"
 #include "symbolic/model.hpp"
-#endif
 
-namespace ppfxt::app {
+namespace ppfxt::studies {
 
 /// Whether the kernels go through the run-time cache (symbolic/model_runtime.hpp); `use` false
 /// is --no-cache: each is compiled into a private folder removed once loaded.
@@ -37,4 +35,4 @@ void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache = {});
 /// numeric::load_scenario, then bind_model_laws.
 numeric::Scenario load_scenario_with_models(const std::string& path, const KernelCache& cache = {});
 
-}  // namespace ppfxt::app
+}  // namespace ppfxt::studies

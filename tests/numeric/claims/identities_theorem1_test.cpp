@@ -1,6 +1,6 @@
-// The symbolic steps of the proof of Theorem 1 (symbolic/theorem1_claims.cpp): each check proves
-// its cancellation for the law's templates and fails for a dV/dt with a deliberate error.
-#include "symbolic/theorem1_claims.hpp"
+// The symbolic steps of the proof of Theorem 1 (numeric/claims/identities_theorem1.cpp): each check
+// proves its cancellation for the law's templates and fails for a dV/dt with a deliberate error.
+#include "numeric/claims/identities_theorem1.hpp"
 
 #include <gtest/gtest.h>
 

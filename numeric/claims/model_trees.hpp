@@ -1,7 +1,7 @@
 // The bridge from a model file's GiNaC expressions (symbolic/model.hpp) to the GiNaC-free Arb
 // expression trees (numeric/proof/expr_ball.hpp) that the axiom claims of
 // numeric/claims/model_axioms.hpp evaluate, for `ppfxt model check` and the scenario runs with
-// law.model (app/model_scenario.hpp).
+// law.model (studies/model_scenario.hpp).
 //   - expr_tree: GiNaC's tree node for node (rational constants, symbols numbered by `index`,
 //     sums, products, powers, exp, expm1, log, tanh, cosh, sinh).
 //   - axiom_model: the trees of K_l, K_u (before and after Ts), z1, eta1 = dz1/de1 (31) and

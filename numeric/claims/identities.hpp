@@ -11,16 +11,16 @@
 //   (36)        the undefined z2: the reading z2 := z1 makes the cross terms of dV/dt cancel
 //   generated   the exp(-x) PF form of the generated code equals the template
 //   Lemma 7, 8  the cancellation-free forms the numeric claims sample and certify equal the
-//               printed (18), (19), (20) (symbolic/stable_form_claims.cpp)
+//               printed (18), (19), (20) (numeric/claims/identities_stable_form.cpp)
 // Verdicts come from the computation: certified when every residual is zero on its own (never a
 // sum of residuals, which two wrong halves could cancel); fails/misprint only with a witness, a
 // point of the claim's domain where Arb balls of the difference exclude 0; a nonzero GiNaC
 // residual without one is undecided (normal() does not decide identities with symbolic
 // exponents or radicals). Each check takes the formula under test as a parameter, defaulting to
-// the lemmas/ template or the derivation, so tests/symbolic/claims_test.cpp can hand it a
+// the lemmas/ template or the derivation, so tests/numeric/claims/identities_test.cpp can hand it a
 // deliberately wrong one and see it fail. Header-only registry interface
-// (numeric/engine/claim.hpp); the checks are in symbolic/claims.cpp and symbolic/control_claims.cpp
-// (link GiNaC, not ppfxt_numeric).
+// (numeric/engine/claim.hpp); the checks are in numeric/claims/identities.cpp and
+// numeric/claims/identities_control.cpp (link GiNaC, not ppfxt_numeric).
 #pragma once
 
 #include <functional>
@@ -163,7 +163,7 @@ ppfxt::numeric::ClaimResult check_z2_reading(
     const std::vector<ppfxt::numeric::PaperChunk>& text = ppfxt::numeric::theorem1_excerpt());
 
 /// Lemma 7 (18) and Lemma 8 (19), (20): the cancellation-free forms of lemmas/lemma7.hpp and
-/// lemmas/lemma8.hpp equal the printed expressions (symbolic/stable_form_claims.cpp).
+/// lemmas/lemma8.hpp equal the printed expressions (numeric/claims/identities_stable_form.cpp).
 using GapFn2 = std::function<GiNaC::ex(const GiNaC::ex& v, const GiNaC::ex& dv)>;
 using GapFn3 =
     std::function<GiNaC::ex(const GiNaC::ex& w, const GiNaC::ex& delta, const GiNaC::ex& eps)>;
@@ -174,7 +174,7 @@ ppfxt::numeric::ClaimResult check_lemma8_atan_stable_form(const GapFn2& stable,
                                                           const GapFn2& printed);
 void register_stable_form_claims(ppfxt::numeric::Registry& registry);
 
-/// Remark 1 on its whole domain (symbolic/remark1_claims.cpp): T1 < T2 proven in three
+/// Remark 1 on its whole domain (numeric/claims/identities_remark1.cpp): T1 < T2 proven in three
 /// machine-checked steps, with T2 from `t2` (lemmas::settling_time_classical).
 SettlingSplitFn template_remark1_t2();
 ppfxt::numeric::ClaimResult check_remark1_proof(const SettlingSplitFn& t2 = template_remark1_t2());

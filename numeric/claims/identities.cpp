@@ -1,4 +1,4 @@
-#include "symbolic/claims.hpp"
+#include "numeric/claims/identities.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +13,11 @@
 
 #include "lemmas/lemma2.hpp"
 #include "lemmas/lemma3.hpp"
+#include "numeric/claims/identities_theorem1.hpp"
 #include "symbolic/canonical_text.hpp"
 #include "symbolic/derivation.hpp"
 #include "symbolic/ginac_scalar.hpp"
 #include "symbolic/radicals.hpp"
-#include "symbolic/theorem1_claims.hpp"
 
 namespace ppfxt::symbolic {
 
@@ -32,7 +32,7 @@ std::string str(const ex& e) { return canonical_text(e); }
 /// Evidence text of a residual (a rational function in its atoms): one canonical fraction.
 std::string residual_str(const ex& e) { return canonical_fraction_text(e); }
 
-const char* const kTestFile = "tests/symbolic/claims_test.cpp:";
+const char* const kTestFile = "tests/numeric/claims/identities_test.cpp:";
 
 std::string sci(double x) {
   char buf[32];

@@ -12,7 +12,7 @@
 
 #include "lemmas/lemma7.hpp"
 #include "lemmas/lemma8.hpp"
-#include "symbolic/claims.hpp"
+#include "numeric/claims/identities.hpp"
 #include "symbolic/ginac_scalar.hpp"
 #include "symbolic/radicals.hpp"
 
@@ -23,7 +23,7 @@ using ppfxt::numeric::ClaimResult;
 
 namespace {
 
-const char* const kTestFile = "tests/symbolic/claims_test.cpp:";
+const char* const kTestFile = "tests/numeric/claims/identities_test.cpp:";
 
 /// atan(-x) = -atan(x): GiNaC pulls the sign out of numeric arguments only.
 struct OddAtan : GiNaC::map_function {

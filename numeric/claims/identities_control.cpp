@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "symbolic/claims.hpp"
+#include "numeric/claims/identities.hpp"
 
 #include "lemmas/control_law.hpp"
 #include "numeric/claims/theorem1_statement.hpp"

@@ -19,7 +19,7 @@
 
 #include "lemmas/lemma1.hpp"
 #include "lemmas/remark1.hpp"
-#include "symbolic/claims.hpp"
+#include "numeric/claims/identities.hpp"
 #include "symbolic/ginac_scalar.hpp"
 #include "symbolic/radicals.hpp"
 
@@ -104,7 +104,7 @@ void register_remark1_claims(ppfxt::numeric::Registry& reg) {
   reg.add(ppfxt::numeric::ClaimSpec{
       "remark1.t1_lt_t2.proof", "Remark 1, (5), (8)",
       "T1 < T2 for every 0 < p < 1 < q, 0 < tau < 1, mu1, mu2 > 0 (a proof of the whole domain)",
-      "tests/symbolic/claims_test.cpp:SymbolicClaims.Remark1Proof",
+      "tests/numeric/claims/identities_test.cpp:SymbolicClaims.Remark1Proof",
       [](const ppfxt::numeric::RunContext&) { return check_remark1_proof(); }});
 }
 

@@ -1,4 +1,4 @@
-#include "symbolic/model_trees.hpp"
+#include "numeric/claims/model_trees.hpp"
 
 #include <map>
 #include <sstream>

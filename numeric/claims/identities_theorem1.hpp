@@ -22,8 +22,9 @@
 //                     y_k = chi_k^h' gives sum chi_k^h' >= s^(1-h') (sum chi_k)^h', the constant
 //                     lemmas::power_mean_constant (s = 5 terms of V); each step's algebra is a
 //                     GiNaC residual
-// Each check takes the dV/dt (or constant) under test, so tests/symbolic/theorem1_claims_test.cpp
-// can hand it a wrong one (the z2 := w1 reading, a wrong coefficient) and see it fail.
+// Each check takes the dV/dt (or constant) under test, so
+// tests/numeric/claims/identities_theorem1_test.cpp can hand it a wrong one (the z2 := w1 reading,
+// a wrong coefficient) and see it fail.
 #pragma once
 
 #include <functional>
