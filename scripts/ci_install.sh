@@ -28,7 +28,7 @@ fail() {
 
 step "build what the install needs"
 [ -f "$build/CMakeCache.txt" ] || cmake --preset default
-cmake --build "$build" -j2 --target ppfxt ppfxt_control
+cmake --build "$build" -j2 --target ppfxt ppfxt_control ppfxt_engine
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/ppfxt_ci_install.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -39,7 +39,8 @@ cmake --install "$build" --prefix "$prefix" >"$work/install.log"
 inc=$prefix/include/ppfxt
 for f in bin/ppfxt include/ppfxt/ppfxt_eta.h include/ppfxt/ppfxt/generated/eta_kernels.hpp \
   include/ppfxt/lemmas/performance_function.hpp include/ppfxt/numeric/control/controller.hpp \
-  lib/libppfxt_control.a lib/cmake/ppfxt/ppfxtConfig.cmake lib/cmake/ppfxt/ppfxtTargets.cmake \
+  lib/libppfxt_control.a lib/libppfxt_engine.a include/ppfxt/numeric/engine/sampler.hpp \
+  lib/cmake/ppfxt/ppfxtConfig.cmake lib/cmake/ppfxt/ppfxtTargets.cmake \
   share/pkgconfig/ppfxt_eta.pc share/ppfxt/scenarios/sim1.toml; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done

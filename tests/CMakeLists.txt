@@ -1,6 +1,6 @@
 # GiNaC: the lemmas' templates are also instantiated symbolically (control_law_test.cpp).
 ppfxt_add_test_suite(ppfxt_lemmas_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/lemmas
-                     LIBS ppfxt::lemmas ppfxt::proof PkgConfig::GINAC)
+                     LIBS ppfxt::lemmas ppfxt::proof ppfxt::generated PkgConfig::GINAC)
 if(TARGET ppfxt::symbolic)
   ppfxt_add_test_suite(ppfxt_symbolic_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/symbolic
                        LIBS ppfxt::symbolic ppfxt::claims)
