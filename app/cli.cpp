@@ -222,7 +222,7 @@ numeric::Shard parse_shard(const std::string& text) {
     }
   }
   throw UsageError(
-      fmt::format("--shard: '{}' must be K/N with 0 <= K < N (DESIGN.md section 6)", text));
+      fmt::format("--shard: '{}' must be K/N with 0 <= K < N (docs/design.md section 10)", text));
 }
 
 }  // namespace ppfxt::app

@@ -1,4 +1,4 @@
-// Shared pieces of the ppfxt command line (DESIGN.md section 4): exit codes, the exact-number
+// Shared pieces of the ppfxt command line (docs/design.md section 8): exit codes, the exact-number
 // parser, and JSON output with 17 significant digits.
 #pragma once
 
@@ -67,7 +67,7 @@ std::uint64_t parse_count(const std::string& name, const std::string& text, std:
                           std::uint64_t max, const std::string& what);
 
 /// A subcommand: registered on the CLI11 app, run after parsing if it was selected.
-/// `--shard K/N` (DESIGN.md section 6): 0 <= K < N, N >= 1; throws UsageError otherwise.
+/// `--shard K/N` (docs/design.md section 10): 0 <= K < N, N >= 1; throws UsageError otherwise.
 numeric::Shard parse_shard(const std::string& text);
 
 struct Command {

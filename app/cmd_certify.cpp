@@ -1,5 +1,5 @@
 // ppfxt certify [--only GLOB] [--max-boxes N] [--max-seconds S] [--strict] [--strict-undecided]
-// [--json] (DESIGN.md section 4): runs the interval (Arb ball) certificates of
+// [--json] (docs/design.md section 8): runs the interval (Arb ball) certificates of
 // numeric/claims/certified.hpp and prints a table claim | source | verdict | boxes | seconds |
 // evidence, or with --json one object {"tool": "ppfxt", "version", "claims": [...]} with, per
 // claim, id, source, verdict (certified | fails | undecided), domain, boxes, max_depth,

@@ -1,4 +1,4 @@
-// ppfxt codegen --out DIR [--lang c|cpp|mex] (DESIGN.md sections 4, 5): writes the generated
+// ppfxt codegen --out DIR [--lang c|cpp|mex] (docs/design.md sections 8, 9): writes the generated
 // kernels of (31): ppfxt_eta.h (self-contained C99/C++, --lang c, the default),
 // eta_kernels.hpp (the C++ header ppfxt itself uses, --lang cpp), or the MEX source
 // ppfxt_eta_mex.c for MATLAB / GNU Octave together with the ppfxt_eta.h it includes (--lang

@@ -1,4 +1,4 @@
-// ppfxt eta (DESIGN.md section 4): z1, eta1 = dz1/de1, eta2 = dz1/dt (31) of one UBF x PF pair
+// ppfxt eta (docs/design.md section 8): z1, eta1 = dz1/de1, eta2 = dz1/dt (31) of one UBF x PF pair
 // at (t, e1), with the funnel K_l, K_u and dK/dt, each printed as the correctly rounded decimal
 // of its exact value with only digits that are right: numeric/proof/eta_ball.hpp evaluates the
 // lemmas/ templates in Arb balls from the exact inputs at a precision raised until 17 (--digits)

@@ -1,4 +1,4 @@
-// ppfxt merge DIR... --out DIR [--scenario FILE] [--json] (DESIGN.md section 6): merges the
+// ppfxt merge DIR... --out DIR [--scenario FILE] [--json] (docs/design.md section 10): merges the
 // output folders of the runs `ppfxt verify --shard K/N` or `ppfxt montecarlo --shard K/N` of one
 // campaign (a Slurm job array, for instance) into the output of the whole campaign, identical to
 // the single run for the same seed, timings aside (app/merge.hpp says what is refused).

@@ -1,6 +1,6 @@
 // ppfxt montecarlo SCENARIO.toml --runs N [--seed S] [--shard K/N] [--threads T] [--lanes ISA]
 //                  --out DIR [--json]
-// (DESIGN.md section 4): the robustness campaign of the scenario's [montecarlo] section
+// (docs/design.md section 8): the robustness campaign of the scenario's [montecarlo] section
 // (numeric/control/montecarlo.hpp). Writes DIR/montecarlo.json (summary per law, every run's
 // record and the e1 envelopes; the shards' files merge exactly), DIR/runs.csv (one row per run
 // and law), DIR/worst_<law>.csv (the worst run of each law, re-simulated with its samples),

@@ -1,9 +1,9 @@
-// ppfxt settle (DESIGN.md section 4): every settling bound of Section II.B for one parameter set,
-// as a table or (--json) one JSON object with the keys T1, T2, lemma2, lemma3 ({"a", "bound"}),
-// lemma4, lemma4_tight, residual_V, T_exact, T_exact_error, tightest; a bound whose precondition
-// does not hold is null (null means only that). Every value is computed at 50 digits and printed
-// with 17 significant digits; one outside the double range is printed as a string, with its
-// decimal exponent ("1.2345678901234567e+310") or, beyond the 50-digit exponent range, as
+// ppfxt settle (docs/design.md section 8): every settling bound of Section II.B for one parameter
+// set, as a table or (--json) one JSON object with the keys T1, T2, lemma2, lemma3 ({"a",
+// "bound"}), lemma4, lemma4_tight, residual_V, T_exact, T_exact_error, tightest; a bound whose
+// precondition does not hold is null (null means only that). Every value is computed at 50 digits
+// and printed with 17 significant digits; one outside the double range is printed as a string, with
+// its decimal exponent ("1.2345678901234567e+310") or, beyond the 50-digit exponent range, as
 // "exp(L)" with its natural logarithm L (app/settle_bounds.hpp). --V0 accepts inf or infinity
 // (the default). --require LIST turns a failed precondition into exit code 2. A parameter set
 // inside the paper's domain that the 50-digit evaluation cannot carry to 17 digits exits 2 with

@@ -1,4 +1,5 @@
-// ppfxt simulate SCENARIO.toml --out DIR [--json] [--threads N] (DESIGN.md section 4): runs every
+// ppfxt simulate SCENARIO.toml --out DIR [--json] [--threads N] (docs/design.md section 8): runs
+// every
 // [[run]] of the scenario (numeric/control/section4.hpp) and writes DIR/<run>.csv, DIR/summary.json
 // and the scenario's figures DIR/<figure>.png, with DIR/lyapunov_40.png (V of (38), dV/dt and the
 // right side of (40) of the runs of the proposed law; their CSVs carry the columns V, dVdt, rhs40:

@@ -1,5 +1,5 @@
-// ppfxt verify (DESIGN.md sections 3-4): runs every claim of the registry (numeric claims in the
-// paper's order, then the symbolic identities when ppfxt links symbolic/), writes
+// ppfxt verify (docs/design.md sections 4, 7 and 8): runs every claim of the registry (numeric
+// claims in the paper's order, then the symbolic identities when ppfxt links symbolic/), writes
 // <out>/verification.json, <out>/verification.md and the figures <out>/figures/*.png, and prints
 // a summary table (or, with --json, only the report JSON on stdout). --list prints the selected
 // claims without running them. The registry runs once, over the claims --only selects; progress

@@ -1,4 +1,4 @@
-// The exit code of an exception that ends a subcommand (DESIGN.md section 4): bad user input
+// The exit code of an exception that ends a subcommand (docs/design.md section 8): bad user input
 // alone is exit 2, and only UsageError (app/cli.hpp) means bad user input: a subcommand turns
 // what the user typed into a UsageError naming the flag and the paper's constraint. Every other
 // exception, std::invalid_argument and std::logic_error from a broken invariant or a violated

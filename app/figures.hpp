@@ -1,4 +1,4 @@
-// The figures of `ppfxt verify` (DESIGN.md section 4), drawn into <out>/figures/ with
+// The figures of `ppfxt verify` (docs/design.md section 7), drawn into <out>/figures/ with
 // numeric/report/gnuplot.hpp from the lemmas/ templates and numeric::settling_time_exact through
 // app/settle_bounds.hpp (no formula is re-typed here):
 //   settling_bounds_vs_tau.png  T1 (5), T2 (8), Lemma 2 (10), Lemma 3 (11) with a = 2, Lemma 4

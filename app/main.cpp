@@ -1,4 +1,4 @@
-// ppfxt: the command line. Exit codes (DESIGN.md section 4): 0 done, 1 --strict and a claim
+// ppfxt: the command line. Exit codes (docs/design.md section 8): 0 done, 1 --strict and a claim
 // fails, 2 bad input, 3 internal error, 4 a run stopped where its law had no finite value
 // (`simulate`, output written). Every message on stderr goes through printable()
 // (app/exit_status.hpp): messages quote the user's files and arguments.

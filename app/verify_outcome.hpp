@@ -1,4 +1,4 @@
-// The exit code of `ppfxt verify` and `ppfxt certify` (DESIGN.md section 4): 0 when the run is
+// The exit code of `ppfxt verify` and `ppfxt certify` (docs/design.md section 8): 0 when the run is
 // done; 1 when --strict is given and at least one claim's verdict is `fails`, or when
 // --strict-undecided is given and at least one is `fails` or `undecided` (a proof that did not
 // finish). `misprint` and `loose` are findings about the paper, not failures of a claim as the

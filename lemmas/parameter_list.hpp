@@ -2,8 +2,8 @@
 // (ppc reads none), listed once. Every place that names them is generated from the two lists
 // below or checked against them at build time:
 //   - the C++ structs PfParams<T>, UbfParams<T> (fields declared by the lists, in list order),
-//   - the C structs ppfxt_pf_params, ppfxt_ubf_params of the generated header (DESIGN.md
-//     section 5: the order is the public ABI; symbolic/codegen.cpp prints them from the lists),
+//   - the C structs ppfxt_pf_params, ppfxt_ubf_params of the generated header (docs/design.md
+//     section 9: the order is the public ABI; symbolic/codegen.cpp prints them from the lists),
 //     and pf_layout_matches / ubf_layout_matches, which compare a struct with the C++ one,
 //   - the GiNaC symbols of symbolic/derivation.hpp and the fields the generated kernels check,
 //   - the flags of `ppfxt eta` (app/cmd_eta.cpp) and the keys of the scenario tables [funnel],

@@ -1,5 +1,5 @@
 # The numeric floors, one library per folder; each folder's CMakeLists.txt declares what it
-# depends on, and dependencies point down only (docs/design.md section 1):
+# depends on, and dependencies point down only (docs/design.md section 2):
 #   engine/   ppfxt::engine   the claim vocabulary, seeded sampling, rechecks, threads (lemmas)
 #   proof/    ppfxt::proof    Arb balls, branch and bound, certificates, T_exact (engine, Arb)
 #   control/  ppfxt::control  plant, controllers, simulation, scenarios, campaigns (engine, kernels)

@@ -1,7 +1,7 @@
 # ppfxt::studies: each command's work as a library function that takes typed options and returns
 # a typed result (the scenario with its model laws bound, a simulation, a campaign, a settling
 # bound, a verification), between the claims and the command line: app/ parses flags, calls one
-# function and prints (docs/design.md section 1).
+# function and prints (docs/design.md section 2).
 file(GLOB PPFXT_STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ppfxt_studies STATIC ${PPFXT_STUDIES_SOURCES})
 add_library(ppfxt::studies ALIAS ppfxt_studies)

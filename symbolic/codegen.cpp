@@ -266,7 +266,7 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
 }
 
 // "typedef struct { double e0, delta_l, ...; } ppfxt_pf_params;": the C struct of one list, its
-// fields in list order (the order of DESIGN.md section 5).
+// fields in list order (the order of docs/design.md section 9).
 template <std::size_t N>
 std::string c_struct(const std::array<Parameter, N>& list, const char* type) {
   std::string s = "typedef struct { double ";

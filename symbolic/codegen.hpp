@@ -2,7 +2,7 @@
 //   - the C++ header numeric/ includes (ppfxt/generated/eta_kernels.hpp, namespace
 //     ppfxt::generated: EtaOut, eta_<ubf>_<pf>, eta_<ubf>_coth_as_printed, eta(), eta_kernel(),
 //     eta_invalid_parameter(), the codes kOk .. kNotRepresentable),
-//   - the self-contained C99/C++ header ppfxt_eta.h of DESIGN.md section 5,
+//   - the self-contained C99/C++ header ppfxt_eta.h of docs/design.md section 9,
 //   - the benchmark's baselines (symbolic/codegen_baselines.hpp).
 // Every kernel: checks its domain first (PPFXT_INVALID_PARAMETER, and <kernel>_invalid names the
 // input); t >= Ts takes the branch K = K_inf, dK/dt = 0 exactly; t < Ts uses the overflow-free PF

@@ -17,7 +17,7 @@ namespace ppfxt::symbolic {
 
 namespace {
 
-// The fields of ppfxt_pf_params and ppfxt_ubf_params in their order (DESIGN.md section 5): the
+// The fields of ppfxt_pf_params and ppfxt_ubf_params in their order (docs/design.md section 9): the
 // order of the vector form of the MEX arguments.
 const std::vector<std::string> kPfFields{"e0", "delta_l", "delta_u", "einf_l", "einf_u",
                                          "Ts", "a_l",     "b_l",     "a_u",    "b_u"};

@@ -1,6 +1,6 @@
-// The MEX source of `ppfxt codegen --lang mex` (DESIGN.md section 4): ppfxt_eta_mex.c, one
+// The MEX source of `ppfxt codegen --lang mex` (docs/design.md section 9): ppfxt_eta_mex.c, one
 // MATLAB / GNU Octave MEX function (C, mex.h API) over the kernels of (31) in ppfxt_eta.h
-// (DESIGN.md section 5), which it includes and which is written beside it:
+// (docs/design.md section 9), which it includes and which is written beside it:
 //   [z1, eta1, eta2, code, invalid] = ppfxt_eta_mex(UBF, PF, pf, ubf, t, e1)
 // evaluates ppfxt_eta_<UBF>_<PF> at every point (t(i), e1(i)) and returns the kernel's codes
 // (0 ok, 1 outside the funnel, 2 invalid parameter, 3 not representable, 4 funnel crossed); z1,
@@ -25,7 +25,7 @@ inline constexpr std::string_view kMexSourceFile = "ppfxt_eta_mex.c";
 /// ppfxt_eta_mex.c over `c_header`, the text of ppfxt_eta.h (generate_eta_header(Lang::c)).
 /// Throws std::logic_error if c_header does not define exactly the kernels of every UBF x PF
 /// pair (all_ubf_variants() x all_pf_variants(), coth also as printed) or not the parameter
-/// structs of DESIGN.md section 5.
+/// structs of docs/design.md section 9.
 std::string generate_mex_source(std::string_view c_header);
 
 /// The file name of a model's MEX source, ppfxt_eta_model_<name>_mex.c: MATLAB and Octave name

@@ -1,4 +1,4 @@
-// Interval (Arb ball) certificates of the paper's inequalities (DESIGN.md section 3). Each
+// Interval (Arb ball) certificates of the paper's inequalities (docs/design.md section 6). Each
 // certificate is a best-first branch-and-bound (numeric/proof/branch_and_bound.hpp) on the
 // claim's domain: the claim is written as sup g < threshold, g is evaluated on boxes with
 // ppfxt::Ball through the lemmas/ templates (no formula re-typed); the verdict and evidence are

@@ -1,4 +1,4 @@
-// The campaign engine of every sampled claim (DESIGN.md section 6): threads, shards, progress.
+// The campaign engine of every sampled claim (docs/design.md section 5): threads, shards, progress.
 //
 // run_campaign(ctx, n, make, fn) calls fn(i, stream, acc) for every sample index i < n that the
 // shard owns (--shard K/N: i % N == K), with stream = SampleStream(ctx.seed, ctx.claim, i), so a

@@ -1,5 +1,5 @@
 // The states of a claim's campaigns, kept by a shard run and merged by `ppfxt merge`
-// (DESIGN.md section 6). A sampled claim's record is a function of its campaigns' accumulators
+// (docs/design.md section 5). A sampled claim's record is a function of its campaigns' accumulators
 // (numeric/engine/campaign.hpp), not of its samples one by one, so shards of a verify run merge
 // exactly when each shard keeps its accumulators and the merge runs the claim's checker again
 // with the merged accumulators in place of the samples:

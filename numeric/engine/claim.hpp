@@ -1,4 +1,4 @@
-// The claim registry (DESIGN.md section 3): one entry per checkable statement of the paper.
+// The claim registry (docs/design.md section 4): one entry per checkable statement of the paper.
 // A claim has an id (e.g. "lemma8.sqrt_bound"), the paper's source ("Lemma 8", "(19)"), the
 // statement as printed, the GoogleTest that exercises its checker, and a check that returns a
 // ClaimResult with a verdict computed from evidence (never typed in).
@@ -22,7 +22,7 @@
 
 namespace ppfxt::numeric {
 
-/// The verdicts of DESIGN.md section 3. `undecided`: a proof was attempted and did not finish
+/// The verdicts of docs/design.md section 4. `undecided`: a proof was attempted and did not finish
 /// (budget, tail); what is left is reported. Interval certification answers only `certified`,
 /// `fails` or `undecided`. `unstated`: the statement rests on a symbol or condition the paper
 /// never defines or states (found by computation over its text); the reading ppfxt takes and
@@ -50,7 +50,7 @@ inline std::string_view verdict_name(Verdict v) {
   return "?";
 }
 
-/// Every verdict, in the order of DESIGN.md section 3 (for counts and documentation).
+/// Every verdict, in the order of docs/design.md section 4 (for counts and documentation).
 inline constexpr Verdict kAllVerdicts[] = {
     Verdict::holds, Verdict::certified, Verdict::fails,   Verdict::misprint,
     Verdict::loose, Verdict::undecided, Verdict::unstated};
@@ -163,7 +163,7 @@ struct ClaimRecord {
   Verdict verdict() const { return decided(result.verdict, spec ? spec->id : "?"); }
 };
 
-/// The JSON of one claim in verification.json (DESIGN.md section 3), plus the recheck count,
+/// The JSON of one claim in verification.json (docs/design.md section 7), plus the recheck count,
 /// the evidence line and the name of the test that checks the checker.
 inline nlohmann::json to_json(const ClaimRecord& r) {
   return nlohmann::json{{"id", r.spec->id},

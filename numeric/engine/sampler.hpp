@@ -1,4 +1,4 @@
-// Counter-based, seeded sampling (DESIGN.md section 6). A sample is a pure function of
+// Counter-based, seeded sampling (docs/design.md section 5). A sample is a pure function of
 // (seed, claim id, sample index): SampleStream(seed, "remark1.t1_lt_t2", i) yields the same
 // numbers in any process, thread or shard, so `--shard K/N` campaigns merge exactly.
 // The draws reach the edges of each domain on purpose: open-interval draws put mass within

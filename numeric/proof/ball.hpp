@@ -1,7 +1,7 @@
 // ppfxt::Ball: an RAII C++ wrapper around Arb's real ball arb_t (midpoint-radius interval,
-// Arb 2.23), the rigorous scalar type of DESIGN.md section 2. Every operation returns a ball that
-// is guaranteed to contain the exact result for every real number in the operands' balls, so the
-// lemmas/ templates instantiated with Ball give certified enclosures of the paper's formulas.
+// Arb 2.23), the rigorous scalar type of docs/design.md section 3. Every operation returns a ball
+// that is guaranteed to contain the exact result for every real number in the operands' balls, so
+// the lemmas/ templates instantiated with Ball give certified enclosures of the paper's formulas.
 //
 // Use with lemmas/: the elementary functions (sqrt, pow, exp, log, sin, cos, atan, sinh, cosh,
 // tanh, abs) are hidden friends found by argument-dependent lookup; ScalarOps<Ball> (below)

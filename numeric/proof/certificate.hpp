@@ -1,5 +1,5 @@
-// A certificate's verdict and evidence (DESIGN.md section 4, `ppfxt certify` JSON) from what its
-// proofs computed: `certified` only when every branch-and-bound search certified, every tail
+// A certificate's verdict and evidence (docs/design.md section 6, `ppfxt certify` JSON) from what
+// its proofs computed: `certified` only when every branch-and-bound search certified, every tail
 // closed and the cancellation-free form agreed with the printed one at 50 digits; `fails` on a
 // rigorous witness (a point ball inside the stated domain entirely on the wrong side); otherwise
 // `undecided`, with `left` = what is left: [{reason, boxes, union, sup_lower, sup_upper}].

@@ -1,4 +1,4 @@
-// A small gnuplot driver for the report's figures (DESIGN.md section 3: report/figures/*.png).
+// A small gnuplot driver for the report's figures (docs/design.md section 7: report/figures/*.png).
 //
 // render_png(figure, path) writes the data columns of every series to a temporary file next to
 // the output, writes a gnuplot script (pngcairo terminal, size, title, axis labels, optional log

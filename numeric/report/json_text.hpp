@@ -1,4 +1,4 @@
-// JSON text with 17 significant digits for every double (DESIGN.md section 4: "numbers with 17
+// JSON text with 17 significant digits for every double (docs/design.md section 8: "numbers with 17
 // significant digits"), so that every double read back is the double written. Non-finite doubles
 // are written as null (JSON has no NaN or infinity). Used for report/verification.json and, via
 // app::dump_json, for every --json output.

@@ -1,4 +1,4 @@
-// The verification report of `ppfxt verify` (DESIGN.md section 3):
+// The verification report of `ppfxt verify` (docs/design.md section 7):
 //   <dir>/verification.json  {"tool":"ppfxt","version","seed","run":{...},
 //                             "claims":[to_json(ClaimRecord)...],"findings":[to_json(Finding)...]}
 //                            and, for a shard run, "shard_state" and the report's "digest"

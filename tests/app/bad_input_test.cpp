@@ -489,7 +489,7 @@ std::vector<BadInput> cases() {
     add(with(kVerify, "--seed", bad), {"--seed", "0..18446744073709551615"});
   }
   for (const char* bad : {"2/2", "1", "-1/2", "0/0", "a/b", "1/99999999999999999999999"}) {
-    add(with(kVerify, "--shard", bad), {"--shard", "0 <= K < N"});
+    add(with(kVerify, "--shard", bad), {"--shard", "0 <= K < N", "(docs/design.md section 10)"});
   }
   for (const char* bad : {"no.such.claim*", "lemma[", "[!a-z]*", "LEMMA1*"}) {
     add(with(kVerify, "--only", bad), {"--only", "matches no claim"});

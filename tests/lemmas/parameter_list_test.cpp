@@ -1,5 +1,5 @@
-// Tests of lemmas/parameter_list.hpp: the lists give the public C API's field order (DESIGN.md
-// section 5), the generated structs match the C++ ones field by field (and a struct that
+// Tests of lemmas/parameter_list.hpp: the lists give the public C API's field order (docs/design.md
+// section 9), the generated structs match the C++ ones field by field (and a struct that
 // differs is caught), the conversion copies every field, and which variants read which field.
 #include "lemmas/parameter_list.hpp"
 
@@ -24,7 +24,7 @@ std::vector<std::string> names(const std::array<Parameter, N>& list) {
 }
 
 TEST(ParameterList, FieldOrderIsThePublicCApi) {
-  // DESIGN.md section 5: the order of ppfxt_pf_params and ppfxt_ubf_params is the ABI of the
+  // docs/design.md section 9: the order of ppfxt_pf_params and ppfxt_ubf_params is the ABI of the
   // generated header; reordering the list would break every C caller.
   EXPECT_EQ(names(kPfParameters),
             (std::vector<std::string>{"e0", "delta_l", "delta_u", "einf_l", "einf_u", "Ts", "a_l",

@@ -1,5 +1,5 @@
 // numeric/engine/claim.hpp: the registry refuses claims without a test or with a duplicate id, runs
-// the claims --only selects, and writes the DESIGN.md section 3 fields.
+// the claims --only selects, and writes the docs/design.md section 7 fields.
 #include "numeric/engine/claim.hpp"
 
 #include <gtest/gtest.h>

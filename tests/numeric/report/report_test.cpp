@@ -1,6 +1,6 @@
-// Tests of numeric/report/report.cpp with synthetic claims: the JSON has the DESIGN.md section 3
-// schema and 17 significant digits, findings are gathered and de-duplicated, the Markdown table has
-// one row per claim, and a failed write leaves no file behind.
+// Tests of numeric/report/report.cpp with synthetic claims: the JSON has the docs/design.md section
+// 7 schema and 17 significant digits, findings are gathered and de-duplicated, the Markdown table
+// has one row per claim, and a failed write leaves no file behind.
 #include "numeric/report/report.hpp"
 
 #include <unistd.h>
