@@ -303,6 +303,20 @@ TEST(DocsMatchHelp, EveryCommandLineOfTheDocsNamesCommandsAndFlagsOfHelp) {
   EXPECT_GT(lines, 20u) << "the docs' command lines were not found";
 }
 
+// docs/commands.md shows the refusal of a word that is no command as ppfxt prints it, with the
+// list of every command.
+TEST(DocsMatchHelp, TheRefusalOfAWordThatIsNoCommandIsShownAsPrinted) {
+  const std::string docs = read_text(fs::path(PPFXT_SOURCE_DIR) / "docs/commands.md");
+  const std::string shown = "$ ppfxt frobnicate\n";
+  const auto at = docs.find(shown);
+  ASSERT_NE(at, std::string::npos) << "docs/commands.md shows no `$ ppfxt frobnicate`";
+  const auto line = at + shown.size();
+  TempDir dir;
+  const ExeResult r = run_ppfxt({"frobnicate"}, dir.path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(docs.substr(line, docs.find('\n', line) + 1 - line), r.err);
+}
+
 // The checks above on the real --help with one change each: a flag that --help gains without a
 // row, a row for a flag that --help lacks, command lines with a flag the command lacks (run
 // directly and through mpirun) and one with a command that does not exist. Each must be reported.
