@@ -50,8 +50,8 @@ TEST(SymbolicClaims, EveryClaimNamesAnExistingTestAndPrintsItsEvidence) {
   for (const auto& spec : registry().specs()) {
     const auto& id = spec.id;
     const auto& rec = result(id);
-    // A test of the symbolic suite (ClaimTests.EveryClaimNamesATestThatExists checks it exists).
-    EXPECT_EQ(rec.spec->test.rfind("tests/symbolic/", 0), 0u) << id;
+    // A test beside this one (ClaimTests.EveryClaimNamesATestThatExists checks it exists).
+    EXPECT_EQ(rec.spec->test.rfind("tests/numeric/claims/identities", 0), 0u) << id;
     std::printf("%-32s %-10s %s\n", id.c_str(),
                 std::string(ppfxt::numeric::verdict_name(rec.verdict())).c_str(),
                 rec.result.evidence.substr(0, 160).c_str());
