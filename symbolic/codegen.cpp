@@ -39,14 +39,14 @@ using lemmas::Parameter;
 // "first invalid field" and "inside the box" functions of one PF or UBF.
 std::string check_functions(const Style& st, const std::string& name, const std::string& kind,
                             const std::vector<Parameter>& fields) {
-  const bool c = st.lang == Lang::c;
+  const bool c = st.c();
   const std::string arg = kind == "pf"
                               ? (c ? "const ppfxt_pf_params *pf" : "const ppfxt_pf_params& pf")
                               : (c ? "const ppfxt_ubf_params *ubf" : "const ppfxt_ubf_params& ubf");
   const std::string acc = kind == "pf" ? st.pf : st.ubf;
-  const std::string pre = c ? "static inline " : "inline ";
+  const std::string pre = st.pre();
   const std::string fn = c ? "ppfxt_" + kind + "_" + name : kind + "_" + name;
-  const std::string nx = c ? "" : " noexcept";
+  const std::string nx = st.nx();
   std::ostringstream os;
   os << "/* The first field " << fn << " reads that is outside its domain, or 0. */\n"
      << pre << "const char *" << fn << "_invalid(" << arg << ")" << nx << " {\n";
@@ -87,7 +87,7 @@ std::string check_functions(const Style& st, const std::string& name, const std:
 std::string pf_function(const Style& st, PfVariant v, bool as_printed) {
   CsePrinter p(symbol_text(st), st.math, st.real, st.suffix);
   if (!st.wide) p.set_function_text("expm1", kScalarExpm1);
-  const bool c = st.lang == Lang::c;
+  const bool c = st.c();
   const std::string deref = c ? "*" : "";
   p.add_output(deref + "Kl", pf_stable(v, PfSide::lower, as_printed));
   p.add_output(deref + "dKl", pf_stable_dt(v, PfSide::lower, as_printed));
@@ -120,7 +120,7 @@ std::string pf_function(const Style& st, PfVariant v, bool as_printed) {
 
 // UBF layer composed with a PF function: the kernel of one pair (hot path, slow path, checks).
 std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_printed) {
-  const bool c = st.lang == Lang::c;
+  const bool c = st.c();
   const Style wst = style(st.lang, true);
   const std::string ubfn(lemmas::ubf_name(u));
   const std::string pfn = pf_suffix(v, as_printed);
@@ -133,8 +133,8 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
   const std::string ubfa = c ? "const ppfxt_ubf_params *ubf" : "const ppfxt_ubf_params& ubf";
   const std::string outa = c ? "ppfxt_eta *out" : "EtaOut& out";
   const std::string out = c ? "out->" : "out.";
-  const std::string nx = c ? "" : " noexcept";
-  const std::string pre = c ? "static inline " : "inline ";
+  const std::string nx = st.nx();
+  const std::string pre = st.pre();
   std::ostringstream os;
 
   // Domain check.
@@ -160,8 +160,8 @@ std::string eta_function(const Style& st, UbfVariant u, PfVariant v, bool as_pri
        << "box). keep: z1, eta1 (and K) are the double ones, and so are cld, cud, the "
           "coefficients\n * of dK_l/dt and dK_u/dt in eta2 (dz1/dK_l, dz1/dK_u): only dK/dt is "
           "recomputed. */\n"
-       << (c ? "static inline int " : "inline int ") << kpre << name << "_slow(" << pfa << ", "
-       << ubfa << ", double t,\n    double e1, int keep, double z1d, double eta1d, double cld, "
+       << st.pre() << "int " << kpre << name << "_slow(" << pfa << ", " << ubfa
+       << ", double t,\n    double e1, int keep, double z1d, double eta1d, double cld, "
        << "double cud, " << outa << ")" << nx << " {\n"
        << "  " << ld << " Kl, dKl, Ku, dKu, z1 = z1d, eta1 = eta1d, eta2, gl, gu;\n"
        << "  " << ppre << pfn << "_wide(pf, t, " << amp << "Kl, " << amp << "dKl, " << amp << "Ku, "

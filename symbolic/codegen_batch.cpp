@@ -34,18 +34,26 @@ const char* const kSimdHead =
     " * by the processor):\n"
     " *   PPFXT_ISA_SCALAR  the scalar kernel point by point (always available),\n"
     " *   PPFXT_ISA_AVX2    4 lanes (AVX2 and FMA), PPFXT_ISA_AVX512  8 lanes (AVX-512F).\n"
-    " * The vector paths are compiled when the includer defines PPFXT_ETA_SIMD: 1 = glibc libmvec\n"
-    " * (link -lm; the build's default), 2 = SLEEF's 1-ulp functions (link -lsleef); x86-64 GCC or\n"
-    " * Clang. No -ffast-math is needed or assumed. A lane keeps the vector result only when its\n"
-    " * code is 0 beyond doubt: t > 0 and finite, e1 finite, s_l and s_u above PPFXT_BATCH_EDGE\n"
-    " * times the size of the funnel (|K_l| + |K_u| + |e0| + delta_l + delta_u + einf_l + einf_u),\n"
-    " * s^-m (s_l/s_u for ppc) and, for t < Ts, |dK/dt| at least PPFXT_BATCH_GUARD PPFXT_TINY\n"
-    " * (s_l/s_u at most PPFXT_HUGE / PPFXT_BATCH_GUARD), |z1|, |eta1|, |eta2| at most\n"
-    " * PPFXT_DBL_MAX / PPFXT_BATCH_GUARD. Every other lane, and every point when a parameter is\n"
-    " * outside the box, is computed by the scalar kernel (compiled for the includer's target,\n"
-    " * never inlined into the vector code). So the codes are the scalar kernel's for every point;\n"
-    " * the values are the same expressions with the vector functions, within the scalar kernels'\n"
-    " * bound above against GiNaC at 60 digits (tests/symbolic/codegen_batch_test.cpp). */\n"
+    " * The vector math is chosen by PPFXT_ETA_SIMD: 1 = glibc libmvec (link -lm), 2 = SLEEF's\n"
+    " * 1-ulp functions (link -lsleef), 0 = none (_n is the scalar kernel point by point). Left\n"
+    " * undefined, it is 1 where this header finds libmvec with every function the kernels call:\n"
+    " * x86-64, GCC or Clang, glibc 2.35 or later (so `cc -O2 prog.c -lm` gets the vector path),\n"
+    " * else 0. Define PPFXT_ETA_SIMD=0 to opt out. Clang compiles the vector path only where the\n"
+    " * translation unit targets AVX2, FMA and AVX-512F (e.g. -march=native on such a processor):\n"
+    " * elsewhere Clang 14 passes the vector functions' two-argument calls (pow) on the stack and\n"
+    " * their results are wrong. No -ffast-math is needed or assumed. A lane\n"
+    " * keeps the vector result only when its code is 0 beyond doubt: t > 0 and finite, e1 finite,\n"
+    " * s_l and s_u above PPFXT_BATCH_EDGE times the size of the funnel (|K_l| + |K_u| + |e0| +\n"
+    " * delta_l + delta_u + einf_l + einf_u), s^-m (s_l/s_u for ppc) and, for t < Ts, |dK/dt| at\n"
+    " * least PPFXT_BATCH_GUARD PPFXT_TINY (s_l/s_u at most PPFXT_HUGE / PPFXT_BATCH_GUARD), |z1|,\n"
+    " * |eta1|, |eta2| at most PPFXT_DBL_MAX / PPFXT_BATCH_GUARD; a lane takes PPFXT_OUTSIDE_FUNNEL\n"
+    " * without the scalar kernel only when that code is beyond doubt too: t > 0 and finite, e1\n"
+    " * finite, K_u - K_l above the edge and s_l or s_u below minus the edge. Every other lane,\n"
+    " * and every point when a parameter is outside the box, is computed by the scalar kernel\n"
+    " * (compiled for the includer's target, never inlined into the vector code). So the codes are\n"
+    " * the scalar kernel's for every point; the values are the same expressions with the vector\n"
+    " * functions, within the scalar kernels' bound above against GiNaC at 60 digits\n"
+    " * (tests/symbolic/codegen_batch_test.cpp). */\n"
     "#define PPFXT_ISA_SCALAR 0\n"
     "#define PPFXT_ISA_AVX2 1\n"
     "#define PPFXT_ISA_AVX512 2\n"
@@ -55,7 +63,16 @@ const char* const kSimdHead =
     "/* The factor by which a vector guard must pass (vector and scalar values differ by far less\n"
     " * than a factor 2). */\n"
     "#define PPFXT_BATCH_GUARD 16.0\n"
-    "#if defined(PPFXT_ETA_SIMD) && defined(__x86_64__) && defined(__GNUC__)\n"
+    "#ifndef PPFXT_ETA_SIMD\n"
+    "#if defined(__x86_64__) && defined(__GNUC__) && defined(__GLIBC__) && \\\n"
+    "    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))\n"
+    "#define PPFXT_ETA_SIMD 1\n"
+    "#else\n"
+    "#define PPFXT_ETA_SIMD 0\n"
+    "#endif\n"
+    "#endif\n"
+    "#if PPFXT_ETA_SIMD != 0 && defined(__x86_64__) && defined(__GNUC__) && \\\n"
+    "    (!defined(__clang__) || (defined(__AVX2__) && defined(__FMA__) && defined(__AVX512F__)))\n"
     "#define PPFXT_ETA_SIMD_X86 1\n"
     "#include <immintrin.h>\n"
     "#define PPFXT_TARGET_AVX2 __attribute__((target(\"avx2,fma\")))\n"
@@ -75,7 +92,7 @@ const char* const kSimdHead =
     "#define PPFXT_V4F2(f) _ZGVdN4vv_##f\n"
     "#define PPFXT_V8F2(f) _ZGVeN8vv_##f\n"
     "#else\n"
-    "#error \"PPFXT_ETA_SIMD must be 1 (libmvec) or 2 (SLEEF)\"\n"
+    "#error \"PPFXT_ETA_SIMD must be 0 (none), 1 (libmvec) or 2 (SLEEF)\"\n"
     "#endif\n";
 // clang-format on
 
@@ -89,10 +106,14 @@ struct Lanes {
   std::string mm;    // "__m256d"
   std::string f;     // "PPFXT_V4F"
   std::string sqrt;  // "_mm256_sqrt_pd"
+  // The bits of a lane mask m (lane k nonzero: bit k): mask_pre + "m" + mask_post.
+  std::string mask_pre, mask_post;
 };
 const Lanes kLanes[] = {
-    {4, "ppfxt_v4", "PPFXT_TARGET_AVX2", "__m256d", "PPFXT_V4F", "_mm256_sqrt_pd"},
-    {8, "ppfxt_v8", "PPFXT_TARGET_AVX512", "__m512d", "PPFXT_V8F", "_mm512_sqrt_pd"}};
+    {4, "ppfxt_v4", "PPFXT_TARGET_AVX2", "__m256d", "PPFXT_V4F", "_mm256_sqrt_pd",
+     "_mm256_movemask_pd((__m256d)", ")"},
+    {8, "ppfxt_v8", "PPFXT_TARGET_AVX512", "__m512d", "PPFXT_V8F", "_mm512_sqrt_pd",
+     "(int)_mm512_cmpneq_epi64_mask((__m512i)", ", _mm512_setzero_si512())"}};
 
 // Whether `text` uses the identifier `id` (not as part of a longer one).
 bool uses_identifier(const std::string& text, const std::string& id) {
@@ -135,14 +156,17 @@ std::string simd_prelude() {
     const std::string p = "static inline " + l.attr + " " + l.t + " " + l.t + "_";
     const std::string v = l.t, vi = l.t + "i";
     os << "/* " << l.w
-       << " lanes: broadcast, select (m ? a : b lane by lane), |x|, functions. */\n";
+       << " lanes: broadcast, select (m ? a : b lane by lane), |x| (the sign bit cleared), "
+          "functions. */\n";
     os << p << "set1(double x) {\n  const " << v << " r = {x";
     for (int k = 1; k < l.w; ++k) os << ", x";
     os << "};\n  return r;\n}\n";
     os << p << "sel(" << vi << " m, " << v << " a, " << v << " b) {\n"
        << "  return (" << v << ")(((" << vi << ")a & m) | ((" << vi << ")b & ~m));\n}\n";
-    os << p << "abs(" << v << " x) {\n  return " << v << "_sel((" << vi << ")(x < " << v
-       << "_set1(0.0)), -x, x);\n}\n";
+    // |x| by clearing the sign bit: one instruction (the comparisons that read it do not
+    // distinguish -0 from +0, nor the sign of a NaN).
+    os << p << "abs(" << v << " x) {\n  return (" << v << ")((" << vi << ")x & ~(" << vi << ")" << v
+       << "_set1(-0.0));\n}\n";
     os << p << "sqrt(" << v << " x) { return (" << v << ")" << l.sqrt << "((" << l.mm << ")x); }\n";
     os << p << "pow(" << v << " x, " << v << " y) {\n  return (" << v << ")" << l.f << "2(pow)(("
        << l.mm << ")x, (" << l.mm << ")y);\n}\n";
@@ -166,7 +190,7 @@ std::string simd_prelude() {
 // path over SIMD lanes, with the clean mask of kSimdHead), the block loops, the per-point scalar
 // call, and _n_isa / _n.
 std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_printed) {
-  const bool c = st.lang == Lang::c;
+  const bool c = st.c();
   const std::string ubfn(lemmas::ubf_name(u));
   const std::string pfn = pf_suffix(v, as_printed);
   const std::string name = (c ? "ppfxt_eta_" : "eta_") + ubfn + "_" + pfn;
@@ -174,9 +198,9 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
   const std::string upre = c ? "ppfxt_ubf_" : "ubf_";
   const std::string pfa = c ? "const ppfxt_pf_params *pf" : "const ppfxt_pf_params& pf";
   const std::string ubfa = c ? "const ppfxt_ubf_params *ubf" : "const ppfxt_ubf_params& ubf";
-  const std::string nx = c ? "" : " noexcept";
-  const std::string pre = c ? "static inline " : "inline ";
-  const std::string size = c ? "size_t" : "std::size_t";
+  const std::string nx = st.nx();
+  const std::string pre = st.pre();
+  const std::string size = st.size_type();
   const std::string arrays =
       "const double *t, const double *e1, double *z1, double *eta1,\n"
       "    double *eta2, int *code";
@@ -226,44 +250,61 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
                << ");\n";
     }
     const std::string z = vt + "_set1(0.0)";
+    const std::string lane_args =
+        ",\n    const double *e0p, const double *tp, const double *e1p, double *z1p, double "
+        "*eta1p,\n    double *eta2p, long long *cleanp";
     os << "/* Lanes [0, " << w << ") of " << name << " (the hot path) in " << l.w
        << "-lane SIMD, lane k with e0 = e0p[k] in place of pf's e0 where e0p is\n * not null; "
-          "clean[k] != 0 where lane k's result is returned with code 0 (kSimdHead above\n * "
-          "PPFXT_ISA_SCALAR). */\n"
-       << pre << l.attr << " void " << name << "_v" << w << "(" << pfa << ", " << ubfa
-       << ",\n    const double *e0p, const double *tp, const double *e1p, double *z1p, double "
-          "*eta1p,\n    double *eta2p,"
-       << " long long *cleanp)" << nx << " {\n"
-       << "  " << vt << " t, e1, Kl, dKl, Ku, dKu, z1, eta1, eta2, gl, gu = " << vt
+          "clean[k] != 0 where lane k's result is returned with code 0, and where outp is\n * "
+          "not null, outp[k] != 0 where lane k's code is PPFXT_OUTSIDE_FUNNEL (kSimdHead above\n"
+          " * PPFXT_ISA_SCALAR). Returns the same as bits: bit k clean[k] != 0, bit "
+       << w << " + k outp[k] != 0. */\n"
+       << pre << l.attr << " int " << name << "_v" << w << "o(" << pfa << ", " << ubfa << lane_args
+       << ",\n    long long *outp)" << nx << " {\n"
+       << "  int bits;\n"
+       << "  " << vt << " t, e1, Kl, dKl, Ku, dKu, sl, su, z1, eta1, eta2, gl, gu = " << vt
        << "_set1(1.0);\n"
        << "  __builtin_memcpy(&t, tp, sizeof t);\n"
        << "  __builtin_memcpy(&e1, e1p, sizeof e1);\n"
        << (u == UbfVariant::ppc ? "  (void)ubf;\n" : "") << params.str() << "  const " << vi
        << " before = (" << vi << ")(t < p_Ts);\n"
+       << "  const " << vi << " finite = (" << vi << ")(t > " << z << ") & (" << vi << ")(t < "
+       << vt << "_set1(HUGE_VAL)) &\n      (" << vi << ")(e1 > " << vt << "_set1(-HUGE_VAL)) & ("
+       << vi << ")(e1 < " << vt
+       << "_set1(HUGE_VAL));\n"
+       // Lanes whose values are never used get arguments that keep the vector functions off
+       // their special-case paths (libmvec calls the scalar function lane by lane there).
+       << "  /* t >= Ts (or NaN): K is K_inf, the PF layer's value unused; t = 0 keeps its vector "
+          "functions\n   * off their slow special cases. */\n"
+       << "  t = " << vt << "_sel(before, t, " << z << ");\n"
        << "  {\n    const " << vt << " tau = p_Ts - t;\n"
        << pf_body << "  }\n"
        << "  Kl = " << vt << "_sel(before, Kl, -p_einf_l);\n"
        << "  dKl = " << vt << "_sel(before, dKl, " << z << ");\n"
        << "  Ku = " << vt << "_sel(before, Ku, p_einf_u);\n"
        << "  dKu = " << vt << "_sel(before, dKu, " << z << ");\n"
-       << "  const " << vt << " sl = e1 - Kl;\n"
-       << "  const " << vt << " su = Ku - e1;\n"
+       << "  sl = e1 - Kl;\n"
+       << "  su = Ku - e1;\n"
+       << "  const " << vt << " size = " << vt << "_abs(p_e0) + " << st.pf << "delta_l + " << st.pf
+       << "delta_u + " << st.pf << "einf_l +\n    " << st.pf << "einf_u;\n"
+       << "  const " << vt << " edge = (" << vt << "_abs(Kl) + " << vt << "_abs(Ku) + size) * "
+       << "PPFXT_BATCH_EDGE;\n"
+       << "  const " << vi << " inside = (" << vi << ")(sl > edge) & (" << vi << ")(su > edge);\n"
+       << "  const " << vi << " outside = (" << vi << ")(Ku - Kl > edge) & ((" << vi
+       << ")(sl < -edge) | (" << vi << ")(su < -edge));\n"
+       << "  /* Lanes not inside by the edge go to the scalar kernel or take PPFXT_OUTSIDE_FUNNEL: "
+          "s = 1\n   * keeps the UBF layer's vector functions off their slow special cases "
+          "there. */\n"
+       << "  sl = " << vt << "_sel(inside, sl, " << vt << "_set1(1.0));\n"
+       << "  su = " << vt << "_sel(inside, su, " << vt << "_set1(1.0));\n"
        << "  {\n"
        << ubf_body << "  }\n"
        << "  {\n"
-       << "    const " << vt << " size = " << vt << "_abs(p_e0) + " << st.pf << "delta_l + "
-       << st.pf << "delta_u + " << st.pf << "einf_l +\n      " << st.pf << "einf_u;\n"
-       << "    const " << vt << " edge = (" << vt << "_abs(Kl) + " << vt << "_abs(Ku) + size) * "
-       << "PPFXT_BATCH_EDGE;\n"
        << "    const " << vt << " tiny = " << vt << "_set1(PPFXT_TINY * PPFXT_BATCH_GUARD);\n"
        << "    const " << vt << " big = " << vt << "_set1(PPFXT_DBL_MAX / PPFXT_BATCH_GUARD);\n"
        << "    const " << vi << " dk = ~before | ((" << vi << ")(" << vt << "_abs(dKl) >= tiny) & ("
        << vi << ")(" << vt << "_abs(dKu) >= tiny));\n"
-       << "    " << vi << " ok = (" << vi << ")(t > " << z << ") & (" << vi << ")(t < " << vt
-       << "_set1(HUGE_VAL));\n"
-       << "    ok &= (" << vi << ")(e1 > " << vt << "_set1(-HUGE_VAL)) & (" << vi << ")(e1 < " << vt
-       << "_set1(HUGE_VAL));\n"
-       << "    ok &= (" << vi << ")(sl > edge) & (" << vi << ")(su > edge) & dk;\n";
+       << "    " << vi << " ok = finite & inside & dk;\n";
     if (u == UbfVariant::ppc) {
       os << "    ok &= (" << vi << ")(gl >= tiny) & (" << vi << ")(gl <= " << vt
          << "_set1(PPFXT_HUGE / PPFXT_BATCH_GUARD));\n"
@@ -274,11 +315,23 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
     os << "    ok &= (" << vi << ")(" << vt << "_abs(z1) <= big) & (" << vi << ")(" << vt
        << "_abs(eta1) <= big) & (" << vi << ")(" << vt << "_abs(eta2) <= big);\n"
        << "    __builtin_memcpy(cleanp, &ok, sizeof ok);\n"
+       << "    bits = " << l.mask_pre << "ok" << l.mask_post << ";\n"
+       << "    if (outp) {\n"
+       << "      const " << vi << " out = finite & outside;\n"
+       << "      __builtin_memcpy(outp, &out, sizeof out);\n"
+       << "      bits |= " << l.mask_pre << "out" << l.mask_post << " << " << w << ";\n"
+       << "    }\n"
        << "  }\n"
        << "  __builtin_memcpy(z1p, &z1, sizeof z1);\n"
        << "  __builtin_memcpy(eta1p, &eta1, sizeof eta1);\n"
        << "  __builtin_memcpy(eta2p, &eta2, sizeof eta2);\n"
+       << "  return bits;\n"
        << "}\n\n";
+    os << "/* " << name << "_v" << w << "o without the outside-the-funnel lanes. */\n"
+       << pre << l.attr << " void " << name << "_v" << w << "(" << pfa << ", " << ubfa << lane_args
+       << ")" << nx << " {\n"
+       << "  (void)" << name << "_v" << w << "o(pf, ubf, e0p, tp, e1p, z1p, eta1p, eta2p, cleanp, "
+       << "(long long *)0);\n}\n\n";
     os << "/* The whole blocks of " << w << " points of a batch; returns the points done, adds "
        << "the code 0 ones to *ok. */\n"
        << pre << l.attr << " " << size << " " << name << "_blocks" << w << "(" << pfa << ", "
@@ -291,15 +344,27 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
        << "  " << size << " i = 0;\n"
        << "  for (; i + " << w << " <= n; i += " << w << ") {\n"
        << "    double zv[" << w << "], e1v[" << w << "], e2v[" << w << "];\n"
-       << "    long long clean[" << w << "];\n"
+       << "    long long clean[" << w << "], out[" << w << "];\n"
        << "    int k;\n"
-       << "    " << name << "_v" << w << "(" << (c ? "&" : "") << "pf_copy, " << (c ? "&" : "")
-       << "ubf_copy, (const double *)0, t + i, e1 + i, zv, e1v,\n        e2v, clean);\n"
+       << "    const int bits = " << name << "_v" << w << "o(" << (c ? "&" : "") << "pf_copy, "
+       << (c ? "&" : "") << "ubf_copy, (const double *)0, t + i,\n        e1 + i, zv, e1v, e2v, "
+       << "clean, out);\n"
+       << "    if ((bits & " << ((1 << l.w) - 1) << ") == " << ((1 << l.w) - 1)
+       << ") { /* every lane code 0: whole vectors stored */\n"
+       << "      __builtin_memcpy(z1 + i, zv, sizeof zv);\n"
+       << "      __builtin_memcpy(eta1 + i, e1v, sizeof e1v);\n"
+       << "      __builtin_memcpy(eta2 + i, e2v, sizeof e2v);\n"
+       << "      for (k = 0; k < " << w << "; ++k) code[i + k] = PPFXT_OK;\n"
+       << "      *ok += " << w << ";\n"
+       << "      continue;\n"
+       << "    }\n"
        << "    for (k = 0; k < " << w << "; ++k) {\n"
-       << "      if (clean[k]) {\n"
+       << "      if (bits >> k & 1) {\n"
        << "        z1[i + k] = zv[k];\n        eta1[i + k] = e1v[k];\n"
        << "        eta2[i + k] = e2v[k];\n        code[i + k] = PPFXT_OK;\n"
        << "        ++*ok;\n"
+       << "      } else if (bits >> (" << w << " + k) & 1) {\n"
+       << "        code[i + k] = PPFXT_OUTSIDE_FUNNEL;\n"
        << "      } else {\n"
        << "        *ok += " << name << "_point(pf, ubf, i + k, t, e1, z1, eta1, eta2, code);\n"
        << "      }\n    }\n  }\n  return i;\n}\n\n";

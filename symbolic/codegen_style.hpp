@@ -18,7 +18,8 @@
 namespace ppfxt::symbolic::codegen_style {
 
 // The generated code is printed in four flavours: C or C++, and the double hot path or the
-// long double slow path ("wide") of the same expressions.
+// long double slow path ("wide") of the same expressions. The built-in kernels (codegen.cpp,
+// codegen_batch.cpp) and the model kernels (model_codegen.cpp) print through the same Style.
 struct Style {
   Lang lang;
   bool wide = false;
@@ -27,6 +28,13 @@ struct Style {
   std::string suffix;   // "" or "l" (C long double functions)
   std::string real;     // "double" or "long double"
   std::string fabs() const { return math + "fabs" + suffix; }
+  bool c() const { return lang == Lang::c; }
+  /// How a generated function is declared: "static inline " or "inline ", and its tail after
+  /// the parameter list ("" or " noexcept").
+  std::string pre() const { return c() ? "static inline " : "inline "; }
+  std::string nx() const { return c() ? "" : " noexcept"; }
+  /// The spelling of size_t ("size_t" or "std::size_t").
+  std::string size_type() const { return c() ? "size_t" : "std::size_t"; }
 };
 
 /// The flavour of `lang`, double (or long double: wide).

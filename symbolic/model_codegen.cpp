@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/codegen_style.hpp"
 #include "symbolic/derivation.hpp"
 #include "symbolic/printer.hpp"
 
@@ -16,24 +17,15 @@ using GiNaC::ex;
 
 namespace {
 
-// C or C++, double hot path or long double slow path ("wide").
-struct Flavour {
-  bool c;
-  bool wide;
-  std::string math() const { return c ? "" : "std::"; }
-  std::string suffix() const { return c && wide ? "l" : ""; }
-  std::string real() const { return wide ? "long double" : "double"; }
-  std::string pre() const { return c ? "static inline " : "inline "; }
-  std::string nx() const { return c ? "" : " noexcept"; }
-};
+using codegen_style::style;
+using codegen_style::Style;
 
 // The local variable that holds a parameter in the PF layer ("p_") and in the UBF layer
 // ("u_"): the prefixes order the parameters among t, tau, s_l, s_u, dK as the built-in
 // kernels' pf->, ubf-> do, so a model of a built-in PF prints the same operations.
 std::string local(const std::string& layer, const std::string& name) { return layer + name; }
 
-std::map<std::string, std::string> texts(const Model& m, const Flavour& f,
-                                         const std::string& layer) {
+std::map<std::string, std::string> texts(const Model& m, const Style& f, const std::string& layer) {
   std::map<std::string, std::string> t;
   auto lift = [&](const std::string& x) { return f.wide ? "((long double)" + x + ")" : x; };
   for (const std::string& p : m.parameters) t[p] = lift(local(layer, p));
@@ -57,10 +49,10 @@ std::string declare(const Model& m, const std::string& layer, const std::vector<
   return s;
 }
 
-std::string pf_function(const Model& m, const ModelLayers& L, const Flavour& f) {
-  const std::string r = f.real(), n = m.name + (f.wide ? "_wide" : "");
-  const std::string deref = f.c ? "*" : "";
-  const std::string ptr = f.c ? " *" : "& ";
+std::string pf_function(const Model& m, const ModelLayers& L, const Style& f) {
+  const std::string r = f.real, n = m.name + (f.wide ? "_wide" : "");
+  const std::string deref = f.c() ? "*" : "";
+  const std::string ptr = f.c() ? " *" : "& ";
   const ex settled_l = m.lower_settled, settled_u = m.upper_settled;
   std::ostringstream os;
   os << f.pre() << "void ppfxt_pf_model_" << n << "(const double *params, double t, " << r << ptr
@@ -68,7 +60,7 @@ std::string pf_function(const Model& m, const ModelLayers& L, const Flavour& f) 
      << " {\n"
      << declare(m, "p_", {L.Kl, L.Ku, settled_l, settled_u, m.Ts()}, "  ");
   {
-    CsePrinter p(texts(m, f, "p_"), f.math(), r, f.suffix());
+    CsePrinter p(texts(m, f, "p_"), f.math, r, f.suffix);
     if (!f.wide) p.set_function_text("expm1", kScalarExpm1);
     p.add_output(deref + "Kl", settled_l);
     p.add_output(deref + "Ku", settled_u);
@@ -83,7 +75,7 @@ std::string pf_function(const Model& m, const ModelLayers& L, const Flavour& f) 
   } else {
     os << "  const double tau = p_" << m.parameters[m.settling] << " - t;\n";
   }
-  CsePrinter p(texts(m, f, "p_"), f.math(), r, f.suffix());
+  CsePrinter p(texts(m, f, "p_"), f.math, r, f.suffix);
   if (!f.wide) p.set_function_text("expm1", kScalarExpm1);
   p.add_output(deref + "Kl", L.Kl);
   p.add_output(deref + "dKl", L.dKl);
@@ -101,7 +93,7 @@ void ubf_outputs(CsePrinter& p, const ModelLayers& L) {
 }
 
 // The parameter names, the domain check and the PF layer in double and long double.
-std::string prologue(const Model& m, const ModelLayers& L, const Flavour& f) {
+std::string prologue(const Model& m, const ModelLayers& L, const Style& f) {
   const std::string k = "ppfxt_eta_model_" + m.name;
   const std::string ts = "params[" + std::to_string(m.settling) + "]";
   std::ostringstream os;
@@ -128,20 +120,20 @@ std::string prologue(const Model& m, const ModelLayers& L, const Flavour& f) {
      << "  if (!ppfxt_finite(e1)) return \"e1\";\n"
      << "  return 0;\n}\n\n";
 
-  os << pf_function(m, L, Flavour{f.c, false}) << pf_function(m, L, Flavour{f.c, true});
+  os << pf_function(m, L, style(f.lang, false)) << pf_function(m, L, style(f.lang, true));
   return os.str();
 }
 
 // The slow and hot paths of the kernel. With `bounds` (C only), the variant
 // ppfxt_eta_model_<name>_bounds(params, t, e1, out, K) that also writes K[0] = K_l(t),
 // K[1] = K_u(t) with PPFXT_OK (the kernel the ppfxt simulation compiles at run time).
-std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, bool bounds) {
+std::string kernel_body(const Model& m, const ModelLayers& L, const Style& f, bool bounds) {
   const std::string k = "ppfxt_eta_model_" + m.name + (bounds ? "_bounds" : "");
   const std::string check = "ppfxt_eta_model_" + m.name + "_invalid";
   const std::string pfk = "ppfxt_pf_model_" + m.name;
-  const std::string amp = f.c ? "&" : "";
+  const std::string amp = f.c() ? "&" : "";
   const std::string out = "out->";
-  const std::string fabs = f.math() + "fabs";
+  const std::string fabs = f.math + "fabs";
   const std::string ts = "params[" + std::to_string(m.settling) + "]";
   const std::string ubf_decl = declare(m, "u_", {L.z1}, "    ");
   const std::string ubf_decl_wide = declare(m, "u_", {L.z1}, "      ");
@@ -151,8 +143,8 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
 
   // Slow path.
   {
-    const Flavour w{f.c, true};
-    CsePrinter p(texts(m, w, "u_"), w.math(), w.real(), w.suffix());
+    const Style w = style(f.lang, true);
+    CsePrinter p(texts(m, w, "u_"), w.math, w.real, w.suffix);
     ubf_outputs(p, L);
     os << "/* " << k << " in long double (used when the double evaluation is not finite or dK/dt "
        << "is tiny). keep: z1, eta1 are the double ones, and so are cld, cud, the coefficients of "
@@ -190,7 +182,7 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
   }
 
   // Hot path; cl, cu are the coefficients of dK_l/dt, dK_u/dt in eta2, for the slow path.
-  CsePrinter p(texts(m, f, "u_"), f.math(), f.real(), f.suffix());
+  CsePrinter p(texts(m, f, "u_"), f.math, f.real, f.suffix);
   p.set_function_text("expm1", kScalarExpm1);
   ubf_outputs(p, L);
   {
@@ -231,7 +223,7 @@ std::string kernel_body(const Model& m, const ModelLayers& L, const Flavour& f, 
   if (bounds) return os.str();
   // Batch form (of the kernel a header declares): the scalar kernel at every point (no SIMD
   // path for models).
-  const std::string size_t_ = f.c ? "size_t" : "std::size_t";
+  const std::string size_t_ = f.size_type();
   os << "/* The batch form of " << k << ": code[i] = " << k << "(params, t[i], e1[i], ...) for\n"
      << " * i < n, z1[i], eta1[i], eta2[i] written only where code[i] == PPFXT_OK; returns the\n"
      << " * number of such points. Each point is the scalar kernel's call (the same bits; models\n"
@@ -294,9 +286,9 @@ std::string model_header_file(const Model& m, Lang lang) {
 }
 
 std::string generate_model_header(const Model& m, Lang lang) {
-  const Flavour f{lang == Lang::c, false};
+  const Style f = style(lang);
   const ModelLayers L = model_layers(m);
-  std::string guard = "PPFXT_ETA_MODEL_" + m.name + (f.c ? "_H" : "_HPP");
+  std::string guard = "PPFXT_ETA_MODEL_" + m.name + (f.c() ? "_H" : "_HPP");
   std::ostringstream os;
   os << "/* " << model_header_file(m, lang) << ": generated by ppfxt codegen --model from "
      << "the model '" << m.name << "'; do not edit.\n"
@@ -324,9 +316,9 @@ std::string generate_model_header(const Model& m, Lang lang) {
      << " * |dK/dt| >= PPFXT_TINY; otherwise the same expressions in long double.\n"
      << " * -ffinite-math-only (in -ffast-math) drops the NaN/Inf checks. */\n"
      << "#ifndef " << guard << "\n#define " << guard << "\n\n"
-     << (f.c ? "#include <math.h>\n#include <stddef.h>\n\n"
-             : "#include <cmath>\n#include <cstddef>\n\nextern \"C++\" {\n")
-     << eta_types_text() << (f.c ? "" : "}\n") << "\n"
+     << (f.c() ? "#include <math.h>\n#include <stddef.h>\n\n"
+               : "#include <cmath>\n#include <cstddef>\n\nextern \"C++\" {\n")
+     << eta_types_text() << (f.c() ? "" : "}\n") << "\n"
      << "#ifndef PPFXT_MODEL_HELPERS_DEFINED\n#define PPFXT_MODEL_HELPERS_DEFINED\n"
      << "/* 1 when x is NaN (an expression evaluated outside its domain). */\n"
      << f.pre() << "int ppfxt_model_nan(long double x)" << f.nx() << " { return !(x == x); }\n"
@@ -336,7 +328,7 @@ std::string generate_model_header(const Model& m, Lang lang) {
 }
 
 std::string generate_model_runtime_source(const Model& m) {
-  const Flavour f{true, false};
+  const Style f = style(Lang::c);
   const ModelLayers L = model_layers(m);
   const std::string k = "ppfxt_eta_model_" + m.name;
   std::ostringstream os;

@@ -58,19 +58,26 @@ using Scalar = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, double, 
 using Lanes = void (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, const double*,
                        const double*, const double*, double*, double*, double*,
                        long long*) noexcept;
+/// A lane function that also marks the lanes whose code is PPFXT_OUTSIDE_FUNNEL (_v4o, _v8o);
+/// returns the marks as bits (clean: bit k, outside: bit w + k).
+using LanesOut = int (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, const double*,
+                         const double*, const double*, double*, double*, double*, long long*,
+                         long long*) noexcept;
 struct Kernel {
   const char* name;
   Batch batch;
   Scalar scalar;
   UbfVariant u;
   PfCase pf;
-  Lanes lanes4, lanes8;  // the vector lane functions (nullptr without PPFXT_ETA_SIMD)
+  Lanes lanes4, lanes8;  // the vector lane functions (nullptr without the vector path)
+  LanesOut lanes4o, lanes8o;
 };
 // clang-format off
 #ifdef PPFXT_ETA_SIMD_X86
-#define PPFXT_LANES(U, P) &generated::eta_##U##_##P##_v4, &generated::eta_##U##_##P##_v8
+#define PPFXT_LANES(U, P) &generated::eta_##U##_##P##_v4, &generated::eta_##U##_##P##_v8, \
+                          &generated::eta_##U##_##P##_v4o, &generated::eta_##U##_##P##_v8o
 #else
-#define PPFXT_LANES(U, P) nullptr, nullptr
+#define PPFXT_LANES(U, P) nullptr, nullptr, nullptr, nullptr
 #endif
 #define PPFXT_KERNEL(U, P, V, AP)                                                         \
   Kernel{#U "_" #P, &generated::eta_##U##_##P##_n_isa, &generated::eta_##U##_##P,          \
@@ -349,6 +356,57 @@ TEST(BatchKernels, VectorLanesTakeInteriorPointsAndLeaveEdgePointsToTheScalarKer
     ee[3] = std::nextafter(o.Ku, -INFINITY);
     k.lanes4(ps.pf, ps.ubf, e0, te, ee, z1, eta1, eta2, clean);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(clean[i], 0) << k.name << " edge lane " << i;
+  }
+}
+
+// Points outside the funnel are settled in the vector lanes (the batch's fallback to the scalar
+// kernel is for doubtful lanes only): a lane marked outside has that code from the scalar kernel,
+// and a point beyond an edge by 1% of the funnel's width or more is marked, at every parameter
+// set inside the box, before and after Ts.
+TEST(BatchKernels, VectorLanesSettleOutsidePointsWithTheScalarKernelsCode) {
+  const std::vector<int> sets = isas();
+  if (sets.size() == 1) GTEST_SKIP() << "no vector instruction set here (or PPFXT_ETA_SIMD off)";
+  for (const Kernel& k : kKernels) {
+    for (std::size_t s = 0; s < 5; ++s) {  // kSets[0..4]: the parameters inside the box
+      const ParamSet& ps = kSets[s];
+      ppfxt::numeric::SampleStream rs(20261225, "batch.outside", s);
+      std::size_t marked = 0;
+      for (int block = 0; block < 16; ++block) {
+        double t[8], e1[8], z1[8], eta1[8], eta2[8];
+        long long clean[8], out[8];
+        bool beyond[8];
+        for (int i = 0; i < 8; ++i) {
+          t[i] = 1.1 * ps.pf.Ts * rs.uniform01();
+          generated::PfOut o{};
+          generated::pf_eval(k.pf.v, ps.pf, t[i], o, k.pf.as_printed);
+          const double width = o.Ku - o.Kl, u = rs.uniform01();
+          beyond[i] = i % 2 == 1;  // odd lanes outside by 1% to 50% of the width, even inside
+          e1[i] = beyond[i] ? (i % 4 == 1 ? o.Ku + width * (0.01 + 0.49 * u)
+                                          : o.Kl - width * (0.01 + 0.49 * u))
+                            : o.Kl + width * (0.01 + 0.98 * u);
+        }
+        for (int w : {4, 8}) {
+          if (w == 8 && sets.back() != PPFXT_ISA_AVX512) continue;
+          const int bits = (w == 4 ? k.lanes4o : k.lanes8o)(ps.pf, ps.ubf, nullptr, t, e1, z1, eta1,
+                                                            eta2, clean, out);
+          for (int i = 0; i < w; ++i) {
+            EXPECT_EQ((bits >> i) & 1, clean[i] != 0) << k.name << " lane " << i;
+            EXPECT_EQ((bits >> (w + i)) & 1, out[i] != 0) << k.name << " lane " << i;
+            generated::EtaOut o{};
+            const int rc = k.scalar(ps.pf, ps.ubf, t[i], e1[i], o);
+            if (out[i]) {
+              ++marked;
+              EXPECT_EQ(rc, PPFXT_OUTSIDE_FUNNEL) << k.name << " set " << s << " lane " << i;
+              EXPECT_EQ(clean[i], 0) << k.name << " set " << s << " lane " << i;
+            }
+            if (beyond[i]) {
+              EXPECT_NE(out[i], 0) << k.name << " set " << s << " t " << t[i] << " e1 " << e1[i];
+            }
+          }
+        }
+      }
+      EXPECT_GT(marked, 0u) << k.name << " set " << s;
+    }
   }
 }
 

@@ -11,7 +11,9 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "ppfxt_eta.h"
 #include "symbolic/codegen.hpp"
 #include "symbolic/codegen_baselines.hpp"
 
@@ -95,6 +97,89 @@ TEST(CodegenOutput, CHeaderCompilesAsPedanticC99AndAsCxx) {
           scratch("bad.c").string() + " -o " + scratch("bad.o").string() + " 2>&1",
       &status);
   EXPECT_NE(status, 0);
+}
+
+// The C header's batch kernels compiled as a user compiles them, `cc -O2 prog.c -lm` plus
+// `flags` (tests/symbolic/probe/batch_default.c): whether the vector path was compiled, the
+// instruction set ppfxt_eta_best_isa() chose, and per pair the code mismatches against the scalar
+// kernel, the points with bit-identical results and the largest difference of the values.
+struct ProbeRow {
+  std::string pair;
+  long points = 0, mismatches = 0, identical = 0;
+  double worst = 0;
+};
+struct ProbeRun {
+  int vector = -1, isa = -1;
+  std::vector<ProbeRow> rows;
+};
+ProbeRun run_batch_probe(const std::string& name, const std::string& flags) {
+  const std::string inc = std::filesystem::path(PPFXT_GENERATED_C_HEADER).parent_path().string();
+  const std::string exe = scratch(name).string();
+  const std::string cc = std::string(PPFXT_C_COMPILER) + " -O2 " + flags + " -I" + inc + " " +
+                         PPFXT_SOURCE_DIR + "/tests/symbolic/probe/batch_default.c -o " + exe +
+                         " -lm 2>&1";
+  int status = -1;
+  const std::string cc_out = run(cc, &status);
+  EXPECT_EQ(status, 0) << cc << "\n" << cc_out;
+  ProbeRun r;
+  const std::string out = run(exe, &status);
+  EXPECT_EQ(status, 0) << exe;
+  std::istringstream in(out);
+  std::string word;
+  in >> word >> r.vector >> word >> r.isa;
+  ProbeRow row;
+  while (in >> row.pair >> row.points >> row.mismatches >> row.identical >> row.worst)
+    r.rows.push_back(row);
+  EXPECT_EQ(r.rows.size(), 15u) << out;
+  return r;
+}
+
+/// The vector path where this header finds it by itself: x86-64 and glibc 2.35 (libmvec with
+/// expm1, sinh, cosh, tanh), with GCC; with Clang only for a translation unit that targets AVX2,
+/// FMA and AVX-512F (the probe is compiled without -m flags).
+bool header_finds_vector_math() {
+#if defined(__x86_64__) && defined(__GLIBC__) && \
+    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
+  return std::string(PPFXT_C_COMPILER).find("clang") == std::string::npos;
+#else
+  return false;
+#endif
+}
+
+/// Batch and scalar values differ by at most twice the kernels' bound: relative 1e-12 (the
+/// header's comment), taken relative to max(|value|, 1) because at the probe's Section IV
+/// parameters the terms that cancel (log s_l and log s_u in ppc's z1 near the funnel's middle)
+/// are of order 1.
+constexpr double kBatchAgainstScalar = 2e-12;
+
+TEST(CodegenOutput, UserCompiledHeaderTakesTheVectorPathByDefault) {
+  const ProbeRun r = run_batch_probe("batch_default", "");
+  EXPECT_EQ(r.vector, header_finds_vector_math() ? 1 : 0);
+  if (r.vector == 1) {
+    __builtin_cpu_init();
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    EXPECT_EQ(r.isa, __builtin_cpu_supports("avx512f") ? PPFXT_ISA_AVX512
+                     : avx2                            ? PPFXT_ISA_AVX2
+                                                       : PPFXT_ISA_SCALAR);
+  }
+  long vector_values = 0;
+  for (const ProbeRow& row : r.rows) {
+    EXPECT_EQ(row.mismatches, 0) << row.pair;
+    EXPECT_LE(row.worst, kBatchAgainstScalar) << row.pair;
+    vector_values += row.points - row.identical;
+  }
+  // Where the vector path runs, some values are the vector functions' (not the scalar bits).
+  if (r.isa > PPFXT_ISA_SCALAR) EXPECT_GT(vector_values, 0);
+}
+
+TEST(CodegenOutput, OptOutDefineGivesTheScalarLoop) {
+  const ProbeRun r = run_batch_probe("batch_scalar", "-DPPFXT_ETA_SIMD=0");
+  EXPECT_EQ(r.vector, 0);
+  EXPECT_EQ(r.isa, PPFXT_ISA_SCALAR);
+  for (const ProbeRow& row : r.rows) {
+    EXPECT_EQ(row.mismatches, 0) << row.pair;
+    EXPECT_EQ(row.identical, row.points) << row.pair << ": not the scalar kernel's bits";
+  }
 }
 
 TEST(CodegenOutput, FastMathBuildAgreesWithO2Build) {
