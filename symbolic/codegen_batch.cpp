@@ -327,7 +327,7 @@ std::string batch_functions(const Style& st, UbfVariant u, PfVariant v, bool as_
        << "  __builtin_memcpy(eta2p, &eta2, sizeof eta2);\n"
        << "  return bits;\n"
        << "}\n\n";
-    os << "/* " << name << "_v" << w << "o without the outside-the-funnel lanes. */\n"
+    os << "/* " << name << "_v" << w << "o with outp null: no outside-the-funnel marks. */\n"
        << pre << l.attr << " void " << name << "_v" << w << "(" << pfa << ", " << ubfa << lane_args
        << ")" << nx << " {\n"
        << "  (void)" << name << "_v" << w << "o(pf, ubf, e0p, tp, e1p, z1p, eta1p, eta2p, cleanp, "
