@@ -169,7 +169,9 @@ TEST(CodegenOutput, UserCompiledHeaderTakesTheVectorPathByDefault) {
     vector_values += row.points - row.identical;
   }
   // Where the vector path runs, some values are the vector functions' (not the scalar bits).
-  if (r.isa > PPFXT_ISA_SCALAR) EXPECT_GT(vector_values, 0);
+  if (r.isa > PPFXT_ISA_SCALAR) {
+    EXPECT_GT(vector_values, 0);
+  }
 }
 
 TEST(CodegenOutput, OptOutDefineGivesTheScalarLoop) {
