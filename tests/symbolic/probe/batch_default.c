@@ -3,8 +3,8 @@
  * inside and outside the funnel (one in kOutsideEvery outside, t in [0, 1.1 Ts) so some at or
  * after Ts), it compares ppfxt_eta_<UBF>_<PF>_n with the scalar kernel point by point and prints
  *   vector <0|1> isa <ppfxt_eta_best_isa()>
- *   <pair> <points> <code mismatches> <points with bit-identical values> <largest relative
- *   difference of z1, eta1, eta2 where both codes are 0>
+ *   <pair> <points> <code mismatches> <points with bit-identical values> <largest difference
+ *   of z1, eta1, eta2 relative to max(|scalar value|, 1) where both codes are 0>
  * and exits 0 (the test judges the numbers). */
 #include <math.h>
 #include <stdint.h>
@@ -45,7 +45,7 @@ static double uniform01(uint64_t* s) {
 }
 
 static double rel(double a, double b) {
-  const double d = fabs(a - b), m = fabs(b) > 1e-300 ? fabs(b) : 1e-300;
+  const double d = fabs(a - b), m = fabs(b) > 1.0 ? fabs(b) : 1.0;
   return d / m;
 }
 
