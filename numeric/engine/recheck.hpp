@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lemmas/scalar.hpp"
+#include "numeric/engine/state_json.hpp"
 
 namespace ppfxt::numeric {
 
@@ -147,7 +148,7 @@ class MarginTally {
   }
 
   /// The tally as JSON and back (numeric/engine/campaign_state.hpp): a shard keeps it, a merge
-  /// rebuilds it; load_state(state()) gives the same tally (doubles at 17 digits round-trip).
+  /// rebuilds it; load_state(state()) gives the same tally (numeric/engine/state_json.hpp).
   nlohmann::json state() const {
     const auto opt = [](const std::optional<nlohmann::json>& j) {
       return j ? *j : nlohmann::json(nullptr);
@@ -156,7 +157,7 @@ class MarginTally {
             {"rechecks", rechecks_},
             {"violations", violations_},
             {"unresolved", unresolved_},
-            {"worst_relative_margin", worst_ ? worst_rel_ : 0.0},
+            {"worst_relative_margin", double_state(worst_ ? worst_rel_ : 0.0)},
             {"worst_index", worst_index_},
             {"witness_index", witness_index_},
             {"worst", opt(worst_)},
@@ -174,7 +175,7 @@ class MarginTally {
     worst_rel_ = std::numeric_limits<double>::infinity();
     if (!j.at("worst").is_null()) {
       worst_ = j.at("worst");
-      worst_rel_ = j.at("worst_relative_margin").get<double>();
+      worst_rel_ = double_from_state(j.at("worst_relative_margin"));
     }
     if (!j.at("witness").is_null()) witness_ = j.at("witness");
   }

@@ -7,7 +7,8 @@
 //
 // Used by the Lemma 7 and Lemma 8 claims (sampled, numeric/claims/inequality_lemma7.cpp and
 // inequality_lemma8.cpp, and certified, numeric/claims/certified.cpp). Agreements of threads and
-// shards merge.
+// shards merge in any order (ties go to the lower sample index); state() and load_state() keep
+// one as JSON exactly for the merge of shards (numeric/engine/campaign_state.hpp).
 #pragma once
 
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lemmas/scalar.hpp"
+#include "numeric/engine/state_json.hpp"
 
 namespace ppfxt::numeric {
 
@@ -57,6 +59,20 @@ class FormAgreement {
     }
     points_ += o.points_;
     disagreements_ += o.disagreements_;
+  }
+  nlohmann::json state() const {
+    return {{"points", points_},
+            {"disagreements", disagreements_},
+            {"worst_index", worst_index_},
+            {"worst_deviation", double_state(worst_dev_)},
+            {"worst", worst_}};
+  }
+  void load_state(const nlohmann::json& j) {
+    points_ = j.at("points").get<std::uint64_t>();
+    disagreements_ = j.at("disagreements").get<std::uint64_t>();
+    worst_index_ = j.at("worst_index").get<std::uint64_t>();
+    worst_dev_ = double_from_state(j.at("worst_deviation"));
+    worst_ = j.at("worst");
   }
   std::uint64_t points() const { return points_; }
   std::uint64_t disagreements() const { return disagreements_; }
