@@ -52,6 +52,11 @@ void write_json(std::string& out, const nlohmann::json& j, int indent, int depth
     }
     case nlohmann::json::value_t::number_float: {
       const double v = j.get<double>();
+      // -0.0 as "-0.0": "-0" would read back as the integer 0, without its sign.
+      if (v == 0 && std::signbit(v)) {
+        out += "-0.0";
+        return;
+      }
       out += std::isfinite(v) ? fmt::format("{:.17g}", v) : "null";
       return;
     }

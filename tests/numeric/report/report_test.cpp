@@ -5,11 +5,13 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
+
 #include "tests/temp_dir.hpp"
 
 #include "numeric/report/json_text.hpp"
@@ -149,6 +151,15 @@ TEST(Report, ExistingReportIsReplacedWhole) {
 TEST(JsonText, NonFiniteIsNullAndDoublesHave17Digits) {
   const nlohmann::json j{{"a", 0.1}, {"b", std::numeric_limits<double>::infinity()}, {"c", 3}};
   EXPECT_EQ(json_text(j, -1), R"({"a":0.10000000000000001,"b":null,"c":3})");
+}
+
+TEST(JsonText, NegativeZeroReadsBackWithItsSign) {
+  // A shard's report carries its points to the merge as text: -0.0 must come back as -0.0.
+  const nlohmann::json j{{"w1", -0.0}, {"w2", 0.0}};
+  const auto back = nlohmann::json::parse(json_text(j, -1));
+  EXPECT_TRUE(std::signbit(back["w1"].get<double>()));
+  EXPECT_FALSE(std::signbit(back["w2"].get<double>()));
+  EXPECT_EQ(json_text(back, -1), json_text(j, -1));
 }
 
 }  // namespace
