@@ -233,8 +233,7 @@ numeric::ClaimRecord record_from_json(const numeric::ClaimSpec& spec, const nloh
 }  // namespace
 
 MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
-                                  const numeric::Registry& registry, unsigned threads,
-                                  bool rerun_unmergeable) {
+                                  const numeric::Registry& registry, unsigned threads) {
   const std::vector<const ShardReport*> sorted = complete_shards(shards);
   using ptr = nlohmann::json::json_pointer;
   require_same(shards, ptr("/tool"), "tool");
@@ -261,12 +260,10 @@ MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
   out.seed = first.at("seed").get<std::uint64_t>();
   out.samples = first.at("run").at("samples").get<std::uint64_t>();
   out.only = first.at("run").at("only").get<std::string>();
-  numeric::CampaignStates replay(numeric::CampaignStates::Mode::replay);
   numeric::RunContext ctx;
   ctx.seed = out.seed;
   ctx.samples = out.samples;
   ctx.threads = threads;
-  ctx.states = &replay;
   const auto& claims = first.at("claims");
   for (std::size_t c = 0; c < claims.size(); ++c) {
     const std::string id = claims[c].at("id").get<std::string>();
@@ -280,36 +277,19 @@ MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
                       "version?)",
                       id));
     }
-    bool unmergeable = false;
+    std::vector<std::vector<nlohmann::json>> per_shard;
     for (const ShardReport* s : sorted) {
-      unmergeable = unmergeable || s->report.at("shard_state").at(id).at("unmergeable").get<bool>();
-    }
-    if (unmergeable && rerun_unmergeable) {
-      fmt::print(stderr,
-                 "ppfxt: claim {} keeps no state to merge: run whole on the writing process\n", id);
-      numeric::RunContext whole = ctx;
-      whole.states = nullptr;
-      out.records.push_back(numeric::Registry::run_one(*spec, whole));
-      continue;
-    }
-    if (unmergeable) {
-      throw UsageError(
-          fmt::format("claim {} cannot be merged from shards: its campaign keeps no state to merge "
-                      "(numeric/engine/campaign_state.hpp); run it unsharded, e.g. --only '{}'",
-                      id, id));
-    }
-    std::vector<std::vector<nlohmann::json>> campaigns;
-    for (const ShardReport* s : sorted) {
-      const auto& st = s->report.at("shard_state").at(id);
-      const auto& mine = st.at("campaigns");
-      if (s == sorted.front()) campaigns.assign(mine.size(), {});
-      if (mine.size() != campaigns.size()) {
+      const auto& mine = s->report.at("shard_state").at(id).at("campaigns");
+      if (!mine.is_array()) {
+        throw UsageError(fmt::format("claim {}: '{}' keeps no campaign list", id, s->name));
+      }
+      per_shard.emplace_back(mine.begin(), mine.end());
+      if (per_shard.back().size() != per_shard.front().size()) {
         throw UsageError(fmt::format("claim {}: '{}' and '{}' ran different campaigns", id,
                                      sorted.front()->name, s->name));
       }
-      for (std::size_t k = 0; k < mine.size(); ++k) campaigns[k].push_back(mine[k]);
     }
-    if (campaigns.empty()) {
+    if (per_shard.front().empty()) {
       for (const ShardReport* s : sorted) {
         if (untimed(s->report["claims"][c]) != untimed(claims[c])) {
           throw UsageError(fmt::format(
@@ -322,12 +302,16 @@ MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
           record_from_json(*spec, claims[c], first.at("shard_state").at(id).at("findings")));
       continue;
     }
-    replay.set_replay(id, std::move(campaigns));
+    const auto bad_state = [&](const char* why) {
+      return UsageError(
+          fmt::format("claim {}: a shard's state is not one a shard run writes: {}", id, why));
+    };
     try {
-      out.records.push_back(numeric::Registry::run_one(*spec, ctx));
+      out.records.push_back(numeric::replay_claim(*spec, ctx, per_shard));
     } catch (const nlohmann::json::exception& e) {
-      throw UsageError(
-          fmt::format("claim {}: a shard's state is not one a shard run writes: {}", id, e.what()));
+      throw bad_state(e.what());
+    } catch (const std::invalid_argument& e) {
+      throw bad_state(e.what());
     }
   }
   return out;

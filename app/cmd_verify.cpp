@@ -9,6 +9,8 @@
 // --out is checked before any claim runs and replaced as a whole (app/output_dir.hpp): after an
 // error or a signal it is the previous report whole, never a mix. --samples and --seed are parsed
 // strictly (cli.hpp parse_count): a sign, a fraction or 0 samples is refused, not wrapped.
+// --threads T: the worker threads of each sampled claim (0 = all cores); the report is the same
+// for every T (numeric/engine/campaign.hpp).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -45,6 +47,8 @@ namespace fs = std::filesystem;
 /// Largest --samples: a thousand times the largest claim default (1e7, Remark 1), i.e. hours of
 /// sampling; a larger count is a typo or a run that would not end.
 constexpr std::uint64_t kMaxSamples = 10'000'000'000;
+/// Largest --threads (as `simulate` and `montecarlo`).
+constexpr std::uint64_t kMaxThreads = 4096;
 
 struct VerifyOptions {
   std::string samples;         ///< --samples as given
@@ -53,6 +57,7 @@ struct VerifyOptions {
   std::string out = "report";
   std::string only = "*";
   std::string shard = "0/1";
+  std::string threads = "0";
   bool strict = false;
   bool strict_undecided = false;
   bool json = false;
@@ -69,6 +74,8 @@ int run_verify(const VerifyOptions& o) {
                                                "samples per sampled claim; leave --samples out "
                                                "for each claim's own default");
   ctx.shard = parse_shard(o.shard);
+  ctx.threads = static_cast<unsigned>(
+      parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
   const numeric::Registry registry = verify_registry();
   std::vector<const numeric::ClaimSpec*> selected;
   for (const auto& s : registry.specs()) {
@@ -105,7 +112,7 @@ int run_verify(const VerifyOptions& o) {
 
   // A shard keeps its campaigns' accumulators for the merge (numeric/engine/campaign_state.hpp).
   numeric::CampaignStates states(numeric::CampaignStates::Mode::record);
-  if (ctx.shard.count > 1) ctx.states = &states;
+  if (ctx.shard.count > 1 || dist) ctx.states = &states;
   std::unique_ptr<TerminalProgress> progress;
   if (stderr_is_terminal() && (!dist || dist->writes))
     progress = std::make_unique<TerminalProgress>();
@@ -136,7 +143,7 @@ int run_verify(const VerifyOptions& o) {
     for (std::size_t r = 0; r < parts.size(); ++r) {
       shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
     }
-    MergedVerify merged = merge_verify_reports(shards, registry, ctx.threads, true);
+    MergedVerify merged = merge_verify_reports(shards, registry, ctx.threads);
     records = std::move(merged.records);
     run.shard = numeric::Shard{};
     run.check_seconds =
@@ -162,9 +169,7 @@ nlohmann::json shard_state_json(const std::vector<numeric::ClaimRecord>& records
   for (const auto& r : records) {
     nlohmann::json findings = nlohmann::json::array();
     for (const auto& f : r.result.findings) findings.push_back(numeric::to_json(f));
-    out[r.spec->id] = {{"campaigns", states.recorded(r.spec->id)},
-                       {"unmergeable", states.unmergeable(r.spec->id)},
-                       {"findings", findings}};
+    out[r.spec->id] = {{"campaigns", states.recorded(r.spec->id)}, {"findings", findings}};
   }
   return out;
 }
@@ -234,6 +239,11 @@ Command add_verify_command(CLI::App& root) {
                   "\\c (numeric/engine/glob.hpp)")
       ->capture_default_str();
   app->add_option("--shard", options->shard, "run shard K of N (K/N, 0 <= K < N)")
+      ->capture_default_str();
+  app->add_option("--threads", options->threads,
+                  fmt::format("worker threads of each sampled claim, 0..{} (0 = all cores); the "
+                              "report does not depend on it",
+                              kMaxThreads))
       ->capture_default_str();
   app->add_flag("--strict", options->strict, "exit 1 if any claim fails");
   app->add_flag("--strict-undecided", options->strict_undecided,

@@ -45,11 +45,11 @@ struct MergedVerify {
   std::vector<numeric::ClaimRecord> records;
 };
 /// `registry` must be the one the shards ran (the same version): the claims of the reports are
-/// looked up in it by id. A claim whose campaign keeps no state to merge is refused, unless
-/// `rerun_unmergeable` (ppfxt-mpi's writer): then it is run whole here, with a note on stderr.
+/// looked up in it by id. A sampled claim is replayed from its shards' campaign states
+/// (numeric::replay_claim); a claim without campaigns, computed whole by every shard, is taken
+/// from shard 0 once all agree.
 MergedVerify merge_verify_reports(const std::vector<ShardReport>& shards,
-                                  const numeric::Registry& registry, unsigned threads,
-                                  bool rerun_unmergeable = false);
+                                  const numeric::Registry& registry, unsigned threads);
 
 /// The shard K/N of a report's "shard" text; throws UsageError naming `name` when it is not one.
 numeric::Shard report_shard(const std::string& name, const nlohmann::json& report);

@@ -2,7 +2,10 @@
 // (`mpirun -np K ppfxt-mpi verify ...`). Rank r runs shard r/K exactly as `ppfxt ... --shard r/K`
 // would; rank 0 receives every shard's report and merges them with the merge of `ppfxt merge`
 // (app/distribution.hpp, app/merge.hpp), then writes --out and prints as the single run does.
-// The report is the single-process run's for the same seed, timings aside. The options are
+// The report is the single-process run's for the same seed, timings aside. The work divides:
+// rank r evaluates the samples i % K == r of every sampled claim (its campaigns' states go to
+// rank 0, which replays them: numeric/engine/campaign_state.hpp); a claim without samples is
+// computed whole on every rank. Use `--threads 1` with one rank per core. The options are
 // those of ppfxt's subcommands, except --shard (the rank and the job size set it).
 // Exit codes as ppfxt: 0 done, 1 --strict and a claim fails, 2 bad input, 3 internal error. An
 // error on one rank aborts the job (MPI_Abort) with the code; command-line errors, seen by every

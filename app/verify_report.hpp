@@ -32,7 +32,7 @@ struct VerifyRun {
 };
 
 /// The "shard_state" of a shard's verification.json: per claim id {"campaigns": [state...],
-/// "unmergeable": bool, "findings": [...]} (numeric/engine/campaign_state.hpp).
+/// "findings": [...]} (numeric/engine/campaign_state.hpp).
 nlohmann::json shard_state_json(const std::vector<numeric::ClaimRecord>& records,
                                 const numeric::CampaignStates& states);
 

@@ -24,6 +24,29 @@ void Campaign::merge(const Campaign& o) {
   forms.merge(o.forms);
 }
 
+nlohmann::json Campaign::state() const {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& side : sides) {
+    out.push_back({{"tally", side.tally.state()},
+                   {"double_violations", side.double_violations},
+                   {"equalities", side.equalities}});
+  }
+  return {{"sides", out}, {"forms", forms.state()}};
+}
+
+void Campaign::load_state(const nlohmann::json& j) {
+  const auto& in = j.at("sides");
+  if (!in.is_array() || in.size() != sides.size()) {
+    throw std::invalid_argument("Campaign::load_state: the state has another side count");
+  }
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    sides[k].tally.load_state(in[k].at("tally"));
+    sides[k].double_violations = in[k].at("double_violations").get<std::uint64_t>();
+    sides[k].equalities = in[k].at("equalities").get<std::uint64_t>();
+  }
+  forms.load_state(j.at("forms"));
+}
+
 ClaimResult summarise(const Campaign& c) {
   ClaimResult r;
   r.samples = c.sides.empty() ? 0 : c.sides.front().tally.samples();

@@ -49,6 +49,11 @@ struct Campaign {
   FormAgreement forms;
   /// Merges another campaign of the same claim (threads, shards); sides match by position.
   void merge(const Campaign& o);
+  /// The campaign kept by a shard and rebuilt by the merge (numeric/engine/campaign_state.hpp):
+  /// the sides' tallies and counts by position, and the form agreement. load_state fills a
+  /// campaign of the same shape (make_campaign) and throws std::invalid_argument on another.
+  nlohmann::json state() const;
+  void load_state(const nlohmann::json& j);
 };
 
 /// Every this many samples of Lemma 7 and 8 the stable form is compared with the printed one at

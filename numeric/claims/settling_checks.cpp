@@ -52,7 +52,8 @@ MarginTally check_bound_vs_truth(const RunContext& ctx, std::uint64_t n, const P
           j["T_exact"] = truth;
           j["ratio"] = b / truth;
           return j;
-        });
+        },
+        i);
   });
 }
 

@@ -66,12 +66,34 @@ constexpr double kDriftOffsets[] = {0.0, 1e-12, 1e-6, 1e-2, 1.0, 1e3, 1e9};
 struct ResidualAcc {
   MarginTally drift{Strictness::strict};
   std::uint64_t reached = 0, not_reached = 0;
-  nlohmann::json unreached = nullptr;
+  nlohmann::json unreached = nullptr;  ///< the lowest-index sample whose T_exact is not finite
+  std::uint64_t unreached_index = 0;
+  /// Keeps `point` (sample i) as `unreached` when it is the lowest-index one so far.
+  void keep_unreached(std::uint64_t i, const nlohmann::json& point) {
+    if (unreached.is_null() || i < unreached_index) {
+      unreached = point;
+      unreached_index = i;
+    }
+  }
   void merge(const ResidualAcc& o) {
     drift.merge(o.drift);
     reached += o.reached;
     not_reached += o.not_reached;
-    if (unreached.is_null()) unreached = o.unreached;
+    if (!o.unreached.is_null()) keep_unreached(o.unreached_index, o.unreached);
+  }
+  nlohmann::json state() const {
+    return {{"drift", drift.state()},
+            {"reached", reached},
+            {"not_reached", not_reached},
+            {"unreached", unreached},
+            {"unreached_index", unreached_index}};
+  }
+  void load_state(const nlohmann::json& j) {
+    drift.load_state(j.at("drift"));
+    reached = j.at("reached").get<std::uint64_t>();
+    not_reached = j.at("not_reached").get<std::uint64_t>();
+    unreached = j.at("unreached");
+    unreached_index = j.at("unreached_index").get<std::uint64_t>();
   }
 };
 
@@ -88,6 +110,13 @@ struct ReflectionAcc {
     ulps_double.merge(o.ulps_double);
     rel_mp50.merge(o.rel_mp50);
   }
+  nlohmann::json state() const {
+    return {{"ulps_double", ulps_double.state()}, {"rel_mp50", rel_mp50.state()}};
+  }
+  void load_state(const nlohmann::json& j) {
+    ulps_double.load_state(j.at("ulps_double"));
+    rel_mp50.load_state(j.at("rel_mp50"));
+  }
 };
 
 }  // namespace
@@ -95,6 +124,13 @@ struct ReflectionAcc {
 void Remark1Acc::merge(const Remark1Acc& o) {
   tally.merge(o.tally);
   tight_samples += o.tight_samples;
+}
+nlohmann::json Remark1Acc::state() const {
+  return {{"tally", tally.state()}, {"tight_samples", tight_samples}};
+}
+void Remark1Acc::load_state(const nlohmann::json& j) {
+  tally.load_state(j.at("tally"));
+  tight_samples = j.at("tight_samples").get<std::uint64_t>();
 }
 
 Remark1Acc check_t1_lt_t2(const RunContext& ctx, std::uint64_t n, const std::string& t2_factor) {
@@ -136,6 +172,18 @@ void Remark1DecompositionAcc::merge(const Remark1DecompositionAcc& o) {
   term2.merge(o.term2);
   tau_part.merge(o.tau_part);
   identity.merge(o.identity);
+}
+nlohmann::json Remark1DecompositionAcc::state() const {
+  return {{"term1", term1.state()},
+          {"term2", term2.state()},
+          {"tau_part", tau_part.state()},
+          {"identity", identity.state()}};
+}
+void Remark1DecompositionAcc::load_state(const nlohmann::json& j) {
+  term1.load_state(j.at("term1"));
+  term2.load_state(j.at("term2"));
+  tau_part.load_state(j.at("tau_part"));
+  identity.load_state(j.at("identity"));
 }
 
 Remark1Decomposition remark1_decomposition() {
@@ -212,14 +260,15 @@ ClaimResult check_residual_set(const RunContext& ctx, const Formula& level) {
                 j["index"] = i;
                 j["V_over_V_res"] = 1 + f;
                 return j;
-              });
+              },
+              i);
         }
         const double T = settling_time_exact(s);
         if (std::isfinite(T) && T > 0) {
           ++a.reached;
         } else {
           ++a.not_reached;
-          if (a.unreached.is_null()) a.unreached = params_json(s);
+          a.keep_unreached(i, params_json(s));
         }
       });
   ClaimResult r = result_from_tally(
@@ -321,11 +370,11 @@ ClaimResult check_reflection(const RunContext& ctx, const Formula& reflection) {
           j["T1_9"] = t9;
           return j;
         };
-        a.ulps_double.add(std::abs(t9 - t5) / (std::abs(t5) * kEps), point);
+        a.ulps_double.add(std::abs(t9 - t5) / (std::abs(t5) * kEps), point, i);
         if (i < n_mp) {
           const ParamsMp m = lemmas::convert<mp50>(s);
           const mp50 m5 = lemmas::settling_time_lemma1(m), m9 = reflection.value_mp(m);
-          a.rel_mp50.add(static_cast<double>(abs(m9 - m5) / m5), point);
+          a.rel_mp50.add(static_cast<double>(abs(m9 - m5) / m5), point, i);
         }
       });
   ClaimResult r;

@@ -33,6 +33,9 @@ struct Remark1Acc {
   MarginTally tally{Strictness::strict, kRemark1NearMissRel};
   std::uint64_t tight_samples = 0;  ///< samples drawn in the stratum where T2/T1 -> 1
   void merge(const Remark1Acc& o);
+  /// The accumulator kept by a shard and rebuilt by the merge (numeric/engine/campaign_state.hpp).
+  nlohmann::json state() const;
+  void load_state(const nlohmann::json& j);
 };
 /// T1 < k T2 on n samples (strict), T1 of (5) and T2 of (8) as printed (lemmas/lemma1.hpp,
 /// lemmas/remark1.hpp), k the exact decimal `t2_factor` ("1" is Remark 1; tests pass
@@ -49,6 +52,8 @@ struct Remark1DecompositionAcc {
       tau_part{Strictness::non_strict};
   FormAgreement identity;
   void merge(const Remark1DecompositionAcc& o);
+  nlohmann::json state() const;
+  void load_state(const nlohmann::json& j);
 };
 inline constexpr std::uint64_t kRemark1IdentityStride = 16;
 /// The decomposition under test: the stable form of numeric/proof/remark1_margin.hpp by default.

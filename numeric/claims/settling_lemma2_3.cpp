@@ -72,6 +72,16 @@ struct RelationAcc {
     ulps_l3.merge(o.ulps_l3);
     rel_l3_mp50.merge(o.rel_l3_mp50);
   }
+  nlohmann::json state() const {
+    return {{"below_t1", below_t1.state()},
+            {"ulps_l3", ulps_l3.state()},
+            {"rel_l3_mp50", rel_l3_mp50.state()}};
+  }
+  void load_state(const nlohmann::json& j) {
+    below_t1.load_state(j.at("below_t1"));
+    ulps_l3.load_state(j.at("ulps_l3"));
+    rel_l3_mp50.load_state(j.at("rel_l3_mp50"));
+  }
 };
 
 // Lemma 3 -------------------------------------------------------------------------------------
@@ -103,6 +113,11 @@ struct IaAcc {
   void merge(const IaAcc& o) {
     mp.merge(o.mp);
     dbl.merge(o.dbl);
+  }
+  nlohmann::json state() const { return {{"mp", mp.state()}, {"dbl", dbl.state()}}; }
+  void load_state(const nlohmann::json& j) {
+    mp.load_state(j.at("mp"));
+    dbl.load_state(j.at("dbl"));
   }
 };
 
@@ -161,12 +176,12 @@ ClaimResult check_lemma2_relation(const RunContext& ctx, const Formula& lemma2) 
               const ParamsMp m = lift_lemma2(s);
               return mp50(lemmas::settling_time_lemma1(m) - lemma2.value_mp(m));
             },
-            point);
-        a.ulps_l3.add(std::abs(l2 - l3) / (scale * kEps), point);
+            point, i);
+        a.ulps_l3.add(std::abs(l2 - l3) / (scale * kEps), point, i);
         if (i < kRelationMp50Samples) {
           const ParamsMp m = lift_lemma2(s);
           const mp50 m2 = lemma2.value_mp(m), m3 = lemmas::settling_time_lemma3(2, m);
-          a.rel_l3_mp50.add(static_cast<double>(abs(m2 - m3) / mp50(scale)), point);
+          a.rel_l3_mp50.add(static_cast<double>(abs(m2 - m3) / mp50(scale)), point, i);
         }
       });
   ClaimResult r = result_from_tally(
@@ -207,8 +222,8 @@ ClaimResult check_ia_closed_form(const RunContext& ctx, const IaFormula& ia) {
         auto point = [&] {
           return nlohmann::json{{"a", a}, {"x", x}, {"quadrature", static_cast<double>(ref)}};
         };
-        acc_.mp.add(static_cast<double>(abs(cf - ref) / full), point);
-        acc_.dbl.add(static_cast<double>(abs(mp50(cfd) - ref) / full) / kEps, point);
+        acc_.mp.add(static_cast<double>(abs(cf - ref) / full), point, i);
+        acc_.dbl.add(static_cast<double>(abs(mp50(cfd) - ref) / full) / kEps, point, i);
       });
   ClaimResult r;
   r.samples = acc.mp.samples;

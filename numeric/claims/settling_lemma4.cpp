@@ -85,6 +85,11 @@ struct PrintedTightAcc {
     above.merge(o.above);
     ratio.merge(o.ratio);
   }
+  nlohmann::json state() const { return {{"above", above.state()}, {"ratio", ratio.state()}}; }
+  void load_state(const nlohmann::json& j) {
+    above.load_state(j.at("above"));
+    ratio.load_state(j.at("ratio"));
+  }
 };
 
 PrintedTightAcc sample_printed_vs_tight(const RunContext& ctx, std::uint64_t n,
@@ -110,8 +115,8 @@ PrintedTightAcc sample_printed_vs_tight(const RunContext& ctx, std::uint64_t n,
               const ParamsMp m = lift_rational(r.s, r.p, r.q);
               return mp50(lemmas::settling_time_lemma4(m, r.p, r.q) - tight.value_mp(m));
             },
-            point);
-        a.ratio.add(pr / ti, pr - ti > kLemma4NearMissRel * lemma4_scale(r.s), point);
+            point, i);
+        a.ratio.add(pr / ti, pr - ti > kLemma4NearMissRel * lemma4_scale(r.s), point, i);
       });
 }
 
@@ -129,6 +134,16 @@ struct WithLemma23Acc {
     tight_dev.merge(o.tight_dev);
     tight_dev_mp.merge(o.tight_dev_mp);
     printed_ratio.merge(o.printed_ratio);
+  }
+  nlohmann::json state() const {
+    return {{"tight_dev", tight_dev.state()},
+            {"tight_dev_mp", tight_dev_mp.state()},
+            {"printed_ratio", printed_ratio.state()}};
+  }
+  void load_state(const nlohmann::json& j) {
+    tight_dev.load_state(j.at("tight_dev"));
+    tight_dev_mp.load_state(j.at("tight_dev_mp"));
+    printed_ratio.load_state(j.at("printed_ratio"));
   }
 };
 
@@ -203,14 +218,14 @@ ClaimResult check_with_lemma23(const RunContext& ctx, const Formula& tight) {
           j["printed"] = pr;
           return j;
         };
-        a.tight_dev.add(std::abs(ti - closed) / scale, point);
-        a.printed_ratio.add(pr / closed, pr - closed > kTightVsClosedFormRel * scale, point);
+        a.tight_dev.add(std::abs(ti - closed) / scale, point, i);
+        a.printed_ratio.add(pr / closed, pr - closed > kTightVsClosedFormRel * scale, point, i);
         if (i < kWithLemma23Mp50Samples) {
           const ParamsMp m = lift_rational(s, p, q);
           const mp50 cm =
               a_ == 2 ? lemmas::settling_time_lemma2(m) : lemmas::settling_time_lemma3(a_, m);
           const mp50 tm = tight.value_mp(m);
-          a.tight_dev_mp.add(static_cast<double>(abs(tm - cm) / mp50(scale)), point);
+          a.tight_dev_mp.add(static_cast<double>(abs(tm - cm) / mp50(scale)), point, i);
         }
       });
   ClaimResult r;

@@ -50,6 +50,18 @@ ClaimResult check_40_from_39(const RunContext& ctx, std::uint64_t samples,
       printed_nonpositive += o.printed_nonpositive;
       condition_mismatch += o.condition_mismatch;
     }
+    nlohmann::json state() const {
+      return {{"p", p.state()},
+              {"q", q.state()},
+              {"printed_nonpositive", printed_nonpositive},
+              {"condition_mismatch", condition_mismatch}};
+    }
+    void load_state(const nlohmann::json& j) {
+      p.load_state(j.at("p"));
+      q.load_state(j.at("q"));
+      printed_nonpositive = j.at("printed_nonpositive").get<std::uint64_t>();
+      condition_mismatch = j.at("condition_mismatch").get<std::uint64_t>();
+    }
   };
   const auto constant_of = [&](double h) {
     return power_mean_constant ? power_mean_constant(h) : lemmas::power_mean_constant(h);

@@ -19,6 +19,7 @@
 #include "numeric/control/scenario.hpp"
 #include "numeric/engine/campaign.hpp"
 #include "numeric/engine/recheck.hpp"
+#include "numeric/engine/state_json.hpp"
 
 namespace ppfxt::numeric::theorem1 {
 
@@ -199,6 +200,28 @@ Growth omega_growth(const LawCase& c, Bracket b, Bound39Form form) {
     }
   }
   return best;
+}
+
+/// A state point exactly, for an accumulator's state (numeric/engine/campaign_state.hpp): its
+/// eleven doubles in the order of StatePoint.
+nlohmann::json point_state(const StatePoint& pt) {
+  nlohmann::json j = nlohmann::json::array();
+  for (double v : pt.x) j.push_back(double_state(v));
+  for (double v : {pt.eta1, pt.eta2, pt.x1, pt.x1d_rate, pt.dx1f, pt.d1})
+    j.push_back(double_state(v));
+  return j;
+}
+StatePoint point_from_state(const nlohmann::json& j) {
+  StatePoint pt;
+  if (!j.is_array() || j.size() != pt.x.size() + 6) {
+    throw std::invalid_argument("a state point of the bracket campaign is not " +
+                                std::to_string(pt.x.size() + 6) + " doubles");
+  }
+  std::size_t k = 0;
+  for (double& v : pt.x) v = double_from_state(j[k++]);
+  for (double* v : {&pt.eta1, &pt.eta2, &pt.x1, &pt.x1d_rate, &pt.dx1f, &pt.d1})
+    *v = double_from_state(j[k++]);
+  return pt;
 }
 
 }  // namespace
@@ -419,6 +442,36 @@ ClaimResult check_bracket(const RunContext& ctx, Bracket b, const std::vector<La
         clear_point = o.clear_point;
       }
       for (const auto& [g, low] : o.printed_low) note_printed(g, low.margin, low.index, low.at);
+    }
+    nlohmann::json state() const {
+      nlohmann::json lows = nlohmann::json::array();
+      for (const auto& [g, low] : printed_low) {
+        lows.push_back({{"gain_set", g},
+                        {"margin", double_state(low.margin)},
+                        {"index", low.index},
+                        {"at", point_state(low.at)}});
+      }
+      return {{"printed", printed.state()},
+              {"corrected", corrected.state()},
+              {"clear", clear},
+              {"clear_index", clear_index},
+              {"clear_point", point_state(clear_point)},
+              {"equalities", equalities},
+              {"printed_low", lows}};
+    }
+    void load_state(const nlohmann::json& j) {
+      printed.load_state(j.at("printed"));
+      corrected.load_state(j.at("corrected"));
+      clear = j.at("clear").get<std::uint64_t>();
+      clear_index = j.at("clear_index").get<std::uint64_t>();
+      clear_point = point_from_state(j.at("clear_point"));
+      equalities = j.at("equalities").get<std::uint64_t>();
+      printed_low.clear();
+      for (const auto& low : j.at("printed_low")) {
+        printed_low[low.at("gain_set").get<std::uint64_t>()] = {
+            double_from_state(low.at("margin")), low.at("index").get<std::uint64_t>(),
+            point_from_state(low.at("at"))};
+      }
     }
   };
   const std::uint64_t n_cases = cases.size() + sampled_cases;

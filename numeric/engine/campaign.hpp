@@ -21,10 +21,12 @@
 //
 // ctx.states (numeric/engine/campaign_state.hpp): in record mode the accumulator's state() is
 // kept after the campaign; in replay mode no sample is evaluated and the merge of the recorded
-// shards' accumulators is returned.
+// shards' accumulators is returned. Every accumulator a shard run meets must be a
+// StatefulAccumulator (the test that walks the registry runs every claim sharded).
 //
-// Throws std::logic_error when ctx.claim is empty (the stream key would not be the claim's);
-// an exception of fn propagates (that of the lowest failing block) once every thread stopped.
+// Throws std::logic_error when ctx.claim is empty (the stream key would not be the claim's) and
+// when ctx.states is set and Acc keeps no state; an exception of fn propagates (that of the
+// lowest failing block) once every thread stopped.
 #pragma once
 
 #include <atomic>
@@ -120,7 +122,8 @@ auto run_campaign(const RunContext& ctx, std::uint64_t n, Make&& make, Fn&& fn) 
     if constexpr (StatefulAccumulator<Acc>) {
       ctx.states->record(claim, accs[0]->state());
     } else {
-      ctx.states->mark_unmergeable(claim);
+      throw std::logic_error("shard run: claim " + claim +
+                             " has a campaign whose accumulator keeps no state to merge");
     }
   }
   return std::move(*accs[0]);

@@ -27,8 +27,8 @@ std::string cat(std::string a, const std::string& b) {
   return a;
 }
 
-/// Sampled claims whose campaigns keep a MarginTally (mergeable), and a claim computed whole on
-/// every shard (no campaign).
+/// Sampled claims (their campaigns' states merge), and a claim computed whole on every shard (no
+/// campaign).
 const std::string kMergeable = "lemma?.valid_bound";
 const std::string kWhole = "lemma3.full_integral";
 
@@ -99,6 +99,25 @@ TEST(CmdMerge, ThreeVerifyShardsOfSampledClaimsMergeToTheSingleRun) {
 
 TEST(CmdMerge, ThreeVerifyShardsOfAWholeClaimMergeToTheSingleRun) {
   expect_merged_verify_equals_single(kWhole, false);
+}
+
+TEST(CmdMerge, TwoVerifyShardsOfTheDefaultClaimSetMergeToTheSingleRun) {
+  // Every claim of this build (--only '*'), sampled ones and whole ones, symbolic ones included.
+  TempDir dir;
+  const auto args = [](const std::string& out) {
+    return std::vector<std::string>{"verify", "--samples", "600", "--seed", "11", "--out", out};
+  };
+  run_ok(args("single"), dir.path);
+  for (int k = 0; k < 2; ++k) {
+    auto a = args(cat("s", std::to_string(k)));
+    a.insert(a.end(), {"--shard", cat(std::to_string(k), "/2")});
+    run_ok(a, dir.path);
+  }
+  run_ok({"merge", "s1", "s0", "--out", "merged"}, dir.path);
+  EXPECT_EQ(untimed_report(dir.path / "merged" / "verification.json"),
+            untimed_report(dir.path / "single" / "verification.json"));
+  EXPECT_EQ(untimed_markdown(dir.path / "merged" / "verification.md"),
+            untimed_markdown(dir.path / "single" / "verification.md"));
 }
 
 TEST(CmdMerge, AShardWithoutSamplesIsUndecidedAndTheMergeStillDecides) {
@@ -198,12 +217,6 @@ struct Shards {
     run_ok({"verify", "--only", "lemma1.valid_bound", "--samples", "3000", "--seed", "11",
             "--shard", "1/2", "--out", "v1_claims"},
            dir.path);
-    run_ok({"verify", "--only", "lemma1.residual_set", "--samples", "300", "--shard", "0/2",
-            "--out", "u0"},
-           dir.path);
-    run_ok({"verify", "--only", "lemma1.residual_set", "--samples", "300", "--shard", "1/2",
-            "--out", "u1"},
-           dir.path);
   }
 };
 
@@ -223,7 +236,6 @@ TEST(CmdMerge, ShardsThatAreNotOneCampaignAreRefusedNamingThem) {
       {{"merge", "m0", "v1", "--out", "x"}, {"'m0' and 'v1'", "verify and a montecarlo"}},
       {{"merge", "v0", "v1_samples", "--out", "x"}, {"'v0' and 'v1_samples'", "samples"}},
       {{"merge", "v0", "v1_claims", "--out", "x"}, {"'v0' and 'v1_claims'", "claim"}},
-      {{"merge", "u0", "u1", "--out", "x"}, {"lemma1.residual_set", "cannot be merged"}},
       {{"merge", "m0", "m1", "--out", "x", "--scenario", "other.toml"}, {"--scenario"}},
       {{"merge", "nowhere", "--out", "x"}, {"'nowhere' is not a folder"}},
   };

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# ppfxt-mpi with 2 ranks gives the single run's report (timings aside), for verify on sampled
-# and whole claims and for montecarlo on a short Sim II campaign.
+# ppfxt-mpi with 2 ranks (and 1) gives the single run's report (timings aside), for verify on
+# sampled and whole claims and for montecarlo on a short Sim II campaign.
 # Usage: mpi_equals_single_run.sh PPFXT PPFXT_MPI MPIEXEC SOURCE_DIR
 set -euo pipefail
 ppfxt=$1 ppfxt_mpi=$2 mpiexec=$3 src=$4
@@ -25,10 +25,15 @@ untimed_md() { grep -v -e '^| wall time' -e '^Verdict \*\*' "$1"; }
 
 claims='lemma1.*'
 "$ppfxt" verify --only "$claims" --samples 3000 --seed 7 --out single >/dev/null
-"${mpirun[@]}" "$ppfxt_mpi" verify --only "$claims" --samples 3000 --seed 7 --out mpi >/dev/null
+"${mpirun[@]}" "$ppfxt_mpi" verify --only "$claims" --samples 3000 --seed 7 --threads 1 \
+  --out mpi >/dev/null
 diff <(untimed single/verification.json) <(untimed mpi/verification.json)
 diff <(untimed_md single/verification.md) <(untimed_md mpi/verification.md)
 diff <(cd single && find . -type f | sort) <(cd mpi && find . -type f | sort)
+# One rank: its own shard 0/1, merged as any other.
+"$mpiexec" --allow-run-as-root -np 1 "$ppfxt_mpi" verify --only "$claims" --samples 3000 \
+  --seed 7 --out mpi1 >/dev/null
+diff <(untimed single/verification.json) <(untimed mpi1/verification.json)
 
 sed 's/horizon = 20.0/horizon = 1.5/' "$src/scenarios/sim2.toml" > mc.toml
 "$ppfxt" montecarlo mc.toml --runs 5 --seed 3 --out mc_single >/dev/null
@@ -37,4 +42,4 @@ for f in $(cd mc_single && ls); do
   cmp "mc_single/$f" "mc_mpi/$f"
 done
 diff <(ls mc_single) <(ls mc_mpi)
-echo "ppfxt-mpi -np 2 equals the single run (verify --only '$claims', montecarlo 5 runs)"
+echo "ppfxt-mpi -np 2 and -np 1 equal the single run (verify --only '$claims', montecarlo 5 runs)"

@@ -148,11 +148,27 @@ TEST(Verify, SameSeedSameReportByteForByte) {
             without_timings(nlohmann::json::parse(b.out)).dump());
 }
 
+TEST(Verify, TheReportDoesNotDependOnTheThreadCount) {
+  // Sampled claims whose accumulators hold floating-point sums and ties (Lemma 4's ratios, the
+  // Remark 1 tally), on 1 and 3 threads.
+  TempDir dir;
+  const auto run = [&](const char* threads) {
+    const auto res = run_ppfxt({"verify", "--only", "lemma4.printed_vs_tight", "--samples",
+                                kFewSamples, "--threads", threads, "--json", "--out", "rep"},
+                               dir.path);
+    EXPECT_EQ(res.exit_code, 0) << res.err;
+    return without_timings(nlohmann::json::parse(res.out)).dump();
+  };
+  EXPECT_EQ(run("1"), run("3"));
+}
+
 TEST(Verify, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
       {{"--samples", "abc"}, "--samples"},      {{"--seed", "x"}, "--seed"},
       {{"--shard", "2/2"}, "--shard"},          {{"--shard", "1"}, "--shard"},
       {{"--only", "no.such.claim*"}, "--only"}, {{"--bogus"}, "--bogus"},
+      {{"--threads", "-1"}, "--threads"},       {{"--threads", "4097"}, "--threads"},
+      {{"--threads", "x"}, "--threads"},
   };
   for (const auto& [extra, named] : cases) {
     SCOPED_TRACE(named);
