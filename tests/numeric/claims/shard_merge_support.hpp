@@ -1,8 +1,7 @@
 // Shared by the tests that shards of a claim merge to its single run
 // (tests/numeric/claims/shard_merge_test.cpp): a claim run whole and as N shards that record
 // their campaigns (numeric/engine/campaign_state.hpp), the shards merged as `ppfxt merge` does
-// (numeric::replay_claim; a claim without campaigns is taken from shard 0), and the merged record
-// compared with the whole run's, timings aside.
+// (numeric::replay_claim), and the merged record compared with the whole run's, timings aside.
 #pragma once
 
 #include <cstdint>
@@ -31,12 +30,14 @@ inline nlohmann::json untimed(const ClaimRecord& r) {
 /// What expect_shards_merge_to_single saw.
 struct ShardMergeSeen {
   std::size_t campaigns = 0;         ///< campaigns of the claim (0: computed whole)
-  std::uint64_t single_samples = 0;  ///< samples of the whole run's record
+  std::uint64_t single_samples = 0;  ///< samples of the whole run's record (sampled claims)
   std::uint64_t shard0_samples = 0;  ///< samples of shard 0's record
 };
 
-/// Runs `spec` whole and as `shards` shards on `ctx` (seed, samples, threads) and expects the
-/// shards' merge to be the whole run's record, timings aside.
+/// Runs `spec` as `shards` shards on `ctx` (seed, samples, threads) and, when it runs sample
+/// campaigns, whole, and expects the shards' merge to be the whole run's record, timings aside.
+/// A claim without campaigns is computed whole by every shard (nothing but run_campaign reads
+/// the shard; `ppfxt merge` refuses shards that disagree on it): it runs once, as shard 0.
 inline ShardMergeSeen expect_shards_merge_to_single(const ClaimSpec& spec, const RunContext& ctx,
                                                     std::uint64_t shards) {
   SCOPED_TRACE("claim " + spec.id + ", " + std::to_string(shards) + " shards");
@@ -44,8 +45,6 @@ inline ShardMergeSeen expect_shards_merge_to_single(const ClaimSpec& spec, const
   RunContext whole = ctx;
   whole.shard = Shard{};
   whole.states = nullptr;
-  const ClaimRecord single = Registry::run_one(spec, whole);
-  seen.single_samples = single.result.samples;
   std::vector<std::vector<nlohmann::json>> states;
   for (std::uint64_t k = 0; k < shards; ++k) {
     CampaignStates rec(CampaignStates::Mode::record);
@@ -59,13 +58,10 @@ inline ShardMergeSeen expect_shards_merge_to_single(const ClaimSpec& spec, const
     if (k > 0) continue;
     seen.shard0_samples = r.result.samples;
     seen.campaigns = states.front().size();
-    if (seen.campaigns == 0) {
-      // No campaign: the claim is computed whole, and nothing of it reads the shard (only
-      // run_campaign does), so shard 0 stands for all of them.
-      EXPECT_EQ(untimed(r), untimed(single));
-      return seen;
-    }
+    if (seen.campaigns == 0) return seen;
   }
+  const ClaimRecord single = Registry::run_one(spec, whole);
+  seen.single_samples = single.result.samples;
   EXPECT_EQ(untimed(replay_claim(spec, whole, states)), untimed(single));
   return seen;
 }
