@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "lemmas/enum_names.hpp"
 #include "lemmas/parameter_list.hpp"
 #include "lemmas/scalar.hpp"
 
@@ -22,17 +23,10 @@ namespace ppfxt::lemmas {
 
 enum class UbfVariant { ubf29, ubf30, ppc };
 
-inline std::string_view ubf_name(UbfVariant v) {
-  switch (v) {
-    case UbfVariant::ubf29:
-      return "ubf29";
-    case UbfVariant::ubf30:
-      return "ubf30";
-    case UbfVariant::ppc:
-      return "ppc";
-  }
-  return "?";
-}
+inline constexpr EnumName<UbfVariant> kUbfNames[] = {
+    {UbfVariant::ubf29, "ubf29"}, {UbfVariant::ubf30, "ubf30"}, {UbfVariant::ppc, "ppc"}};
+
+inline std::string_view ubf_name(UbfVariant v) { return name_of(kUbfNames, v); }
 
 /// Whether the barrier `v` reads the parameter `p` of kUbfParameters (ppc reads none).
 inline bool ubf_reads(const Parameter& p, UbfVariant v) {

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "lemmas/enum_names.hpp"
 #include "lemmas/parameter_list.hpp"
 #include "lemmas/scalar.hpp"
 
@@ -28,19 +29,12 @@ namespace ppfxt::lemmas {
 enum class PfVariant { exp, sech, csch, coth };
 enum class PfSide { lower, upper };
 
-inline std::string_view pf_name(PfVariant v) {
-  switch (v) {
-    case PfVariant::exp:
-      return "exp";
-    case PfVariant::sech:
-      return "sech";
-    case PfVariant::csch:
-      return "csch";
-    case PfVariant::coth:
-      return "coth";
-  }
-  return "?";
-}
+inline constexpr EnumName<PfVariant> kPfNames[] = {{PfVariant::exp, "exp"},
+                                                   {PfVariant::sech, "sech"},
+                                                   {PfVariant::csch, "csch"},
+                                                   {PfVariant::coth, "coth"}};
+
+inline std::string_view pf_name(PfVariant v) { return name_of(kPfNames, v); }
 
 /// Whether the PF `v` (the printed (28) when `as_printed`) reads the parameter `p` of
 /// kPfParameters; the others ignore its value.

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lemmas/enum_names.hpp"
 #include "numeric/engine/glob.hpp"
 
 namespace ppfxt::numeric {
@@ -30,25 +31,13 @@ namespace ppfxt::numeric {
 /// about the paper.
 enum class Verdict { holds, certified, fails, misprint, loose, undecided, unstated };
 
-inline std::string_view verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::holds:
-      return "holds";
-    case Verdict::certified:
-      return "certified";
-    case Verdict::fails:
-      return "fails";
-    case Verdict::misprint:
-      return "misprint";
-    case Verdict::loose:
-      return "loose";
-    case Verdict::undecided:
-      return "undecided";
-    case Verdict::unstated:
-      return "unstated";
-  }
-  return "?";
-}
+inline constexpr lemmas::EnumName<Verdict> kVerdictNames[] = {
+    {Verdict::holds, "holds"},      {Verdict::certified, "certified"},
+    {Verdict::fails, "fails"},      {Verdict::misprint, "misprint"},
+    {Verdict::loose, "loose"},      {Verdict::undecided, "undecided"},
+    {Verdict::unstated, "unstated"}};
+
+inline std::string_view verdict_name(Verdict v) { return lemmas::name_of(kVerdictNames, v); }
 
 /// Every verdict, in the order of DESIGN.md section 3 (for counts and documentation).
 inline constexpr Verdict kAllVerdicts[] = {

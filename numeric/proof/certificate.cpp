@@ -1,4 +1,5 @@
 #include "numeric/proof/certificate.hpp"
+#include "lemmas/enum_names.hpp"
 
 #include <fmt/core.h>
 
@@ -94,16 +95,12 @@ nlohmann::json witness_of(const MaxSearchResult& s, const std::vector<std::strin
                         {"note", "Arb ball at the point lies certainly above " + what}};
 }
 
-const char* outcome_name(SearchOutcome o) {
-  switch (o) {
-    case SearchOutcome::certified:
-      return "certified";
-    case SearchOutcome::refuted:
-      return "refuted";
-    case SearchOutcome::undecided:
-      return "undecided";
-  }
-  return "?";
-}
+constexpr lemmas::EnumName<SearchOutcome> kOutcomeNames[] = {
+    {SearchOutcome::certified, "certified"},
+    {SearchOutcome::refuted, "refuted"},
+    {SearchOutcome::undecided, "undecided"}};
+
+// The names are literals, so the view is terminated.
+const char* outcome_name(SearchOutcome o) { return lemmas::name_of(kOutcomeNames, o).data(); }
 
 }  // namespace ppfxt::numeric

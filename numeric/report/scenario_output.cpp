@@ -12,6 +12,7 @@
 
 #include <fmt/core.h>
 
+#include "lemmas/enum_names.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/json_text.hpp"
 
@@ -25,17 +26,12 @@ nlohmann::json exit_json(const std::optional<FunnelExit>& f) {
                         {"K_l", f->Kl}, {"K_u", f->Ku}, {"cause", f->cause}};
 }
 
-const char* controller_name(LawKind k) {
-  switch (k) {
-    case LawKind::proposed:
-      return "proposed";
-    case LawKind::proposed_no_pf:
-      return "proposed_no_pf";
-    case LawKind::cfb:
-      return "cfb";
-  }
-  return "?";
-}
+constexpr lemmas::EnumName<LawKind> kControllerNames[] = {
+    {LawKind::proposed, "proposed"},
+    {LawKind::proposed_no_pf, "proposed_no_pf"},
+    {LawKind::cfb, "cfb"}};
+
+std::string_view controller_name(LawKind k) { return lemmas::name_of(kControllerNames, k); }
 
 /// The Lyapunov figure shows t up to this many times the largest Ts of its runs: the transient
 /// (over by Ts, the funnel's settling time) and then the residual regime that mu3 sets.
