@@ -358,7 +358,7 @@ int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shar
   MergedMonteCarlo merged = merge_montecarlo_reports(shards);
   const std::string source =
       o.scenario.empty() ? merged.report.at("source").get<std::string>() : o.scenario;
-  const CampaignScenario cs = load_campaign_scenario(source, studies::KernelCache{!o.no_cache});
+  const CampaignScenario cs = campaign_scenario_argument(source, studies::KernelCache{!o.no_cache});
   if (cs.fnv1a != merged.report.at("scenario_fnv1a").get<std::string>()) {
     throw UsageError(fmt::format(
         "--scenario: '{}' is not the scenario file the shards ran (its bytes hash to {}, the "
@@ -375,11 +375,15 @@ int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shar
                                  nlohmann::json(laws).dump()));
   }
   StagedOutput output("out", o.out, montecarlo_output_owned);
-  output.write([&] {
-    write_montecarlo_output(cs.scenario, merged.report, merged.result, output.staging());
-  });
+  studies::CampaignReport report;
+  try {
+    report = studies::campaign_report_of_merge(merged.report, std::move(merged.result));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  output.write([&] { studies::write_campaign_output(cs.scenario, report, output.staging()); });
   output.commit();
-  print_montecarlo_summary(merged.report, o.json, output.target() / "montecarlo.json");
+  print_montecarlo_summary(report, o.json, output.target() / "montecarlo.json");
   return kDone;
 }
 

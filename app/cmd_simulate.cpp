@@ -1,15 +1,15 @@
 // ppfxt simulate SCENARIO.toml --out DIR [--json] [--threads N] (DESIGN.md section 4): runs every
-// [[run]] of the scenario (numeric/control/section4.hpp) and writes DIR/<run>.csv, DIR/summary.json
-// and the scenario's figures DIR/<figure>.png, with DIR/lyapunov_40.png (V of (38), dV/dt and the
-// right side of (40) of the runs of the proposed law; their CSVs carry the columns V, dVdt, rhs40:
-// numeric/control/section4.hpp). A bad scenario (unknown key, out-of-range value: the
-// message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
-// on stdout instead of the table. --montecarlo-run I [--seed S] simulates run I of the
-// scenario's campaign instead, by the campaign's step (--lanes, default auto as `montecarlo`), so
-// its numbers are the campaign record's bit for bit.
-// Before any simulation: --out is checked (app/output_dir.hpp: the folder is written as a whole
-// through a staging folder, so an error or a signal leaves the previous output whole), and a
-// scenario whose CSVs would exceed kMaxOutputBytes is refused with the estimate unless
+// [[run]] of the scenario (numeric/control/section4.hpp, by studies/simulation.hpp) and writes
+// DIR/<run>.csv, DIR/summary.json and the scenario's figures DIR/<figure>.png, with
+// DIR/lyapunov_40.png (V of (38), dV/dt and the right side of (40) of the runs of the proposed law;
+// their CSVs carry the columns V, dVdt, rhs40: numeric/control/section4.hpp). A bad scenario
+// (unknown key, out-of-range value: the message names file, line and key) is exit code 2 and writes
+// nothing. --json prints the summary on stdout instead of the table. --montecarlo-run I [--seed S]
+// simulates run I of the scenario's campaign instead, by the campaign's step (--lanes, default auto
+// as `montecarlo`), so its numbers are the campaign record's bit for bit. Before any simulation:
+// --out is checked (app/output_dir.hpp: the folder is written as a whole through a staging folder,
+// so an error or a signal leaves the previous output whole), and a scenario whose CSVs would exceed
+// kMaxOutputBytes is refused with the estimate unless
 // --allow-large-output is given. On a terminal, the simulated time of all runs is shown on stderr.
 // A run that stops before its horizon where its law has no finite value (not where e1 leaves
 // the funnel, which is a result) did not finish: the table shows "left ?" and a line saying
@@ -22,10 +22,10 @@
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <fmt/core.h>
@@ -37,9 +37,7 @@
 #include "numeric/control/montecarlo.hpp"
 #include "numeric/control/scenario.hpp"
 #include "numeric/control/section4.hpp"
-#include "numeric/report/gnuplot.hpp"
-#include "numeric/report/scenario_output.hpp"
-#include "studies/model_scenario.hpp"
+#include "studies/simulation.hpp"
 
 namespace ppfxt::app {
 
@@ -119,38 +117,36 @@ class SimulationProgress {
   std::thread thread_;  ///< last: started once the members above exist
 };
 
-/// A number of the summary for the table: "-" where summary.json has null for an absent value (a
-/// statistic after Ts of a run that ended before Ts, an entry time never reached), "inf" where
+/// A number of a run's metrics for the table: "-" where summary.json has null for an absent value
+/// (a statistic after Ts of a run that ended before Ts, an entry time never reached), "inf" where
 /// it has null for a value beyond double (the key is in the run's "non_finite").
-std::string table_number(const nlohmann::json& run, const char* key, const char* fmtstr) {
-  const nlohmann::json& v = run[key];
-  if (!v.is_null()) return fmt::format(fmt::runtime(fmtstr), v.get<double>());
-  const auto& nf = run["non_finite"];
-  return std::find(nf.begin(), nf.end(), key) != nf.end() ? std::string("inf") : std::string("-");
+std::string table_number(const std::optional<double>& v, const char* fmtstr) {
+  if (!v) return "-";
+  if (!std::isfinite(*v)) return "inf";
+  return fmt::format(fmt::runtime(fmtstr), *v);
 }
 
-/// The runs of the summary that stopped where their law had no finite value.
-std::size_t stopped_runs(const nlohmann::json& summary) {
+/// The runs that stopped where their law had no finite value.
+std::size_t stopped_runs(const numeric::ScenarioResult& res) {
   std::size_t n = 0;
-  for (const auto& r : summary["runs"]) n += r["stopped_non_finite"].get<bool>() ? 1 : 0;
+  for (const auto& r : res.runs) n += r.result.metrics.stopped_non_finite() ? 1 : 0;
   return n;
 }
 
 /// One line per run that stopped where its law had no finite value: where, and what its numbers
 /// then cover.
-void print_stopped_runs(const nlohmann::json& summary) {
-  const double horizon = summary["horizon"].get<double>();
-  for (const auto& r : summary["runs"]) {
-    if (!r["stopped_non_finite"].get<bool>()) continue;
-    const auto& f = r["law_failure"];
-    const auto num = [](const nlohmann::json& v) {
-      return v.is_null() ? std::string("not finite") : fmt::format("{:.6g}", v.get<double>());
+void print_stopped_runs(const numeric::Scenario& sc, const numeric::ScenarioResult& res) {
+  for (const auto& r : res.runs) {
+    const numeric::RunMetrics& m = r.result.metrics;
+    if (!m.stopped_non_finite()) continue;
+    const numeric::FunnelExit& f = *m.law_failure;
+    const auto num = [](double v) {
+      return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("not finite");
     };
     fmt::print(
         "{}: did not finish: stopped at t = {} s of {} s where the law has no finite value "
         "(x1 = {}, x2 = {}); its numbers cover [0, {}] s only (summary.json: law_failure)\n",
-        r["name"].get<std::string>(), num(f["t"]), horizon, num(f["x1"]), num(f["x2"]),
-        num(f["t"]));
+        r.spec->name, num(f.t), sc.sim.horizon, num(f.x1), num(f.x2), num(f.t));
   }
 }
 
@@ -159,29 +155,21 @@ int run_simulate(const SimulateOptions& o) {
   if (std::filesystem::is_directory(o.scenario, ec)) {
     throw UsageError("scenario: '" + o.scenario + "' is a folder, not a file (scenarios/*.toml)");
   }
-  numeric::Scenario sc;
-  try {
-    sc = studies::load_scenario_with_models(o.scenario, studies::KernelCache{!o.no_cache});
-    for (const auto& r : sc.runs) (void)numeric::make_law(r);  // validate every law first
-    numeric::check_law_start(sc);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  studies::SimulationInput in;
+  in.scenario = o.scenario;
+  in.cache = studies::KernelCache{!o.no_cache};
   if (!o.montecarlo_run.empty()) {
-    if (!sc.montecarlo) {
-      throw UsageError("--montecarlo-run: " + o.scenario + " has no [montecarlo] section");
-    }
-    const std::uint64_t index =
+    in.montecarlo_run =
         parse_count("montecarlo-run", o.montecarlo_run, 0,
                     std::numeric_limits<std::uint64_t>::max(), "index of a Monte Carlo run");
-    const std::uint64_t seed =
-        parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
-                    "seed of the Monte Carlo campaign");
-    try {
-      sc = numeric::montecarlo_scenario(sc, seed, index);
-    } catch (const numeric::DrawnRunError& e) {
-      throw UsageError(e.what());
-    }
+    in.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                          "seed of the Monte Carlo campaign");
+  }
+  numeric::Scenario sc;
+  try {
+    sc = studies::simulation_scenario(in);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
   const auto threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
@@ -205,7 +193,6 @@ int run_simulate(const SimulateOptions& o) {
   // The output location is checked before the simulation; everything is written into a staging
   // folder that replaces --out as a whole (app/output_dir.hpp).
   StagedOutput output("out", o.out, simulate_output_owned);
-  const std::filesystem::path& dir = output.staging();
 
   std::vector<std::atomic<double>> reached(sc.runs.size());
   numeric::ScenarioResult res;
@@ -214,63 +201,46 @@ int run_simulate(const SimulateOptions& o) {
     if (stderr_is_terminal()) progress = std::make_unique<SimulationProgress>(sc, reached);
     res = numeric::run_scenario(sc, threads, reached.data(), lanes);
   }
+  studies::SimulationOutput written;
   output.write([&] {
-    for (const auto& r : res.runs) {
-      numeric::write_run_csv(dir / (r.spec->name + ".csv"), r.result,
-                             r.lyapunov ? &*r.lyapunov : nullptr);
-    }
+    written = studies::write_simulation_output(
+        sc, res, output.staging(),
+        [&](const std::filesystem::path& f) { return output.final_path(f); });
   });
-  std::vector<std::filesystem::path> figures;
-  if (numeric::gnuplot_available()) {
-    output.write([&] {
-      figures = numeric::draw_scenario_figures(sc, res, dir);
-      if (const auto f = numeric::draw_lyapunov_figure(sc, res, dir)) figures.push_back(*f);
-    });
-  } else {
+  if (!written.figures_drawn) {
     fmt::print(stderr, "ppfxt simulate: gnuplot not available, figures skipped\n");
   }
-  nlohmann::json summary = numeric::scenario_summary_json(sc, res);
-  nlohmann::json files = nlohmann::json::array();
-  for (const auto& f : figures) files.push_back(output.final_path(f).string());
-  summary["figures"] = files;
-  output.write([&] {
-    std::ofstream out(dir / "summary.json");
-    out << dump_json(summary) << "\n";
-    out.close();
-    if (!out) throw std::runtime_error("cannot write summary.json (disk full?)");
-  });
   output.commit();
+  const std::size_t stopped = stopped_runs(res);
   if (o.json) {
-    print_json(summary);
-    if (stopped_runs(summary) == 0) return kDone;
+    print_json(studies::simulation_summary_json(sc, res, written));
+    if (stopped == 0) return kDone;
     fmt::print(stderr,
                "ppfxt simulate: {} run(s) stopped where the law had no finite value "
                "(\"stopped_non_finite\", \"law_failure\"): exit code 4\n",
-               stopped_runs(summary));
+               stopped);
     return kIncomplete;
   }
   fmt::print("{}: {}\n", printable(sc.name), printable(sc.description));
   fmt::print("{:<14} {:>6} {:>9} {:>12} {:>11} {:>13} {:>10} {:>10} {:>7}\n", "run", "left",
              "t_left", "max|e1|>=Ts", "overshoot", "int u1^2", "peak|u1|", "t_enter", "wall");
-  for (const auto& r : summary["runs"]) {
-    const auto& ex = r["funnel_exit"];
+  for (const auto& r : res.runs) {
+    const numeric::RunMetrics& m = r.result.metrics;
     // A run that stopped where its law had no finite value did not show whether e1 stays in.
-    const char* left =
-        r["funnel_left"].get<bool>() ? "yes" : (r["stopped_non_finite"].get<bool>() ? "?" : "no");
-    fmt::print("{:<14} {:>6} {:>9} {:>12} {:>11} {:>13} {:>10} {:>10} {:>6.2f}s\n",
-               r["name"].get<std::string>(), left,
-               ex.is_null() ? std::string("-") : fmt::format("{:.4f}", ex["t"].get<double>()),
-               table_number(r, "max_abs_e1_after_Ts", "{:.4e}"),
-               table_number(r, "overshoot", "{:.4e}"), table_number(r, "integral_u1_sq", "{:.6g}"),
-               table_number(r, "peak_abs_u1", "{:.5g}"),
-               table_number(r, "t_enter_residual", "{:.4f}"), r["seconds"].get<double>());
+    const char* left = m.funnel_exit ? "yes" : (m.stopped_non_finite() ? "?" : "no");
+    const auto after_Ts = [&](double v) { return m.after_Ts ? std::optional(v) : std::nullopt; };
+    fmt::print("{:<14} {:>6} {:>9} {:>12} {:>11} {:>13} {:>10} {:>10} {:>6.2f}s\n", r.spec->name,
+               left, m.funnel_exit ? fmt::format("{:.4f}", m.funnel_exit->t) : std::string("-"),
+               table_number(after_Ts(m.max_abs_e1_after_Ts), "{:.4e}"),
+               table_number(m.overshoot, "{:.4e}"), table_number(m.integral_u1_sq, "{:.6g}"),
+               table_number(m.peak_abs_u1, "{:.5g}"), table_number(m.t_enter_residual, "{:.4f}"),
+               r.seconds);
   }
-  print_stopped_runs(summary);
+  print_stopped_runs(sc, res);
   fmt::print("summary: {}\n", (output.target() / "summary.json").string());
-  for (const auto& f : figures) fmt::print("figure: {}\n", output.final_path(f).string());
+  for (const auto& f : written.figures) fmt::print("figure: {}\n", f.string());
   fmt::print("wall time: {:.2f} s\n", res.seconds);
-  return stopped_runs(summary) == 0 ? kDone : kIncomplete;
-  return kDone;
+  return stopped == 0 ? kDone : kIncomplete;
 }
 
 }  // namespace

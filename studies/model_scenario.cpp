@@ -29,22 +29,6 @@ struct LoadedModel {
   std::set<std::vector<double>> checked;  ///< the params[] whose axioms held already
 };
 
-/// "AXIOM VERDICT: EVIDENCE" of the first axiom of `ppfxt model check` that neither holds nor is
-/// certified at the values p, or "" when every one does.
-std::string failed_axiom(const numeric::AxiomModel& axioms, const std::vector<double>& p) {
-  numeric::AxiomModel a = axioms;
-  for (std::size_t i = 0; i < p.size(); ++i) a.values[i] = Ball(p[i]);
-  numeric::RunContext ctx;
-  for (const auto& spec : numeric::model_axiom_specs(a)) {
-    const numeric::ClaimRecord r = numeric::Registry::run_one(spec, ctx);
-    const numeric::Verdict v = r.verdict();
-    if (v != numeric::Verdict::holds && v != numeric::Verdict::certified) {
-      return fmt::format("{} {}: {}", spec.id, numeric::verdict_name(v), r.result.evidence);
-    }
-  }
-  return "";
-}
-
 std::shared_ptr<const numeric::ModelKernel> compile_kernel(const symbolic::Model& m,
                                                            const KernelCache& cache) {
   symbolic::RuntimeOptions ro;
@@ -101,7 +85,7 @@ std::vector<double> run_params(const symbolic::Model& m, const numeric::RunSpec&
   return p;
 }
 
-void bind_run(numeric::Scenario& sc, numeric::RunSpec& run, LoadedModel& lm) {
+void bind_run(numeric::Scenario& sc, numeric::RunSpec& run, LoadedModel& lm, ModelAxioms& out) {
   auto fail = [&](const std::string& what) {
     throw std::invalid_argument(fmt::format("{}:{}: run {}: law.model {}: {}", sc.source,
                                             run.model_line, run.name, run.model_file, what));
@@ -131,14 +115,6 @@ void bind_run(numeric::Scenario& sc, numeric::RunSpec& run, LoadedModel& lm) {
     if (const std::string why = failed_axiom(*lm.axioms, p); !why.empty()) fail(why);
     lm.checked.insert(p);
   }
-  // The same at another e1(0), for a campaign that draws it.
-  law->check_axioms = [axioms = lm.axioms, params = law->params, initial = m.initial](double e) {
-    std::vector<double> q = params;
-    q[initial] = e;
-    if (const std::string why = failed_axiom(*axioms, q); !why.empty()) {
-      throw std::invalid_argument(why);
-    }
-  };
   const double Ts = p[m.settling];
   if (lm.kernel->funnel(p.data(), Ts, Ks) != 0) fail("K_l(Ts), K_u(Ts) have no finite value");
   run.funnel.params.Ts = Ts;
@@ -146,11 +122,27 @@ void bind_run(numeric::Scenario& sc, numeric::RunSpec& run, LoadedModel& lm) {
   run.funnel.params.einf_u = Ks[1];
   run.funnel.model = law;
   run.proposed.model_law = law;
+  out.emplace(law.get(), lm.axioms);
 }
 
 }  // namespace
 
-void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache) {
+std::string failed_axiom(const numeric::AxiomModel& axioms, const std::vector<double>& p) {
+  numeric::AxiomModel a = axioms;
+  for (std::size_t i = 0; i < p.size(); ++i) a.values[i] = Ball(p[i]);
+  numeric::RunContext ctx;
+  for (const auto& spec : numeric::model_axiom_specs(a)) {
+    const numeric::ClaimRecord r = numeric::Registry::run_one(spec, ctx);
+    const numeric::Verdict v = r.verdict();
+    if (v != numeric::Verdict::holds && v != numeric::Verdict::certified) {
+      return fmt::format("{} {}: {}", spec.id, numeric::verdict_name(v), r.result.evidence);
+    }
+  }
+  return "";
+}
+
+ModelAxioms bind_model_laws(numeric::Scenario& sc, const KernelCache& cache) {
+  ModelAxioms axioms;
   std::map<std::string, LoadedModel> loaded;
   for (numeric::RunSpec& run : sc.runs) {
     if (run.model_file.empty()) continue;
@@ -167,14 +159,24 @@ void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache) {
       }
       it = loaded.emplace(run.model_file, std::move(lm)).first;
     }
-    bind_run(sc, run, it->second);
+    bind_run(sc, run, it->second, axioms);
   }
+  return axioms;
 }
 
-numeric::Scenario load_scenario_with_models(const std::string& path, const KernelCache& cache) {
-  numeric::Scenario sc = numeric::load_scenario(path);
-  bind_model_laws(sc, cache);
-  return sc;
+ModelScenario parse_scenario_with_models(std::string_view text, const std::string& source,
+                                         const KernelCache& cache) {
+  ModelScenario out;
+  out.scenario = numeric::parse_scenario(text, source);
+  out.axioms = bind_model_laws(out.scenario, cache);
+  return out;
+}
+
+ModelScenario load_scenario_with_models(const std::string& path, const KernelCache& cache) {
+  ModelScenario out;
+  out.scenario = numeric::load_scenario(path);
+  out.axioms = bind_model_laws(out.scenario, cache);
+  return out;
 }
 
 }  // namespace ppfxt::studies

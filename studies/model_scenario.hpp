@@ -5,17 +5,22 @@
 // it (symbolic/model_runtime.hpp). Per run: its params[] (the rule of scenario.hpp), then
 // e1(0) inside the model's funnel at t = 0 (the compiled K_l(0), K_u(0)) and every axiom of
 // `ppfxt model check` (numeric/claims/model_axioms.hpp) at the run's values; then
-// proposed.model_law and funnel.model are set (with ModelLaw::check_axioms, the same check at
-// another e1(0), for a campaign's drawn starts), and funnel.params.Ts, einf_l = -K_l(Ts),
-// einf_u = K_u(Ts) (the metrics' Ts and residual band) are the model's.
+// proposed.model_law and funnel.model are set, and funnel.params.Ts, einf_l = -K_l(Ts),
+// einf_u = K_u(Ts) (the metrics' Ts and residual band) are the model's. The axioms of each bound
+// law are returned (ModelAxioms), so that a campaign checks them at its drawn e1(0) before it
+// runs (studies/drawn_axioms.hpp).
 // Throws std::invalid_argument (exit 2) with "SCENARIO:LINE: law.model: ..." when the model file
 // is malformed, a parameter has no single value, an axiom fails or is undecided (its id and
 // evidence named), or no C compiler or cache folder is available; without ppfxt::symbolic, for
 // every scenario with law.model.
 #pragma once
 
+#include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "numeric/control/model_law.hpp"
 #include "numeric/control/scenario.hpp"
 
 #include "numeric/claims/model_axioms.hpp"
@@ -29,10 +34,28 @@ struct KernelCache {
   bool use = true;
 };
 
-/// Binds every run of `sc` that has a model_file (see above).
-void bind_model_laws(numeric::Scenario& sc, const KernelCache& cache = {});
+/// The axioms of `ppfxt model check` of each bound model law, by the law (the ModelLaw a run's
+/// funnel.model points to; copies of the scenario share it).
+using ModelAxioms = std::map<const numeric::ModelLaw*, std::shared_ptr<const numeric::AxiomModel>>;
+
+/// A scenario with its model laws bound.
+struct ModelScenario {
+  numeric::Scenario scenario;
+  ModelAxioms axioms;
+};
+
+/// Binds every run of `sc` that has a model_file (see above); returns the laws' axioms.
+ModelAxioms bind_model_laws(numeric::Scenario& sc, const KernelCache& cache = {});
+
+/// numeric::parse_scenario of `text` (the bytes of the file `source`), then bind_model_laws.
+ModelScenario parse_scenario_with_models(std::string_view text, const std::string& source,
+                                         const KernelCache& cache = {});
 
 /// numeric::load_scenario, then bind_model_laws.
-numeric::Scenario load_scenario_with_models(const std::string& path, const KernelCache& cache = {});
+ModelScenario load_scenario_with_models(const std::string& path, const KernelCache& cache = {});
+
+/// "AXIOM VERDICT: EVIDENCE" of the first axiom of `ppfxt model check` that neither holds nor is
+/// certified at the values `p` (params[] of the model), or "" when every one does. Thread-safe.
+std::string failed_axiom(const numeric::AxiomModel& axioms, const std::vector<double>& p);
 
 }  // namespace ppfxt::studies

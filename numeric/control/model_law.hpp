@@ -17,7 +17,6 @@
 #pragma once
 
 #include <cstddef>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,12 +51,6 @@ struct ModelLaw {
     p[initial] = e0;
     return p;
   }
-  /// Every axiom of `ppfxt model check` at with_e0(e0): returns where each holds or is
-  /// certified, throws std::invalid_argument naming the axiom, its verdict and its evidence
-  /// otherwise. Set by the app that bound the kernel (studies/model_scenario.hpp), which checked it
-  /// at the scenario's own e1(0); a campaign that draws e1(0) calls it for each drawn value.
-  /// Thread-safe. Empty: nothing can check (then a campaign refuses to draw e1(0)).
-  std::function<void(double e0)> check_axioms;
 };
 
 }  // namespace ppfxt::numeric

@@ -42,72 +42,6 @@ struct Job {
   std::size_t law;
 };
 
-/// A model law's axioms (ModelLaw::check_axioms) at run `index`'s drawn e1(0) = e0;
-/// DrawnRunError naming the run, its e1(0), the model and the axiom where one fails, or where
-/// the model cannot be checked.
-void check_model_axioms_at(const RunSpec& law, const ModelLaw& m, double e0, std::uint64_t seed,
-                           std::uint64_t index) {
-  if (!m.check_axioms) {
-    throw DrawnRunError(fmt::format(
-        "montecarlo run {}: run {}: its model's axioms cannot be checked at the drawn e1(0): "
-        "leave montecarlo.x1 out",
-        index, law.name));
-  }
-  try {
-    m.check_axioms(e0);
-  } catch (const std::invalid_argument& e) {
-    throw DrawnRunError(fmt::format(
-        "montecarlo run {} (seed {}) draws e1(0) = x1(0) - x1d(0) = {:.17g}, where the model {} of "
-        "run {} breaks an axiom: {} (narrow montecarlo.x1 to where the model's funnel holds)",
-        index, seed, e0, m.kernel->name, law.name, e.what()));
-  }
-}
-
-/// check_model_axioms_at for one drawn run of `law`, where its e1(0) is not the scenario's own
-/// (the binding checked that one).
-void check_model_axioms_of_draw(const RunSpec& law, const RunSpec& drawn, std::uint64_t seed,
-                                std::uint64_t index) {
-  const ModelLaw* m = drawn.funnel.model.get();
-  if (m && drawn.funnel.params.e0 != law.funnel.params.e0) {
-    check_model_axioms_at(law, *m, drawn.funnel.params.e0, seed, index);
-  }
-}
-
-/// check_model_axioms_at for every owned run of the campaign, each distinct e1(0) once (in
-/// parallel), before any run is simulated; the DrawnRunError of the lowest failing run index.
-void check_model_axioms_of_draws(const Scenario& sc, const std::vector<const RunSpec*>& laws,
-                                 const std::vector<Job>& jobs, const MonteCarloOptions& o) {
-  for (const RunSpec* law : laws) {
-    const ModelLaw* model = law->funnel.model.get();
-    if (!model) continue;
-    std::map<double, std::uint64_t> first_run;  // e1(0) -> the first run drawing it
-    for (const Job& j : jobs) {
-      if (laws[j.law] != law) continue;
-      first_run.emplace(run_spec_for(sc, *law, draw_run(sc, o.seed, j.index)).funnel.params.e0,
-                        j.index);
-    }
-    first_run.erase(law->funnel.params.e0);  // checked by the binding
-    const std::vector<std::pair<double, std::uint64_t>> values(first_run.begin(), first_run.end());
-    std::vector<std::optional<DrawnRunError>> failure(values.size());
-    run_tasks(worker_count(o.threads, values.size()), values.size(), [&](std::uint64_t k) {
-      try {
-        check_model_axioms_at(*law, *model, values[k].first, o.seed, values[k].second);
-      } catch (const DrawnRunError& e) {
-        failure[k] = e;
-      }
-    });
-    const DrawnRunError* first = nullptr;  // of the lowest run index
-    std::uint64_t first_index = 0;
-    for (std::size_t k = 0; k < values.size(); ++k) {
-      if (failure[k] && (!first || values[k].second < first_index)) {
-        first = &*failure[k];
-        first_index = values[k].second;
-      }
-    }
-    if (first) throw *first;
-  }
-}
-
 /// The law of `law` at the drawn start of run `index` (its x1(0), x2(0); the scenario's own start
 /// is checked by check_law_start): DrawnRunError naming the run, the draw and the range to
 /// narrow where the law fails at t = 0.
@@ -245,7 +179,6 @@ Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64
   out.runs.clear();
   for (const RunSpec* l : campaign_laws(sc)) {
     out.runs.push_back(run_spec_for(sc, *l, d));
-    check_model_axioms_of_draw(*l, out.runs.back(), seed, index);
     check_start_of_draw(sc, *l, d, seed);
   }
   out.figures.clear();
@@ -263,7 +196,6 @@ RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
                      std::uint64_t index, LaneIsa lanes) {
   const MonteCarloDraw d = draw_run(sc, seed, index);
   const RunSpec spec = run_spec_for(sc, law, d);
-  check_model_axioms_of_draw(law, spec, seed, index);
   SimOptions o = sc.sim;
   o.noise = d.noise;
   return simulate_in_lane(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, o, lanes);
@@ -280,7 +212,6 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     if (!o.shard.owns(i)) continue;
     for (std::size_t l = 0; l < laws.size(); ++l) jobs.push_back({i, l});
   }
-  check_model_axioms_of_draws(sc, laws, jobs, o);
   if (sc.montecarlo->x1 || sc.montecarlo->x2) {  // else every run starts as the scenario does
     for (const Job& j : jobs)
       check_start_of_draw(sc, *laws[j.law], draw_run(sc, o.seed, j.index), o.seed);

@@ -97,21 +97,23 @@ struct MonteCarloResult {
   std::vector<Envelope> envelopes;        ///< one per law
 };
 
-/// A drawn run whose e1(0) is where a model law's axiom fails (or cannot be checked): bad input,
-/// named by run index, seed, e1(0), model and axiom with its evidence.
+/// A drawn run where a law cannot run: its start fails at t = 0 (law_start_failure), or its e1(0)
+/// is where a model law's axiom fails (studies/drawn_axioms.hpp): bad input, named by run index,
+/// seed and the draw.
 struct DrawnRunError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// Runs the campaign's owned runs (every law each). A model law's axioms
-/// (ModelLaw::check_axioms) are checked at every distinct drawn e1(0) first, and every law's
-/// start at every drawn x1(0), x2(0) (law_start_failure), before any run: DrawnRunError for the
-/// lowest run index where one fails.
+/// Runs the campaign's owned runs (every law each). Every law's start is checked at every drawn
+/// x1(0), x2(0) (law_start_failure) before any run: DrawnRunError for the lowest run index where
+/// one fails. A model law's axioms at the drawn e1(0) are the caller's to check before
+/// (studies/drawn_axioms.hpp: the axioms live above this floor).
 MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o);
 
 /// The scenario of run `index` of the campaign: the drawn plant, initial state and noise, the
 /// campaign's laws with their funnels rebuilt, and the figures whose runs are all among them
-/// (`ppfxt simulate SCENARIO --montecarlo-run I`); DrawnRunError as run_montecarlo.
+/// (`ppfxt simulate SCENARIO --montecarlo-run I`); DrawnRunError as run_montecarlo (model axioms
+/// likewise the caller's).
 Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64_t index);
 
 /// Re-simulates run `index` of law `law` with its samples (for the CSV of the worst run), by the
