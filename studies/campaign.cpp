@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <iterator>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -146,8 +146,11 @@ void write_runs_csv(const std::filesystem::path& path, const numeric::MonteCarlo
 CampaignScenario load_campaign_scenario(const std::string& path, const KernelCache& cache) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument("cannot read scenario file " + path);
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw std::invalid_argument("cannot read scenario file " + path);
+  // As numeric::load_scenario reads: what cannot be read (a folder) parses as an empty scenario,
+  // refused naming its first missing key.
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string bytes = text.str();
   CampaignScenario out;
   ModelScenario ms = parse_scenario_with_models(bytes, path, cache);
   out.scenario = std::move(ms.scenario);
