@@ -75,5 +75,10 @@ TEST(Campaign, AScenarioWithoutACampaignIsBadInputNamingTheSection) {
   }
 }
 
+TEST(Campaign, AFolderGivenAsTheScenarioIsBadInput) {
+  test::TempDir dir;
+  EXPECT_THROW((void)load_campaign_scenario(dir.path.string()), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ppfxt::studies
