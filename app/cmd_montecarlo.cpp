@@ -198,13 +198,13 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
           "--shard out");
     }
     mo.shard = dist->shard;
+    // More processes than runs: the runs are split into --runs shards, one run each, and the
+    // processes beyond them hold none (a shard with no run has no summary to report or merge).
+    if (mo.shard.count > mo.runs) mo.shard.count = mo.runs;
   }
-  // Every shard runs at least one run (an empty shard has no summary to report or merge).
-  if (mo.shard.count > mo.runs && dist) {
-    throw UsageError(fmt::format(
-        "--runs: {} runs on {} processes: a process would have no run (run at most {} processes, "
-        "or more runs)",
-        mo.runs, mo.shard.count, mo.runs));
+  if (dist && mo.shard.index >= mo.runs) {
+    (void)dist->gather(std::string());  // collective: the writer skips an empty part
+    return kDone;
   }
   if (mo.shard.index >= mo.runs) {
     throw UsageError(fmt::format(
@@ -244,6 +244,7 @@ int run_montecarlo_command(const MonteCarloCliOptions& o) {
     if (!dist->writes) return kDone;
     std::vector<ShardReport> shards;
     for (std::size_t r = 0; r < parts.size(); ++r) {
+      if (parts[r].empty()) continue;  // a process beyond the runs
       shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
     }
     MergedMonteCarlo merged = merge_montecarlo_reports(shards);

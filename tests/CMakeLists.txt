@@ -47,6 +47,11 @@ if(TARGET ppfxt-mpi)
                    $<TARGET_FILE:ppfxt> $<TARGET_FILE:ppfxt-mpi> ${MPIEXEC_EXECUTABLE}
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(ppfxt_mpi_equals_single_run PROPERTIES LABELS mpi TIMEOUT 600)
+  add_test(NAME ppfxt_mpi_shard_montecarlo_bytes
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/mpi_shard_montecarlo_bytes.sh
+                   $<TARGET_FILE:ppfxt> $<TARGET_FILE:ppfxt-mpi> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ppfxt_mpi_shard_montecarlo_bytes PROPERTIES LABELS mpi TIMEOUT 300)
 endif()
 # libFuzzer targets (fuzz/, clang only): the asan preset turns them on.
 option(PPFXT_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ppfxt-mpi with 2 ranks gives the single run's report (timings aside), for verify on sampled
-# and whole claims and for montecarlo on a short Sim II campaign.
+# and whole claims (montecarlo: mpi_shard_montecarlo_bytes.sh).
 # Usage: mpi_equals_single_run.sh PPFXT PPFXT_MPI MPIEXEC SOURCE_DIR
 set -euo pipefail
 ppfxt=$1 ppfxt_mpi=$2 mpiexec=$3 src=$4
@@ -30,11 +30,4 @@ diff <(untimed single/verification.json) <(untimed mpi/verification.json)
 diff <(untimed_md single/verification.md) <(untimed_md mpi/verification.md)
 diff <(cd single && find . -type f | sort) <(cd mpi && find . -type f | sort)
 
-sed 's/horizon = 20.0/horizon = 1.5/' "$src/scenarios/sim2.toml" > mc.toml
-"$ppfxt" montecarlo mc.toml --runs 5 --seed 3 --out mc_single >/dev/null
-"${mpirun[@]}" "$ppfxt_mpi" montecarlo mc.toml --runs 5 --seed 3 --out mc_mpi >/dev/null
-for f in $(cd mc_single && ls); do
-  cmp "mc_single/$f" "mc_mpi/$f"
-done
-diff <(ls mc_single) <(ls mc_mpi)
-echo "ppfxt-mpi -np 2 equals the single run (verify --only '$claims', montecarlo 5 runs)"
+echo "ppfxt-mpi -np 2 equals the single run (verify --only '$claims')"
