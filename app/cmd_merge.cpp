@@ -41,8 +41,8 @@ namespace fs = std::filesystem;
 
 /// The keys montecarlo.json carries besides the campaign (app/montecarlo_output.hpp) that all
 /// shards of one campaign share; the merged report has them as they are.
-constexpr const char* kMonteCarloCommonKeys[] = {
-    "tool", "version", "scenario", "source", "scenario_fnv1a", "seed", "runs", "laws", "lanes"};
+constexpr const char* kMonteCarloCommonKeys[] = {"tool",           "version", "scenario", "source",
+                                                 "scenario_fnv1a", "seed",    "runs",     "laws"};
 
 std::string show(const nlohmann::json& j) {
   return j.is_string() ? j.get<std::string>() : j.dump();

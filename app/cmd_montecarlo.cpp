@@ -291,9 +291,6 @@ nlohmann::json montecarlo_report(const CampaignScenario& cs, const numeric::Mont
   j["seed"] = mo.seed;
   j["runs"] = mo.runs;
   j["shard"] = fmt::format("{}/{}", mo.shard.index, mo.shard.count);
-  // The arithmetic of the runs (the lane step's instruction set, or off): shards merge only
-  // with the same one, as a run's last digits depend on it.
-  j["lanes"] = std::string(numeric::lane_isa_name(numeric::resolve_lane_isa(mo.lanes)));
   numeric::seal_report(j);  // the merge refuses a shard whose records or header were edited
   return j;
 }
@@ -304,7 +301,6 @@ void write_montecarlo_output(const numeric::Scenario& sc, const nlohmann::json& 
   const auto laws = numeric::campaign_laws(sc);
   const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
   // The worst runs' CSVs by the step the campaign's records came from.
-  const numeric::LaneIsa lanes = numeric::parse_lane_isa(j.at("lanes").get<std::string>(), "lanes");
   write_runs_csv(dir / "runs.csv", res);
   // One worst run per law, simulated side by side (each file is written by its own task).
   std::vector<std::pair<const numeric::RunSpec*, std::uint64_t>> worst;
@@ -316,7 +312,7 @@ void write_montecarlo_output(const numeric::Scenario& sc, const nlohmann::json& 
   numeric::run_tasks(numeric::worker_count(0, worst.size()), worst.size(), [&](std::uint64_t k) {
     const auto& [law, index] = worst[k];
     numeric::write_run_csv(dir / ("worst_" + law->name + ".csv"),
-                           numeric::resimulate(sc, *law, seed, index, lanes));
+                           numeric::resimulate(sc, *law, seed, index, numeric::LaneIsa::automatic));
   });
   if (numeric::gnuplot_available()) draw_figures(sc, res, dir);
   std::ofstream out(dir / "montecarlo.json");

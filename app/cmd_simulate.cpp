@@ -5,8 +5,8 @@
 // numeric/control/section4.hpp). A bad scenario (unknown key, out-of-range value: the
 // message names file, line and key) is exit code 2 and writes nothing. --json prints the summary
 // on stdout instead of the table. --montecarlo-run I [--seed S] simulates run I of the
-// scenario's campaign instead, by the campaign's step (--lanes, default auto as `montecarlo`), so
-// its numbers are the campaign record's bit for bit.
+// scenario's campaign instead, by the campaign's step (its numbers are the campaign record's bit
+// for bit, at any --lanes); --lanes ISA without it runs the scenario's own runs by that step.
 // Before any simulation: --out is checked (app/output_dir.hpp: the folder is written as a whole
 // through a staging folder, so an error or a signal leaves the previous output whole), and a
 // scenario whose CSVs would exceed kMaxOutputBytes is refused with the estimate unless
@@ -64,7 +64,7 @@ struct SimulateOptions {
   std::string threads = "0";
   std::string montecarlo_run;  ///< empty: the scenario itself; else run I of its campaign
   std::string seed = std::to_string(numeric::MonteCarloOptions{}.seed);
-  std::string lanes;  ///< empty: off, with --montecarlo-run auto (the campaign's default)
+  std::string lanes;  ///< empty: simulate(), with --montecarlo-run the campaign's step (auto)
   bool json = false;
   bool allow_large_output = false;
   bool no_cache = false;
@@ -184,11 +184,12 @@ int run_simulate(const SimulateOptions& o) {
   }
   const auto threads = static_cast<unsigned>(
       parse_count("threads", o.threads, 0, kMaxThreads, "worker threads, 0 = all cores"));
-  numeric::LaneIsa lanes = numeric::LaneIsa::off;
+  std::optional<numeric::LaneIsa> lanes;
   try {
-    const std::string text =
-        o.lanes.empty() ? (o.montecarlo_run.empty() ? "off" : "auto") : o.lanes;
-    lanes = numeric::resolve_lane_isa(numeric::parse_lane_isa(text, "--lanes"));
+    if (!o.lanes.empty() || !o.montecarlo_run.empty()) {
+      const std::string text = o.lanes.empty() ? "auto" : o.lanes;
+      lanes = numeric::resolve_lane_isa(numeric::parse_lane_isa(text, "--lanes"));
+    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -290,8 +291,9 @@ Command add_simulate_command(CLI::App& root) {
   app->add_option("--seed", options->seed, "seed of the Monte Carlo campaign (--montecarlo-run)")
       ->capture_default_str();
   app->add_option("--lanes", options->lanes,
-                  "the campaigns' lane step: auto, avx512, avx2 or off (default off; with "
-                  "--montecarlo-run auto, as montecarlo, so the run is the campaign's bit for bit)")
+                  "simulate by the campaigns' step: auto, avx512, avx2 or off (1 lane), the same "
+                  "numbers at every width (default: the scalar simulation; with --montecarlo-run "
+                  "auto, so the run is the campaign's bit for bit)")
       ->type_name("ISA");
   app->add_flag("--json", options->json, "print the summary JSON on stdout");
   app->add_flag("--no-cache", options->no_cache,

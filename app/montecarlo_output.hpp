@@ -2,9 +2,9 @@
 // the merge of shard folders (`ppfxt merge`, app/merge.hpp) and the ranks of `ppfxt-mpi` write it
 // by the same code: montecarlo.json is
 //   {"tool", "version", "scenario", "source", "scenario_fnv1a", "seed", "runs", "shard",
-//    "lanes", "laws", "summary", "records", "envelopes", "digest"}
-// (numeric/control/montecarlo.hpp to_json plus the run parameters; "lanes" is the instruction set
-// of the lane step the runs used, numeric/control/lane_simulation.hpp, or "off"). "scenario_fnv1a"
+//    "laws", "summary", "records", "envelopes", "digest"}
+// (numeric/control/montecarlo.hpp to_json plus the run parameters; not the lane width, which
+// changes no digit: numeric/control/lane_simulation.hpp). "scenario_fnv1a"
 // is the FNV-1a hash of the scenario file's bytes (numeric/engine/sampler.hpp stream_key): shards
 // of different scenario files are refused by the merge even when their names agree. "digest"
 // is the report's own (numeric/report/report_digest.hpp): the merge refuses a shard whose

@@ -1,14 +1,13 @@
 // Google Benchmark of Monte Carlo campaign throughput (numeric/control/montecarlo.hpp), Sim II
 // with its [montecarlo] section, the three laws of its runs list, on one thread (runs per second
 // per core; a run = every law once):
-//   - BM_MonteCarloCampaignOneThread/lanes:0: run_montecarlo with the scalar step (lanes off:
-//     simulate_metrics, no stored samples, e1 streamed into the envelopes), one run at a time;
-//   - BM_MonteCarloCampaignOneThread/lanes:1: the same campaign with the lane step
-//     (numeric/control/lane_simulation.hpp: the runs of one law stepped together in SIMD lanes,
-//     the widest instruction set the processor has), the campaign's default;
-//   - BM_MonteCarloOneRunAtATimeFullSimulation: the same runs one at a time through simulate()
-//     with every stored sample and the envelope built from them afterwards (the path the campaign
-//     took before simulate_metrics).
+//   - BM_MonteCarloCampaignOneThread/lanes:0: run_montecarlo with the campaign's step in one lane
+//     (--lanes off: no SIMD, no stored samples, e1 streamed into the envelopes), one run at a time;
+//   - BM_MonteCarloCampaignOneThread/lanes:1: the same campaign with the runs of one law stepped
+//     together in SIMD lanes (numeric/control/lane_simulation.hpp, the widest instruction set the
+//     processor has), the campaign's default; the records are the same bits as lanes:0's;
+//   - BM_MonteCarloOneRunAtATimeFullSimulation: the same runs one at a time through the scalar
+//     simulate() (libm) with every stored sample and the envelope built from them afterwards.
 // The horizon is cut to 2 s (a tenth of the scenario's 20 s: past Ts = 1.2 s and the no-PF law's
 // funnel exit) so that one iteration stays near a second; the cost per run is linear in the
 // horizon (fixed step h = 1e-4 s).
@@ -69,7 +68,11 @@ void BM_MonteCarloOneRunAtATimeFullSimulation(benchmark::State& state) {
     std::vector<Envelope> env(laws.size(), Envelope{dt_out, {}, {}});
     for (std::uint64_t i = 0; i < kRuns; ++i) {
       for (std::size_t l = 0; l < laws.size(); ++l) {
-        const RunResult r = resimulate(sc, *laws[l], MonteCarloOptions{}.seed, i);
+        const MonteCarloDraw d = draw_run(sc, MonteCarloOptions{}.seed, i);
+        const RunSpec spec = run_spec_for(sc, *laws[l], d);
+        SimOptions so = sc.sim;
+        so.noise = d.noise;
+        const RunResult r = simulate(make_law(spec), d.plant, spec.funnel, d.x1_0, d.x2_0, so);
         env[l].add(r);
         benchmark::DoNotOptimize(r.metrics.integral_u1_sq);
       }

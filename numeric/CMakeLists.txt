@@ -26,10 +26,16 @@ target_link_libraries(ppfxt_control
                              $<INSTALL_INTERFACE:ppfxt::kernels> Boost::headers
                       PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
 set_target_properties(ppfxt_control PROPERTIES EXPORT_NAME control)
-# The campaigns' lane step (control/lane_step.hpp), one object per instruction set, entered only
-# on a processor that has it (control/lane_simulation.cpp). -ffp-contract=off: no fused
-# multiply-add the scalar step does not do.
-foreach(isa IN ITEMS avx2 avx512)
+# The campaigns' step (control/lane_step.hpp), one object per width: 8 and 4 lanes entered only
+# on a processor with AVX-512F or AVX2 (control/lane_simulation.cpp), 1 lane for the build's own
+# target. -ffp-contract=off: every product and sum rounds on its own, so the three give the same
+# bits. The elementary functions are SLEEF's deterministic ones (libsleef-dev, scripts/setup.sh).
+find_library(PPFXT_SLEEF_LIBRARY sleef)
+if(NOT PPFXT_SLEEF_LIBRARY)
+  message(FATAL_ERROR "libsleef not found: the campaigns' step needs SLEEF's deterministic "
+                      "functions (Debian/Ubuntu: apt-get install libsleef-dev; scripts/setup.sh)")
+endif()
+foreach(isa IN ITEMS avx2 avx512 one)
   add_library(ppfxt_lane_step_${isa} OBJECT control/lane_step_isa.cpp)
   ppfxt_set_warnings(ppfxt_lane_step_${isa})
   target_link_libraries(ppfxt_lane_step_${isa} PRIVATE ppfxt::lemmas ppfxt::generated
@@ -41,8 +47,13 @@ target_compile_definitions(ppfxt_lane_step_avx2 PRIVATE PPFXT_LANE_WIDTH=4)
 target_compile_options(ppfxt_lane_step_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off)
 target_compile_definitions(ppfxt_lane_step_avx512 PRIVATE PPFXT_LANE_WIDTH=8)
 target_compile_options(ppfxt_lane_step_avx512 PRIVATE -mavx512f -mavx2 -mfma -ffp-contract=off)
+target_compile_definitions(ppfxt_lane_step_one PRIVATE PPFXT_LANE_WIDTH=1)
+target_compile_options(ppfxt_lane_step_one PRIVATE -ffp-contract=off)
 target_sources(ppfxt_control PRIVATE $<TARGET_OBJECTS:ppfxt_lane_step_avx2>
-                                     $<TARGET_OBJECTS:ppfxt_lane_step_avx512>)
+                                     $<TARGET_OBJECTS:ppfxt_lane_step_avx512>
+                                     $<TARGET_OBJECTS:ppfxt_lane_step_one>)
+target_link_libraries(ppfxt_control PUBLIC $<BUILD_INTERFACE:${PPFXT_SLEEF_LIBRARY}>
+                                           $<INSTALL_INTERFACE:sleef>)
 install(TARGETS ppfxt_control EXPORT ppfxtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         FILE_SET HEADERS DESTINATION ${PPFXT_INSTALL_INCLUDEDIR})

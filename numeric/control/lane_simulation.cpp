@@ -36,19 +36,15 @@ std::string_view lane_isa_name(LaneIsa isa) {
 
 namespace {
 
-/// Whether the build has the lane step's vector math and the processor the instruction set.
+/// Whether the processor has the instruction set (off: every processor).
 bool isa_available(LaneIsa isa) {
-#if defined(PPFXT_ETA_SIMD_X86)
+  if (isa == LaneIsa::off) return true;
+#if defined(__x86_64__)
   __builtin_cpu_init();
-  if (isa == LaneIsa::avx512) {
-    return lanes::lanes_of_avx512() > 0 && __builtin_cpu_supports("avx512f");
-  }
+  if (isa == LaneIsa::avx512) return __builtin_cpu_supports("avx512f");
   if (isa == LaneIsa::avx2) {
-    return lanes::lanes_of_avx2() > 0 && __builtin_cpu_supports("avx2") &&
-           __builtin_cpu_supports("fma");
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   }
-#else
-  (void)isa;
 #endif
   return false;
 }
@@ -60,9 +56,9 @@ LaneIsa automatic_lane_isa_cap() {
   if (!env || !*env) return LaneIsa::automatic;
   const LaneIsa cap = parse_lane_isa(env, kLaneIsaCapVariable);
   if (cap == LaneIsa::automatic) return cap;
-  if (!isa_available(cap) && cap != LaneIsa::off) {
+  if (!isa_available(cap)) {
     throw std::invalid_argument(std::string(kLaneIsaCapVariable) + "=" + env +
-                                ": this processor or build has no such vector instructions");
+                                ": this processor has no such vector instructions");
   }
   return cap;
 }
@@ -78,7 +74,7 @@ LaneIsa resolve_lane_isa(LaneIsa requested) {
   }
   if (!isa_available(requested)) {
     throw std::invalid_argument("--lanes " + std::string(lane_isa_name(requested)) +
-                                ": this processor or build has no such vector instructions");
+                                ": this processor has no such vector instructions");
   }
   return requested;
 }
@@ -276,10 +272,8 @@ lanes::LaneProblem lane_problem(const std::vector<LaneRun>& runs) {
   if (prop0) {
     const ProposedLawParams& pp = prop0->params();
     p.law = pp.funnel ? lanes::LaneLaw::proposed : lanes::LaneLaw::no_pf;
-    p.ubf = pp.ubf, p.pf = pp.pf, p.z2 = pp.z2;
+    p.z2 = pp.z2;
     p.constants = prop0->law_constants();
-    p.pf_params = prop0->kernel_pf();
-    p.ubf_params = prop0->kernel_ubf();
   } else {
     p.law = lanes::LaneLaw::cfb;
     p.cfb = std::get<CfbController>(law0).constants();
@@ -310,7 +304,6 @@ lanes::LaneProblem lane_problem(const std::vector<LaneRun>& runs) {
     if (r.reference_table != runs[0].reference_table) {
       throw std::logic_error("simulate_metrics_lanes: the runs of a group have two references");
     }
-    p.e0[k] = prop ? prop->kernel_pf().e0 : 0;
     p.plant[k] = *r.plant;
     const std::array<double, 8> x = initial_closed_loop_state(*r.law, r.x1_0, r.x2_0);
     for (int i = 0; i < lanes::kStateSize; ++i) p.x0[k][i] = x[i];
@@ -332,10 +325,10 @@ std::vector<LaneRunResult> each_by_scalar_step(const std::vector<LaneRun>& runs)
 std::vector<LaneRunResult> simulate_metrics_lanes(const std::vector<LaneRun>& runs, LaneIsa isa) {
   if (runs.empty()) return {};
   const LaneIsa resolved = resolve_lane_isa(isa);
-  if (static_cast<int>(runs.size()) > lane_width(resolved) && resolved != LaneIsa::off) {
+  if (static_cast<int>(runs.size()) > lane_width(resolved)) {
     throw std::logic_error("simulate_metrics_lanes: more runs than lanes");
   }
-  bool lanes_apply = resolved != LaneIsa::off;
+  bool lanes_apply = true;
   for (const LaneRun& r : runs) {
     validate(*r.options);
     validate(*r.plant);
@@ -345,15 +338,19 @@ std::vector<LaneRunResult> simulate_metrics_lanes(const std::vector<LaneRun>& ru
   const lanes::LaneProblem p = lane_problem(runs);
   Group g(runs);
   const lanes::LaneHooks h = g.hooks();
-  const bool ran =
-      resolved == LaneIsa::avx512 ? lanes::run_lanes_avx512(p, h) : lanes::run_lanes_avx2(p, h);
-  if (!ran) return each_by_scalar_step(runs);
+  if (resolved == LaneIsa::avx512) {
+    lanes::run_lanes_avx512(p, h);
+  } else if (resolved == LaneIsa::avx2) {
+    lanes::run_lanes_avx2(p, h);
+  } else {
+    lanes::run_lanes_one(p, h);
+  }
   return g.results();
 }
 
 RunResult simulate_in_lane(const Law& law, const PlantParams& plant, const FunnelSpec& funnel,
                            double x1_0, double x2_0, const SimOptions& options, LaneIsa isa) {
-  if (resolve_lane_isa(isa) == LaneIsa::off || !lane_step_applies(law, plant, options)) {
+  if (!lane_step_applies(law, plant, options)) {
     return simulate(law, plant, funnel, x1_0, x2_0, options);
   }
   RunResult r;

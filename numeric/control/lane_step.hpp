@@ -1,26 +1,27 @@
-// The campaigns' lane step: up to 8 closed-loop runs of one law advanced together, one run per
-// SIMD lane (lanes = runs), by the classical RK4 of numeric/control/simulation.cpp with the same
-// step points. The formulas are the scalar ones instantiated with a lane type:
-// lemmas::proposed_law (32)-(37) and the generated eta kernels' lane functions (21)-(31), or the
-// law without PF, or cfb_law (numeric/control/cfb_controller.hpp); the plant (1) by
-// elevation_acceleration and disturbance_at (numeric/control/plant.hpp). Only the elementary
-// functions differ from the scalar step: glibc's libmvec (exp, log, sin, cos within 4 ulps) in
-// place of libm. A lane's result depends on its own inputs only, never on the other lanes.
+// The campaigns' step: up to 8 closed-loop runs of one law advanced together, one run per SIMD
+// lane (lanes = runs), or one run alone, by the classical RK4 of numeric/control/simulation.cpp
+// with the same step points. The formulas are the scalar ones instantiated with a lane type:
+// lemmas::proposed_law (32)-(37), or the law without PF, or cfb_law
+// (numeric/control/cfb_controller.hpp); the plant (1) by elevation_acceleration and
+// disturbance_at (numeric/control/plant.hpp); the eta terms (21)-(31) by each run's generated
+// scalar kernel (LaneHooks::scalar_eta). The elementary functions of the law and the plant are
+// SLEEF's deterministic ones (exp, log, sin, cos within 1 ulp; the same bits at every width and on
+// every x86-64 processor) in place of libm's, and two powers of one base share a root
+// (SignedPowerOps<Lane>). So a run's values are the same at 8, 4 and 1 lanes, bit for bit, and
+// depend on its own inputs only, never on the other lanes.
 //
 // This header is the plain-data interface between the driver (numeric/control/lane_simulation.cpp,
-// compiled for the build's target) and lane_step_isa.cpp, compiled once per instruction set
-// (-mavx2 -mfma: 4 lanes; -mavx512f: 8 lanes) and entered only on a processor that has it. The
-// driver keeps every part that is not arithmetic of the step (the measurement noise, the
-// reference (42), the scalar kernel for a lane the vector kernel does not vouch for, the metrics)
-// behind LaneHooks, so that no code shared with the rest of the program is compiled for another
+// compiled for the build's target) and lane_step_isa.cpp, compiled once per width (-mavx512f: 8
+// lanes; -mavx2 -mfma: 4 lanes; the build's target: 1 lane), the wider ones entered only on a
+// processor that has their instruction set. The driver keeps every part that is not arithmetic
+// of the step (the measurement noise, the reference (42), the eta kernel, the metrics) behind
+// LaneHooks, so that no code shared with the rest of the program is compiled for another
 // instruction set.
 // Preconditions (the driver's): 1 <= lanes <= the entry's width, the law's parameters valid (the
 // controllers' constructors checked them), no actuator saturation. Entries are noexcept.
 #pragma once
 
 #include <cstdint>
-
-#include <ppfxt/generated/eta_kernels.hpp>
 
 #include "lemmas/control_law.hpp"
 #include "numeric/control/cfb_controller.hpp"
@@ -49,15 +50,10 @@ struct LaneRow {
 
 struct LaneProblem {
   LaneLaw law = LaneLaw::proposed;
-  lemmas::UbfVariant ubf = lemmas::UbfVariant::ubf29;  ///< LaneLaw::proposed
-  lemmas::PfVariant pf = lemmas::PfVariant::exp;       ///< LaneLaw::proposed
-  lemmas::Z2Reading z2 = lemmas::Z2Reading::z1;        ///< proposed and no_pf
-  lemmas::LawConstants<double> constants{};            ///< proposed and no_pf
-  ppfxt_pf_params pf_params{};    ///< the funnel's parameters; e0 per lane below
-  ppfxt_ubf_params ubf_params{};  ///< the barrier's
-  CfbConstants<double> cfb{};     ///< LaneLaw::cfb
-  int lanes = 0;                  ///< lanes in use
-  double e0[kMaxLanes] = {};      ///< e1(0) of each lane's funnel
+  lemmas::Z2Reading z2 = lemmas::Z2Reading::z1;  ///< proposed and no_pf
+  lemmas::LawConstants<double> constants{};      ///< proposed and no_pf
+  CfbConstants<double> cfb{};                    ///< LaneLaw::cfb
+  int lanes = 0;                                 ///< lanes in use
   PlantParams plant[kMaxLanes] = {};
   double x0[kMaxLanes][kStateSize] = {};  ///< each lane's state at t = 0
   double step = 0;                        ///< RK4 step [s]
@@ -83,13 +79,12 @@ struct LaneHooks {
   bool (*record)(void* ctx, double t, const LaneRow* rows) = nullptr;
 };
 
-/// The step for 4 lanes (AVX2 and FMA) and 8 lanes (AVX-512F) (lanes_of_* below); false, doing
-/// nothing, when the
-/// build has no vector math for it (PPFXT_ETA_SIMD=OFF). Call only where the processor has the
-/// instruction set.
-bool run_lanes_avx2(const LaneProblem& p, const LaneHooks& h) noexcept;
-bool run_lanes_avx512(const LaneProblem& p, const LaneHooks& h) noexcept;
-/// The runs each entry steps together (at most kMaxLanes); 0 when the build has no vector math.
+/// The step for 8 lanes (AVX-512F), 4 lanes (AVX2 and FMA) and 1 lane (any x86-64 processor).
+/// Call the first two only where the processor has the instruction set.
+void run_lanes_avx512(const LaneProblem& p, const LaneHooks& h) noexcept;
+void run_lanes_avx2(const LaneProblem& p, const LaneHooks& h) noexcept;
+void run_lanes_one(const LaneProblem& p, const LaneHooks& h) noexcept;
+/// The runs the wider entries step together (at most kMaxLanes).
 int lanes_of_avx2() noexcept;
 int lanes_of_avx512() noexcept;
 

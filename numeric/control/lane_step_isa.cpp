@@ -1,49 +1,84 @@
-// The lane step of numeric/control/lane_step.hpp for one instruction set: compiled twice by
-// numeric/CMakeLists.txt, with PPFXT_LANE_WIDTH=4 and -mavx2 -mfma, and with PPFXT_LANE_WIDTH=8
-// and -mavx512f (both -ffp-contract=off, so a product and a sum round as they do in the scalar
-// step). Everything defined here has internal linkage (the lane type is in an unnamed namespace,
-// so are the templates instantiated with it); the only code shared with the rest of the program
-// is reached through LaneHooks, and the scalar templates of the headers are never instantiated
-// with double here. So no function compiled for AVX2 or AVX-512 can be chosen by the linker for
-// a caller on a processor without it.
+// The lane step of numeric/control/lane_step.hpp for one instruction set: compiled three times by
+// numeric/CMakeLists.txt, with PPFXT_LANE_WIDTH=8 and -mavx512f, with PPFXT_LANE_WIDTH=4 and
+// -mavx2 -mfma, and with PPFXT_LANE_WIDTH=1 for the build's own target (every x86-64 processor),
+// all three with -ffp-contract=off, so that every product and sum rounds on its own. The
+// elementary functions are SLEEF's deterministic ones (Sleef_cinz_*: no fused multiply-add; the
+// same bits from the AVX-512F, the AVX and the plain-C variant), so a run's values do not depend
+// on the width it was stepped at nor on the processor. Everything defined here has internal
+// linkage (the lane type is in an unnamed namespace, so are the templates instantiated with it);
+// the only code shared with the rest of the program is reached through LaneHooks, and the scalar
+// templates of the headers are never instantiated with double here. So no function compiled for
+// AVX2 or AVX-512 can be chosen by the linker for a caller on a processor without it.
 #include "numeric/control/lane_step.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 
-#if defined(PPFXT_ETA_SIMD_X86)
-
-#if PPFXT_LANE_WIDTH == 8
-extern "C" __m512d _ZGVeN8v_sin(__m512d);
-extern "C" __m512d _ZGVeN8v_cos(__m512d);
-#elif PPFXT_LANE_WIDTH == 4
-extern "C" __m256d _ZGVdN4v_sin(__m256d);
-extern "C" __m256d _ZGVdN4v_cos(__m256d);
-#else
-#error "PPFXT_LANE_WIDTH must be 4 or 8"
+#if PPFXT_LANE_WIDTH == 8 || PPFXT_LANE_WIDTH == 4
+#include <immintrin.h>
+#elif PPFXT_LANE_WIDTH != 1
+#error "PPFXT_LANE_WIDTH must be 1, 4 or 8"
 #endif
+
+// SLEEF's deterministic functions (libsleef; declared here, as sleef.h declares its vector
+// variants only for a translation unit compiled for them). 1-ulp (u10) variants.
+#define PPFXT_SLEEF_DECLARE(R, A, suffix)                                  \
+  extern "C" __attribute__((const, nothrow)) R Sleef_cinz_expd##suffix(A); \
+  extern "C" __attribute__((const, nothrow)) R Sleef_cinz_logd##suffix(A); \
+  extern "C" __attribute__((const, nothrow)) R Sleef_cinz_sind##suffix(A); \
+  extern "C" __attribute__((const, nothrow)) R Sleef_cinz_cosd##suffix(A);
+#if PPFXT_LANE_WIDTH == 8
+PPFXT_SLEEF_DECLARE(__m512d, __m512d, 8_u10avx512fnofma)
+#define PPFXT_LANE_MATH(f) Sleef_cinz_##f##d8_u10avx512fnofma
+#elif PPFXT_LANE_WIDTH == 4
+PPFXT_SLEEF_DECLARE(__m256d, __m256d, 4_u10avx)
+#define PPFXT_LANE_MATH(f) Sleef_cinz_##f##d4_u10avx
+#else
+PPFXT_SLEEF_DECLARE(double, double, 1_u10purec)
+#define PPFXT_LANE_MATH(f) Sleef_cinz_##f##d1_u10purec
+#endif
+#undef PPFXT_SLEEF_DECLARE
 
 namespace ppfxt::numeric::lanes {
 namespace {
 
+constexpr int VW = PPFXT_LANE_WIDTH;  ///< doubles per vector register
+using V = double __attribute__((vector_size(8 * VW)));
+using VI = long long __attribute__((vector_size(8 * VW)));
 #if PPFXT_LANE_WIDTH == 8
-constexpr int VW = 8;  ///< doubles per vector register
-using V = ppfxt_v8;
-using VI = ppfxt_v8i;
 using MM = __m512d;
-#define PPFXT_LANE_FN(f) ppfxt_v8_##f
-#define PPFXT_LANE_MVEC(f) _ZGVeN8v_##f
-#define PPFXT_LANE_KERNEL(u, v) &generated::eta_##u##_##v##_v8
-#else
-constexpr int VW = 4;
-using V = ppfxt_v4;
-using VI = ppfxt_v4i;
+#elif PPFXT_LANE_WIDTH == 4
 using MM = __m256d;
-#define PPFXT_LANE_FN(f) ppfxt_v4_##f
-#define PPFXT_LANE_MVEC(f) _ZGVdN4v_##f
-#define PPFXT_LANE_KERNEL(u, v) &generated::eta_##u##_##v##_v4
 #endif
+
+V set1(double x) {
+  V r;
+  for (int i = 0; i < VW; ++i) r[i] = x;
+  return r;
+}
+/// m ? a : b lane by lane (m: all ones or all zeros per lane).
+V sel(VI m, V a, V b) { return (V)(((VI)a & m) | ((VI)b & ~m)); }
+V abs_register(V x) { return sel((VI)(x < set1(0.0)), -x, x); }
+/// An elementary function of SLEEF (above) on a register.
+template <class F>
+V call(F f, V a) {
+#if PPFXT_LANE_WIDTH == 1
+  return V{f(a[0])};
+#else
+  return reinterpret_cast<V>(f(reinterpret_cast<MM>(a)));
+#endif
+}
+#if PPFXT_LANE_WIDTH == 8
+/// The zero-masked form: GCC 12 reports the unmasked _mm512_sqrt_pd's _mm512_undefined_pd as
+/// uninitialised once inlined here.
+V sqrt_register(V a) { return reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xFF, (MM)a)); }
+#elif PPFXT_LANE_WIDTH == 4
+V sqrt_register(V a) { return reinterpret_cast<V>(_mm256_sqrt_pd((MM)a)); }
+#else
+V sqrt_register(V a) { return V{__builtin_sqrt(a[0])}; }
+#endif
+
 /// Vector registers per lane value. Two (two independent chains through the law for the
 /// processor to overlap) measured no faster than one on Sim II's campaign: the step is bound by
 /// the throughput of the vector functions, not by the latency of the law's chain.
@@ -57,7 +92,7 @@ struct Lane {
   V v[NV];
   Lane() : Lane(0.0) {}
   Lane(double x) {  // NOLINT: implicit, a constant in a formula, T(2)
-    for (V& r : v) r = PPFXT_LANE_FN(set1)(x);
+    for (V& r : v) r = set1(x);
   }
 };
 
@@ -98,27 +133,24 @@ Lane operator-(const Lane& a) {
   return each(a, [](V x) { return -x; });
 }
 
-Lane abs(const Lane& x) { return each(x, PPFXT_LANE_FN(abs)); }
-#if PPFXT_LANE_WIDTH == 8
-/// The zero-masked form: GCC 12 reports the unmasked _mm512_sqrt_pd's _mm512_undefined_pd as
-/// uninitialised once inlined here.
-V sqrt_register(V a) { return reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xFF, (MM)a)); }
-#else
-V sqrt_register(V a) { return PPFXT_LANE_FN(sqrt)(a); }
-#endif
+Lane abs(const Lane& x) { return each(x, abs_register); }
 Lane sqrt(const Lane& x) { return each(x, sqrt_register); }
-Lane exp(const Lane& x) { return each(x, PPFXT_LANE_FN(exp)); }
-Lane log(const Lane& x) { return each(x, PPFXT_LANE_FN(log)); }
+Lane exp(const Lane& x) {
+  return each(x, [](V a) { return call(PPFXT_LANE_MATH(exp), a); });
+}
+Lane log(const Lane& x) {
+  return each(x, [](V a) { return call(PPFXT_LANE_MATH(log), a); });
+}
 Lane sin(const Lane& x) {
-  return each(x, [](V a) { return reinterpret_cast<V>(PPFXT_LANE_MVEC(sin)((MM)a)); });
+  return each(x, [](V a) { return call(PPFXT_LANE_MATH(sin), a); });
 }
 Lane cos(const Lane& x) {
-  return each(x, [](V a) { return reinterpret_cast<V>(PPFXT_LANE_MVEC(cos)((MM)a)); });
+  return each(x, [](V a) { return call(PPFXT_LANE_MATH(cos), a); });
 }
 /// x < y ? a : b lane by lane.
 Lane select_less(const Lane& x, const Lane& y, const Lane& a, const Lane& b) {
   Lane r;
-  for (int i = 0; i < NV; ++i) r.v[i] = PPFXT_LANE_FN(sel)((VI)(x.v[i] < y.v[i]), a.v[i], b.v[i]);
+  for (int i = 0; i < NV; ++i) r.v[i] = sel((VI)(x.v[i] < y.v[i]), a.v[i], b.v[i]);
   return r;
 }
 /// sgn of (34), lane by lane (lemmas::sign_of).
@@ -185,31 +217,6 @@ struct SignedPowerOps<Lane> {
 namespace ppfxt::numeric::lanes {
 namespace {
 
-using KernelV = void (*)(const ppfxt_pf_params&, const ppfxt_ubf_params&, const double*,
-                         const double*, const double*, double*, double*, double*,
-                         long long*) noexcept;
-
-KernelV lane_kernel(lemmas::UbfVariant u, lemmas::PfVariant v) {
-  using U = lemmas::UbfVariant;
-  using P = lemmas::PfVariant;
-#define PPFXT_LANE_PAIR(ubf, pf) \
-  if (u == U::ubf && v == P::pf) return PPFXT_LANE_KERNEL(ubf, pf);
-  PPFXT_LANE_PAIR(ubf29, exp)
-  PPFXT_LANE_PAIR(ubf29, sech)
-  PPFXT_LANE_PAIR(ubf29, csch)
-  PPFXT_LANE_PAIR(ubf29, coth)
-  PPFXT_LANE_PAIR(ubf30, exp)
-  PPFXT_LANE_PAIR(ubf30, sech)
-  PPFXT_LANE_PAIR(ubf30, csch)
-  PPFXT_LANE_PAIR(ubf30, coth)
-  PPFXT_LANE_PAIR(ppc, exp)
-  PPFXT_LANE_PAIR(ppc, sech)
-  PPFXT_LANE_PAIR(ppc, csch)
-  PPFXT_LANE_PAIR(ppc, coth)
-#undef PPFXT_LANE_PAIR
-  return nullptr;
-}
-
 /// The law's constants in lanes (every lane the same value).
 lemmas::LawConstants<Lane> lane_constants(const lemmas::LawConstants<double>& c) {
   lemmas::LawConstants<Lane> r;
@@ -244,7 +251,7 @@ StepStatus worse(StepStatus a, StepStatus b) {
 class LaneRhs {
  public:
   LaneRhs(const LaneProblem& p, const LaneHooks& h)
-      : p_(p), h_(h), law_(lane_constants(p.constants)), kernel_(lane_kernel(p.ubf, p.pf)) {
+      : p_(p), h_(h), law_(lane_constants(p.constants)) {
     cfb_.k1 = p.cfb.k1, cfb_.k2 = p.cfb.k2, cfb_.omega_c = p.cfb.omega_c;
     cfb_.zeta_c = p.cfb.zeta_c, cfb_.input_gain = p.cfb.input_gain;
     cfb_.gravity_coeff = p.cfb.gravity_coeff;
@@ -253,13 +260,10 @@ class LaneRhs {
       const PlantParams& pl = p.plant[k < p.lanes ? k : 0];  // spare lanes repeat lane 0
       J[k] = pl.J_alpha, La[k] = pl.L_a, me[k] = pl.m_e, g[k] = pl.g;
       amp[k] = pl.d_amp, freq[k] = pl.d_freq, phase[k] = pl.d_phase;
-      e0_[k] = p.e0[k < p.lanes ? k : 0];
     }
     J_ = load(J), La_ = load(La), me_ = load(me), g_ = load(g);
     amp_ = load(amp), freq_ = load(freq), phase_ = load(phase);
   }
-
-  bool ready() const { return p_.law != LaneLaw::proposed || kernel_ != nullptr; }
 
   /// The measurement at t: the hook's, kept until its hold interval ends.
   void measure(double t) {
@@ -309,16 +313,11 @@ class LaneRhs {
     } else {
       lemmas::FunnelTerms<Lane> f{e1, Lane(1.0), Lane(0.0)};
       if (p_.law == LaneLaw::proposed) {
-        double tv[W], ev[W], z[W], a[W], b[W];
-        long long clean[W];
-        for (int k = 0; k < W; ++k) tv[k] = t;
+        // The eta kernel of (21)-(31) lane by lane: the generated scalar kernel of each run
+        // (its codes and values are those of the scalar step, whatever the width).
+        double ev[W], z[W], a[W], b[W];
         store(ev, e1);
-        for (int i = 0; i < W; i += VW) {
-          kernel_(p_.pf_params, p_.ubf_params, e0_ + i, tv + i, ev + i, z + i, a + i, b + i,
-                  clean + i);
-        }
         for (int k = 0; k < p_.lanes; ++k) {
-          if (clean[k]) continue;
           double o[3] = {0, 0, 0};
           status[k] = h_.scalar_eta(h_.ctx, k, t, ev[k], o);
           z[k] = o[0], a[k] = o[1], b[k] = o[2];
@@ -366,8 +365,6 @@ class LaneRhs {
   const LaneHooks& h_;
   lemmas::LawConstants<Lane> law_;
   CfbConstants<Lane> cfb_;
-  KernelV kernel_;
-  double e0_[W];
   Lane J_, La_, me_, g_, amp_, freq_, phase_;
   double noise_from_ = 0, noise_until_ = -1;  ///< the held measurement's times, none at first
   Lane n1_, n2_;
@@ -389,9 +386,8 @@ void finish_rows(const LaneProblem& p, const Lane* x, const StepStatus* status,
   }
 }
 
-bool run(const LaneProblem& p, const LaneHooks& h) {
+void run(const LaneProblem& p, const LaneHooks& h) {
   LaneRhs f(p, h);
-  if (!f.ready()) return false;
   Lane x[kStateSize], k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize],
       xt[kStateSize];
   for (int i = 0; i < kStateSize; ++i) {
@@ -405,7 +401,7 @@ bool run(const LaneProblem& p, const LaneHooks& h) {
   double t = 0;
   f.eval(t, 0, x, k1, st, rows);
   finish_rows(p, x, st, stage, rows);
-  if (!h.record(h.ctx, t, rows)) return true;
+  if (!h.record(h.ctx, t, rows)) return;
   for (std::uint64_t i = 0; i < p.steps; ++i) {
     // Classical RK4 with the coefficients and stage times of Boost.Odeint's runge_kutta4.
     const double t_next = static_cast<double>(i + 1) * p.step;
@@ -426,31 +422,18 @@ bool run(const LaneProblem& p, const LaneHooks& h) {
     finish_rows(p, x, st, stage, rows);
     if (!h.record(h.ctx, t, rows)) break;
   }
-  return true;
 }
 
 }  // namespace
 
 #if PPFXT_LANE_WIDTH == 8
-bool run_lanes_avx512(const LaneProblem& p, const LaneHooks& h) noexcept { return run(p, h); }
+void run_lanes_avx512(const LaneProblem& p, const LaneHooks& h) noexcept { run(p, h); }
 int lanes_of_avx512() noexcept { return W; }
-#else
-bool run_lanes_avx2(const LaneProblem& p, const LaneHooks& h) noexcept { return run(p, h); }
+#elif PPFXT_LANE_WIDTH == 4
+void run_lanes_avx2(const LaneProblem& p, const LaneHooks& h) noexcept { run(p, h); }
 int lanes_of_avx2() noexcept { return W; }
-#endif
-
-}  // namespace ppfxt::numeric::lanes
-
-#else  // no vector math in this build (PPFXT_ETA_SIMD=OFF)
-
-namespace ppfxt::numeric::lanes {
-#if PPFXT_LANE_WIDTH == 8
-bool run_lanes_avx512(const LaneProblem&, const LaneHooks&) noexcept { return false; }
-int lanes_of_avx512() noexcept { return 0; }
 #else
-bool run_lanes_avx2(const LaneProblem&, const LaneHooks&) noexcept { return false; }
-int lanes_of_avx2() noexcept { return 0; }
+void run_lanes_one(const LaneProblem& p, const LaneHooks& h) noexcept { run(p, h); }
 #endif
-}  // namespace ppfxt::numeric::lanes
 
-#endif
+}  // namespace ppfxt::numeric::lanes

@@ -329,7 +329,7 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
   // Each law's reference (42) at the stage times, one table per distinct reference.
   std::vector<std::unique_ptr<ReferenceTable>> reference_tables;
   std::vector<const ReferenceTable*> law_table(laws.size(), nullptr);
-  if (isa != LaneIsa::off && !jobs.empty()) {
+  if (!jobs.empty()) {
     const MonteCarloDraw d0 = draw_run(sc, o.seed, jobs[0].index);
     for (std::size_t l = 0; l < laws.size(); ++l) {
       const Reference& r = law_reference(make_law(run_spec_for(sc, *laws[l], d0)));
@@ -376,7 +376,7 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     BlockNoise& noise = *block_noise[gi / laws.size()];
     {
       std::lock_guard lock(noise.lock);
-      if (noise.tables.empty() && isa != LaneIsa::off) {
+      if (noise.tables.empty()) {
         for (std::size_t k = 0; k < n; ++k) {
           noise.tables.emplace_back(draws[k].noise, sc.sim.horizon);
         }
@@ -385,10 +385,8 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o) 
     for (std::size_t k = 0; k < n; ++k) {
       runs[k] = LaneRun{&made[k],      &draws[k].plant, &specs[k].funnel, draws[k].x1_0,
                         draws[k].x2_0, &options[k],     &sinks[k]};
-      if (isa != LaneIsa::off) {
-        runs[k].noise_table = &noise.tables[k];
-        runs[k].reference_table = law_table[law_index];
-      }
+      runs[k].noise_table = &noise.tables[k];
+      runs[k].reference_table = law_table[law_index];
     }
     const std::vector<LaneRunResult> results = simulate_metrics_lanes(runs, o.lanes);
     {

@@ -7,10 +7,10 @@
 // Shards (`--shard K/N`: run i belongs to shard i mod N) keep their records, so merging the
 // shards' records gives exactly the single-run campaign. The runs of one law are stepped together
 // by the lane step (MonteCarloOptions::lanes, numeric/control/lane_simulation.hpp); a run's record
-// depends on its own (seed, index) and on the step only, never on the runs it shares lanes with.
-// With the lane step a block of runs takes every law in turn: the block's measurement noise is
-// drawn once for all of them (NoiseTable) and the reference once for the campaign
-// (ReferenceTable), the values they would compute, bit for bit.
+// depends on its own (seed, index) only, never on the runs it shares lanes with nor on the lane
+// width (8, 4 or 1: the same bits). A block of runs takes every law in turn: the block's
+// measurement noise is drawn once for all of them (NoiseTable) and the reference once for the
+// campaign (ReferenceTable), the values they would compute, bit for bit.
 // Throws std::invalid_argument (naming montecarlo.<key>) when the scenario has no [montecarlo]
 // section or an option is out of range; what the laws and the simulation throw propagates.
 #pragma once
@@ -86,8 +86,8 @@ struct MonteCarloOptions {
   std::uint64_t seed = 20261212;
   Shard shard{};
   unsigned threads = 0;  ///< 0 = the hardware concurrency
-  /// The lane step (numeric/control/lane_simulation.hpp) for runs of one law; off: every run by
-  /// the scalar simulate_metrics.
+  /// The lane step's width (numeric/control/lane_simulation.hpp) for runs of one law: the speed
+  /// only, the records are the same for every value.
   LaneIsa lanes = LaneIsa::automatic;
   /// If set, told after each (run, law) simulation: update("montecarlo", done, total).
   Progress* progress = nullptr;
@@ -117,8 +117,8 @@ MonteCarloResult run_montecarlo(const Scenario& sc, const MonteCarloOptions& o);
 Scenario montecarlo_scenario(const Scenario& sc, std::uint64_t seed, std::uint64_t index);
 
 /// Re-simulates run `index` of law `law` with its samples (for the CSV of the worst run), by the
-/// step the campaign took with `lanes` (off: simulate(); else the lane step where it applies,
-/// so the metrics are the campaign record's bit for bit).
+/// step the campaign took (the lane step in one lane of `lanes` where it applies, simulate()
+/// otherwise), so the metrics are the campaign record's bit for bit.
 RunResult resimulate(const Scenario& sc, const RunSpec& law, std::uint64_t seed,
                      std::uint64_t index, LaneIsa lanes = LaneIsa::off);
 

@@ -58,7 +58,7 @@ std::vector<double> column(const RunResult& r, F f) {
 }  // namespace
 
 ScenarioResult run_scenario(const Scenario& sc, unsigned threads, std::atomic<double>* time_reached,
-                            LaneIsa lanes) {
+                            std::optional<LaneIsa> lanes) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioResult out;
   out.runs.resize(sc.runs.size());
@@ -73,7 +73,9 @@ ScenarioResult run_scenario(const Scenario& sc, unsigned threads, std::atomic<do
     SimOptions options = sc.sim;
     if (time_reached) options.time_reached = &time_reached[i];
     out.runs[i].result =
-        simulate_in_lane(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options, lanes);
+        lanes ? simulate_in_lane(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options,
+                                 *lanes)
+              : simulate(laws[i], sc.plant, sc.runs[i].funnel, sc.x1_0, sc.x2_0, options);
     if (sc.runs[i].kind != LawKind::cfb) {
       out.runs[i].lyapunov =
           lyapunov_trace(sc.runs[i].proposed, sc.plant, out.runs[i].result, kLyapunovTraceTau);

@@ -49,12 +49,13 @@ struct ScenarioResult {
 
 /// Simulates every run; threads = 0 uses the hardware concurrency. If `time_reached` is given
 /// (an array of sc.runs.size() atomics), run i stores its simulated time in time_reached[i] as it
-/// goes (SimOptions::time_reached), for a progress display. `lanes` other than off simulates each
-/// run by the campaigns' lane step (simulate_in_lane, numeric/control/lane_simulation.hpp): a run
-/// of a campaign replayed (`simulate --montecarlo-run I`) is then that campaign's run bit for bit.
+/// goes (SimOptions::time_reached), for a progress display. With `lanes` each run is simulated
+/// by the campaigns' step (simulate_in_lane, numeric/control/lane_simulation.hpp): a run of a
+/// campaign replayed (`simulate --montecarlo-run I`) is then that campaign's run bit for bit;
+/// without, by simulate().
 ScenarioResult run_scenario(const Scenario& sc, unsigned threads = 0,
                             std::atomic<double>* time_reached = nullptr,
-                            LaneIsa lanes = LaneIsa::off);
+                            std::optional<LaneIsa> lanes = std::nullopt);
 
 /// The metrics of one run (keys documented in README.md, "ppfxt simulate"). null is a value
 /// that is not there: a statistic after Ts of a run that ended before Ts, or a number beyond

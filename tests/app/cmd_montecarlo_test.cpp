@@ -1,8 +1,10 @@
 // Tests of `ppfxt montecarlo` (app/cmd_montecarlo.cpp) and `ppfxt simulate --montecarlo-run`,
 // running the real executable on sim2.toml with a short horizon: the files written, the shards
 // that merge to the whole, the worst run re-simulated, and bad input (exit 2, nothing written).
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -63,29 +65,59 @@ TEST(CmdMonteCarlo, TwoShardsHoldTheRecordsOfTheWholeCampaign) {
   EXPECT_EQ(s0["records"].size() + s1["records"].size(), all["records"].size());
 }
 
-TEST(CmdMonteCarlo, TheLaneStepIsNamedInTheReportAndShardsOfAnotherStepDoNotMerge) {
-  // A run's last digits depend on the step (the lane step's vector functions or libm), so the
-  // report names it and a merge of shards run with different steps is refused.
+/// The files of a montecarlo output folder (the figures aside: gnuplot's PNGs carry no run
+/// values beyond the records') and their bytes.
+std::map<std::string, std::string> output_bytes(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".png") out[e.path().filename().string()] = slurp(e.path());
+  }
+  return out;
+}
+
+TEST(CmdMonteCarlo, EveryLaneSettingWritesTheSameBytes) {
+  // The lane step is the same arithmetic at 8, 4 and 1 lanes (SLEEF's deterministic functions,
+  // no contraction), so the width is the speed only: runs.csv, montecarlo.json and the worst
+  // runs' CSVs are the same bytes for every setting this processor runs, the cap of
+  // PPFXT_LANE_ISA included, and shards run with different settings merge into them.
   TempDir dir;
   const std::string sc = short_scenario(dir.path);
-  ASSERT_EQ(run_ppfxt({"montecarlo", sc, "--runs", "2", "--shard", "0/2", "--lanes", "off", "--out",
-                       "s0"},
-                      dir.path)
-                .exit_code,
-            0);
-  ASSERT_EQ(run_ppfxt({"montecarlo", sc, "--runs", "2", "--shard", "1/2", "--out", "s1"}, dir.path)
-                .exit_code,
-            0);
-  const auto s0 = nlohmann::json::parse(slurp(dir.path / "s0" / "montecarlo.json"));
-  const auto s1 = nlohmann::json::parse(slurp(dir.path / "s1" / "montecarlo.json"));
-  EXPECT_EQ(s0["lanes"], "off");
-  EXPECT_NE(s1["lanes"], "auto");  // resolved: avx512, avx2, or off without either
-  const auto merged = run_ppfxt({"merge", "s0", "s1", "--out", "m"}, dir.path);
-  if (s1["lanes"] != "off") {
-    EXPECT_EQ(merged.exit_code, 2) << merged.err;
-    EXPECT_NE(merged.err.find("lanes"), std::string::npos) << merged.err;
-    EXPECT_FALSE(fs::exists(dir.path / "m"));
+  const auto run = [&](const std::vector<std::string>& extra, const std::string& out) {
+    std::vector<std::string> args{"montecarlo", sc, "--runs", "5", "--seed", "11"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"--out", out});
+    const auto r = run_ppfxt(args, dir.path);
+    EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
+  };
+  run({"--lanes", "off"}, "off");
+  const auto reference = output_bytes(dir.path / "off");
+  ASSERT_TRUE(reference.count("runs.csv"));
+  ASSERT_TRUE(reference.count("montecarlo.json"));
+  std::vector<std::string> settings{"auto"};
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) settings.push_back("avx2");
+  if (__builtin_cpu_supports("avx512f")) settings.push_back("avx512");
+  for (const std::string& l : settings) {
+    run({"--lanes", l}, l);
+    EXPECT_EQ(output_bytes(dir.path / l), reference) << "--lanes " << l;
   }
+  for (const std::string cap : {"off", "avx2"}) {
+    if (cap == "avx2" && settings.size() < 2) continue;
+    ::setenv("PPFXT_LANE_ISA", cap.c_str(), 1);
+    run({}, "cap_" + cap);
+    ::unsetenv("PPFXT_LANE_ISA");
+    EXPECT_EQ(output_bytes(dir.path / ("cap_" + cap)), reference) << "PPFXT_LANE_ISA=" << cap;
+  }
+  run({"--shard", "0/2", "--lanes", "off"}, "s0");
+  run({"--shard", "1/2", "--lanes", settings.back()}, "s1");
+  const auto merged = run_ppfxt({"merge", "s0", "s1", "--out", "m"}, dir.path);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(output_bytes(dir.path / "m"), reference);
+}
+
+TEST(CmdMonteCarlo, RefusesAnUnknownLaneSetting) {
+  TempDir dir;
+  const std::string sc = short_scenario(dir.path);
   const auto bad =
       run_ppfxt({"montecarlo", sc, "--runs", "2", "--lanes", "sse", "--out", "x"}, dir.path);
   EXPECT_EQ(bad.exit_code, 2);

@@ -1,6 +1,7 @@
 // Tests of numeric/control/lane_simulation: a lane's metrics against simulate_metrics of its run
-// within the stated bounds (for every law and every instruction set the processor has), and the
-// bounds tight enough to catch a wrong formula; a lane's result independent of its group; the runs
+// within the stated bounds (for every law and every width the processor has), and the bounds
+// tight enough to catch a wrong formula; every width giving the same bits; a lane's result
+// independent of its group; the runs
 // the lane step cannot follow (a stage that needs a smaller step, the Dormand-Prince integrator, a
 // saturated actuator) simulated by the scalar step bit for bit; the precondition and the --lanes
 // names.
@@ -19,8 +20,10 @@
 namespace ppfxt::numeric {
 namespace {
 
-// A lane differs from the scalar step only by libmvec's elementary functions (within 4 ulps of
-// libm's), and the closed loop carries such differences along without growing them much: over
+// A lane differs from the scalar step only by SLEEF's elementary functions for the law and the
+// plant (within 1 ulp, where libm's are within 1 ulp too) and by the shared root of two powers
+// (SignedPowerOps<Lane>), and the closed loop carries such differences along without growing them
+// much: over
 // Sim II's campaign runs the largest relative differences seen were 2e-7 (int u1^2), 3e-6 (peak
 // |u1|, sampled where the differentiator switches) and 1e-7 (max |e1| after Ts), entry times
 // equal. The bounds sit between that and the step-size study's own tolerances
@@ -117,9 +120,10 @@ std::string lane_mismatch(const RunMetrics& a, const RunMetrics& s) {
   return why.str();
 }
 
+/// Every width this processor runs: avx512, avx2 where it has them, and off (one lane).
 std::vector<LaneIsa> available_isas() {
   std::vector<LaneIsa> out;
-  for (LaneIsa isa : {LaneIsa::avx512, LaneIsa::avx2}) {
+  for (LaneIsa isa : {LaneIsa::avx512, LaneIsa::avx2, LaneIsa::off}) {
     try {
       out.push_back(resolve_lane_isa(isa));
     } catch (const std::invalid_argument&) {
@@ -130,7 +134,6 @@ std::vector<LaneIsa> available_isas() {
 
 TEST(LaneSimulation, EveryLawsLanesAreItsScalarRunsWithinTheStatedBounds) {
   const auto isas = available_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here: every run takes the scalar step";
   // 2.5 s: past Ts = 1.2 s, the no-PF law's funnel exit (about 0.2 s) and the settling of all.
   const Scenario sc = sim2_with("2.5");
   for (LaneIsa isa : isas) {
@@ -162,11 +165,60 @@ TEST(LaneSimulation, EveryLawsLanesAreItsScalarRunsWithinTheStatedBounds) {
   }
 }
 
+TEST(LaneSimulation, EveryWidthGivesTheSameBits) {
+  // 8 runs of each law at every width (one group of 8, two of 4, eight of 1): the metrics and
+  // every stored row are the same bits, as the campaign's records must be for any --lanes.
+  const Scenario sc = sim2_with("1.5");
+  const std::vector<std::uint64_t> index{0, 1, 2, 3, 4, 5, 6, 7};
+  const auto isas = available_isas();
+  ASSERT_EQ(isas.back(), LaneIsa::off);
+  for (const RunSpec* law : campaign_laws(sc)) {
+    SCOPED_TRACE(law->name);
+    Runs one(sc, *law, 20261225, index);
+    std::vector<RunMetrics> want;
+    for (const LaneRun& r : one.runs) {
+      const auto got = simulate_metrics_lanes({r}, LaneIsa::off);
+      EXPECT_TRUE(got[0].in_lanes);
+      want.push_back(got[0].metrics);
+    }
+    for (LaneIsa isa : isas) {
+      SCOPED_TRACE(std::string(lane_isa_name(isa)));
+      const std::size_t width = static_cast<std::size_t>(lane_width(isa));
+      Runs r(sc, *law, 20261225, index);
+      for (std::size_t first = 0; first < index.size(); first += width) {
+        const std::vector<LaneRun> group(r.runs.begin() + first, r.runs.begin() + first + width);
+        const auto got = simulate_metrics_lanes(group, isa);
+        for (std::size_t k = 0; k < width; ++k) {
+          const RunMetrics& a = got[k].metrics;
+          const RunMetrics& b = want[first + k];
+          SCOPED_TRACE("run " + std::to_string(first + k));
+          EXPECT_EQ(a.integral_u1_sq, b.integral_u1_sq);
+          EXPECT_EQ(a.peak_abs_u1, b.peak_abs_u1);
+          EXPECT_EQ(a.max_abs_e1_after_Ts, b.max_abs_e1_after_Ts);
+          EXPECT_EQ(a.t_enter_residual, b.t_enter_residual);
+          EXPECT_EQ(a.funnel_exit.has_value(), b.funnel_exit.has_value());
+          if (a.funnel_exit && b.funnel_exit) EXPECT_EQ(a.funnel_exit->t, b.funnel_exit->t);
+          EXPECT_EQ(a.steps, b.steps);
+        }
+      }
+      for (std::size_t k = 0; k < index.size(); ++k) {
+        ASSERT_EQ(r.rows[k].size(), one.rows[k].size()) << "run " << k;
+        for (std::size_t j = 0; j < r.rows[k].size(); ++j) {
+          const Sample &a = r.rows[k][j], &b = one.rows[k][j];
+          ASSERT_EQ(a.e1, b.e1) << "run " << k << " t " << a.t;
+          ASSERT_EQ(a.u1, b.u1) << "run " << k << " t " << a.t;
+          ASSERT_EQ(a.eta1, b.eta1) << "run " << k << " t " << a.t;
+          ASSERT_EQ(a.omega_hat, b.omega_hat) << "run " << k << " t " << a.t;
+        }
+      }
+    }
+  }
+}
+
 TEST(LaneSimulation, TheBoundsCatchALawOffByOnePartInAThousand) {
   // The comparison above must be able to fail: the same runs against a scalar law whose k11 is
   // 0.1 % larger leave the bounds.
   const auto isas = available_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
   const Scenario sc = sim2_with("2.5");
   const RunSpec& law = *campaign_laws(sc).front();
   ASSERT_EQ(law.kind, LawKind::proposed);
@@ -184,7 +236,6 @@ TEST(LaneSimulation, TheBoundsCatchALawOffByOnePartInAThousand) {
 
 TEST(LaneSimulation, ARunsResultDoesNotDependOnTheRunsItIsGroupedWith) {
   const auto isas = available_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
   const Scenario sc = sim2_with("1.5");
   const RunSpec& law = *campaign_laws(sc).front();
   Runs a(sc, law, 3, {0, 1, 2, 3}), b(sc, law, 3, {2}), c(sc, law, 3, {3, 2, 9});
@@ -205,7 +256,6 @@ TEST(LaneSimulation, ARunsResultDoesNotDependOnTheRunsItIsGroupedWith) {
 
 TEST(LaneSimulation, ARunWhoseStageNeedsASmallerStepIsTheScalarRunBitForBit) {
   const auto isas = available_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
   // A disturbance 100 times the paper's drives e1 out of the funnel: some runs leave it at a
   // step point (they stop there, in their lanes), one needs a halved step on the way (the
   // scalar step's retry): it leaves the lanes, and simulate_metrics must then be its result.
@@ -254,7 +304,6 @@ TEST(LaneSimulation, RunsTheLaneStepDoesNotCoverTakeTheScalarStep) {
 
 TEST(LaneSimulation, TheCampaignsTablesChangeNoRunAndAreCheckedAgainstTheirRuns) {
   const auto isas = available_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
   const Scenario sc = sim2_with("0.3");
   const RunSpec& law = *campaign_laws(sc).front();
   Runs plain(sc, law, 11, {0, 1, 2}), tabled(sc, law, 11, {0, 1, 2});
@@ -292,7 +341,6 @@ TEST(LaneSimulation, TheCampaignsTablesChangeNoRunAndAreCheckedAgainstTheirRuns)
 }
 
 TEST(LaneSimulation, RefusesRunsOfDifferentLaws) {
-  if (available_isas().empty()) GTEST_SKIP() << "no AVX2 or AVX-512 here";
   const Scenario sc = sim2_with("0.3");
   const auto laws = campaign_laws(sc);
   ASSERT_GE(laws.size(), 3u);

@@ -214,17 +214,13 @@ TEST(MonteCarloCampaign, TheWorstRunIsReSimulatedToTheSameMetrics) {
   }
 }
 
-/// Every record and envelope of a campaign against the full simulate() of its run: bit for bit
-/// with the scalar step (lanes off), within the lane bounds of lane_simulation_test.cpp with the
-/// lane step (kLaneEnergyRel, kLanePeakRel, kLaneErrorAbs there; the envelopes to 1e-6 rad).
+/// Every record and envelope of a campaign with `lanes` against the full simulation of its run
+/// (resimulate: the campaign's step in one lane, every sample kept), bit for bit: the width
+/// changes no digit (the bounds against simulate() itself: lane_simulation_test.cpp).
 void expect_records_of_full_runs(LaneIsa lanes) {
-  // The campaign keeps no samples (simulate_metrics streams e1 into the envelopes) and runs its
-  // jobs on two threads; each record must still be the full simulate() of its own run: a record
-  // that took another run's draw (plant, disturbance, start or noise) would differ.
-  const bool exact = lanes == LaneIsa::off;
-  const auto near = [exact](double a, double b, double rel, double abs) {
-    return exact ? a == b : std::fabs(a - b) <= std::max(abs, rel * std::fabs(b));
-  };
+  // The campaign keeps no samples (e1 is streamed into the envelopes) and runs its jobs on two
+  // threads; each record must still be the full simulation of its own run: a record that took
+  // another run's draw (plant, disturbance, start or noise) would differ.
   const Scenario sc = short_sim2();
   MonteCarloOptions o;
   o.runs = 4;
@@ -247,23 +243,23 @@ void expect_records_of_full_runs(LaneIsa lanes) {
     if (rec.exit_time && m.funnel_exit) {
       EXPECT_EQ(*rec.exit_time, m.funnel_exit->t);
     }
-    EXPECT_TRUE(near(rec.integral_u1_sq, m.integral_u1_sq, 5e-5, 0));
-    EXPECT_TRUE(near(rec.peak_abs_u1, m.peak_abs_u1, 1e-4, 0));
+    EXPECT_EQ(rec.integral_u1_sq, m.integral_u1_sq);
+    EXPECT_EQ(rec.peak_abs_u1, m.peak_abs_u1);
     EXPECT_EQ(rec.max_abs_e1_after_Ts.has_value(), m.after_Ts);
     if (rec.max_abs_e1_after_Ts) {
-      EXPECT_TRUE(near(*rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts, 0, 2e-7));
+      EXPECT_EQ(*rec.max_abs_e1_after_Ts, m.max_abs_e1_after_Ts);
     }
     EXPECT_EQ(rec.t_enter_residual.has_value(), m.t_enter_residual.has_value());
     if (rec.t_enter_residual && m.t_enter_residual) {
-      EXPECT_TRUE(near(*rec.t_enter_residual, *m.t_enter_residual, 0, 2e-4));
+      EXPECT_EQ(*rec.t_enter_residual, *m.t_enter_residual);
     }
     env[l].add(full);
   }
   for (std::size_t l = 0; l < laws.size(); ++l) {
     ASSERT_EQ(r.envelopes[l].e1_min.size(), env[l].e1_min.size()) << r.laws[l];
     for (std::size_t i = 0; i < env[l].e1_min.size(); ++i) {
-      EXPECT_TRUE(near(r.envelopes[l].e1_min[i], env[l].e1_min[i], 0, 1e-6)) << r.laws[l] << i;
-      EXPECT_TRUE(near(r.envelopes[l].e1_max[i], env[l].e1_max[i], 0, 1e-6)) << r.laws[l] << i;
+      EXPECT_EQ(r.envelopes[l].e1_min[i], env[l].e1_min[i]) << r.laws[l] << i;
+      EXPECT_EQ(r.envelopes[l].e1_max[i], env[l].e1_max[i]) << r.laws[l] << i;
     }
   }
 }
@@ -272,7 +268,7 @@ TEST(MonteCarloCampaign, EveryRecordAndEnvelopeIsThatOfTheFullSimulationOfItsRun
   expect_records_of_full_runs(LaneIsa::off);
 }
 
-TEST(MonteCarloCampaign, WithTheLaneStepEveryRecordIsItsFullSimulationWithinTheLaneBounds) {
+TEST(MonteCarloCampaign, AtTheWidestWidthEveryRecordIsItsFullSimulationBitForBit) {
   expect_records_of_full_runs(LaneIsa::automatic);
 }
 
