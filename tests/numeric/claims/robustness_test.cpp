@@ -138,9 +138,9 @@ TEST(Robustness, ReportDoesNotDependOnTheLaneIsa) {
   for (std::size_t i = 1; i < isas.size(); ++i) {
     SCOPED_TRACE(std::string(lane_isa_name(isas[i])));
     EXPECT_EQ(reports[i], reports[0]);
-    // The lane step's libmvec rounds differently per instruction set (and from libm): had the
-    // claim used it, its report would differ as these summaries do.
-    EXPECT_NE(campaigns[i], campaigns[0]);
+    // The campaign's own default gives the same summary at every width too
+    // (numeric/control/lane_simulation.hpp).
+    EXPECT_EQ(campaigns[i], campaigns[0]);
   }
   if (isas.size() < 2) GTEST_SKIP() << "this host has no lane instruction set to compare";
 }
