@@ -197,7 +197,9 @@ TEST(LaneSimulation, EveryWidthGivesTheSameBits) {
           EXPECT_EQ(a.max_abs_e1_after_Ts, b.max_abs_e1_after_Ts);
           EXPECT_EQ(a.t_enter_residual, b.t_enter_residual);
           EXPECT_EQ(a.funnel_exit.has_value(), b.funnel_exit.has_value());
-          if (a.funnel_exit && b.funnel_exit) EXPECT_EQ(a.funnel_exit->t, b.funnel_exit->t);
+          if (a.funnel_exit && b.funnel_exit) {
+            EXPECT_EQ(a.funnel_exit->t, b.funnel_exit->t);
+          }
           EXPECT_EQ(a.steps, b.steps);
         }
       }
