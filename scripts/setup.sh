@@ -21,13 +21,16 @@ PACKAGES=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libflint-arb-dev libflint-dev libmpfr-dev libgmp-dev
   gnuplot-nox fonts-dejavu-core
+  # SLEEF: the deterministic elementary functions of the campaigns' step (numeric/control/) and
+  # the vector math of the batch eta kernels.
+  libsleef-dev
 )
 # What the tests and benchmarks need besides.
 TEST_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin  # ppfxt-mpi (app/mpi_main.cpp) and its test
-  # SLEEF (the vector math of the batch eta kernels) and SymPy (bench/sympy_peer.py).
-  libsleef-dev python3-sympy
+  # SymPy (bench/sympy_peer.py).
+  python3-sympy
   # clang-14 with compiler-rt: the asan preset (AddressSanitizer + UBSan) and the libFuzzer
   # targets of fuzz/ that CI builds after the default build (.ci/run); always installed.
   clang-14 libclang-rt-14-dev
