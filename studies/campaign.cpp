@@ -180,7 +180,6 @@ CampaignReport run_campaign(const CampaignScenario& cs, const numeric::MonteCarl
   h.seed = o.seed;
   h.runs = o.runs;
   h.shard = o.shard;
-  h.lanes = numeric::resolve_lane_isa(o.lanes);
   return rep;
 }
 
@@ -196,7 +195,6 @@ CampaignReport campaign_report_of_merge(const nlohmann::json& merged,
     h.scenario_fnv1a = merged.at("scenario_fnv1a").get<std::string>();
     h.seed = merged.at("seed").get<std::uint64_t>();
     h.runs = merged.at("runs").get<std::uint64_t>();
-    h.lanes = numeric::parse_lane_isa(merged.at("lanes").get<std::string>(), "lanes");
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("the merged report's header: ") + e.what());
   }
@@ -217,9 +215,6 @@ nlohmann::json campaign_report_json(const CampaignReport& report) {
   j["seed"] = h.seed;
   j["runs"] = h.runs;
   j["shard"] = fmt::format("{}/{}", h.shard.index, h.shard.count);
-  // The arithmetic of the runs (the lane step's instruction set, or off): shards merge only
-  // with the same one, as a run's last digits depend on it.
-  j["lanes"] = std::string(numeric::lane_isa_name(h.lanes));
   numeric::seal_report(j);  // the merge refuses a shard whose records or header were edited
   return j;
 }
@@ -229,7 +224,7 @@ void write_campaign_output(const numeric::Scenario& sc, const CampaignReport& re
   const auto laws = numeric::campaign_laws(sc);
   write_runs_csv(dir / "runs.csv", report.result);
   // One worst run per law, simulated side by side (each file is written by its own task), by the
-  // step the campaign's records came from.
+  // campaign's step (at any width the records' digits).
   std::vector<std::pair<const numeric::RunSpec*, std::uint64_t>> worst;
   for (const numeric::LawSummary& s : report.summary) {
     for (const numeric::RunSpec* l : laws) {
@@ -240,7 +235,7 @@ void write_campaign_output(const numeric::Scenario& sc, const CampaignReport& re
   numeric::run_tasks(numeric::worker_count(0, worst.size()), worst.size(), [&](std::uint64_t k) {
     const auto& [law, index] = worst[k];
     numeric::write_run_csv(dir / ("worst_" + law->name + ".csv"),
-                           numeric::resimulate(sc, *law, h.seed, index, h.lanes));
+                           numeric::resimulate(sc, *law, h.seed, index, numeric::LaneIsa::automatic));
   });
   if (numeric::gnuplot_available()) draw_figures(sc, report.result, dir);
   std::ofstream out(dir / "montecarlo.json");

@@ -4,9 +4,9 @@
 // the records and envelopes, the summary per law); montecarlo.json is its serialisation by
 // campaign_report_json, the one place its header is written:
 //   {"tool", "version", "scenario", "source", "scenario_fnv1a", "seed", "runs", "shard",
-//    "lanes", "laws", "summary", "records", "envelopes", "digest"}
-// ("laws", "summary", "records", "envelopes": numeric/report/montecarlo_json.hpp; "lanes" is the
-// instruction set of the lane step the runs used, numeric/control/lane_simulation.hpp, or "off").
+//    "laws", "summary", "records", "envelopes", "digest"}
+// ("laws", "summary", "records", "envelopes": numeric/report/montecarlo_json.hpp; no lane width:
+// every width gives the same digits, numeric/control/lane_simulation.hpp).
 // "scenario_fnv1a" is the FNV-1a hash of the bytes of the scenario file that were parsed
 // (numeric/engine/sampler.hpp stream_key): shards of different scenario files are refused by the
 // merge even when their names agree. "digest" is the report's own
@@ -56,7 +56,6 @@ struct CampaignHeader {
   std::uint64_t seed = 0;
   std::uint64_t runs = 0;
   numeric::Shard shard;
-  numeric::LaneIsa lanes = numeric::LaneIsa::off;  ///< resolved: the step the records came from
 };
 
 /// A campaign (or the merge of its shards): the header, the result and its summary per law.
