@@ -14,6 +14,21 @@ namespace ppfxt::symbolic {
 using GiNaC::ex;
 using GiNaC::numeric;
 
+static GiNaC::ex claim_min_eval(const GiNaC::ex& a, const GiNaC::ex& b) {
+  if (GiNaC::is_a<numeric>(a) && GiNaC::is_a<numeric>(b)) {
+    return GiNaC::ex_to<numeric>(a) < GiNaC::ex_to<numeric>(b) ? a : b;
+  }
+  return claim_min_fn(a, b).hold();
+}
+static GiNaC::ex claim_max_eval(const GiNaC::ex& a, const GiNaC::ex& b) {
+  if (GiNaC::is_a<numeric>(a) && GiNaC::is_a<numeric>(b)) {
+    return GiNaC::ex_to<numeric>(a) < GiNaC::ex_to<numeric>(b) ? b : a;
+  }
+  return claim_max_fn(a, b).hold();
+}
+REGISTER_FUNCTION(claim_min_fn, eval_func(claim_min_eval).set_name("claim_min_fn", "min"))
+REGISTER_FUNCTION(claim_max_fn, eval_func(claim_max_eval).set_name("claim_max_fn", "max"))
+
 namespace {
 
 /// The saturation value of expansion_terms (any count past kMaxExpandedTerms is refused).
@@ -53,14 +68,14 @@ class Parser {
     for (std::size_t i = 0; i < s_.size(); ++i) {
       const char c = s_[i];
       if (is_name_char(c) || c == ' ' || c == '+' || c == '-' || c == '*' || c == '/' || c == '^' ||
-          c == '(' || c == ')' || c == '.') {
+          c == '(' || c == ')' || c == '.' || (c == ',' && scope_.claim_functions)) {
         continue;
       }
       fail(static_cast<long>(i) + 1, "the character " +
                                          describe_char(static_cast<unsigned char>(c)) +
                                          " is not part of an expression (numbers, names, the "
                                          "functions " +
-                                         kGrammarFunctionList + ", + - * / ^ and parentheses)");
+                                         function_list() + ", + - * / ^ and parentheses)");
     }
     skip();
     if (pos_ == s_.size()) fail(1, "the expression is empty");
@@ -92,6 +107,13 @@ class Parser {
 
   [[noreturn]] void fail(long column, const std::string& what) const {
     throw GrammarError(column, what);
+  }
+  const char* function_list() const {
+    return scope_.claim_functions ? kClaimFunctionList : kGrammarFunctionList;
+  }
+  bool is_function(const std::string& n) const {
+    return grammar_functions().count(n) ||
+           (scope_.claim_functions && claim_grammar_functions().count(n));
   }
   [[noreturn]] void too_deep(long column) const {
     fail(column, "nested too deep: more than " + std::to_string(kMaxNesting) +
@@ -335,30 +357,53 @@ class Parser {
     }
     skip();
     if (peek('(')) return call(n, at);
-    if (grammar_functions().count(n)) fail(at, "'" + n + "' is a function: write " + n + "(...)");
+    if (is_function(n)) fail(at, "'" + n + "' is a function: write " + n + "(...)");
     const auto it = scope_.allowed.find(n);
     if (it != scope_.allowed.end()) return {it->second, n};
     if (scope_.elsewhere.count(n)) fail(at, "the symbol '" + n + "' is not allowed here");
-    fail(at, "unknown symbol '" + n + "' (not t, s_l, s_u, e1 or a listed parameter)");
+    fail(at, "unknown symbol '" + n + "' (not " + scope_.known_names + ")");
   }
 
   Value call(const std::string& f, long at) {
-    if (!grammar_functions().count(f)) {
-      fail(at, "the function '" + f +
-                   "' is not one of the grammar (allowed: " + kGrammarFunctionList + ")");
+    if (!is_function(f)) {
+      fail(at,
+           "the function '" + f + "' is not one of the grammar (allowed: " + function_list() + ")");
     }
     const Level level(*this, at);
     ++pos_;  // '('
     skip();
     Value a = expr();
+    const bool two = f == "min" || f == "max";
+    Value b;
+    if (two) {
+      if (!peek(',')) {
+        fail(col(),
+             "expected ',' between the two arguments of " + f + "(a, b), got " + token_text());
+      }
+      node(col());
+      ++pos_;
+      skip();
+      b = expr();
+    }
     if (!peek(')')) {
-      fail(col(),
-           "expected ')' closing " + f + "( (a function takes one argument), got " + token_text());
+      fail(col(), "expected ')' closing " + f + "( (" +
+                      (two ? std::string("two arguments") : std::string("one argument")) +
+                      "), got " + (peek(',') ? std::string("','") : token_text()));
     }
     ++pos_;
     skip();
     const ex& x = a.e;
     ex v = apply(at, [&]() -> ex {
+      if (f == "min") return claim_min_fn(x, b.e);
+      if (f == "max") return claim_max_fn(x, b.e);
+      if (f == "abs") return GiNaC::abs(x);
+      if (f == "sin") return GiNaC::sin(x);
+      if (f == "cos") return GiNaC::cos(x);
+      if (f == "tan") return GiNaC::tan(x);
+      if (f == "atan") return GiNaC::atan(x);
+      if (f == "sech") return 1 / GiNaC::cosh(x);
+      if (f == "csch") return 1 / GiNaC::sinh(x);
+      if (f == "coth") return GiNaC::cosh(x) / GiNaC::sinh(x);
       if (f == "exp") return GiNaC::exp(x);
       if (f == "expm1") return expm1_fn(x);
       if (f == "log") return GiNaC::log(x);
@@ -367,7 +412,7 @@ class Parser {
       if (f == "cosh") return GiNaC::cosh(x);
       return GiNaC::sinh(x);
     });
-    return {v, f + "(" + a.text + ")"};
+    return {v, f + "(" + a.text + (two ? ", " + b.text : std::string()) + ")"};
   }
 
   std::string_view s_;
@@ -428,6 +473,12 @@ ParsedExpression parse_expression(std::string_view text, const GrammarScope& sco
 
 const std::set<std::string>& grammar_functions() {
   static const std::set<std::string> f{"exp", "expm1", "log", "sqrt", "tanh", "cosh", "sinh"};
+  return f;
+}
+
+const std::set<std::string>& claim_grammar_functions() {
+  static const std::set<std::string> f{"abs",  "sin",  "cos",  "tan", "atan",
+                                       "sech", "csch", "coth", "min", "max"};
   return f;
 }
 

@@ -10,7 +10,11 @@
 //   name    := [A-Za-z_][A-Za-z0-9_]* (a declared name of the scope: t, s_l, s_u, e1 or a
 //              parameter, where the key allows it)
 //   function among exp, expm1, log, sqrt, tanh, cosh, sinh (expm1 read as expm1_fn,
-//              derivation.hpp; sqrt(x) as x^(1/2))
+//              derivation.hpp; sqrt(x) as x^(1/2)); in a scope with claim_functions (claim
+//              files, numeric/claim_files/claim_file.hpp) also abs, sin, cos, tan, atan, sech,
+//              csch, coth (sech(x) read as 1/cosh(x), csch(x) as 1/sinh(x), coth(x) as
+//              cosh(x)/sinh(x)) and the two-argument min(a, b), max(a, b) (claim_min_fn,
+//              claim_max_fn below): then ',' separates the two arguments
 // Blanks are spaces; any other character (a tab, '#', ';', a quote, '{', ',', a control
 // character, a byte >= 0x80) is refused, named, escaped when it is not printable.
 // Every limit below is a named constant; an input past one is refused (GrammarError), never
@@ -74,7 +78,17 @@ struct GrammarError : std::invalid_argument {
 struct GrammarScope {
   std::map<std::string, GiNaC::ex> allowed;
   std::set<std::string> elsewhere;
+  /// The claim files' functions too (kClaimFunctionList); model files keep the list above, which
+  /// their code generator prints.
+  bool claim_functions = false;
+  /// What an unknown name is not, for its message.
+  std::string known_names = "t, s_l, s_u, e1 or a listed parameter";
 };
+
+/// min(a, b) and max(a, b) of a claim file as GiNaC functions (no evaluation but of two exact
+/// numbers; derivatives are not taken of them).
+DECLARE_FUNCTION_2P(claim_min_fn)
+DECLARE_FUNCTION_2P(claim_max_fn)
 
 /// A parsed expression: its value and its canonical text (re-printed from the tree).
 struct ParsedExpression {
@@ -88,6 +102,10 @@ ParsedExpression parse_expression(std::string_view text, const GrammarScope& sco
 /// The functions of the grammar, in the order of the list above ("exp, expm1, ...").
 const std::set<std::string>& grammar_functions();
 constexpr const char* kGrammarFunctionList = "exp, expm1, log, sqrt, tanh, cosh, sinh";
+/// The functions a scope with claim_functions adds.
+const std::set<std::string>& claim_grammar_functions();
+constexpr const char* kClaimFunctionList =
+    "exp, expm1, log, sqrt, tanh, cosh, sinh, abs, sin, cos, tan, atan, sech, csch, coth, min, max";
 
 /// Whether `s` matches [A-Za-z_][A-Za-z0-9_]* and is at most kMaxNameLength long.
 bool is_grammar_name(std::string_view s);

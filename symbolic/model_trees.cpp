@@ -74,6 +74,20 @@ class TreeBuilder {
         n.op = proof::ExprOp::cosh;
       } else if (f == "sinh") {
         n.op = proof::ExprOp::sinh;
+      } else if (f == "abs") {
+        n.op = proof::ExprOp::abs;
+      } else if (f == "sin") {
+        n.op = proof::ExprOp::sin;
+      } else if (f == "cos") {
+        n.op = proof::ExprOp::cos;
+      } else if (f == "tan") {
+        n.op = proof::ExprOp::tan;
+      } else if (f == "atan") {
+        n.op = proof::ExprOp::atan;
+      } else if (f == "claim_min_fn") {
+        n.op = proof::ExprOp::min;
+      } else if (f == "claim_max_fn") {
+        n.op = proof::ExprOp::max;
       } else {
         throw std::logic_error("model trees: the function '" + f + "' has no Arb enclosure");
       }

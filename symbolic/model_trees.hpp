@@ -3,7 +3,8 @@
 // numeric/claims/model_axioms.hpp evaluate, for `ppfxt model check` and the scenario runs with
 // law.model (app/model_scenario.hpp).
 //   - expr_tree: GiNaC's tree node for node (rational constants, symbols numbered by `index`,
-//     sums, products, powers, exp, expm1, log, tanh, cosh, sinh).
+//     sums, products, powers, exp, expm1, log, tanh, cosh, sinh; and the claim files' abs, sin,
+//     cos, tan, atan, min, max).
 //   - axiom_model: the trees of K_l, K_u (before and after Ts), z1, eta1 = dz1/de1 (31) and
 //     d^j K/dt^j, j = 1..numeric::kMaxSettleOrder; the variables are the parameters in file
 //     order, then t, s_l, s_u, e1 (numeric::ModelVar); each parameter's value a ball (a range

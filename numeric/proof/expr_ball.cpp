@@ -55,6 +55,22 @@ Ball eval_node(const ExprTree& e, int id, const std::vector<Ball>& vars) {
       return cosh(kid(0));
     case ExprOp::sinh:
       return sinh(kid(0));
+    case ExprOp::abs:
+      return abs(kid(0));
+    case ExprOp::sin:
+      return sin(kid(0));
+    case ExprOp::cos:
+      return cos(kid(0));
+    case ExprOp::tan: {
+      const Ball x = kid(0);
+      return sin(x) / cos(x);
+    }
+    case ExprOp::atan:
+      return atan(kid(0));
+    case ExprOp::min:
+      return min(kid(0), kid(1));
+    case ExprOp::max:
+      return max(kid(0), kid(1));
   }
   throw std::invalid_argument("eval_ball: unknown node");
 }
@@ -277,6 +293,32 @@ ExtBall exp_of(const ExtBall& x) {
   return r;
 }
 
+/// |x|: x itself where it is >= 0, -x where it is <= 0, else [0, max(-lower, upper)].
+ExtBall abs_of(const ExtBall& x) {
+  if (x.lower() >= 0) return x;
+  if (x.upper() <= 0) return ext_neg(x);
+  return between(End{Ball(0), 0}, end_max(at_end([](const Ball& v) { return -v; }, lower_end(x),
+                                                 plus_inf(), minus_inf()),
+                                          upper_end(x)));
+}
+
+/// sin or cos: its ball on a bounded set, else [-1, 1].
+template <class F>
+ExtBall periodic_of(const ExtBall& x, const F& f) {
+  if (x.bounded()) return ExtBall::of(f(x.ball()));
+  return between(End{Ball(-1), 0}, End{Ball(1), 0});
+}
+
+/// min (is_min) or max of two sets: the min (max) of their lower ends and of their upper ends.
+ExtBall min_max_of(const ExtBall& a, const ExtBall& b, bool is_min) {
+  const End lo = is_min ? end_min(lower_end(a), lower_end(b)) : end_max(lower_end(a), lower_end(b));
+  const End hi = is_min ? end_min(upper_end(a), upper_end(b)) : end_max(upper_end(a), upper_end(b));
+  ExtBall r = between(lo, hi);
+  r.positive = r.positive || (a.positive && b.positive) || (!is_min && (a.positive || b.positive));
+  r.negative = r.negative || (a.negative && b.negative) || (is_min && (a.negative || b.negative));
+  return r;
+}
+
 ExtBall ext_node(const ExprTree& e, int id, const std::vector<ExtBall>& vars) {
   if (id < 0 || static_cast<std::size_t>(id) >= e.nodes.size()) {
     throw std::invalid_argument("eval_extended: node index out of range");
@@ -329,6 +371,27 @@ ExtBall ext_node(const ExprTree& e, int id, const std::vector<ExtBall>& vars) {
     case ExprOp::sinh:
       return increasing(
           kid(0), [](const Ball& v) { return sinh(v); }, minus_inf(), plus_inf(), true);
+    case ExprOp::abs:
+      return abs_of(kid(0));
+    case ExprOp::sin:
+      return periodic_of(kid(0), [](const Ball& v) { return sin(v); });
+    case ExprOp::cos:
+      return periodic_of(kid(0), [](const Ball& v) { return cos(v); });
+    case ExprOp::tan: {
+      const ExtBall x = kid(0);
+      if (!x.bounded()) return ExtBall::whole();
+      const Ball b = x.ball();
+      return ExtBall::of(sin(b) / cos(b));
+    }
+    case ExprOp::atan: {
+      const Ball half_pi = Ball::pi() / 2;
+      return increasing(
+          kid(0), [](const Ball& v) { return atan(v); }, End{-half_pi, 0}, End{half_pi, 0}, true);
+    }
+    case ExprOp::min:
+      return min_max_of(kid(0), kid(1), true);
+    case ExprOp::max:
+      return min_max_of(kid(0), kid(1), false);
   }
   throw std::invalid_argument("eval_extended: unknown node");
 }

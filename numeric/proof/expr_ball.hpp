@@ -2,7 +2,9 @@
 // (symbolic/model.hpp; symbolic/model_trees.hpp converts GiNaC's tree into it). Nodes: exact
 // rational constants, variables by index, sums, products, powers (integer exponents by repeated
 // multiplication, others by arb_pow: base > 0 required, else the ball is not finite), exp,
-// expm1, log, tanh, cosh, sinh (sqrt arrives as the power 1/2). eval_ball encloses the value for
+// expm1, log, tanh, cosh, sinh (sqrt arrives as the power 1/2), and for claim files
+// (numeric/claim_files/) abs, sin, cos, tan (sin/cos: no bound where the cosine's ball reaches
+// 0), atan, and min, max of two operands. eval_ball encloses the value for
 // every point of the variables' balls (ppfxt::Ball semantics); a non-finite ball means "no bound"
 // (a pole or log/pow of a ball reaching 0 or below). Throws std::invalid_argument on a malformed
 // tree.
@@ -26,7 +28,26 @@
 
 namespace ppfxt::proof {
 
-enum class ExprOp { constant, var, add, mul, pow, exp, expm1, log, tanh, cosh, sinh };
+enum class ExprOp {
+  constant,
+  var,
+  add,
+  mul,
+  pow,
+  exp,
+  expm1,
+  log,
+  tanh,
+  cosh,
+  sinh,
+  abs,
+  sin,
+  cos,
+  tan,
+  atan,
+  min,
+  max
+};
 
 struct ExprNode {
   ExprOp op = ExprOp::constant;

@@ -332,5 +332,37 @@ TEST(ModelGrammar, DerivativesAreBoundedBeforeTheyAreTaken) {
             kMaxRefusalSeconds * 5);
 }
 
+TEST(ModelGrammar, ClaimFunctionsOnlyInAClaimScope) {
+  GrammarScope model;
+  const GiNaC::realsymbol x("x"), y("y");
+  model.allowed["x"] = x;
+  model.allowed["y"] = y;
+  for (const char* text : {"abs(x)", "sin(x)", "atan(x)", "sech(x)", "min(x, y)"}) {
+    EXPECT_THROW(parse_expression(text, model), GrammarError) << text;
+  }
+  GrammarScope claims = model;
+  claims.claim_functions = true;
+  EXPECT_TRUE(parse_expression("abs(x)", claims).value.is_equal(GiNaC::abs(x)));
+  EXPECT_TRUE(parse_expression("sech(x)", claims).value.is_equal(1 / GiNaC::cosh(x)));
+  EXPECT_TRUE(parse_expression("coth(x)", claims).value.is_equal(GiNaC::cosh(x) / GiNaC::sinh(x)));
+  const ParsedExpression m = parse_expression("max(x, y^2) + min(1, 2)", claims);
+  EXPECT_EQ(m.text, "max(x, y^2) + min(1, 2)");
+  EXPECT_TRUE(m.value.is_equal(claim_max_fn(x, GiNaC::pow(y, 2)) + 1));
+  try {
+    parse_expression("min(x)", claims);
+    FAIL();
+  } catch (const GrammarError& e) {
+    EXPECT_EQ(e.column, 6);
+    EXPECT_NE(std::string(e.what()).find("','"), std::string::npos) << e.what();
+  }
+  try {
+    parse_expression("abs(x, y)", claims);
+    FAIL();
+  } catch (const GrammarError& e) {
+    EXPECT_EQ(e.column, 6);
+    EXPECT_NE(std::string(e.what()).find("one argument"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ppfxt::symbolic

@@ -226,5 +226,45 @@ TEST(ExprBall, MalformedTreesAreRefused) {
   EXPECT_THROW(eval_ball(d.t, {}), std::invalid_argument);  // a kid that is not a node
 }
 
+TEST(ExprBall, ClaimFileFunctionsEncloseTheirKnownValues) {
+  // mpmath, mp.dps = 30: sin(1), cos(1), tan(1), atan(1/2).
+  EXPECT_TRUE(known("0.84147098480789650665250232163").contains(unary(ExprOp::sin, "1")));
+  EXPECT_TRUE(known("0.540302305868139717400936607443").contains(unary(ExprOp::cos, "1")));
+  EXPECT_TRUE(known("1.55740772465490223050697480746").contains(unary(ExprOp::tan, "1")));
+  EXPECT_TRUE(known("0.463647609000806116214256231461").contains(unary(ExprOp::atan, "1", "2")));
+  EXPECT_TRUE(unary(ExprOp::abs, "-3", "7") == Ball::ratio(3, 7));
+  Builder b;
+  b.op(ExprOp::min, {b.var(0), b.constant("1", "2")});
+  EXPECT_TRUE(eval_ball(b.t, {Ball(0.75)}) == Ball(0.5));
+  EXPECT_TRUE(eval_ball(b.t, {Ball(0.25)}) == Ball(0.25));
+  Builder m;
+  m.op(ExprOp::max, {m.var(0), m.constant("1", "2")});
+  EXPECT_TRUE(eval_ball(m.t, {Ball(0.75)}) == Ball(0.75));
+}
+
+TEST(ExprBall, ClaimFileFunctionsOnHalfLines) {
+  const ExtBall line = ExtBall::whole();
+  Builder a;
+  a.op(ExprOp::abs, {a.var(0)});
+  const ExtBall abs_line = eval_extended(a.t, {line});
+  EXPECT_EQ(abs_line.lower(), 0.0);
+  EXPECT_TRUE(abs_line.above);
+  Builder t;
+  t.op(ExprOp::atan, {t.var(0)});
+  const ExtBall atan_line = eval_extended(t.t, {line});
+  EXPECT_TRUE(atan_line.bounded());
+  EXPECT_LT(atan_line.upper(), 1.5708);
+  EXPECT_GT(atan_line.lower(), -1.5708);
+  Builder s;
+  s.op(ExprOp::sin, {s.var(0)});
+  const ExtBall sin_line = eval_extended(s.t, {line});
+  EXPECT_EQ(sin_line.lower(), -1.0);
+  EXPECT_EQ(sin_line.upper(), 1.0);
+  Builder m;
+  m.op(ExprOp::min, {m.var(0), m.constant("1")});
+  EXPECT_EQ(eval_extended(m.t, {line}).upper(), 1.0);
+  EXPECT_TRUE(eval_extended(m.t, {line}).below);
+}
+
 }  // namespace
 }  // namespace ppfxt::proof
