@@ -1,8 +1,11 @@
 # ppfxt_add_test_suite(name DIR dir LIBS libs...): one GoogleTest executable per tests/ subfolder,
 # made of every *_test.cpp in it (the files mirror the sources: numeric/x.cpp <-> x_test.cpp).
 function(ppfxt_add_test_suite name)
-  cmake_parse_arguments(ARG "" "DIR" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DIR;EXCLUDE" "LIBS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARG_DIR}/*_test.cpp)
+  if(ARG_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "${ARG_EXCLUDE}")
+  endif()
   if(NOT sources)
     return()
   endif()

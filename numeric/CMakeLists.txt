@@ -54,6 +54,8 @@ file(GLOB_RECURSE PPFXT_NUMERIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 list(TRANSFORM PPFXT_CONTROL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(REMOVE_ITEM PPFXT_NUMERIC_SOURCES ${PPFXT_CONTROL_SOURCES}
      ${CMAKE_CURRENT_SOURCE_DIR}/control/lane_step_isa.cpp)
+# numeric/claim_files/ is a library of its own (it reads GiNaC expressions): ppfxt::claim_files.
+list(FILTER PPFXT_NUMERIC_SOURCES EXCLUDE REGEX "/claim_files/")
 add_library(ppfxt_numeric STATIC ${PPFXT_NUMERIC_SOURCES})
 add_library(ppfxt::numeric ALIAS ppfxt_numeric)
 ppfxt_set_warnings(ppfxt_numeric)
@@ -69,4 +71,7 @@ target_compile_definitions(ppfxt_numeric PUBLIC PPFXT_VERSION="${PROJECT_VERSION
 target_compile_definitions(ppfxt_numeric PRIVATE PPFXT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 if(GNUPLOT)
   target_compile_definitions(ppfxt_numeric PUBLIC PPFXT_GNUPLOT="${GNUPLOT}")
+endif()
+if(TARGET ppfxt::symbolic)
+  add_subdirectory(claim_files)
 endif()

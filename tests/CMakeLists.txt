@@ -21,7 +21,12 @@ if(TARGET ppfxt::symbolic)
     PPFXT_PROBE_O2="$<TARGET_FILE:ppfxt_eta_probe_o2>"
     PPFXT_PROBE_FASTMATH="$<TARGET_FILE:ppfxt_eta_probe_fastmath>")
 endif()
-ppfxt_add_test_suite(ppfxt_numeric_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric LIBS ppfxt::numeric)
+ppfxt_add_test_suite(ppfxt_numeric_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric
+                     EXCLUDE "/numeric/claim_files/" LIBS ppfxt::numeric)
+if(TARGET ppfxt::claim_files)
+  ppfxt_add_test_suite(ppfxt_claim_files_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric/claim_files
+                       LIBS ppfxt::claim_files)
+endif()
 ppfxt_add_test_suite(ppfxt_app_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS ppfxt::app)
 if(TARGET ppfxt_app_tests)
   # The CLI tests run the real executable.
@@ -62,4 +67,11 @@ elseif(TARGET ppfxt::symbolic)
   target_link_libraries(ppfxt_fuzz_model_replay PRIVATE ppfxt::symbolic)
   add_test(NAME ppfxt_fuzz_model_corpus
            COMMAND ppfxt_fuzz_model_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/model)
+  add_executable(ppfxt_fuzz_claim_file_replay ${PROJECT_SOURCE_DIR}/fuzz/claim_file_fuzz.cpp
+                                              ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  ppfxt_set_warnings(ppfxt_fuzz_claim_file_replay)
+  target_include_directories(ppfxt_fuzz_claim_file_replay PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ppfxt_fuzz_claim_file_replay PRIVATE ppfxt::claim_files)
+  add_test(NAME ppfxt_fuzz_claim_file_corpus
+           COMMAND ppfxt_fuzz_claim_file_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/claim_file)
 endif()
