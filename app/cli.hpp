@@ -93,5 +93,8 @@ Command add_certify_command(CLI::App& root);
 Command add_montecarlo_command(CLI::App& root);
 Command add_merge_command(CLI::App& root);
 Command add_model_command(CLI::App& root);
+#ifdef PPFXT_HAVE_SYMBOLIC
+Command add_check_command(CLI::App& root);  // app/cmd_check.cpp (needs ppfxt::claim_files)
+#endif
 
 }  // namespace ppfxt::app

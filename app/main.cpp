@@ -93,6 +93,9 @@ int main(int argc, char** argv) {
     commands.push_back(add_montecarlo_command(root));
     commands.push_back(add_merge_command(root));
     commands.push_back(add_model_command(root));
+#ifdef PPFXT_HAVE_SYMBOLIC
+    commands.push_back(add_check_command(root));
+#endif
   } catch (const std::exception& e) {
     fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", printable(e.what()));
     return kInternalError;

@@ -6,7 +6,9 @@
 #   ppfxt_fuzz_eta_kernels   the generated kernels (C and C++ headers) on arbitrary doubles
 #   ppfxt_fuzz_model         symbolic/model.hpp parse_model, the axioms' trees and the generated
 #                            code of a model file on arbitrary text
-foreach(name parse_number cli scenario eta_kernels model)
+#   ppfxt_fuzz_claim_file    numeric/claim_files/claim_file.hpp parse_claim_file and the
+#                            evaluations of a claim file's expressions on arbitrary text
+foreach(name parse_number cli scenario eta_kernels model claim_file)
   add_executable(ppfxt_fuzz_${name} ${name}_fuzz.cpp)
   ppfxt_set_warnings(ppfxt_fuzz_${name})
   target_compile_options(ppfxt_fuzz_${name} PRIVATE -fsanitize=fuzzer)
@@ -18,5 +20,7 @@ target_link_libraries(ppfxt_fuzz_cli PRIVATE ppfxt::app)
 target_link_libraries(ppfxt_fuzz_scenario PRIVATE ppfxt::numeric)
 target_link_libraries(ppfxt_fuzz_eta_kernels PRIVATE ppfxt::generated ppfxt::lemmas)
 target_link_libraries(ppfxt_fuzz_model PRIVATE ppfxt::symbolic)
+target_link_libraries(ppfxt_fuzz_claim_file PRIVATE ppfxt::claim_files)
 add_custom_target(ppfxt_fuzzers DEPENDS ppfxt_fuzz_parse_number ppfxt_fuzz_cli ppfxt_fuzz_scenario
-                                        ppfxt_fuzz_eta_kernels ppfxt_fuzz_model)
+                                        ppfxt_fuzz_eta_kernels ppfxt_fuzz_model
+                                        ppfxt_fuzz_claim_file)

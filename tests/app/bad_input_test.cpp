@@ -461,6 +461,56 @@ std::string model_with(const std::string& key, const std::string& value) {
   return text;
 }
 
+/// Claim files (numeric/claim_files/claim_file.hpp) through `check`: each refused with
+/// evil.toml:LINE (and the column for an expression), nothing written into --out.
+void add_claim_files(std::vector<BadInput>& c) {
+  const std::string good =
+      "[variables]\n"
+      "x = { domain = \"(0, inf)\" }\n"
+      "[[claim]]\n"
+      "id = \"a\"\n"
+      "source = \"s\"\n"
+      "inequality = \"log(x) <= x - 1\"\n";
+  const auto add_claims = [&](const std::string& from, const std::string& to,
+                              std::vector<std::string> expect) {
+    std::string text = good;
+    const auto pos = text.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    if (pos != std::string::npos) text.replace(pos, from.size(), to);
+    c.push_back({{"check", "evil.toml", "--out", "ck"}, std::move(expect), "", "", text});
+  };
+  add_claims("log(x)", "gamma(x)", {"evil.toml:6:15:", "'gamma' is not one of the grammar"});
+  add_claims("log(x)", "log(z)", {"evil.toml:6:19:", "unknown symbol 'z'"});
+  add_claims("log(x)", "log(x);", {"evil.toml:6:21:", "';' is not part of an expression"});
+  add_claims("(0, inf)", "(1, 0)", {"evil.toml:2:", "is empty"});
+  add_claims("(0, inf)", "(0 inf)", {"evil.toml:2:", "malformed"});
+  add_claims("(0, inf)", "[0, inf]", {"evil.toml:2:", "an infinite end is open"});
+  add_claims("(0, inf)", "(0, 1e400)", {"evil.toml:2:", "is not inf, -inf or an exact number"});
+  add_claims("x - 1", "x - 1/10 * 0.5", {"evil.toml:6:", "is not exact"});
+  add_claims("source = \"s\"\n", "", {"evil.toml:3:", "claim a.source: is missing"});
+  add_claims("id = \"a\"", "id = \"a b\"", {"evil.toml:4:", "is not an id"});
+  add_claims("<=", "=", {"evil.toml:6:", "'=' alone"});
+  add_claims("[[claim]]", "[[claims]]", {"evil.toml:3:", "unknown key"});
+  add_claims("x = {", "x = { kind = \"complex\",", {"evil.toml:2:", "kind"});
+  add_claims("inequality", "identity", {"evil.toml:6:", "an identity is one equation"});
+  add_claims("inequality = \"log(x) <= x - 1\"", "sup = \"log(x)\"",
+             {"evil.toml:3:", "needs its printed constant"});
+  add_claims("x - 1", std::string(5000, '('), {"evil.toml:6:", "nested too deep"});
+  add_claims("[variables]", "[variables.deep.deeper.deepest]",
+             {"evil.toml:", "nested deeper than the format"});
+  // The command line of check.
+  const std::vector<std::string> check{"check", "evil.toml", "--out", "ck"};
+  const auto add_flag = [&](std::vector<std::string> args, std::vector<std::string> expect) {
+    c.push_back({std::move(args), std::move(expect), "", "", good});
+  };
+  add_flag(with(check, "--samples", "0"), {"--samples", "1..10000000000"});
+  add_flag(with(check, "--max-boxes", "-1"), {"--max-boxes"});
+  add_flag(with(check, "--max-seconds", "-1"), {"--max-seconds"});
+  add_flag(with(check, "--only", "nothing*"), {"--only", "matches no claim"});
+  add_flag({"check", "no_such_file.toml", "--out", "ck"}, {"no_such_file.toml", "cannot read"});
+  add_flag(with(check, "--out", "a_file"), {"--out"});
+}
+
 std::vector<BadInput> cases() {
   std::vector<BadInput> c;
   const auto add = [&](std::vector<std::string> args, std::vector<std::string> expect) {
@@ -788,6 +838,7 @@ std::vector<BadInput> cases() {
   c.back().names_line = false;
 
   add_hostile_numbers(c);
+  add_claim_files(c);
   return c;
 }
 
