@@ -93,8 +93,6 @@ Command add_certify_command(CLI::App& root);
 Command add_montecarlo_command(CLI::App& root);
 Command add_merge_command(CLI::App& root);
 Command add_model_command(CLI::App& root);
-#ifdef PPFXT_HAVE_SYMBOLIC
-Command add_check_command(CLI::App& root);  // app/cmd_check.cpp (needs ppfxt::claim_files)
-#endif
+Command add_check_command(CLI::App& root);
 
 }  // namespace ppfxt::app

@@ -6,8 +6,6 @@
 // to stderr when it is a terminal. Every file is read before any claim runs; a malformed one is
 // refused with FILE:LINE and exit 2, and --out is then left as it was. --strict: exit 1 if any
 // claim fails; --strict-undecided: also if any is undecided.
-// Built only with ppfxt::symbolic (claim files are read into GiNaC expressions).
-#ifdef PPFXT_HAVE_SYMBOLIC
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -155,4 +153,3 @@ Command add_check_command(CLI::App& root) {
 }
 
 }  // namespace ppfxt::app
-#endif  // PPFXT_HAVE_SYMBOLIC

@@ -17,9 +17,9 @@ foreach(name parse_number cli scenario eta_kernels model claim_file)
 endforeach()
 target_link_libraries(ppfxt_fuzz_parse_number PRIVATE ppfxt::app)
 target_link_libraries(ppfxt_fuzz_cli PRIVATE ppfxt::app)
-target_link_libraries(ppfxt_fuzz_scenario PRIVATE ppfxt::numeric)
+target_link_libraries(ppfxt_fuzz_scenario PRIVATE ppfxt::control)
 target_link_libraries(ppfxt_fuzz_eta_kernels PRIVATE ppfxt::generated ppfxt::lemmas)
-target_link_libraries(ppfxt_fuzz_model PRIVATE ppfxt::symbolic)
+target_link_libraries(ppfxt_fuzz_model PRIVATE ppfxt::claims)
 target_link_libraries(ppfxt_fuzz_claim_file PRIVATE ppfxt::claim_files)
 add_custom_target(ppfxt_fuzzers DEPENDS ppfxt_fuzz_parse_number ppfxt_fuzz_cli ppfxt_fuzz_scenario
                                         ppfxt_fuzz_eta_kernels ppfxt_fuzz_model

@@ -5,5 +5,5 @@ file(GLOB PPFXT_CLAIM_FILES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(ppfxt_claim_files STATIC ${PPFXT_CLAIM_FILES_SOURCES})
 add_library(ppfxt::claim_files ALIAS ppfxt_claim_files)
 ppfxt_set_warnings(ppfxt_claim_files)
-target_link_libraries(ppfxt_claim_files PUBLIC ppfxt::symbolic ppfxt::numeric
+target_link_libraries(ppfxt_claim_files PUBLIC ppfxt::claims ppfxt::proof ppfxt::engine ppfxt::symbolic
                       PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

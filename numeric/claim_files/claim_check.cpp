@@ -14,13 +14,13 @@
 
 #include "numeric/claim_files/domain_sampler.hpp"
 #include "numeric/claim_files/expr_double.hpp"
+#include "numeric/claims/identities.hpp"
+#include "numeric/claims/model_trees.hpp"
 #include "numeric/engine/recheck.hpp"
 #include "numeric/proof/ball.hpp"
 #include "numeric/proof/branch_and_bound.hpp"
 #include "numeric/proof/certificate.hpp"
-#include "symbolic/claims.hpp"
 #include "symbolic/derivation.hpp"
-#include "symbolic/model_trees.hpp"
 
 namespace ppfxt::claim_files {
 
@@ -39,7 +39,7 @@ constexpr std::uint64_t kProgressStride = 1024;
 /// Points an identity's witness search rechecks in balls: the sampled points with the largest
 /// relative difference of the two sides in double.
 constexpr std::size_t kIdentityCandidates = 16;
-/// Points of the domain handed to GiNaC's residual witness (symbolic/claims.hpp).
+/// Points of the domain handed to GiNaC's residual witness (numeric/claims/identities.hpp).
 constexpr std::uint64_t kIdentityGinacPoints = 8;
 
 const char* kTestFile = "tests/numeric/claim_files/claim_check_test.cpp:";
@@ -54,11 +54,44 @@ Ball ball_of(const GiNaC::numeric& q) {
   return Ball::from_string(text_of(q.numer())) / Ball::from_string(text_of(q.denom()));
 }
 
-std::vector<std::string> names_of(const ClaimFile& f) {
-  std::vector<std::string> n;
-  for (const auto& v : f.variables) n.push_back(v.name);
-  return n;
-}
+/// The variables a claim reads (a file declares them for all its claims): the dimensions of its
+/// branch and bound and the coordinates of its points in evidence. Points of the sampler are full
+/// (one coordinate per variable of the file); the search's are compact (one per variable read).
+struct Dims {
+  std::vector<std::size_t> used;   ///< indices into ClaimFile::variables
+  std::vector<std::string> names;  ///< their names
+  std::vector<double> base;        ///< a point of the domain, for the coordinates not read
+
+  Dims(const ClaimFile& f, const Claim& c, const DomainSampler& sampler, std::uint64_t seed) {
+    for (std::size_t i = 0; i < f.variables.size(); ++i) {
+      bool reads = false;
+      for (const auto& t : c.terms) reads = reads || proof::reads_var(t.tree, static_cast<int>(i));
+      if (reads) {
+        used.push_back(i);
+        names.push_back(f.variables[i].name);
+      }
+    }
+    base = sampler.draw(seed, c.id, 0);
+  }
+  /// {name: coordinate} of the variables read, from a full point.
+  json point(const std::vector<double>& full) const {
+    json j = json::object();
+    for (std::size_t k = 0; k < used.size(); ++k) j[names[k]] = full[used[k]];
+    return j;
+  }
+  /// The full point of a compact one (the other coordinates from `base`).
+  std::vector<double> full_of_compact(const std::vector<double>& compact) const {
+    std::vector<double> x = base;
+    for (std::size_t k = 0; k < used.size() && k < compact.size(); ++k) x[used[k]] = compact[k];
+    return x;
+  }
+  /// The full point of a point's JSON (as `point` writes it).
+  std::vector<double> full_of_json(const json& p) const {
+    std::vector<double> x = base;
+    for (std::size_t k = 0; k < used.size(); ++k) x[used[k]] = p.at(names[k]).get<double>();
+    return x;
+  }
+};
 
 std::vector<Ball> balls_at(const std::vector<double>& x) {
   std::vector<Ball> b;
@@ -87,8 +120,13 @@ std::string ball_text(const F& margin) {
   return margin().str(kBallDigits);
 }
 
-bool all_real_and_bounded(const ClaimFile& f, std::string* why) {
-  for (const auto& v : f.variables) {
+bool all_real_and_bounded(const ClaimFile& f, const Dims& d, std::string* why) {
+  if (d.used.empty()) {
+    *why = "the claim reads no variable (its value is checked at the sampled points)";
+    return false;
+  }
+  for (const std::size_t i : d.used) {
+    const Variable& v = f.variables[i];
     if (v.kind == VarKind::integer) {
       *why = "the variable " + v.name + " is an integer (sampled only)";
       return false;
@@ -103,9 +141,10 @@ bool all_real_and_bounded(const ClaimFile& f, std::string* why) {
 }
 
 /// The box of the branch and bound: each domain's closure, ends rounded outward.
-std::vector<numeric::Range> outer_box(const ClaimFile& f) {
+std::vector<numeric::Range> outer_box(const ClaimFile& f, const Dims& d) {
   std::vector<numeric::Range> box;
-  for (const auto& v : f.variables) {
+  for (const std::size_t i : d.used) {
+    const Variable& v = f.variables[i];
     double lo = v.lo.value.to_double(), hi = v.hi.value.to_double();
     while (symbolic::exact(lo) > v.lo.value) lo = std::nextafter(lo, -kInf);
     while (symbolic::exact(hi) < v.hi.value) hi = std::nextafter(hi, kInf);
@@ -114,9 +153,9 @@ std::vector<numeric::Range> outer_box(const ClaimFile& f) {
   return box;
 }
 
-json domain_json(const ClaimFile& f) {
+json domain_json(const ClaimFile& f, const Dims& dims) {
   json d = json::object();
-  for (const auto& v : f.variables) d[v.name] = domain_text(v);
+  for (const std::size_t i : dims.used) d[f.variables[i].name] = domain_text(f.variables[i]);
   return d;
 }
 
@@ -127,14 +166,14 @@ json domain_json(const ClaimFile& f) {
 /// two (both enclose g on the box).
 class BoxBound {
  public:
-  BoxBound(const ClaimFile& f, const GiNaC::ex& g, double sign) : sign_(sign) {
+  BoxBound(const ClaimFile& f, const Dims& d, const GiNaC::ex& g, double sign) : sign_(sign) {
     std::map<std::string, int> index;
-    for (std::size_t i = 0; i < f.variables.size(); ++i) {
-      index[f.variables[i].name] = static_cast<int>(i);
-    }
+    for (std::size_t k = 0; k < d.used.size(); ++k) index[d.names[k]] = static_cast<int>(k);
     g_ = symbolic::expr_tree(g, index);
     try {
-      for (const auto& s : f.symbols) grad_.push_back(symbolic::expr_tree(g.diff(s), index));
+      for (const std::size_t i : d.used) {
+        grad_.push_back(symbolic::expr_tree(g.diff(f.symbols[i]), index));
+      }
     } catch (const std::exception&) {
       grad_.clear();  // a function without a derivative (min, max): the ball alone
     }
@@ -192,8 +231,9 @@ std::string sample_text(std::uint64_t n, std::uint64_t rechecks) {
 
 // ---------------------------------------------------------------- inequalities
 ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::RunContext& ctx) {
-  const std::vector<std::string> names = names_of(f);
   const DomainSampler sampler(f.variables);
+  const Dims d(f, c, sampler, ctx.seed);
+  const std::vector<std::string>& names = d.names;
   std::vector<DoubleTree> dt;
   for (const auto& t : c.terms) dt.push_back(compile_double(t.tree));
   const std::size_t links = c.relations.size();
@@ -220,8 +260,8 @@ ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::
       const double margin = v[l + 1] - v[l];
       const double scale = std::fabs(v[l]) + std::fabs(v[l + 1]);
       tally[l].add(
-          margin, scale, [&] { return arb_recheck(margin_ball(l, x)); },
-          [&] { return numeric::point_json(x, names); }, i);
+          margin, scale, [&] { return arb_recheck(margin_ball(l, x)); }, [&] { return d.point(x); },
+          i);
     }
     if (owned % kProgressStride == 0) ctx.report(owned, n / ctx.shard.count);
   }
@@ -243,8 +283,7 @@ ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::
   for (std::size_t l = 0; l < links; ++l) {
     if (tally[l].violations() == 0) continue;
     json w = tally[l].witness();
-    std::vector<double> x;
-    for (const auto& name : names) x.push_back(w["point"][name].get<double>());
+    const std::vector<double> x = d.full_of_json(w["point"]);
     w["link"] =
         c.terms[l].text + (c.relations[l] == Relation::lt ? " < " : " <= ") + c.terms[l + 1].text;
     w["rhs_minus_lhs_ball_200_digits"] = ball_text(margin_ball(l, x));
@@ -256,7 +295,7 @@ ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::
     return r;
   }
   std::string why;
-  if (!all_real_and_bounded(f, &why)) {
+  if (!all_real_and_bounded(f, d, &why)) {
     r.verdict = unresolved > 0 ? Verdict::undecided : Verdict::holds;
     r.evidence =
         sampled + ", no counterexample" +
@@ -266,14 +305,14 @@ ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::
     return r;
   }
   // The certificate: sup (a - b) < 0 on the closed box, per link.
-  const std::vector<numeric::Range> box = outer_box(f);
+  const std::vector<numeric::Range> box = outer_box(f, d);
   numeric::CertificateBuilder cert;
-  cert.domain = domain_json(f);
+  cert.domain = domain_json(f, d);
   numeric::MaxSearchOptions opt = search_options(ctx);
   cert.precision_bits = opt.precision_bits;
   std::string searched;
   for (std::size_t l = 0; l < links; ++l) {
-    const BoxBound g(f, c.terms[l].value - c.terms[l + 1].value, 1.0);
+    const BoxBound g(f, d, c.terms[l].value - c.terms[l + 1].value, 1.0);
     opt.threshold = 0;
     // A point ball at or above this refutes: a - b >= 0 for a strict link, > 0 otherwise.
     opt.refute_threshold =
@@ -283,10 +322,11 @@ ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::
     searched += fmt::format("{}link {}: {} in {} boxes, sup(lhs - rhs) in {}", l ? "; " : "", l,
                             numeric::outcome_name(s.outcome), s.boxes,
                             numeric::fmt_range(s.sup_lower, s.sup_upper));
-    if (s.outcome == numeric::SearchOutcome::refuted && sampler.contains(s.argmax) &&
+    const std::vector<double> at = d.full_of_compact(s.argmax);
+    if (s.outcome == numeric::SearchOutcome::refuted && sampler.contains(at) &&
         cert.witness.is_null()) {
       json w = numeric::witness_of(s, names, c.relations[l] == Relation::lt ? "0" : "0 (> 0)");
-      w["rhs_minus_lhs_ball_200_digits"] = ball_text(margin_ball(l, s.argmax));
+      w["rhs_minus_lhs_ball_200_digits"] = ball_text(margin_ball(l, at));
       cert.witness = w;
     }
   }
@@ -298,8 +338,8 @@ ClaimResult check_inequality(const ClaimFile& f, const Claim& c, const numeric::
 
 // ---------------------------------------------------------------- identities
 ClaimResult check_identity(const ClaimFile& f, const Claim& c, const numeric::RunContext& ctx) {
-  const std::vector<std::string> names = names_of(f);
   const DomainSampler sampler(f.variables);
+  const Dims d(f, c, sampler, ctx.seed);
   const GiNaC::ex diff = c.terms[0].value - c.terms[1].value;
   symbolic::NamedResidual res{c.id, diff.normal(), diff, {}};
   for (std::uint64_t i = 0; i < kIdentityGinacPoints; ++i) {
@@ -341,12 +381,11 @@ ClaimResult check_identity(const ClaimFile& f, const Claim& c, const numeric::Ru
     const Ball d = margin();
     if (d.is_finite() && !d.contains_zero()) {
       r.verdict = Verdict::fails;
-      r.witness = {{"point", numeric::point_json(x, names)},
+      r.witness = {{"point", d.point(x)},
                    {"lhs_minus_rhs_ball_200_digits", ball_text(margin)},
                    {"residual", json(r.evidence)}};
       r.evidence = c.statement + ": GiNaC normal() leaves a nonzero residual and at " +
-                   numeric::point_json(x, names).dump() + " lhs - rhs = " + ball_text(margin) +
-                   " (Arb, 200 digits)";
+                   d.point(x).dump() + " lhs - rhs = " + ball_text(margin) + " (Arb, 200 digits)";
       return r;
     }
   }
@@ -356,8 +395,9 @@ ClaimResult check_identity(const ClaimFile& f, const Claim& c, const numeric::Ru
 
 // ---------------------------------------------------------------- constant questions
 ClaimResult check_constant(const ClaimFile& f, const Claim& c, const numeric::RunContext& ctx) {
-  const std::vector<std::string> names = names_of(f);
   const DomainSampler sampler(f.variables);
+  const Dims d(f, c, sampler, ctx.seed);
+  const std::vector<std::string>& names = d.names;
   const bool sup = c.kind == ClaimKind::sup;
   const double sign = sup ? 1.0 : -1.0;
   const proof::ExprTree& tree = c.terms[0].tree;
@@ -385,7 +425,7 @@ ClaimResult check_constant(const ClaimFile& f, const Claim& c, const numeric::Ru
     if (g > best) best = g, best_x = x;
     tally.add(
         sign * cd - g, std::fabs(g) + std::fabs(cd), [&] { return arb_recheck(margin_at(x)); },
-        [&] { return numeric::point_json(x, names); }, i);
+        [&] { return d.point(x); }, i);
     if (owned % kProgressStride == 0) ctx.report(owned, n / ctx.shard.count);
   }
   count_campaign(ctx, owned);
@@ -394,12 +434,11 @@ ClaimResult check_constant(const ClaimFile& f, const Claim& c, const numeric::Ru
   r.rechecks = tally.rechecks();
   r.worst = tally.worst();
   const std::string what = sup ? "sup" : "inf";
-  const std::string sampled =
-      sample_text(owned, tally.rechecks()) +
-      fmt::format(", sampled {} {:.12g}", what, sign * best) +
-      (best_x.empty() ? std::string() : " at " + numeric::point_json(best_x, names).dump());
+  const std::string sampled = sample_text(owned, tally.rechecks()) +
+                              fmt::format(", sampled {} {:.12g}", what, sign * best) +
+                              (best_x.empty() ? std::string() : " at " + d.point(best_x).dump());
   auto fail_with = [&](const std::vector<double>& x, const std::string& how) {
-    json w = {{"point", numeric::point_json(x, names)},
+    json w = {{"point", d.point(x)},
               {"constant_minus_value_ball_200_digits", ball_text(margin_at(x))}};
     if (!sup) w["note"] = "the ball is of f - c (inf claim: f >= c)";
     r.verdict = Verdict::fails;
@@ -413,13 +452,11 @@ ClaimResult check_constant(const ClaimFile& f, const Claim& c, const numeric::Ru
                           r.evidence});
   };
   if (tally.violations() > 0) {
-    std::vector<double> x;
-    for (const auto& name : names) x.push_back(tally.witness()["point"][name].get<double>());
-    fail_with(x, sampled);
+    fail_with(d.full_of_json(tally.witness()["point"]), sampled);
     return r;
   }
   std::string why;
-  if (!all_real_and_bounded(f, &why)) {
+  if (!all_real_and_bounded(f, d, &why)) {
     r.verdict = tally.unresolved() > 0 ? Verdict::undecided : Verdict::holds;
     r.evidence =
         sampled + ", never past " + c.constant_text + "; neither loose nor certified: " + why;
@@ -430,9 +467,9 @@ ClaimResult check_constant(const ClaimFile& f, const Claim& c, const numeric::Ru
   opt.refute_threshold = kInf;
   opt.sup_tolerance = kSupRelTolerance * std::max(1.0, std::fabs(cd));
   const numeric::MaxSearchResult s =
-      BoxBound(f, c.terms[0].value, sign).maximize(outer_box(f), opt);
+      BoxBound(f, d, c.terms[0].value, sign).maximize(outer_box(f, d), opt);
   numeric::CertificateBuilder cert;
-  cert.domain = domain_json(f);
+  cert.domain = domain_json(f, d);
   cert.precision_bits = opt.precision_bits;
   cert.boxes = s.boxes;
   cert.max_depth = s.max_depth;
@@ -444,8 +481,9 @@ ClaimResult check_constant(const ClaimFile& f, const Claim& c, const numeric::Ru
       fmt::format("; Arb branch and bound ({} boxes): {} {} in [{:.15g}, {:.15g}] near {}", s.boxes,
                   what, c.terms[0].text, lo, hi, numeric::point_json(s.argmax, names).dump());
   const Ball gc = gc_ball(), unit = ball_of(c.constant_unit);
-  if (std::isfinite(s.sup_lower) && Ball(s.sup_lower) > gc && sampler.contains(s.argmax)) {
-    fail_with(s.argmax, sampled + enclosed);
+  const std::vector<double> at = d.full_of_compact(s.argmax);
+  if (std::isfinite(s.sup_lower) && Ball(s.sup_lower) > gc && sampler.contains(at)) {
+    fail_with(at, sampled + enclosed);
     r = cert.finish(r);
     r.samples = owned;
     return r;

@@ -12,7 +12,8 @@
 //        --max-seconds): `certified` when every link is, `fails` on a point ball of the search
 //        certainly on the wrong side, else `undecided` with what is left. An unbounded domain or
 //        an integer variable is sampled only: `holds` at best, the evidence says why.
-//   identity: GiNaC normal() of lhs - rhs (symbolic/claims.hpp from_residuals at points of the
+//   identity: GiNaC normal() of lhs - rhs (numeric/claims/identities.hpp from_residuals at points
+//   of the
 //     domain); `certified` when it is 0; `fails` only with a point of the domain where an Arb
 //     ball of lhs - rhs excludes 0 (the sampled points are searched too); else `undecided`.
 //   sup f = c (inf: f >= c, the same with -f): sampled points whose ball of f lies certainly above

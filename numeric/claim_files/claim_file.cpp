@@ -11,8 +11,8 @@
 #include <string_view>
 #include <utility>
 
+#include "numeric/claims/model_trees.hpp"
 #include "symbolic/model_grammar.hpp"
-#include "symbolic/model_trees.hpp"
 
 namespace ppfxt::claim_files {
 
