@@ -378,8 +378,8 @@ ClaimResult check_identity(const ClaimFile& f, const Claim& c, const numeric::Ru
     };
     ++r.rechecks;
     const BallPrecision precision(kRecheckBits50);
-    const Ball d = margin();
-    if (d.is_finite() && !d.contains_zero()) {
+    const Ball at = margin();
+    if (at.is_finite() && !at.contains_zero()) {
       r.verdict = Verdict::fails;
       r.witness = {{"point", d.point(x)},
                    {"lhs_minus_rhs_ball_200_digits", ball_text(margin)},
