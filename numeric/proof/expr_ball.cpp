@@ -41,7 +41,10 @@ Ball eval_node(const ExprTree& e, int id, const std::vector<Ball>& vars) {
       if (x.op == ExprOp::constant && x.den == "1" && x.num.size() < 9) {
         return pow(kid(0), std::stoi(x.num));
       }
-      return pow(kid(0), kid(1));
+      // 0^y = 0 for y > 0 (arb_pow gives no bound at an exact zero base).
+      const Ball base = kid(0), y = kid(1);
+      if (base.is_exact() && base.contains_zero() && y.certainly_positive()) return Ball(0);
+      return pow(base, y);
     }
     case ExprOp::exp:
       return exp(kid(0));

@@ -179,5 +179,20 @@ inequality = "x^2 >= x"
   EXPECT_EQ(run_one(text, a).witness, run_one(text, b).witness);
 }
 
+TEST(ClaimCheck, OnlyTheVariablesAClaimReadsAreItsDomain) {
+  // y is unbounded but 1 + x < exp(x) + 1/2 reads only x in [1/2, 3]: certified, and the
+  // evidence's points name x alone.
+  const auto r = run_one(R"toml([variables]
+y = { domain = "(-inf, inf)" }
+x = { domain = "[1/2, 3]" }
+[[claim]]
+id = "exp"
+source = "test"
+inequality = "1 + x < exp(x) + 1/2"
+)toml");
+  EXPECT_EQ(r.verdict, Verdict::certified) << r.evidence;
+  EXPECT_FALSE(r.worst["point"].contains("y")) << r.worst.dump();
+}
+
 }  // namespace
 }  // namespace ppfxt::claim_files

@@ -266,5 +266,13 @@ TEST(ExprBall, ClaimFileFunctionsOnHalfLines) {
   EXPECT_TRUE(eval_extended(m.t, {line}).below);
 }
 
+TEST(ExprBall, ZeroToAPositivePowerIsZero) {
+  // 0^(1/2) = 0 exactly: arb_pow alone gives no bound at an exact zero base.
+  Builder b;
+  b.op(ExprOp::pow, {b.var(0), b.constant("1", "2")});
+  EXPECT_TRUE(eval_ball(b.t, {Ball(0)}) == Ball(0));
+  EXPECT_FALSE(eval_ball(b.t, {Ball(-1)}).is_finite());
+}
+
 }  // namespace
 }  // namespace ppfxt::proof
