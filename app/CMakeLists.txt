@@ -6,8 +6,8 @@ list(REMOVE_ITEM PPFXT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
 add_library(ppfxt_app STATIC ${PPFXT_APP_SOURCES})
 add_library(ppfxt::app ALIAS ppfxt_app)
 ppfxt_set_warnings(ppfxt_app)
-target_link_libraries(ppfxt_app PUBLIC ppfxt::studies ppfxt::claims ppfxt::report ppfxt::symbolic
-                                       CLI11::CLI11 fmt::fmt)
+target_link_libraries(ppfxt_app PUBLIC ppfxt::studies ppfxt::claims ppfxt::claim_files ppfxt::report
+                                       ppfxt::symbolic CLI11::CLI11 fmt::fmt)
 target_compile_definitions(ppfxt_app PUBLIC PPFXT_VERSION="${PROJECT_VERSION}")
 add_executable(ppfxt main.cpp)
 ppfxt_set_warnings(ppfxt)

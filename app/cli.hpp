@@ -93,5 +93,6 @@ Command add_certify_command(CLI::App& root);
 Command add_montecarlo_command(CLI::App& root);
 Command add_merge_command(CLI::App& root);
 Command add_model_command(CLI::App& root);
+Command add_check_command(CLI::App& root);
 
 }  // namespace ppfxt::app

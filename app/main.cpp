@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
     commands.push_back(add_montecarlo_command(root));
     commands.push_back(add_merge_command(root));
     commands.push_back(add_model_command(root));
+    commands.push_back(add_check_command(root));
   } catch (const std::exception& e) {
     fmt::print(stderr, "ppfxt: internal error while setting up: {}\n", printable(e.what()));
     return kInternalError;
