@@ -16,6 +16,7 @@
 #include "lemmas/rational.hpp"
 #include "lemmas/scalar.hpp"
 #include "numeric/engine/claim.hpp"
+#include "studies/number.hpp"
 
 namespace ppfxt::app {
 
@@ -34,27 +35,8 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A number given on the command line. Fractions and decimals are exact: "3/5", "0.6" and
-/// "6e-1" all give the rational 3/5 (`exact`), and `value` is its nearest double.
-/// The irrational forms sqrt(K), pi and e (K a non-negative fraction or decimal), optionally
-/// multiplied by a rational in front ("3*pi", "1/2*sqrt(3)") and/or multiplied or divided by one
-/// behind ("sqrt(2)/2", "pi/4", "e*2"), are accepted too: `value` is the nearest double of the
-/// product (evaluated at 50 digits), `irrational` is set and `exact` is empty. sqrt of a perfect
-/// square rational ("sqrt(9/4)") is the exact rational it names.
-struct Number {
-  std::string text;
-  double value = 0;
-  /// The exact rational when it has a numerator and denominator that fit in 63 bits (sign kept
-  /// in `negative`); empty when the text has more digits than that, when the number is zero or
-  /// when it is irrational.
-  std::optional<lemmas::Ratio> exact;
-  bool negative = false;
-  bool irrational = false;  ///< written with sqrt(K) (K not a square), pi or e
-  /// The exact rational, sign included, whatever its size (empty when irrational): ranges are
-  /// decided on it, and complements such as 1 - p and q - 1 are taken from it.
-  std::optional<boost::multiprecision::cpp_rational> rational;
-  mp50 value50 = 0;  ///< the value at 50 digits (the exact rational or the irrational form)
-};
+/// A number given on the command line (studies/number.hpp says which forms are exact).
+using studies::Number;
 
 /// Parses `text` for the parameter `name`; throws UsageError ("--p: '0.6x' is not a number").
 Number parse_number(const std::string& name, const std::string& text);

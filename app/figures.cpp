@@ -6,8 +6,8 @@
 
 #include <fmt/core.h>
 
-#include "app/settle_bounds.hpp"
 #include "numeric/report/gnuplot.hpp"
+#include "studies/settle.hpp"
 
 namespace ppfxt::app {
 
@@ -16,6 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 using numeric::PlotSeries;
 using numeric::PlotStyle;
+using studies::compute_settle_bounds;
+using studies::double_number;
+using studies::exact_number;
+using studies::SettleBounds;
+using studies::SettleInput;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

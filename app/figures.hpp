@@ -1,6 +1,6 @@
 // The figures of `ppfxt verify` (DESIGN.md section 4), drawn into <out>/figures/ with
 // numeric/report/gnuplot.hpp from the lemmas/ templates and numeric::settling_time_exact through
-// app/settle_bounds.hpp (no formula is re-typed here):
+// studies/settle.hpp (no formula is re-typed here):
 //   settling_bounds_vs_tau.png  T1 (5), T2 (8), Lemma 2 (10), Lemma 3 (11) with a = 2, Lemma 4
 //                               (14) as printed and tight, and T_exact, against tau in (0, 1);
 //   settling_tradeoff.png       the trade-off tau sets: settling bound (T1, tight bound, T_exact)

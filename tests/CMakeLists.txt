@@ -23,6 +23,8 @@ if(TARGET ppfxt::symbolic)
 endif()
 ppfxt_add_test_suite(ppfxt_numeric_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/numeric
                      LIBS ppfxt::claims ppfxt::report)
+ppfxt_add_test_suite(ppfxt_studies_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/studies
+                     LIBS ppfxt::studies)
 ppfxt_add_test_suite(ppfxt_app_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS ppfxt::app)
 if(TARGET ppfxt_app_tests)
   # The CLI tests run the real executable.

@@ -56,7 +56,7 @@ using SettlingLogParams = lemmas::SettlingLogParams;
 // (1 - rho_r)/(rho_r psi'(0)). The finite part is split into stretches growing geometrically
 // from s_res and from 0 (tanh-sinh); beyond s_T = max(s_res, 0) + kTailOffset the Beta tail
 // int e^{ls}/(1+e^s) = J(m, -s_T) is taken in closed form and only the rest, which falls at rate
-// >= 1, by exp-sinh. Valid for every parameter set `settle` accepts (app/settle_bounds.hpp).
+// >= 1, by exp-sinh. Valid for every parameter set `settle` accepts (studies/settle.hpp).
 // log_V0: ln V0, empty for V0 = infinity. Throws std::domain_error if a quadrature does not reach
 // its tolerance.
 SettlingTimeEstimate settling_time_exact_log(const SettlingLogParams& s,

@@ -1,4 +1,4 @@
-// Tests of `ppfxt settle` (app/cmd_settle.cpp, app/settle_bounds.cpp), running the real
+// Tests of `ppfxt settle` (app/cmd_settle.cpp over studies/settle.hpp), running the real
 // executable: known values tabulated with mpmath at 50 digits (tests/app/data/
 // settle_reference.inc, made by tests/app/make_settle_reference.py), pure 17-digit JSON, the
 // exact preconditions of Lemmas 2-4, --require, and every kind of bad input (exit 2, the
@@ -15,13 +15,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/settle_bounds.hpp"
+#include "studies/settle.hpp"
 #include "tests/app/run_exe.hpp"
 
 namespace ppfxt::app {
 namespace {
 
 using namespace exe_test;  // tests/app/run_exe.hpp
+using namespace studies;   // the settling bounds (studies/settle.hpp)
 
 constexpr double kNull = std::numeric_limits<double>::quiet_NaN();
 

@@ -7,8 +7,8 @@
 //   Lemma 4 (14)-(15) as printed, needs p = p2/p1, q = q2/q1 with naturals;
 //   lemma4_tight, each split of (6)/(7) integrated down to its residual level (any real p, q);
 //   T_exact, the time of the comparison system to reach V_res (numeric/proof/settling_truth.hpp).
-// Exactness: a precondition and every range is decided on the exact rationals of the command
-// line (app::Number::rational); a number written with sqrt, pi or e is not exact and fails the
+// Exactness: a precondition and every range is decided on the exact rationals of the input
+// (studies::Number::rational); a number written with sqrt, pi or e is not exact and fails the
 // preconditions of Lemmas 2-4.
 // Numbers: every bound is evaluated at 50 digits from the exact rationals and held as its natural
 // logarithm (SettleBounds::precise): the complements 1 - p, q - 1, 1 - tau are taken exactly from
@@ -17,21 +17,30 @@
 // estimate (numeric/proof/settling_truth.hpp). The preconditions are lemmas/preconditions.hpp;
 // here they are only worded. The double fields
 // are the nearest doubles (+inf or 0 outside the double range; the figures use them).
-// Throws std::invalid_argument naming the parameter and the paper's constraint when p, q, mu1,
-// mu2, tau are out of range or mu3 <= 0 or V0 <= 0, and naming the range ppfxt computes
-// (kSettleMin .. kSettleMax below) when a parameter is inside the paper's domain but outside it.
+// Throws studies::InputError (studies/input_error.hpp) naming the parameter and the paper's
+// constraint when p, q, mu1, mu2, tau are out of range or mu3 <= 0 or V0 <= 0, and naming the
+// range ppfxt computes (kSettleMin .. kSettleMax below) when a parameter is inside the paper's
+// domain but outside it.
+// settle() is the study behind `ppfxt settle`: it returns a SettleResult, a plain struct holding
+// every bound with the 17 significant digits printed (what a Python binding hands on as is), and
+// settle_json() writes it as the one JSON object of `settle --json`.
 #pragma once
 
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "app/cli.hpp"
+#include <nlohmann/json.hpp>
+
 #include "lemmas/scalar.hpp"
 #include "lemmas/settling_params.hpp"
+#include "studies/input_error.hpp"
+#include "studies/number.hpp"
 
-namespace ppfxt::app {
+namespace ppfxt::studies {
 
 /// The largest a for which Lemma 3's closed form is evaluated: I_a (13) sums floor(a/2) terms;
 /// beyond this the bound is reported as not evaluated rather than computed slowly.
@@ -130,15 +139,65 @@ Number exact_number(lemmas::Ratio r);
 /// A Number for a double known in the code (no exact form is claimed).
 Number double_number(double v);
 
+/// The lemmas whose precondition settle() can be asked to require.
+enum class SettleLemma { kLemma2, kLemma3, kLemma4 };
+/// "lemma2", "lemma3", "lemma4".
+std::string_view settle_lemma_name(SettleLemma lemma);
+/// The lemma of that name; empty for any other text.
+std::optional<SettleLemma> settle_lemma(std::string_view name);
+
+struct SettleOptions {
+  SettleInput input;
+  /// Each listed lemma's precondition must hold: decided (exactly) before any bound is computed,
+  /// a failure throws InputError with parameter "require lemmaN".
+  std::vector<SettleLemma> require;
+};
+
+/// One value as `settle` prints it: `digits` holds 17 significant digits (log_value_text below:
+/// a decimal exponent, or "exp(L)" beyond the 50-digit range); `nearest` is the nearest double
+/// (+inf or 0 outside the double range). `in_double_range`: the value is a normal double, and
+/// JSON writes `nearest` (which reads back to the same 17 digits), else the string `digits`.
+struct SettleValue {
+  std::string digits;
+  double nearest = 0;
+  bool in_double_range = false;
+};
+
+struct SettleLemma3Value {
+  long a = 0;
+  SettleValue bound;
+};
+
+/// Every bound of `settle` at 50 digits, printed to 17 (a bound whose precondition does not hold
+/// is empty, and its Precondition says why).
+struct SettleResult {
+  SettleInput input;  ///< the parameters (their text and doubles are printed with the bounds)
+  SettleValue T1, T2;
+  std::optional<SettleValue> lemma2;
+  std::optional<SettleLemma3Value> lemma3;
+  std::optional<SettleValue> lemma4;
+  SettleValue lemma4_tight, residual_V, T_exact, T_exact_error;
+  std::string tightest;                    ///< name of the smallest valid bound
+  std::vector<std::string> below_T_exact;  ///< bounds below T_exact (not valid bounds here)
+  Precondition lemma2_pre, lemma3_pre, lemma4_pre;
+};
+
+/// The study of `ppfxt settle`: validates, decides the required preconditions, then every bound
+/// at kPrinted. Throws InputError (bad input, a required precondition that fails) and
+/// std::domain_error when the 50-digit evaluation cannot carry the parameter set to 17 digits.
+SettleResult settle(const SettleOptions& options);
+
+/// The JSON object of `settle --json`: the keys T1, T2, lemma2, lemma3 ({"a", "bound"}), lemma4,
+/// lemma4_tight, residual_V, T_exact, T_exact_error (each a number or its digits, null when its
+/// precondition fails), tightest, below_T_exact, V0 (a number or "infinity") and parameters.
+nlohmann::json settle_json(const SettleResult& result);
+
 /// A value given by its natural logarithm as text: {:.17g} of the double when it lies in the
 /// normal double range, else 17 significant digits with a decimal exponent from the 50-digit
 /// value ("1.2345678901234567e+310"), or "exp(L)" when even the decimal exponent is beyond the
 /// 50-digit range (residual levels like 0.2^(1e300)).
 std::string log_value_text(const mp50& log_value);
-/// The same as JSON: a number when it fits a double, else the string of log_value_text.
-nlohmann::json log_value_json(const mp50& log_value);
-/// A linear 50-digit value (T_exact, its error): a JSON number, or the decimal string.
+/// A linear 50-digit value (T_exact, its error) as text: "0", or as log_value_text.
 std::string linear_value_text(const mp50& v);
-nlohmann::json linear_value_json(const mp50& v);
 
-}  // namespace ppfxt::app
+}  // namespace ppfxt::studies

@@ -1,4 +1,4 @@
-#include "app/settle_bounds.hpp"
+#include "studies/settle.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -16,7 +16,7 @@
 #include "lemmas/settling_log.hpp"
 #include "numeric/proof/settling_truth.hpp"
 
-namespace ppfxt::app {
+namespace ppfxt::studies {
 
 namespace {
 
@@ -62,7 +62,7 @@ int compare(const Number& n, const cpp_rational& bound) {
 
 [[noreturn]] void paper_range(const std::string& name, const std::string& constraint,
                               const Number& n) {
-  throw std::invalid_argument(fmt::format("{} must satisfy {}; got {}", name, constraint, n.text));
+  throw InputError(name, fmt::format("{} must satisfy {}; got {}", name, constraint, n.text));
 }
 
 /// kSettleMin and kSettleMax as exact rationals (1e-300, 1e300).
@@ -73,10 +73,10 @@ constexpr const char* kSettleMinText = "1e-300";
 constexpr const char* kSettleMaxText = "1e300";
 
 [[noreturn]] void settle_range(const std::string& name, const std::string& range, const Number& n) {
-  throw std::invalid_argument(
-      fmt::format("{} is inside the paper's domain, but ppfxt settle computes only {} (50-digit "
-                  "evaluation); got {}",
-                  name, range, n.text));
+  throw InputError(name,
+                   fmt::format("{} is inside the paper's domain, but ppfxt settle computes only {} "
+                               "(50-digit evaluation); got {}",
+                               name, range, n.text));
 }
 
 /// The 50-digit parameters with the complements taken exactly from the rationals.
@@ -351,19 +351,120 @@ std::string log_value_text(const mp50& L) {
   return "exp(" + mp_text(L) + ")";
 }
 
-nlohmann::json log_value_json(const mp50& L) {
-  if (L < log_dbl_max() && L > log_dbl_min()) return double_of_log(L);
-  return log_value_text(L);
-}
-
 std::string linear_value_text(const mp50& v) {
   if (v == 0) return "0";
   return log_value_text(log(v));
 }
 
-nlohmann::json linear_value_json(const mp50& v) {
-  if (v == 0) return 0.0;
-  return log_value_json(log(v));
+namespace {
+
+/// A bound given by its natural logarithm, as printed.
+SettleValue log_value(const mp50& L) {
+  return {log_value_text(L), double_of_log(L), L < log_dbl_max() && L > log_dbl_min()};
 }
 
-}  // namespace ppfxt::app
+/// A linear 50-digit value (T_exact, its error), as printed.
+SettleValue linear_value(const mp50& v) {
+  if (v == 0) return {"0", 0.0, true};
+  return log_value(log(v));
+}
+
+nlohmann::json value_json(const SettleValue& v) {
+  return v.in_double_range ? nlohmann::json(v.nearest) : nlohmann::json(v.digits);
+}
+
+nlohmann::json optional_json(const std::optional<SettleValue>& v) {
+  return v ? value_json(*v) : nlohmann::json(nullptr);
+}
+
+constexpr SettleLemma kSettleLemmas[] = {SettleLemma::kLemma2, SettleLemma::kLemma3,
+                                         SettleLemma::kLemma4};
+
+Precondition precondition_of(SettleLemma lemma, const SettleInput& in) {
+  switch (lemma) {
+    case SettleLemma::kLemma2:
+      return lemma2_precondition(in.p, in.q);
+    case SettleLemma::kLemma3:
+      return lemma3_precondition(in.p, in.q, nullptr);
+    case SettleLemma::kLemma4:
+      return lemma4_precondition(in.p, in.q);
+  }
+  throw std::logic_error("settle: unknown SettleLemma");
+}
+
+}  // namespace
+
+std::string_view settle_lemma_name(SettleLemma lemma) {
+  switch (lemma) {
+    case SettleLemma::kLemma2:
+      return "lemma2";
+    case SettleLemma::kLemma3:
+      return "lemma3";
+    case SettleLemma::kLemma4:
+      return "lemma4";
+  }
+  throw std::logic_error("settle_lemma_name: unknown SettleLemma");
+}
+
+std::optional<SettleLemma> settle_lemma(std::string_view name) {
+  for (const SettleLemma l : kSettleLemmas) {
+    if (settle_lemma_name(l) == name) return l;
+  }
+  return std::nullopt;
+}
+
+SettleResult settle(const SettleOptions& o) {
+  validate_settle_input(o.input);
+  // Preconditions named in `require` are decided before any computation.
+  for (const SettleLemma l : o.require) {
+    const Precondition pre = precondition_of(l, o.input);
+    const std::string name = "require " + std::string(settle_lemma_name(l));
+    if (!pre.holds) throw InputError(name, name + ": " + pre.failure);
+  }
+  const SettleBounds b = compute_settle_bounds(o.input, SettlePrecision::kPrinted);
+  const PreciseBounds& x = b.precise;
+  SettleResult r;
+  r.input = o.input;
+  r.T1 = log_value(x.T1);
+  r.T2 = log_value(x.T2);
+  if (x.lemma2) r.lemma2 = log_value(*x.lemma2);
+  if (b.lemma3 && x.lemma3) r.lemma3 = SettleLemma3Value{b.lemma3->a, log_value(*x.lemma3)};
+  if (x.lemma4) r.lemma4 = log_value(*x.lemma4);
+  r.lemma4_tight = log_value(x.lemma4_tight);
+  r.residual_V = log_value(x.residual_V);
+  r.T_exact = linear_value(x.T_exact);
+  r.T_exact_error = linear_value(x.T_exact_error);
+  r.tightest = b.tightest;
+  r.below_T_exact = b.invalid;
+  r.lemma2_pre = b.lemma2_pre;
+  r.lemma3_pre = b.lemma3_pre;
+  r.lemma4_pre = b.lemma4_pre;
+  return r;
+}
+
+nlohmann::json settle_json(const SettleResult& r) {
+  const SettleInput& in = r.input;
+  return nlohmann::json{{"T1", value_json(r.T1)},
+                        {"T2", value_json(r.T2)},
+                        {"lemma2", optional_json(r.lemma2)},
+                        {"lemma3", r.lemma3 ? nlohmann::json{{"a", r.lemma3->a},
+                                                             {"bound", value_json(r.lemma3->bound)}}
+                                            : nlohmann::json(nullptr)},
+                        {"lemma4", optional_json(r.lemma4)},
+                        {"lemma4_tight", value_json(r.lemma4_tight)},
+                        {"residual_V", value_json(r.residual_V)},
+                        {"T_exact", value_json(r.T_exact)},
+                        {"T_exact_error", value_json(r.T_exact_error)},
+                        {"tightest", r.tightest},
+                        {"below_T_exact", r.below_T_exact},
+                        {"V0", in.V0 ? nlohmann::json(in.V0->value) : nlohmann::json("infinity")},
+                        {"parameters",
+                         {{"p", in.p.value},
+                          {"q", in.q.value},
+                          {"mu1", in.mu1.value},
+                          {"mu2", in.mu2.value},
+                          {"mu3", in.mu3.value},
+                          {"tau", in.tau.value}}}};
+}
+
+}  // namespace ppfxt::studies
