@@ -5,18 +5,19 @@
 // claim, id, source, verdict (certified | fails | undecided), domain, boxes, max_depth,
 // precision_bits, seconds, enclosure, witness, left and evidence. Budgets too small to decide give
 // `undecided`. Exit 0 when done (a claim that is not certified is reported, not an error) or 1
-// under --strict / --strict-undecided (app/verify_outcome.hpp); 2 when --only matches no claim or
-// a budget is out of range.
-#include <cmath>
+// under --strict / --strict-undecided (app/verify_report.hpp); 2 when --only matches no claim or
+// a budget is out of range. The run is studies/verify.hpp (certify), the JSON
+// numeric/report/certify_report.hpp.
 #include <memory>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "app/cli.hpp"
-#include "app/verify_outcome.hpp"
-#include "numeric/claims/all_claims.hpp"
+#include "app/verify_report.hpp"
 #include "numeric/engine/claim.hpp"
+#include "numeric/report/certify_report.hpp"
+#include "studies/verify.hpp"
 
 namespace ppfxt::app {
 
@@ -34,50 +35,22 @@ struct CertifyOptions {
   bool json = false;
 };
 
-/// One claim as `certify --json` prints it: the certificate's fields at the top level.
-nlohmann::json certificate_json(const numeric::ClaimRecord& r) {
-  nlohmann::json j{{"id", r.spec->id},
-                   {"source", r.spec->source},
-                   {"verdict", std::string(numeric::verdict_name(r.verdict()))},
-                   {"seconds", r.seconds},
-                   {"witness", r.result.witness},
-                   {"tight", r.result.tight},
-                   {"evidence", r.result.evidence}};
-  const nlohmann::json& c = r.result.certificate;
-  for (const char* key : {"domain", "boxes", "max_depth", "precision_bits", "enclosure", "left"}) {
-    j[key] = c.is_object() && c.contains(key) ? c[key] : nlohmann::json(nullptr);
-  }
-  return j;
-}
-
 int run_certify(const CertifyOptions& o) {
-  if (!(o.max_seconds >= 0) || !std::isfinite(o.max_seconds)) {
-    throw UsageError(
-        fmt::format("--max-seconds: must be a finite number >= 0 (0 = no limit); "
-                    "got {}",
-                    o.max_seconds));
+  studies::CertifyOptions co;
+  co.only = o.only;
+  co.max_seconds = o.max_seconds;
+  co.max_boxes = o.max_boxes_text.empty() ? 0
+                                          : parse_count("max-boxes", o.max_boxes_text, 1, kMaxBoxes,
+                                                        "boxes each interval search may evaluate");
+  const numeric::Registry registry = studies::certify_registry();
+  std::vector<numeric::ClaimRecord> records;
+  try {
+    records = studies::certify(registry, co);
+  } catch (const studies::InputError& e) {
+    throw UsageError(std::string("--") + e.what());
   }
-  numeric::Registry registry;
-  numeric::register_certified_claims(registry);
-  bool any = false;
-  for (const auto& s : registry.specs()) any = any || numeric::glob_match(o.only, s.id);
-  if (!any) {
-    std::string ids;
-    for (const auto& s : registry.specs()) ids += (ids.empty() ? "" : ", ") + s.id;
-    throw UsageError(
-        fmt::format("--only: '{}' matches no certified claim (claims: {})", o.only, ids));
-  }
-  numeric::RunContext ctx;
-  ctx.max_boxes = o.max_boxes_text.empty()
-                      ? 0
-                      : parse_count("max-boxes", o.max_boxes_text, 1, kMaxBoxes,
-                                    "boxes each interval search may evaluate");
-  ctx.max_seconds = o.max_seconds;
-  const std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
   if (o.json) {
-    nlohmann::json claims = nlohmann::json::array();
-    for (const auto& r : records) claims.push_back(certificate_json(r));
-    print_json(nlohmann::json{{"tool", "ppfxt"}, {"version", PPFXT_VERSION}, {"claims", claims}});
+    print_json(numeric::certify_report_json(records, PPFXT_VERSION));
   } else {
     fmt::print("{:<30} {:<15} {:<10} {:>9} {:>8}  {}\n", "claim", "source", "verdict", "boxes",
                "seconds", "evidence");
@@ -85,12 +58,8 @@ int run_certify(const CertifyOptions& o) {
       fmt::print("{:<30} {:<15} {:<10} {:>9} {:>8.2f}  {}\n", r.spec->id, r.spec->source,
                  numeric::verdict_name(r.verdict()), r.result.samples, r.seconds,
                  r.result.evidence);
-      const nlohmann::json& left = r.result.certificate.value("left", nlohmann::json(nullptr));
-      if (left.is_array()) {
-        for (const auto& l : left) {
-          fmt::print("{:<30} left: {}\n", "", dump_json(l, -1));
-        }
-      }
+      for (const auto& l : numeric::certificate_left_lines(r))
+        fmt::print("{:<30} left: {}\n", "", l);
     }
   }
   return verify_exit_code(records, Strictness{o.strict, o.strict_undecided});

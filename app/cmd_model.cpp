@@ -3,7 +3,7 @@
 // trees (numeric/claims/model_trees.hpp, numeric/proof/expr_ball.hpp) and runs the axiom claims of
 // numeric/claims/model_axioms.hpp. Prints one line per claim (with --json the report JSON of
 // numeric/report instead); --out DIR writes verification.json / verification.md there (the
-// folder replaced as a whole, app/output_dir.hpp).
+// folder replaced as a whole, app/output_dir.hpp). The check is studies/verify.hpp check_model.
 // Exit 0 when every axiom holds or is certified, 1 when one fails or is undecided, 2 on a
 // malformed model file (nothing written). Requires ppfxt::symbolic.
 #include <filesystem>
@@ -16,10 +16,8 @@
 
 #include "app/cli.hpp"
 #include "app/output_dir.hpp"
-#include "numeric/claims/model_axioms.hpp"
-#include "numeric/claims/model_trees.hpp"
 #include "numeric/report/report.hpp"
-#include "studies/model_scenario.hpp"
+#include "studies/verify.hpp"
 #include "symbolic/model.hpp"
 
 namespace ppfxt::app {
@@ -41,36 +39,23 @@ int run_model_check(const ModelOptions& o) {
   // file replaced, nothing written until the report is whole).
   std::optional<StagedOutput> output;
   if (!o.out.empty()) output.emplace("out", o.out, report_output_owned);
-  const numeric::AxiomModel a = symbolic::axiom_model(m);
-  const std::vector<numeric::ClaimSpec> specs = numeric::model_axiom_specs(a);
-  numeric::RunContext ctx;
-  std::vector<numeric::ClaimRecord> records;
-  bool all_hold = true;
-  for (const auto& s : specs) {
-    records.push_back(numeric::Registry::run_one(s, ctx));
-    const numeric::Verdict v = records.back().verdict();
-    all_hold = all_hold && (v == numeric::Verdict::holds || v == numeric::Verdict::certified);
-  }
-  numeric::ReportRun run;
-  run.version = PPFXT_VERSION;
-  run.only = "model." + m.name;
-  for (const auto& r : records) run.wall_seconds += r.seconds;
+  const studies::ModelCheck check = studies::check_model(m, PPFXT_VERSION);
   if (output) {
-    output->write([&] { numeric::write_report(output->staging(), records, run); });
+    output->write([&] { numeric::write_report(output->staging(), check.report); });
     output->commit();
   }
   if (o.json) {
-    print_json(numeric::report_json(records, run));
+    print_json(numeric::report_json(check.report));
   } else {
     fmt::print("model {} ({})\n", m.name, o.file);
     fmt::print("{:<22} {:<10} {}\n", "claim", "verdict", "evidence");
-    for (const auto& r : records) {
+    for (const auto& r : check.report.records) {
       fmt::print("{:<22} {:<10} {}\n", r.spec->id, numeric::verdict_name(r.verdict()),
                  r.result.evidence);
     }
-    fmt::print("\n{}\n", all_hold ? "every axiom holds" : "an axiom fails or is undecided");
+    fmt::print("\n{}\n", check.all_hold ? "every axiom holds" : "an axiom fails or is undecided");
   }
-  return all_hold ? kDone : kStrictFailure;
+  return check.all_hold ? kDone : kStrictFailure;
 }
 }  // namespace
 

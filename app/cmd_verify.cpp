@@ -6,6 +6,7 @@
 // (each claim's start, samples done, verdict: numeric::Progress) goes to stderr, and only when
 // stderr is a terminal. --strict: exit 1 if any claim's verdict is `fails`;
 // --strict-undecided: also if any is `undecided`.
+// The run is studies/verify.hpp (verify), the files numeric/report/report.hpp.
 // --out is checked before any claim runs and replaced as a whole (app/output_dir.hpp): after an
 // error or a signal it is the previous report whole, never a mix. --samples and --seed are parsed
 // strictly (cli.hpp parse_count): a sign, a fraction or 0 samples is refused, not wrapped.
@@ -25,11 +26,10 @@
 #include "app/merge.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
-#include "app/verify_outcome.hpp"
 #include "app/verify_report.hpp"
-#include "numeric/claims/all_claims.hpp"
 #include "numeric/report/gnuplot.hpp"
 #include "numeric/report/report.hpp"
+#include "studies/verify.hpp"
 
 namespace ppfxt::app {
 
@@ -56,21 +56,22 @@ struct VerifyOptions {
 
 int run_verify(const VerifyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  numeric::RunContext ctx;
-  ctx.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
-                         "seed of the sample streams");
-  ctx.samples = !o.samples_given ? 0
-                                 : parse_count("samples", o.samples, 1, kMaxSamples,
-                                               "samples per sampled claim; leave --samples out "
-                                               "for each claim's own default");
-  ctx.shard = parse_shard(o.shard);
-  const numeric::Registry registry = verify_registry();
+  studies::VerifyOptions so;
+  so.version = PPFXT_VERSION;
+  so.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                        "seed of the sample streams");
+  so.samples = !o.samples_given ? 0
+                                : parse_count("samples", o.samples, 1, kMaxSamples,
+                                              "samples per sampled claim; leave --samples out "
+                                              "for each claim's own default");
+  so.shard = parse_shard(o.shard);
+  so.only = o.only;
+  const numeric::Registry registry = studies::verify_registry();
   std::vector<const numeric::ClaimSpec*> selected;
-  for (const auto& s : registry.specs()) {
-    if (numeric::glob_match(o.only, s.id)) selected.push_back(&s);
-  }
-  if (selected.empty()) {
-    throw UsageError(fmt::format("--only: '{}' matches no claim id", o.only));
+  try {
+    selected = studies::select_claims(registry, o.only);
+  } catch (const studies::InputError& e) {
+    throw UsageError(std::string("--") + e.what());
   }
   if (o.list) {
     nlohmann::json list = nlohmann::json::array();
@@ -87,87 +88,46 @@ int run_verify(const VerifyOptions& o) {
 
   Distribution* dist = distribution();
   if (dist) {
-    if (ctx.shard.count != 1) {
+    if (so.shard.count != 1) {
       throw UsageError(
           "--shard: ppfxt-mpi gives each process its shard (rank/size); leave --shard out");
     }
-    ctx.shard = dist->shard;
+    so.shard = dist->shard;
   }
   // The output location is checked before any claim runs; the report and the figures are
   // written into a staging folder that replaces --out as a whole (app/output_dir.hpp).
   std::optional<StagedOutput> output;
   if (!dist || dist->writes) output.emplace("out", o.out, verify_output_owned);
 
-  // A shard keeps its campaigns' accumulators for the merge (numeric/engine/campaign_state.hpp).
-  numeric::CampaignStates states(numeric::CampaignStates::Mode::record);
-  if (ctx.shard.count > 1) ctx.states = &states;
   std::unique_ptr<TerminalProgress> progress;
   if (stderr_is_terminal() && (!dist || dist->writes))
     progress = std::make_unique<TerminalProgress>();
-  ctx.progress = progress.get();
-  std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
+  so.progress = progress.get();
+  const numeric::VerifyReport report = studies::verify(registry, so);
+  const Strictness strict{o.strict, o.strict_undecided};
+  if (!dist) return write_verify_output(*output, report, o.json, strict);
+
+  const std::vector<std::string> parts = dist->gather(dump_json(numeric::report_json(report)));
+  if (!dist->writes) return kDone;
+  std::vector<ShardReport> shards;
+  for (std::size_t r = 0; r < parts.size(); ++r) {
+    shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
+  }
+  MergedVerify merged = merge_verify_reports(shards, registry, so.threads, true);
   VerifyRun run;
-  run.seed = ctx.seed;
-  run.samples = ctx.samples;
-  run.shard = ctx.shard;
+  run.seed = so.seed;
+  run.samples = so.samples;
   run.only = o.only;
   run.json = o.json;
-  run.strict = Strictness{o.strict, o.strict_undecided};
+  run.strict = strict;
   run.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const nlohmann::json shard_state =
-      ctx.states ? shard_state_json(records, states) : nlohmann::json(nullptr);
-  if (dist) {
-    numeric::ReportRun rr;
-    rr.version = PPFXT_VERSION;
-    rr.seed = run.seed;
-    rr.samples = run.samples;
-    rr.shard = run.shard;
-    rr.only = run.only;
-    rr.shard_state = shard_state;
-    const std::vector<std::string> parts =
-        dist->gather(dump_json(numeric::report_json(records, rr)));
-    if (!dist->writes) return kDone;
-    std::vector<ShardReport> shards;
-    for (std::size_t r = 0; r < parts.size(); ++r) {
-      shards.push_back({fmt::format("rank {}", r), nlohmann::json::parse(parts[r])});
-    }
-    MergedVerify merged = merge_verify_reports(shards, registry, ctx.threads, true);
-    records = std::move(merged.records);
-    run.shard = numeric::Shard{};
-    run.check_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return write_verify_output(*output, records, run);
-  }
-  return write_verify_output(*output, records, run, shard_state);
+  return write_verify_output(*output, merged.records, run);
 }
 
 }  // namespace
 
-numeric::Registry verify_registry() { return numeric::build_registry(); }
-
-nlohmann::json shard_state_json(const std::vector<numeric::ClaimRecord>& records,
-                                const numeric::CampaignStates& states) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& r : records) {
-    nlohmann::json findings = nlohmann::json::array();
-    for (const auto& f : r.result.findings) findings.push_back(numeric::to_json(f));
-    out[r.spec->id] = {{"campaigns", states.recorded(r.spec->id)},
-                       {"unmergeable", states.unmergeable(r.spec->id)},
-                       {"findings", findings}};
-  }
-  return out;
-}
-
 int write_verify_output(StagedOutput& output, const std::vector<numeric::ClaimRecord>& records,
                         const VerifyRun& vr, const nlohmann::json& shard_state) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<fs::path> figures;
-  if (numeric::gnuplot_available()) {
-    output.write([&] { figures = draw_verify_figures(output.staging() / "figures"); });
-  } else {
-    fmt::print(stderr, "ppfxt verify: no gnuplot found at configure time, figures skipped\n");
-  }
-
   numeric::ReportRun run;
   run.version = PPFXT_VERSION;
   run.seed = vr.seed;
@@ -176,34 +136,46 @@ int write_verify_output(StagedOutput& output, const std::vector<numeric::ClaimRe
   run.only = vr.only;
   run.wall_seconds = vr.check_seconds;
   run.shard_state = shard_state;
+  return write_verify_output(output, numeric::make_verify_report(records, std::move(run)), vr.json,
+                             vr.strict);
+}
+
+int write_verify_output(StagedOutput& output, const numeric::VerifyReport& report, bool json,
+                        const Strictness& strict) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<fs::path> figures;
+  if (numeric::gnuplot_available()) {
+    output.write([&] { figures = draw_verify_figures(output.staging() / "figures"); });
+  } else {
+    fmt::print(stderr, "ppfxt verify: no gnuplot found at configure time, figures skipped\n");
+  }
+
   numeric::ReportFiles staged;
-  output.write([&] { staged = numeric::write_report(output.staging(), records, run); });
+  output.write([&] { staged = numeric::write_report(output.staging(), report); });
   output.commit();
   const numeric::ReportFiles files{output.final_path(staged.json),
                                    output.final_path(staged.markdown)};
   for (auto& f : figures) f = output.final_path(f);
-  const double wall = vr.check_seconds +
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double claims_seconds = report.run.wall_seconds;
+  const double wall =
+      claims_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  if (vr.json) {
-    print_json(numeric::report_json(records, run));
+  if (json) {
+    print_json(numeric::report_json(report));
   } else {
     fmt::print("{:<40} {:<20} {:<10} {:>12} {:>9}\n", "claim", "source", "verdict", "samples",
                "seconds");
-    for (const auto& r : records) {
+    for (const auto& r : report.records) {
       fmt::print("{:<40} {:<20} {:<10} {:>12} {:>9.2f}\n", r.spec->id, r.spec->source,
                  numeric::verdict_name(r.verdict()), r.result.samples, r.seconds);
     }
-    const auto findings = numeric::gather_findings(records);
-    fmt::print("\n{} claims, {} findings; report: {}, {}\n", records.size(), findings.size(),
-               files.json.string(), files.markdown.string());
+    fmt::print("\n{} claims, {} findings; report: {}, {}\n", report.records.size(),
+               report.findings.size(), files.json.string(), files.markdown.string());
     for (const auto& f : figures) fmt::print("figure: {}\n", f.string());
-    fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, vr.check_seconds);
+    fmt::print("wall time: {:.2f} s (claims {:.2f} s)\n", wall, claims_seconds);
   }
-  return verify_exit_code(records, vr.strict);
+  return verify_exit_code(report.records, strict);
 }
-
-namespace {}  // namespace
 
 Command add_verify_command(CLI::App& root) {
   auto options = std::make_shared<VerifyOptions>();

@@ -88,17 +88,23 @@ std::vector<Finding> gather_findings(const std::vector<ClaimRecord>& records) {
   return out;
 }
 
-nlohmann::json report_json(const std::vector<ClaimRecord>& records, const ReportRun& run) {
+VerifyReport make_verify_report(std::vector<ClaimRecord> records, ReportRun run) {
+  VerifyReport report{std::move(records), {}, std::move(run)};
+  report.findings = gather_findings(report.records);
+  return report;
+}
+
+nlohmann::json report_json(const VerifyReport& report) {
+  const std::vector<ClaimRecord>& records = report.records;
+  const ReportRun& run = report.run;
   nlohmann::json claims = nlohmann::json::array();
   for (const auto& r : records) claims.push_back(to_json(r));
   nlohmann::json findings = nlohmann::json::array();
-  for (const auto& f : gather_findings(records)) findings.push_back(to_json(f));
-  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& f : report.findings) findings.push_back(to_json(f));
+  // Every verdict, with 0 for those no claim has (a JSON object is written in key order).
+  std::map<std::string, int> counts;
   for (Verdict v : kAllVerdicts) counts[std::string(verdict_name(v))] = 0;
-  for (const auto& r : records) {
-    auto& n = counts[std::string(verdict_name(r.verdict()))];
-    n = n.get<int>() + 1;
-  }
+  for (const auto& r : records) ++counts[std::string(verdict_name(r.verdict()))];
   nlohmann::json out{{"tool", "ppfxt"},
                      {"version", run.version},
                      {"seed", run.seed},
@@ -107,7 +113,7 @@ nlohmann::json report_json(const std::vector<ClaimRecord>& records, const Report
                        {"shard", shard_text(run.shard)},
                        {"only", run.only},
                        {"wall_seconds", run.wall_seconds}}},
-                     {"verdict_counts", std::move(counts)},
+                     {"verdict_counts", counts},
                      {"claims", std::move(claims)},
                      {"findings", std::move(findings)}};
   if (!run.shard_state.is_null()) {
@@ -117,7 +123,13 @@ nlohmann::json report_json(const std::vector<ClaimRecord>& records, const Report
   return out;
 }
 
-std::string report_markdown(const std::vector<ClaimRecord>& records, const ReportRun& run) {
+nlohmann::json report_json(const std::vector<ClaimRecord>& records, const ReportRun& run) {
+  return report_json(make_verify_report(records, run));
+}
+
+std::string report_markdown(const VerifyReport& report) {
+  const std::vector<ClaimRecord>& records = report.records;
+  const ReportRun& run = report.run;
   std::string md;
   md += "# ppfxt verification report\n\n";
   md +=
@@ -156,7 +168,7 @@ std::string report_markdown(const std::vector<ClaimRecord>& records, const Repor
                       verdict_name(r.verdict()), cell(r.result.evidence));
   }
   md += "\n## Findings\n\n";
-  const auto findings = gather_findings(records);
+  const std::vector<Finding>& findings = report.findings;
   if (findings.empty()) md += "None shown by the claims run.\n";
   for (const auto& f : findings) {
     md += fmt::format("- **{}**: {}\n  Evidence: {}\n", f.source, f.what, f.evidence);
@@ -185,18 +197,26 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
   rename_into_place(write_temp(path, text), path);
 }
 
+std::string report_markdown(const std::vector<ClaimRecord>& records, const ReportRun& run) {
+  return report_markdown(make_verify_report(records, run));
+}
+
 ReportFiles write_report(const fs::path& dir, const std::vector<ClaimRecord>& records,
                          const ReportRun& run) {
+  return write_report(dir, make_verify_report(records, run));
+}
+
+ReportFiles write_report(const fs::path& dir, const VerifyReport& report) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
   const ReportFiles files{dir / "verification.json", dir / "verification.md"};
   // Both documents are built and written in full before either replaces the old one.
   const fs::path json_tmp =
-      write_temp(files.json, json_text(report_json(records, run), kReportJsonIndent) + "\n");
+      write_temp(files.json, json_text(report_json(report), kReportJsonIndent) + "\n");
   fs::path md_tmp;
   try {
-    md_tmp = write_temp(files.markdown, report_markdown(records, run));
+    md_tmp = write_temp(files.markdown, report_markdown(report));
   } catch (...) {
     fs::remove(json_tmp, ec);
     throw;

@@ -34,18 +34,31 @@ struct ReportRun {
   Shard shard{};                    ///< --shard K/N
   std::string only = "*";           ///< --only glob
   double wall_seconds = 0;          ///< wall time of the claim runs, seconds
-  /// A shard run's campaign states for `ppfxt merge` (app/verify_report.hpp), written as
-  /// "shard_state" when not null.
+  /// A shard run's campaign states for `ppfxt merge` (studies/verify.hpp shard_state_json),
+  /// written as "shard_state" when not null.
   nlohmann::json shard_state = nullptr;
 };
 
 /// The findings of every record, in order, de-duplicated on (source, what).
 std::vector<Finding> gather_findings(const std::vector<ClaimRecord>& records);
 
+/// One verify run as a value (what studies/verify.hpp returns and both report files are written
+/// from): the records in claim order, their findings (gather_findings) and the run.
+struct VerifyReport {
+  std::vector<ClaimRecord> records;
+  std::vector<Finding> findings;
+  ReportRun run;
+};
+
+/// The report of `records`, with their findings gathered.
+VerifyReport make_verify_report(std::vector<ClaimRecord> records, ReportRun run);
+
 /// The verification.json document.
+nlohmann::json report_json(const VerifyReport& report);
 nlohmann::json report_json(const std::vector<ClaimRecord>& records, const ReportRun& run);
 
 /// The verification.md document.
+std::string report_markdown(const VerifyReport& report);
 std::string report_markdown(const std::vector<ClaimRecord>& records, const ReportRun& run);
 
 /// Paths of the two report files in `dir`.
@@ -56,6 +69,7 @@ struct ReportFiles {
 
 /// Writes verification.json and verification.md into `dir` (created if missing), atomically as
 /// described above. Returns their paths.
+ReportFiles write_report(const std::filesystem::path& dir, const VerifyReport& report);
 ReportFiles write_report(const std::filesystem::path& dir, const std::vector<ClaimRecord>& records,
                          const ReportRun& run);
 

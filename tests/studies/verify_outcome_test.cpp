@@ -1,10 +1,10 @@
-// Tests of app/verify_outcome.hpp: --strict gives exit code 1 exactly when a claim fails,
-// --strict-undecided also when a proof did not finish.
-#include "app/verify_outcome.hpp"
+// Tests of studies/verify.hpp strict_failure (exit code 1 of verify and certify): --strict fails
+// exactly when a claim fails, --strict-undecided also when a proof did not finish.
+#include "studies/verify.hpp"
 
 #include <gtest/gtest.h>
 
-namespace ppfxt::app {
+namespace ppfxt::studies {
 namespace {
 
 using numeric::ClaimRecord;
@@ -28,24 +28,24 @@ TEST(VerifyOutcome, StrictFailsOnlyOnAFailsVerdict) {
   const auto failing = records_with({Verdict::holds, Verdict::fails, Verdict::loose}, spec);
   const auto open = records_with({Verdict::certified, Verdict::undecided}, spec);
   const Strictness none{}, strict{true, false}, strict_undecided{false, true};
-  EXPECT_EQ(verify_exit_code(clean, strict), kDone);
-  EXPECT_EQ(verify_exit_code(clean, strict_undecided), kDone);
-  EXPECT_EQ(verify_exit_code(clean, none), kDone);
-  EXPECT_EQ(verify_exit_code(failing, strict), kStrictFailure);
-  EXPECT_EQ(verify_exit_code(failing, strict_undecided), kStrictFailure);
-  EXPECT_EQ(verify_exit_code(failing, none), kDone);
-  EXPECT_EQ(verify_exit_code({}, strict), kDone);
+  EXPECT_FALSE(strict_failure(clean, strict));
+  EXPECT_FALSE(strict_failure(clean, strict_undecided));
+  EXPECT_FALSE(strict_failure(clean, none));
+  EXPECT_TRUE(strict_failure(failing, strict));
+  EXPECT_TRUE(strict_failure(failing, strict_undecided));
+  EXPECT_FALSE(strict_failure(failing, none));
+  EXPECT_FALSE(strict_failure({}, strict));
   // An unfinished proof is not a failure, unless asked for.
-  EXPECT_EQ(verify_exit_code(open, strict), kDone);
-  EXPECT_EQ(verify_exit_code(open, strict_undecided), kStrictFailure);
+  EXPECT_FALSE(strict_failure(open, strict));
+  EXPECT_TRUE(strict_failure(open, strict_undecided));
 }
 
 TEST(VerifyOutcome, ARecordWithoutAVerdictIsAnInternalError) {
   const ClaimSpec spec{"synthetic.undecided_checker", "Lemma 1", "s", "t", nullptr};
   const ClaimRecord r{&spec, {}, 0};
   EXPECT_THROW(r.verdict(), std::logic_error);
-  EXPECT_THROW(verify_exit_code({r}, Strictness{true, false}), std::logic_error);
+  EXPECT_THROW(strict_failure({r}, Strictness{true, false}), std::logic_error);
 }
 
 }  // namespace
-}  // namespace ppfxt::app
+}  // namespace ppfxt::studies
