@@ -18,7 +18,7 @@
 #include "app/cli.hpp"
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
-#include "app/verify_outcome.hpp"
+#include "app/verify_report.hpp"
 #include "numeric/claim_files/claim_check.hpp"
 #include "numeric/claim_files/claim_file.hpp"
 #include "numeric/report/report.hpp"

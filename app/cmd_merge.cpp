@@ -372,7 +372,7 @@ int merge_montecarlo(const MergeOptions& o, const std::vector<ShardReport>& shar
 }
 
 int merge_verify(const MergeOptions& o, const std::vector<ShardReport>& shards) {
-  const numeric::Registry registry = verify_registry();
+  const numeric::Registry registry = studies::verify_registry();
   const MergedVerify merged = merge_verify_reports(shards, registry, 0);
   StagedOutput output("out", o.out, verify_output_owned);
   VerifyRun run;
