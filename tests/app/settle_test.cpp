@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/cli.hpp"
 #include "studies/settle.hpp"
 #include "tests/app/run_exe.hpp"
 

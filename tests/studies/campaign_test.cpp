@@ -57,7 +57,10 @@ TEST(Campaign, TheScenarioFileIsReadOnceAndItsHashIsOfTheBytesParsed) {
   test::TempDir dir;
   const fs::path file = dir.path / "sim2.toml";
   fs::copy_file(fs::path(PPFXT_SOURCE_DIR) / "scenarios" / "sim2.toml", file);
-  const std::string text = slurp(file);
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string text = bytes.str();
   CampaignScenario cs;
   EXPECT_EQ(reads_of(file, [&] { cs = load_campaign_scenario(file.string()); }), 1);
   EXPECT_EQ(cs.fnv1a, fmt::format("{:016x}", numeric::stream_key(text)));
