@@ -3,7 +3,7 @@
 // it by the same code: the figures, verification.json and verification.md (numeric/report/
 // report.hpp) in the staging folder of --out, then the summary table (or the report JSON) on
 // stdout. The run itself is studies/verify.hpp.
-// The exit code of `ppfxt verify` and `ppfxt certify` (DESIGN.md section 4): 0 when the run is
+// The exit code of `ppfxt verify` and `ppfxt certify` (docs/design.md section 8): 0 when the run is
 // done; 1 when studies::strict_failure (--strict and a claim `fails`, --strict-undecided and one
 // `fails` or is `undecided`).
 #pragma once

@@ -130,7 +130,7 @@ TEST(ModelTrees, Eta1PositivityIsShownOnlyWhereEveryTermIsPositive) {
 TEST(ModelTrees, NodesAModelFileCannotProduceAreBrokenInvariants) {
   const GiNaC::symbol t("t");
   const std::map<std::string, int> index{{"t", 0}};
-  EXPECT_THROW(expr_tree(GiNaC::sin(t), index), std::logic_error);
+  EXPECT_THROW(expr_tree(GiNaC::zeta(t), index), std::logic_error);
   EXPECT_THROW(expr_tree(t * GiNaC::numeric(0.5), index), std::logic_error);
   EXPECT_THROW(expr_tree(GiNaC::symbol("u"), index), std::out_of_range);
   EXPECT_NO_THROW(expr_tree(t * GiNaC::numeric(1, 2), index));

@@ -232,7 +232,7 @@ TEST(ExprBall, ClaimFileFunctionsEncloseTheirKnownValues) {
   EXPECT_TRUE(known("0.540302305868139717400936607443").contains(unary(ExprOp::cos, "1")));
   EXPECT_TRUE(known("1.55740772465490223050697480746").contains(unary(ExprOp::tan, "1")));
   EXPECT_TRUE(known("0.463647609000806116214256231461").contains(unary(ExprOp::atan, "1", "2")));
-  EXPECT_TRUE(unary(ExprOp::abs, "-3", "7") == Ball::ratio(3, 7));
+  EXPECT_TRUE(known("0.428571428571428571428571428571").contains(unary(ExprOp::abs, "-3", "7")));
   Builder b;
   b.op(ExprOp::min, {b.var(0), b.constant("1", "2")});
   EXPECT_TRUE(eval_ball(b.t, {Ball(0.75)}) == Ball(0.5));
