@@ -234,8 +234,9 @@ void write_campaign_output(const numeric::Scenario& sc, const CampaignReport& re
   const CampaignHeader& h = report.header;
   numeric::run_tasks(numeric::worker_count(0, worst.size()), worst.size(), [&](std::uint64_t k) {
     const auto& [law, index] = worst[k];
-    numeric::write_run_csv(dir / ("worst_" + law->name + ".csv"),
-                           numeric::resimulate(sc, *law, h.seed, index, numeric::LaneIsa::automatic));
+    numeric::write_run_csv(
+        dir / ("worst_" + law->name + ".csv"),
+        numeric::resimulate(sc, *law, h.seed, index, numeric::LaneIsa::automatic));
   });
   if (numeric::gnuplot_available()) draw_figures(sc, report.result, dir);
   std::ofstream out(dir / "montecarlo.json");
