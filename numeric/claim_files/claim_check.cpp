@@ -371,7 +371,8 @@ ClaimResult check_identity(const ClaimFile& f, const Claim& c, const numeric::Ru
   }
   count_campaign(ctx, owned);
   r.samples = owned;
-  for (const auto& [rel, x] : best) {
+  for (const auto& candidate : best) {
+    const auto& x = candidate.second;  // a plain reference: lambdas may not capture a binding
     auto margin = [&c, &x] {
       const std::vector<Ball> bx = balls_at(x);
       return proof::eval_ball(c.terms[0].tree, bx) - proof::eval_ball(c.terms[1].tree, bx);
