@@ -6,7 +6,6 @@
 // to stderr when it is a terminal. Every file is read before any claim runs; a malformed one is
 // refused with FILE:LINE and exit 2, and --out is then left as it was. --strict: exit 1 if any
 // claim fails; --strict-undecided: also if any is undecided.
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -22,6 +21,7 @@
 #include "numeric/claim_files/claim_check.hpp"
 #include "numeric/claim_files/claim_file.hpp"
 #include "numeric/report/report.hpp"
+#include "studies/verify.hpp"
 
 namespace ppfxt::app {
 
@@ -48,7 +48,6 @@ struct CheckOptions {
 };
 
 int run_check(const CheckOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
   if (o.files.size() > kMaxCheckFiles) {
     throw UsageError(
         fmt::format("FILE: {} claim files, more than {}", o.files.size(), kMaxCheckFiles));
@@ -58,16 +57,18 @@ int run_check(const CheckOptions& o) {
         "--max-seconds: must be a finite number >= 0 (0 = each search's default); got {}",
         o.max_seconds));
   }
-  numeric::RunContext ctx;
-  ctx.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
-                         "seed of the sample streams");
-  ctx.samples = o.samples.empty()
-                    ? 0
-                    : parse_count("samples", o.samples, 1, kMaxCheckSamples, "samples per claim");
-  ctx.max_boxes = o.max_boxes.empty() ? 0
-                                      : parse_count("max-boxes", o.max_boxes, 1, kMaxCheckBoxes,
-                                                    "boxes each branch and bound may evaluate");
-  ctx.max_seconds = o.max_seconds;
+  studies::VerifyOptions so;
+  so.version = PPFXT_VERSION;
+  so.seed = parse_count("seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                        "seed of the sample streams");
+  so.samples = o.samples.empty()
+                   ? 0
+                   : parse_count("samples", o.samples, 1, kMaxCheckSamples, "samples per claim");
+  so.max_boxes = o.max_boxes.empty() ? 0
+                                     : parse_count("max-boxes", o.max_boxes, 1, kMaxCheckBoxes,
+                                                   "boxes each branch and bound may evaluate");
+  so.max_seconds = o.max_seconds;
+  so.only = o.only;
   std::vector<claim_files::ClaimFile> files;
   for (const auto& path : o.files) {
     try {
@@ -82,22 +83,19 @@ int run_check(const CheckOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("FILE: ") + e.what() + " (claim ids are unique across the files)");
   }
-  bool any = false;
-  for (const auto& s : registry.specs()) any = any || numeric::glob_match(o.only, s.id);
-  if (!any) throw UsageError(fmt::format("--only: '{}' matches no claim id", o.only));
+  try {
+    studies::select_claims(registry, o.only);
+  } catch (const studies::InputError& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
 
   StagedOutput output("out", o.out, verify_output_owned);
   std::unique_ptr<TerminalProgress> progress;
   if (stderr_is_terminal()) progress = std::make_unique<TerminalProgress>();
-  ctx.progress = progress.get();
-  const std::vector<numeric::ClaimRecord> records = registry.run(ctx, o.only);
-
-  numeric::ReportRun run;
-  run.version = PPFXT_VERSION;
-  run.seed = ctx.seed;
-  run.samples = ctx.samples;
-  run.only = o.only;
-  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  so.progress = progress.get();
+  const numeric::VerifyReport report = studies::verify(registry, so);
+  const std::vector<numeric::ClaimRecord>& records = report.records;
+  const numeric::ReportRun& run = report.run;
   numeric::ReportFiles staged;
   output.write([&] { staged = numeric::write_report(output.staging(), records, run); });
   output.commit();

@@ -47,6 +47,8 @@ numeric::VerifyReport verify(const numeric::Registry& registry, const VerifyOpti
   ctx.samples = o.samples;
   ctx.shard = o.shard;
   ctx.threads = o.threads;
+  ctx.max_boxes = o.max_boxes;
+  ctx.max_seconds = o.max_seconds;
   ctx.progress = o.progress;
   // A shard keeps its campaigns' accumulators for the merge (numeric/engine/campaign_state.hpp).
   numeric::CampaignStates states(numeric::CampaignStates::Mode::record);

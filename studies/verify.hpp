@@ -39,6 +39,8 @@ struct VerifyOptions {
   numeric::Shard shard{};
   std::string only = "*";
   unsigned threads = numeric::RunContext{}.threads;
+  std::uint64_t max_boxes = 0;  ///< each branch and bound's box budget (0: its own default)
+  double max_seconds = 0;       ///< each branch and bound's time budget (0: its own default)
   /// Keep the campaigns' states in the report (shard_state) even for one shard: an MPI rank's
   /// report is merged by the writer whatever the number of ranks.
   bool record_states = false;

@@ -28,7 +28,7 @@ std::map<std::string, std::string> verdicts(const std::string& json_text) {
 
 // The generic machinery decides less than the built-in claims (unbounded domains are only
 // sampled, and points where abs(x)^g meets 0 stay of undecided sign), so on a shared claim it
-// gives verify's verdict or `undecided`, never another: agreement on every one is issue 26's goal.
+// gives verify's verdict or `undecided`, never another.
 TEST(CmdCheck, PaperClaimFileNeverContradictsVerifyOnASharedClaim) {
   TempDir dir;
   const std::string paper = std::string(PPFXT_SOURCE_DIR) + "/examples/claims/paper.toml";
